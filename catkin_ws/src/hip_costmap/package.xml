@@ -1,0 +1,13 @@
+<?xml version="1.0"?>
+<package format="3">
+  <name>hip_costmap</name>
+  <version>0.1.0</version>
+  <description>The geometric half of HIP: LiDAR clouds into an OctoMap, a 2D traversability grid with costmap_2d-style inflation, and the paper's normalised cost C_costmap. A ROS-free core library and a ROS node.</description>
+  <maintainer email="hip@example.org">HIP developers</maintainer>
+  <license>BSD-3-Clause</license>
+
+  <buildtool_depend>catkin</buildtool_depend>
+  <depend>eigen</depend>
+  <depend>hip_msgs</depend>
+  <test_depend>gtest</test_depend>
+</package>

@@ -1,0 +1,40 @@
+# Status of the planner's current goal, published by hip_planner_node at every replan.
+#
+# header.stamp     time of this status
+# header.frame_id  frame of `goal` and `position` ("map")
+std_msgs/Header header
+
+uint8 IDLE=0        # no goal yet
+uint8 ACTIVE=1      # driving to the goal
+uint8 SUCCEEDED=2   # within goal_radius of the goal
+uint8 FAILED=3      # see `failure`
+uint8 state
+
+uint8 NONE=0
+uint8 STUCK=1       # a collision heuristic fired (same codes as CollisionEvent.type)
+uint8 TRAPPED=2
+uint8 CAPSIZED=3
+uint8 CONTACT=4
+uint8 TIMEOUT=5     # the time limit passed before reaching the goal
+uint8 UNREACHABLE=6 # the goal is outside the geofence or inside an obstacle
+uint8 failure
+
+# Planning method in use: hip, costmap, learner, straight, random, bc, oracle.
+string method
+# Cost balance phi of eq. 1 in use (dimensionless, 0..1).
+float32 phi
+# False while the scoring service is down or too slow and the planner drives on
+# the costmap only.
+bool learner_available
+
+geometry_msgs/Point goal
+geometry_msgs/Point position
+float32 distance_to_goal  # metres, in the ground plane
+float32 elapsed           # seconds since the goal was received
+float32 path_length       # metres driven since the goal was received
+uint32 replans            # replanning steps since the goal was received
+
+# Cost terms of the trajectory chosen at the last replan.
+PlanCosts chosen
+# Human-readable detail (why it failed, what degraded).
+string message

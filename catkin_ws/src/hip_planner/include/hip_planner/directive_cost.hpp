@@ -1,0 +1,47 @@
+// The directive cost of paper section III ("Implementing directive costs"):
+// delta when a trajectory does not end inside a rectangle that points from the
+// robot to the goal, a short distance ahead.
+#pragma once
+
+#include <Eigen/Core>
+
+namespace hip_planner {
+
+struct DirectiveCostParams {
+  double width = 2.0;   // m, across the robot-to-goal axis (paper: 2 m)
+  double offset = 3.0;  // m, from the robot to the rectangle's centre along the axis (paper: 3 m)
+  // m, along the axis; the paper leaves it open. 4 m spans 1..5 m ahead, so a
+  // 2 s trajectory at the Husky's 1 m/s can end inside it.
+  double length = 4.0;
+  double delta = 64.0;  // cost outside the region; the paper leaves it open (eta's scale)
+
+  // Throws std::invalid_argument naming the field when a value is impossible.
+  void validate() const;
+};
+
+// The goal rectangle for a robot at `robot` heading for `goal` (both in the
+// same world frame). Near the goal the centre moves to the goal itself
+// (centre distance min(offset, |goal - robot|)) so the region never lies
+// beyond it.
+class DirectiveCost {
+ public:
+  explicit DirectiveCost(const DirectiveCostParams& params = {});
+
+  void setGoal(const Eigen::Vector2d& robot, const Eigen::Vector2d& goal);
+  bool inRegion(const Eigen::Vector2d& end) const;
+  // delta outside the region, 0 inside.
+  double operator()(const Eigen::Vector2d& end) const {
+    return inRegion(end) ? 0.0 : params_.delta;
+  }
+
+  const Eigen::Vector2d& centre() const { return centre_; }
+  const Eigen::Vector2d& axis() const { return axis_; }
+  const DirectiveCostParams& params() const { return params_; }
+
+ private:
+  DirectiveCostParams params_;
+  Eigen::Vector2d centre_ = Eigen::Vector2d::Zero();
+  Eigen::Vector2d axis_ = Eigen::Vector2d::UnitX();  // unit vector robot -> goal
+};
+
+}  // namespace hip_planner

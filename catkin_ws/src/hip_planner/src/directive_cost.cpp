@@ -1,0 +1,44 @@
+#include "hip_planner/directive_cost.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace hip_planner {
+
+void DirectiveCostParams::validate() const {
+  auto positive = [](double value, const char* name) {
+    if (!(value > 0.0) || !std::isfinite(value)) {
+      throw std::invalid_argument(std::string("directive cost: ") + name +
+                                  " must be a positive number, got " + std::to_string(value));
+    }
+  };
+  positive(width, "width");
+  positive(offset, "offset");
+  positive(length, "length");
+  if (!(delta >= 0.0) || !std::isfinite(delta)) {
+    throw std::invalid_argument("directive cost: delta must be >= 0, got " + std::to_string(delta));
+  }
+}
+
+DirectiveCost::DirectiveCost(const DirectiveCostParams& params) : params_(params) {
+  params_.validate();
+}
+
+void DirectiveCost::setGoal(const Eigen::Vector2d& robot, const Eigen::Vector2d& goal) {
+  const Eigen::Vector2d to_goal = goal - robot;
+  const double distance = to_goal.norm();
+  // At the goal itself any direction will do: keep the previous axis.
+  if (distance > 1e-9) axis_ = to_goal / distance;
+  centre_ = robot + std::min(params_.offset, distance) * axis_;
+}
+
+bool DirectiveCost::inRegion(const Eigen::Vector2d& end) const {
+  const Eigen::Vector2d d = end - centre_;
+  const double along = d.dot(axis_);
+  const double across = axis_.x() * d.y() - axis_.y() * d.x();
+  return std::abs(along) <= 0.5 * params_.length && std::abs(across) <= 0.5 * params_.width;
+}
+
+}  // namespace hip_planner

@@ -1,0 +1,59 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <stdexcept>
+
+#include "hip_planner/directive_cost.hpp"
+
+using Eigen::Vector2d;
+using hip_planner::DirectiveCost;
+using hip_planner::DirectiveCostParams;
+
+TEST(DirectiveCost, RectangleAlongTheGoalAxis) {
+  DirectiveCost cost;  // width 2, offset 3, length 4 -> 1..5 m ahead, +-1 m across
+  cost.setGoal(Vector2d(0, 0), Vector2d(20, 0));
+  EXPECT_EQ(cost(Vector2d(2.0, 0.0)), 0.0);
+  EXPECT_EQ(cost(Vector2d(1.0, 0.99)), 0.0);
+  EXPECT_EQ(cost(Vector2d(5.0, -1.0)), 0.0);
+  EXPECT_EQ(cost(Vector2d(0.9, 0.0)), 64.0);   // too short
+  EXPECT_EQ(cost(Vector2d(2.0, 1.01)), 64.0);  // beside
+  EXPECT_EQ(cost(Vector2d(-2.0, 0.0)), 64.0);  // behind
+  EXPECT_EQ(cost(Vector2d(5.1, 0.0)), 64.0);   // beyond
+}
+
+TEST(DirectiveCost, RotatesAndTranslatesWithRobotAndGoal) {
+  DirectiveCostParams params;
+  params.delta = 10.0;
+  DirectiveCost cost(params);
+  const Vector2d robot(5, 5);
+  cost.setGoal(robot, Vector2d(5, -15));  // goal straight down -y
+  EXPECT_TRUE(cost.inRegion(Vector2d(5.0, 3.0)));
+  EXPECT_TRUE(cost.inRegion(Vector2d(5.9, 1.5)));
+  EXPECT_FALSE(cost.inRegion(Vector2d(7.0, 3.0)));
+  EXPECT_FALSE(cost.inRegion(Vector2d(5.0, 7.0)));
+  EXPECT_EQ(cost(Vector2d(7.0, 3.0)), 10.0);
+  // A diagonal goal: 2 m along the 45 degree axis is inside, 2 m along +x is not.
+  cost.setGoal(Vector2d(0, 0), Vector2d(10, 10));
+  EXPECT_TRUE(cost.inRegion(Vector2d(std::sqrt(2.0), std::sqrt(2.0))));
+  EXPECT_FALSE(cost.inRegion(Vector2d(2.0, 0.0)));
+}
+
+TEST(DirectiveCost, NearTheGoalTheRegionCentresOnIt) {
+  DirectiveCost cost;
+  cost.setGoal(Vector2d(0, 0), Vector2d(1.5, 0));
+  EXPECT_NEAR(cost.centre().x(), 1.5, 1e-12);
+  EXPECT_TRUE(cost.inRegion(Vector2d(0.5, 0)));    // 1 m short of the goal
+  EXPECT_TRUE(cost.inRegion(Vector2d(1.5, 0.5)));  // at the goal
+  EXPECT_FALSE(cost.inRegion(Vector2d(-0.6, 0)));  // behind the robot
+}
+
+TEST(DirectiveCost, ImpossibleParametersAreRejectedByName) {
+  DirectiveCostParams params;
+  params.width = 0.0;
+  try {
+    DirectiveCost cost(params);
+    FAIL() << "expected std::invalid_argument";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("width"), std::string::npos);
+  }
+}

@@ -1,0 +1,60 @@
+// The paper's self-supervised collision heuristics (section IV, "Data collection"):
+// stuck, trapped and capsized, detected from odometry and IMU alone.
+#pragma once
+
+#include <Eigen/Core>
+#include <deque>
+#include <vector>
+
+namespace husky_sim {
+
+// Values match hip_msgs/CollisionEvent.type.
+enum class EventType : int { Stuck = 1, Trapped = 2, Capsized = 3, Contact = 4 };
+
+const char* toString(EventType type);
+
+struct Event {
+  EventType type;
+  double time;               // s, simulation time at which the heuristic fired
+  Eigen::Vector2d position;  // m, robot position in the map frame
+  double value;              // the quantity that crossed its threshold (see CollisionEvent.msg)
+};
+
+struct CollisionHeuristicsParams {
+  double stuck_time = 4.0;          // s stationary before "stuck"
+  double stationary_radius = 0.05;  // m: moving less than this counts as stationary
+  double trapped_window = 10.0;     // s
+  double trapped_distance = 3.0;    // m: net displacement below this over the window is "trapped"
+  double capsize_angle = 0.87;      // rad (~50 deg) of |roll| or |pitch|
+
+  // Throws std::invalid_argument naming the field when a value is impossible.
+  void validate() const;
+};
+
+// Feed it the robot state at every simulator frame; it reports each event type
+// at most once per episode (until reset), as the episode ends on the first one.
+class CollisionHeuristics {
+ public:
+  explicit CollisionHeuristics(const CollisionHeuristicsParams& params = {});
+
+  void reset(double time, const Eigen::Vector2d& position);
+  // Returns the events that fired at this update (usually none).
+  std::vector<Event> update(double time, const Eigen::Vector2d& position, double roll,
+                            double pitch);
+
+  const CollisionHeuristicsParams& params() const { return params_; }
+
+ private:
+  struct Sample {
+    double time;
+    Eigen::Vector2d position;
+  };
+
+  CollisionHeuristicsParams params_;
+  double start_time_ = 0.0;
+  Sample anchor_{0.0, Eigen::Vector2d::Zero()};  // last place the robot was seen to move from
+  std::deque<Sample> window_;                    // history covering the trapped window
+  bool fired_[3] = {false, false, false};        // stuck, trapped, capsized
+};
+
+}  // namespace husky_sim
