@@ -63,3 +63,7 @@ def test_python_node_runs_with_debian_python_and_the_venv():
         " print(s.__file__)'"
     )
     assert out.startswith(str(INSTALL))
+
+
+def test_env_hook_points_launch_files_at_the_models():
+    assert in_install_space("echo $HIP_MODELS_DIR") == str(ROOT / "models")

@@ -6,10 +6,11 @@ find_package(catkin REQUIRED COMPONENTS rospy hip_msgs std_msgs)
 # Installs src/hip_learner as a Python package (see setup.py).
 catkin_python_setup()
 
-# The venv made by tools/setup.sh (torch and friends), exposed to every ROS
-# Python process through an environment hook of setup.bash.
+# The venv made by tools/setup.sh (torch and friends) and the models folder,
+# exposed to every ROS process through an environment hook of setup.bash.
 get_filename_component(_hip_root "${CMAKE_CURRENT_SOURCE_DIR}/../../.." ABSOLUTE)
 set(HIP_VENV "${_hip_root}/.venv" CACHE PATH "Python venv with torch for the HIP learner")
+set(HIP_MODELS_DIR "${_hip_root}/models" CACHE PATH "Trained models and trajectory library")
 execute_process(
   COMMAND ${PYTHON_EXECUTABLE} -c "import sys; print('%d.%d' % sys.version_info[:2])"
   OUTPUT_VARIABLE HIP_PYTHON_VERSION OUTPUT_STRIP_TRAILING_WHITESPACE)

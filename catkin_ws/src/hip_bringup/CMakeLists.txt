@@ -1,0 +1,13 @@
+cmake_minimum_required(VERSION 3.10)
+project(hip_bringup)
+
+find_package(catkin REQUIRED)
+catkin_package()
+
+install(DIRECTORY launch config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+
+if(CATKIN_ENABLE_TESTING)
+  find_package(roslaunch REQUIRED)
+  # Every launch file parses and names packages and files that exist.
+  roslaunch_add_file_check(launch)
+endif()

@@ -1,0 +1,4 @@
+# hip_learner_py/scoring_service_node (paper Table I for eta).
+# model_path: the TorchScript Deep Imitative Model; relative paths are not
+# resolved, so launch files pass an absolute one (see launch/learner.launch).
+eta: 64.0   # sigma-induced upper bound of log q, nats; scores are clamped to it

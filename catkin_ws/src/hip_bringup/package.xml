@@ -1,0 +1,12 @@
+<?xml version="1.0"?>
+<package format="3">
+  <name>hip_bringup</name>
+  <version>0.1.0</version>
+  <description>Launch files, rviz configuration, world files and one YAML parameter file per node for the HIP stack.</description>
+  <maintainer email="hip@example.org">HIP developers</maintainer>
+  <license>BSD-3-Clause</license>
+
+  <buildtool_depend>catkin</buildtool_depend>
+  <exec_depend>hip_learner_py</exec_depend>
+  <test_depend>roslaunch</test_depend>
+</package>
