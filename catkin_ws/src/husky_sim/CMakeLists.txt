@@ -9,18 +9,31 @@ endif()
 
 find_package(catkin REQUIRED)
 find_package(Eigen3 REQUIRED)
+find_package(embree 3 REQUIRED)
+find_package(Bullet REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(YAML_CPP REQUIRED yaml-cpp)
 
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME}_core
-  DEPENDS EIGEN3
+  DEPENDS EIGEN3 BULLET
 )
 
 # ROS-free core: physics, sensors, collision heuristics. No roscpp here.
 add_library(${PROJECT_NAME}_core
   src/collision_heuristics.cpp
+  src/physics.cpp
+  src/ray_scene.cpp
+  src/sensors.cpp
+  src/simulator.cpp
+  src/terrain.cpp
+  src/world.cpp
+  src/world_spec.cpp
 )
-target_include_directories(${PROJECT_NAME}_core PUBLIC include ${EIGEN3_INCLUDE_DIRS})
+target_include_directories(${PROJECT_NAME}_core PUBLIC include ${EIGEN3_INCLUDE_DIRS}
+  PRIVATE ${BULLET_INCLUDE_DIRS} ${YAML_CPP_INCLUDE_DIRS})
+target_link_libraries(${PROJECT_NAME}_core PRIVATE embree ${BULLET_LIBRARIES} ${YAML_CPP_LIBRARIES})
 target_compile_options(${PROJECT_NAME}_core PRIVATE -Wall -Wextra)
 
 install(TARGETS ${PROJECT_NAME}_core
@@ -31,6 +44,11 @@ install(TARGETS ${PROJECT_NAME}_core
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
-  catkin_add_gtest(test_collision_heuristics test/test_collision_heuristics.cpp)
-  target_link_libraries(test_collision_heuristics ${PROJECT_NAME}_core GTest::gtest_main)
+  # The shipped worlds live in hip_bringup; tests load them from the source tree.
+  set(_worlds "${CMAKE_CURRENT_SOURCE_DIR}/../hip_bringup/worlds")
+  foreach(name collision_heuristics world_spec world sensors simulator)
+    catkin_add_gtest(test_${name} test/test_${name}.cpp)
+    target_link_libraries(test_${name} ${PROJECT_NAME}_core GTest::gtest_main)
+    target_compile_definitions(test_${name} PRIVATE HIP_WORLDS_DIR="${_worlds}")
+  endforeach()
 endif()

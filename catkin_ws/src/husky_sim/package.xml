@@ -8,6 +8,9 @@
 
   <buildtool_depend>catkin</buildtool_depend>
   <depend>eigen</depend>
+  <depend>bullet</depend>
+  <depend>libembree-dev</depend>
+  <depend>yaml-cpp</depend>
   <depend>hip_msgs</depend>
   <test_depend>gtest</test_depend>
 </package>

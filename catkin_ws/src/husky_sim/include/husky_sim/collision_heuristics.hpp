@@ -25,7 +25,9 @@ struct CollisionHeuristicsParams {
   double stationary_radius = 0.05;  // m: moving less than this counts as stationary
   double trapped_window = 10.0;     // s
   double trapped_distance = 3.0;    // m: net displacement below this over the window is "trapped"
-  double capsize_angle = 0.87;      // rad (~50 deg) of |roll| or |pitch|
+  // rad (~34 deg) of |roll| or |pitch|: beyond the slopes a Husky is rated to drive on,
+  // treated as capsized (the paper's IMU heuristic)
+  double capsize_angle = 0.6;
 
   // Throws std::invalid_argument naming the field when a value is impossible.
   void validate() const;

@@ -1,0 +1,96 @@
+// The simulator: one World, its Bullet physics, Embree sensors, the collision
+// heuristics and noisy wheel odometry, advanced frame by frame. The ROS node and
+// the Python module both drive this class; neither adds behaviour of its own.
+#pragma once
+
+#include <Eigen/Geometry>
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "husky_sim/collision_heuristics.hpp"
+#include "husky_sim/physics.hpp"
+#include "husky_sim/ray_scene.hpp"
+#include "husky_sim/sensors.hpp"
+#include "husky_sim/world.hpp"
+
+namespace husky_sim {
+
+struct SimulatorOptions {
+  HuskySpec husky;
+  CollisionHeuristicsParams heuristics;
+  double odometry_noise = 0.0;   // relative std of wheel odometry's v and w (0: exact)
+  double start_clearance = 1.0;  // m from rigid parts for random starts
+  double start_max_slope = 0.3;  // rad, for random starts
+};
+
+// What one simulator frame produced besides the new state.
+struct FrameResult {
+  std::vector<Event> events;  // heuristics and ground-truth contact (Contact: value 0)
+  std::vector<std::string> contact_labels;  // label per Contact event
+  bool camera_due = false;  // a camera frame falls on this frame (by the camera rate)
+  bool lidar_due = false;   // a LiDAR scan falls on this frame
+};
+
+// Wheel odometry pose in the odom frame (planar, starts at the origin at reset).
+struct Odometry {
+  double x = 0, y = 0, yaw = 0;  // m, rad
+  double v = 0, w = 0;           // measured forward speed and yaw rate
+};
+
+struct ImuReading {
+  Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();  // base_link in the world
+  Eigen::Vector3d angular_velocity = Eigen::Vector3d::Zero();       // rad/s, base_link frame
+  Eigen::Vector3d linear_acceleration = Eigen::Vector3d::Zero();  // m/s^2 incl. gravity, base_link
+};
+
+class Simulator {
+ public:
+  Simulator(WorldSpec spec, std::uint64_t layout_seed, const SimulatorOptions& options = {});
+
+  // A start at a random free position and heading drawn from `episode_seed`.
+  // Throws std::runtime_error when the geofence has no free position.
+  void reset(std::uint64_t episode_seed);
+  // A start at a given position and heading (odometry noise seeded by `episode_seed`).
+  void reset(const Eigen::Vector2d& position, double yaw, std::uint64_t episode_seed = 0);
+
+  // Advances one frame (1/frame_rate_hz s) under the command (v m/s, w rad/s).
+  FrameResult step(double v, double w);
+
+  double time() const { return frame_ * frame_dt_; }
+  std::uint64_t frame() const { return frame_; }
+  double frameDt() const { return frame_dt_; }
+  RobotState state() const { return physics_->state(); }
+  Odometry odometry() const { return odometry_; }
+  ImuReading imu() const { return imu_; }
+
+  void renderCamera(CameraFrame& out) const;
+  void scanLidar(LidarScan& out) const;
+
+  const World& world() const { return *world_; }
+  const RayScene& scene() const { return *scene_; }
+  const Camera& camera() const { return camera_; }
+  const Lidar& lidar() const { return lidar_; }
+  const SimulatorOptions& options() const { return options_; }
+
+ private:
+  bool due(double rate_hz) const;
+
+  SimulatorOptions options_;
+  std::unique_ptr<World> world_;
+  std::unique_ptr<RayScene> scene_;
+  std::unique_ptr<Physics> physics_;
+  Camera camera_;
+  Lidar lidar_;
+  CollisionHeuristics heuristics_;
+  int substeps_ = 4;
+  double frame_dt_ = 1.0 / 30.0;
+  std::uint64_t frame_ = 0;
+  Rng noise_rng_;
+  Odometry odometry_;
+  ImuReading imu_;
+  Eigen::Vector3d last_velocity_ = Eigen::Vector3d::Zero();
+  std::vector<int> touched_;  // primitives in contact at the previous frame
+};
+
+}  // namespace husky_sim

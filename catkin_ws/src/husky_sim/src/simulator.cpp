@@ -1,0 +1,117 @@
+#include "husky_sim/simulator.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace husky_sim {
+
+Simulator::Simulator(WorldSpec spec, std::uint64_t layout_seed, const SimulatorOptions& options)
+    : options_(options),
+      world_(std::make_unique<World>(std::move(spec), layout_seed)),
+      scene_(std::make_unique<RayScene>(*world_)),
+      physics_(
+          std::make_unique<Physics>(*world_, options.husky, world_->spec().sim.physics_rate_hz)),
+      camera_(world_->spec().sim.camera),
+      lidar_(world_->spec().sim.lidar),
+      heuristics_(options.heuristics) {
+  const SimSpec& sim = world_->spec().sim;
+  frame_dt_ = 1.0 / sim.frame_rate_hz;
+  substeps_ = static_cast<int>(std::lround(sim.physics_rate_hz / sim.frame_rate_hz));
+  reset(0);
+}
+
+void Simulator::reset(std::uint64_t episode_seed) {
+  Rng rng(episode_seed);
+  Eigen::Vector2d start;
+  if (!world_->sampleFreePosition(rng, options_.start_clearance, options_.start_max_slope, start)) {
+    throw std::runtime_error("world " + world_->spec().name +
+                             ": no free start position inside the geofence");
+  }
+  const double yaw = std::uniform_real_distribution<double>(-M_PI, M_PI)(rng);
+  reset(start, yaw, episode_seed);
+}
+
+void Simulator::reset(const Eigen::Vector2d& position, double yaw, std::uint64_t episode_seed) {
+  physics_->reset(position, yaw);
+  frame_ = 0;
+  noise_rng_.seed(episode_seed ^ 0x9e3779b97f4a7c15ull);
+  odometry_ = Odometry{};
+  const RobotState s = physics_->state();
+  imu_.orientation = Eigen::Quaterniond(s.pose.linear());
+  imu_.angular_velocity.setZero();
+  imu_.linear_acceleration = s.pose.linear().transpose() * Eigen::Vector3d(0, 0, 9.81);
+  last_velocity_.setZero();
+  touched_.clear();
+  heuristics_.reset(0.0, s.pose.translation().head<2>());
+}
+
+bool Simulator::due(double rate_hz) const {
+  // A sensor at rate r fires on the frames where floor(t * r) advances.
+  const double r = rate_hz * frame_dt_;
+  return frame_ == 0 || std::floor(frame_ * r) != std::floor((frame_ - 1) * r);
+}
+
+FrameResult Simulator::step(double v, double w) {
+  FrameResult result;
+  std::vector<int> touched;
+  for (int k = 0; k < substeps_; ++k) {
+    physics_->step(v, w);
+    for (int p : physics_->contacts()) {
+      if (std::find(touched.begin(), touched.end(), p) == touched.end()) touched.push_back(p);
+    }
+  }
+  ++frame_;
+  const double t = time();
+  const RobotState s = physics_->state();
+  const Eigen::Vector2d xy = s.pose.translation().head<2>();
+
+  // Wheel odometry: integrate the measured forward speed and yaw rate.
+  const double scale_v =
+      options_.odometry_noise > 0
+          ? 1.0 + std::normal_distribution<double>(0, options_.odometry_noise)(noise_rng_)
+          : 1.0;
+  const double scale_w =
+      options_.odometry_noise > 0
+          ? 1.0 + std::normal_distribution<double>(0, options_.odometry_noise)(noise_rng_)
+          : 1.0;
+  odometry_.v = s.forward_speed * scale_v;
+  odometry_.w = s.yaw_rate * scale_w;
+  const double mid_yaw = odometry_.yaw + 0.5 * odometry_.w * frame_dt_;
+  odometry_.x += odometry_.v * std::cos(mid_yaw) * frame_dt_;
+  odometry_.y += odometry_.v * std::sin(mid_yaw) * frame_dt_;
+  odometry_.yaw = std::remainder(odometry_.yaw + odometry_.w * frame_dt_, 2 * M_PI);
+
+  // IMU: orientation, body rates, specific force.
+  const Eigen::Matrix3d R = s.pose.linear();
+  imu_.orientation = Eigen::Quaterniond(R);
+  imu_.angular_velocity = R.transpose() * s.angular_velocity;
+  const Eigen::Vector3d accel = (s.linear_velocity - last_velocity_) / frame_dt_;
+  imu_.linear_acceleration = R.transpose() * (accel + Eigen::Vector3d(0, 0, 9.81));
+  last_velocity_ = s.linear_velocity;
+
+  result.events = heuristics_.update(t, xy, s.roll, s.pitch);
+  // Ground truth: a Contact event when a rigid part is first touched.
+  for (int p : touched) {
+    if (std::find(touched_.begin(), touched_.end(), p) != touched_.end()) continue;
+    result.events.push_back({EventType::Contact, t, xy, 0.0});
+    const Primitive& prim = world_->primitives()[p];
+    result.contact_labels.push_back(world_->spec().classes[prim.class_index].label);
+  }
+  touched_ = std::move(touched);
+
+  const SimSpec& sim = world_->spec().sim;
+  result.camera_due = due(sim.camera.rate_hz);
+  result.lidar_due = due(sim.lidar.rate_hz);
+  return result;
+}
+
+void Simulator::renderCamera(CameraFrame& out) const {
+  camera_.render(*scene_, physics_->state().pose, out);
+}
+
+void Simulator::scanLidar(LidarScan& out) const {
+  lidar_.scan(*scene_, physics_->state().pose, out);
+}
+
+}  // namespace husky_sim

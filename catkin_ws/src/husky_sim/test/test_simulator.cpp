@@ -1,0 +1,129 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+
+#include "husky_sim/simulator.hpp"
+
+using namespace husky_sim;
+
+namespace {
+
+WorldSpec tiny() { return loadWorldSpec(std::string(HIP_WORLDS_DIR) + "/tiny.yaml"); }
+
+// Drives (v, w) for `seconds`; returns the first event of `type` (time < 0 if none).
+Event driveUntil(Simulator& sim, double v, double w, double seconds, EventType type) {
+  const int frames = static_cast<int>(std::lround(seconds / sim.frameDt()));
+  for (int k = 0; k < frames; ++k) {
+    for (const Event& e : sim.step(v, w).events) {
+      if (e.type == type) return e;
+    }
+  }
+  return Event{type, -1.0, Eigen::Vector2d::Zero(), 0.0};
+}
+
+}  // namespace
+
+TEST(Simulator, DrivesFiveMetresInFiveSecondsOnFlatGround) {
+  Simulator sim(tiny(), 0);
+  sim.reset(Eigen::Vector2d(-8.0, -8.0), 0.0);
+  for (int k = 0; k < 150; ++k) {
+    const FrameResult r = sim.step(1.0, 0.0);
+    ASSERT_TRUE(r.events.empty());
+  }
+  const RobotState s = sim.state();
+  EXPECT_NEAR(sim.time(), 5.0, 1e-9);
+  // 1/3 s of acceleration at 3 m/s^2 costs 1/6 m.
+  EXPECT_NEAR(s.pose.translation().x(), -8.0 + 5.0 - 1.0 / 6.0, 0.05);
+  EXPECT_NEAR(s.pose.translation().y(), -8.0, 0.02);
+  EXPECT_NEAR(s.forward_speed, 1.0, 0.01);
+  EXPECT_NEAR(s.pose.translation().z(), 0.165, 0.01);    // base_link at axle height
+  EXPECT_NEAR(sim.odometry().x, 5.0 - 1.0 / 6.0, 0.05);  // odometry starts at the origin
+}
+
+TEST(Simulator, TurnsInPlaceAtTheCommandedRate) {
+  Simulator sim(tiny(), 0);
+  sim.reset(Eigen::Vector2d(-8.0, 8.0), 0.0);
+  for (int k = 0; k < 30; ++k) sim.step(0.0, 1.0);
+  EXPECT_NEAR(sim.state().yaw_rate, 1.0, 0.02);
+  EXPECT_LT((sim.state().pose.translation().head<2>() - Eigen::Vector2d(-8.0, 8.0)).norm(), 0.05);
+}
+
+TEST(Simulator, ABushInTheWayMakesItStuckAfterAboutFourSeconds) {
+  Simulator sim(tiny(), 0);
+  sim.reset(Eigen::Vector2d(1.5, 0.0), 0.0);  // bush at (4, 0), radius 0.5
+  const Event contact = driveUntil(sim, 1.0, 0.0, 5.0, EventType::Contact);
+  ASSERT_GT(contact.time, 0.0);
+  const Event stuck = driveUntil(sim, 1.0, 0.0, 10.0, EventType::Stuck);
+  ASSERT_GT(stuck.time, 0.0);
+  EXPECT_NEAR(stuck.time - contact.time, 4.0, 0.5);
+  // Stopped at the bush: the chassis front (0.49 m ahead) at its surface.
+  EXPECT_NEAR(sim.state().pose.translation().x(), 4.0 - 0.5 - 0.49, 0.1);
+}
+
+TEST(Simulator, ASteepSlopeCapsizes) {
+  Simulator sim(tiny(), 0);
+  sim.reset(Eigen::Vector2d(3.0, -7.0), 0.0);  // heading up the knoll at (7, -7)
+  const Event e = driveUntil(sim, 1.0, 0.0, 10.0, EventType::Capsized);
+  ASSERT_GT(e.time, 0.0);
+  EXPECT_GT(e.value, sim.options().heuristics.capsize_angle);
+}
+
+TEST(Simulator, DrivesThroughGrassSlowedDown) {
+  Simulator sim(tiny(), 0);
+  sim.reset(Eigen::Vector2d(-7.0, 0.0), 0.0);  // grass patch at x in [-4, -2.8]
+  double sum = 0;
+  int n = 0;
+  for (int k = 0; k < 240; ++k) {
+    const FrameResult r = sim.step(1.0, 0.0);
+    ASSERT_TRUE(r.events.empty()) << toString(r.events[0].type);
+    const double x = sim.state().pose.translation().x();
+    if (x > -3.8 && x < -3.0) {
+      sum += sim.state().forward_speed;
+      ++n;
+    }
+  }
+  EXPECT_GT(sim.state().pose.translation().x(), -1.0);  // came out the other side
+  ASSERT_GT(n, 0);
+  EXPECT_NEAR(sum / n, 0.7, 0.03);  // speed_factor 0.7 of tiny.yaml's grass
+}
+
+TEST(Simulator, TheSameSeedReplaysBitForBit) {
+  auto run = [](Simulator& sim, std::uint64_t seed) {
+    sim.reset(seed);
+    std::vector<double> trace;
+    for (int k = 0; k < 300; ++k) {
+      sim.step(0.8 * std::sin(0.05 * k), 1.5 * std::cos(0.031 * k));
+      const RobotState s = sim.state();
+      for (int i = 0; i < 3; ++i) trace.push_back(s.pose.translation()[i]);
+      trace.push_back(s.yaw);
+      trace.push_back(sim.odometry().x);
+    }
+    return trace;
+  };
+  SimulatorOptions options;
+  options.odometry_noise = 0.05;
+  const WorldSpec spec = loadWorldSpec(std::string(HIP_WORLDS_DIR) + "/in_distribution.yaml");
+  Simulator a(spec, 4, options), b(spec, 4, options);
+  const auto first = run(a, 9);
+  run(a, 10);  // a different episode in between must not leak into the replay
+  const auto again = run(a, 9);
+  const auto other = run(b, 9);
+  ASSERT_EQ(first.size(), again.size());
+  EXPECT_EQ(0, std::memcmp(first.data(), again.data(), first.size() * sizeof(double)));
+  EXPECT_EQ(0, std::memcmp(first.data(), other.data(), first.size() * sizeof(double)));
+  EXPECT_NE(first, run(a, 10));
+}
+
+TEST(Simulator, SensorsFireAtTheirRates) {
+  Simulator sim(tiny(), 0);
+  sim.reset(Eigen::Vector2d(0.0, 0.0), 0.0);
+  int camera = 0, lidar = 0;
+  for (int k = 0; k < 90; ++k) {  // 3 s
+    const FrameResult r = sim.step(0.0, 0.0);
+    camera += r.camera_due;
+    lidar += r.lidar_due;
+  }
+  EXPECT_EQ(camera, 15);  // 5 Hz
+  EXPECT_EQ(lidar, 30);   // 10 Hz
+}
