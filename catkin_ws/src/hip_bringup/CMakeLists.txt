@@ -4,10 +4,13 @@ project(hip_bringup)
 find_package(catkin REQUIRED)
 catkin_package()
 
-install(DIRECTORY launch config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(DIRECTORY launch config worlds DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
   find_package(roslaunch REQUIRED)
   # Every launch file parses and names packages and files that exist.
   roslaunch_add_file_check(launch)
+  find_package(rostest REQUIRED)
+  add_rostest(test/rostest/husky_sim_node.test)
+  add_rostest(test/rostest/husky_sim_lockstep.test)
 endif()

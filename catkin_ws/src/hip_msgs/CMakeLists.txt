@@ -12,6 +12,7 @@ add_message_files(
 )
 add_service_files(
   FILES
+  ResetEpisode.srv
   ScoreTrajectories.srv
 )
 generate_messages(DEPENDENCIES std_msgs geometry_msgs nav_msgs)

@@ -7,7 +7,10 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 
-find_package(catkin REQUIRED)
+set(_ros_deps roscpp rosgraph_msgs geometry_msgs nav_msgs sensor_msgs std_srvs
+  visualization_msgs tf2_ros hip_msgs)
+find_package(catkin REQUIRED COMPONENTS ${_ros_deps})
+catkin_python_setup()
 find_package(Eigen3 REQUIRED)
 find_package(embree 3 REQUIRED)
 find_package(Bullet REQUIRED)
@@ -17,6 +20,7 @@ pkg_check_modules(YAML_CPP REQUIRED yaml-cpp)
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME}_core
+  CATKIN_DEPENDS ${_ros_deps}
   DEPENDS EIGEN3 BULLET
 )
 
@@ -35,6 +39,23 @@ target_include_directories(${PROJECT_NAME}_core PUBLIC include ${EIGEN3_INCLUDE_
   PRIVATE ${BULLET_INCLUDE_DIRS} ${YAML_CPP_INCLUDE_DIRS})
 target_link_libraries(${PROJECT_NAME}_core PRIVATE embree ${BULLET_LIBRARIES} ${YAML_CPP_LIBRARIES})
 target_compile_options(${PROJECT_NAME}_core PRIVATE -Wall -Wextra)
+
+# The ROS node: message conversion and timing over the core.
+add_executable(husky_sim_node nodes/husky_sim_node.cpp)
+target_include_directories(husky_sim_node PRIVATE ${catkin_INCLUDE_DIRS})
+target_link_libraries(husky_sim_node ${PROJECT_NAME}_core ${catkin_LIBRARIES})
+add_dependencies(husky_sim_node ${catkin_EXPORTED_TARGETS})
+install(TARGETS husky_sim_node RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+
+# Python module husky_sim._core, placed inside the husky_sim Python package of
+# the devel and install spaces.
+set(PYBIND11_PYTHON_VERSION 3)
+find_package(pybind11 REQUIRED)
+pybind11_add_module(_core python/bindings.cpp)
+target_link_libraries(_core PRIVATE ${PROJECT_NAME}_core)
+set_target_properties(_core PROPERTIES
+  LIBRARY_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_PYTHON_DESTINATION})
+install(TARGETS _core LIBRARY DESTINATION ${CATKIN_PACKAGE_PYTHON_DESTINATION})
 
 install(TARGETS ${PROJECT_NAME}_core
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}

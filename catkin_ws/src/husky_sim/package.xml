@@ -11,6 +11,17 @@
   <depend>bullet</depend>
   <depend>libembree-dev</depend>
   <depend>yaml-cpp</depend>
+  <depend>roscpp</depend>
+  <depend>rosgraph_msgs</depend>
+  <depend>geometry_msgs</depend>
+  <depend>nav_msgs</depend>
+  <depend>sensor_msgs</depend>
+  <depend>std_srvs</depend>
+  <depend>visualization_msgs</depend>
+  <depend>tf2_ros</depend>
   <depend>hip_msgs</depend>
+  <depend>pybind11-dev</depend>
+  <exec_depend>python3-numpy</exec_depend>
+  <exec_depend>python3-matplotlib</exec_depend>
   <test_depend>gtest</test_depend>
 </package>

@@ -1,0 +1,17 @@
+<launch>
+  <!-- The simulator alone: world, robot, sensors, tf, /clock. -->
+  <arg name="world" default="in_distribution" doc="world file name in hip_bringup/worlds (without .yaml)"/>
+  <arg name="layout_seed" default="0"/>
+  <arg name="seed" default="0" doc="episode seed: start pose and odometry noise"/>
+  <arg name="lockstep" default="false"/>
+  <arg name="real_time_factor" default="1.0"/>
+
+  <node pkg="husky_sim" type="husky_sim_node" name="husky_sim" output="screen" required="true">
+    <rosparam command="load" file="$(find hip_bringup)/config/husky_sim.yaml"/>
+    <param name="world_file" value="$(find hip_bringup)/worlds/$(arg world).yaml"/>
+    <param name="layout_seed" value="$(arg layout_seed)"/>
+    <param name="episode_seed" value="$(arg seed)"/>
+    <param name="lockstep" value="$(arg lockstep)"/>
+    <param name="real_time_factor" value="$(arg real_time_factor)"/>
+  </node>
+</launch>

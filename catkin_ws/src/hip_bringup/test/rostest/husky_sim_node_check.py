@@ -1,0 +1,77 @@
+#!/usr/bin/env python3
+"""rostest: husky_sim_node drives on /cmd_vel, resets, and publishes what it should."""
+
+import math
+import unittest
+
+import rospy
+import rostest
+from geometry_msgs.msg import Twist
+from nav_msgs.msg import Odometry
+from sensor_msgs.msg import CameraInfo, Image, PointCloud2
+from visualization_msgs.msg import MarkerArray
+
+from hip_msgs.srv import ResetEpisode, ResetEpisodeRequest
+
+
+class HuskySimNodeCheck(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        rospy.init_node("husky_sim_node_check")
+        rospy.wait_for_service("/husky_sim/reset", timeout=30.0)
+        cls.reset = rospy.ServiceProxy("/husky_sim/reset", ResetEpisode)
+        cls.cmd = rospy.Publisher("/cmd_vel", Twist, queue_size=1)
+
+    def test_cmd_vel_moves_the_robot(self):
+        start = rospy.wait_for_message("/ground_truth/odom", Odometry, timeout=10.0)
+        twist = Twist()
+        twist.linear.x = 0.8
+        rate = rospy.Rate(20)
+        for _ in range(50):  # 2.5 s
+            self.cmd.publish(twist)
+            rate.sleep()
+        end = rospy.wait_for_message("/ground_truth/odom", Odometry, timeout=5.0)
+        moved = end.pose.pose.position.x - start.pose.pose.position.x
+        self.assertGreater(moved, 1.0)
+        self.assertLess(abs(end.pose.pose.position.y - start.pose.pose.position.y), 0.1)
+        odom = rospy.wait_for_message("/odom", Odometry, timeout=5.0)
+        self.assertEqual(odom.header.frame_id, "odom")
+        self.assertEqual(odom.child_frame_id, "base_link")
+
+    def test_reset_to_a_pose_and_refusals(self):
+        response = self.reset(ResetEpisodeRequest(seed=3, use_pose=True, x=-6.0, y=6.0, yaw=1.0))
+        self.assertTrue(response.success, response.message)
+        rospy.sleep(0.3)
+        truth = rospy.wait_for_message("/ground_truth/odom", Odometry, timeout=5.0)
+        self.assertAlmostEqual(truth.pose.pose.position.x, -6.0, delta=0.05)
+        self.assertAlmostEqual(truth.pose.pose.position.y, 6.0, delta=0.05)
+        outside = self.reset(ResetEpisodeRequest(seed=3, use_pose=True, x=50.0, y=0.0))
+        self.assertFalse(outside.success)
+        self.assertIn("outside the geofence", outside.message)
+        in_bush = self.reset(ResetEpisodeRequest(seed=3, use_pose=True, x=4.0, y=0.0))
+        self.assertFalse(in_bush.success)
+        self.assertIn("inside an obstacle", in_bush.message)
+        seeded = self.reset(ResetEpisodeRequest(seed=11))
+        again = self.reset(ResetEpisodeRequest(seed=11))
+        self.assertTrue(seeded.success)
+        self.assertEqual((seeded.x, seeded.y, seeded.yaw), (again.x, again.y, again.yaw))
+
+    def test_sensor_messages_are_well_formed(self):
+        rgb = rospy.wait_for_message("/camera/rgb/image_raw", Image, timeout=10.0)
+        self.assertEqual((rgb.width, rgb.height, rgb.encoding), (100, 100, "rgb8"))
+        self.assertEqual(len(rgb.data), 100 * 100 * 3)
+        depth = rospy.wait_for_message("/camera/depth/image_raw", Image, timeout=10.0)
+        self.assertEqual(depth.encoding, "32FC1")
+        info = rospy.wait_for_message("/camera/rgb/camera_info", CameraInfo, timeout=10.0)
+        # 100 degrees horizontal field of view over 100 pixels.
+        self.assertAlmostEqual(info.K[0], 50.0 / math.tan(math.radians(50.0)), places=3)
+        cloud = rospy.wait_for_message("/lidar/points", PointCloud2, timeout=10.0)
+        self.assertEqual(cloud.header.frame_id, "lidar")
+        self.assertGreater(cloud.width, 1000)
+        markers = rospy.wait_for_message("/husky_sim/world_markers", MarkerArray, timeout=10.0)
+        namespaces = {m.ns for m in markers.markers}
+        self.assertTrue({"terrain", "tree", "bush", "wall", "tall_grass"} <= namespaces)
+
+
+if __name__ == "__main__":
+    rostest.rosrun("hip_bringup", "husky_sim_node_check", HuskySimNodeCheck)
