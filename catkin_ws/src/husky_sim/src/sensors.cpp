@@ -46,6 +46,20 @@ Eigen::Vector3f sky(const Eigen::Vector3f& direction) {
   return Eigen::Vector3f(0.75f, 0.82f, 0.92f) * (1 - up) + Eigen::Vector3f(0.45f, 0.62f, 0.9f) * up;
 }
 
+// Casts `directions` (unit, base_link frame) from `mount` on a robot at `base_pose`.
+void castFromRobot(const RayScene& scene, const Eigen::Isometry3d& base_pose,
+                   const Eigen::Vector3d& mount, const std::vector<Eigen::Vector3d>& directions,
+                   unsigned mask, double max_range, std::vector<Ray>& rays,
+                   std::vector<RayHit>& hits) {
+  const Eigen::Vector3f origin = (base_pose * mount).cast<float>();
+  const Eigen::Matrix3d rotation = base_pose.linear();
+  rays.resize(directions.size());
+  for (std::size_t i = 0; i < rays.size(); ++i) {
+    rays[i] = {origin, (rotation * directions[i]).cast<float>()};
+  }
+  scene.cast(rays, mask, static_cast<float>(max_range), hits);
+}
+
 }  // namespace
 
 Eigen::Vector3f shade(const World& world, const Ray& ray, const RayHit& hit) {
@@ -98,14 +112,10 @@ Camera::Camera(const CameraSpec& spec) : spec_(spec) {
 
 void Camera::render(const RayScene& scene, const Eigen::Isometry3d& base_pose,
                     CameraFrame& out) const {
-  const Eigen::Vector3f origin = (base_pose * spec_.mount).cast<float>();
-  const Eigen::Matrix3d rotation = base_pose.linear();
-  std::vector<Ray> rays(directions_.size());
-  for (std::size_t i = 0; i < rays.size(); ++i) {
-    rays[i] = {origin, (rotation * directions_[i]).cast<float>()};
-  }
+  std::vector<Ray> rays;
   std::vector<RayHit> hits;
-  scene.cast(rays, kCameraMask, static_cast<float>(spec_.max_range), hits);
+  castFromRobot(scene, base_pose, spec_.mount, directions_, kCameraMask, spec_.max_range, rays,
+                hits);
   out.width = spec_.width;
   out.height = spec_.height;
   out.rgb.resize(rays.size() * 3);
@@ -142,14 +152,10 @@ Eigen::Isometry3d Lidar::sensorInBase() const {
 }
 
 void Lidar::scan(const RayScene& scene, const Eigen::Isometry3d& base_pose, LidarScan& out) const {
-  const Eigen::Vector3f origin = (base_pose * spec_.mount).cast<float>();
-  const Eigen::Matrix3d rotation = base_pose.linear();
-  std::vector<Ray> rays(directions_.size());
-  for (std::size_t i = 0; i < rays.size(); ++i) {
-    rays[i] = {origin, (rotation * directions_[i]).cast<float>()};
-  }
+  std::vector<Ray> rays;
   std::vector<RayHit> hits;
-  scene.cast(rays, kLidarMask, static_cast<float>(spec_.max_range), hits);
+  castFromRobot(scene, base_pose, spec_.mount, directions_, kLidarMask, spec_.max_range, rays,
+                hits);
   out.points.clear();
   out.primitive.clear();
   out.ring.clear();
