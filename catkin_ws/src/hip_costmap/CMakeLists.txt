@@ -8,20 +8,35 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 
 find_package(catkin REQUIRED)
+catkin_python_setup()
 find_package(Eigen3 REQUIRED)
+find_package(octomap REQUIRED)
 
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME}_core
-  DEPENDS EIGEN3
+  DEPENDS EIGEN3 OCTOMAP
 )
 
 # ROS-free core: occupancy, traversability grid, inflation, normalisation.
 add_library(${PROJECT_NAME}_core
+  src/cost_grid.cpp
   src/inflation.cpp
+  src/traversability_map.cpp
 )
-target_include_directories(${PROJECT_NAME}_core PUBLIC include ${EIGEN3_INCLUDE_DIRS})
+target_include_directories(${PROJECT_NAME}_core PUBLIC include ${EIGEN3_INCLUDE_DIRS} ${OCTOMAP_INCLUDE_DIRS})
+target_link_libraries(${PROJECT_NAME}_core PUBLIC ${OCTOMAP_LIBRARIES})
 target_compile_options(${PROJECT_NAME}_core PRIVATE -Wall -Wextra)
+
+# Python module hip_costmap._core inside the hip_costmap Python package.
+set(PYBIND11_PYTHON_VERSION 3)
+find_package(pybind11 REQUIRED)
+# (target names are global in a catkin workspace: ${PROJECT_NAME}_py, file _core)
+pybind11_add_module(${PROJECT_NAME}_py python/bindings.cpp)
+target_link_libraries(${PROJECT_NAME}_py PRIVATE ${PROJECT_NAME}_core)
+set_target_properties(${PROJECT_NAME}_py PROPERTIES OUTPUT_NAME _core
+  LIBRARY_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_PYTHON_DESTINATION})
+install(TARGETS ${PROJECT_NAME}_py LIBRARY DESTINATION ${CATKIN_PACKAGE_PYTHON_DESTINATION})
 
 install(TARGETS ${PROJECT_NAME}_core
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
@@ -31,6 +46,8 @@ install(TARGETS ${PROJECT_NAME}_core
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
-  catkin_add_gtest(test_inflation test/test_inflation.cpp)
-  target_link_libraries(test_inflation ${PROJECT_NAME}_core GTest::gtest_main)
+  foreach(name inflation cost_grid traversability_map)
+    catkin_add_gtest(test_${name} test/test_${name}.cpp)
+    target_link_libraries(test_${name} ${PROJECT_NAME}_core GTest::gtest_main)
+  endforeach()
 endif()

@@ -8,6 +8,8 @@
 
   <buildtool_depend>catkin</buildtool_depend>
   <depend>eigen</depend>
+  <depend>octomap</depend>
+  <depend>pybind11-dev</depend>
   <depend>hip_msgs</depend>
   <test_depend>gtest</test_depend>
 </package>

@@ -51,11 +51,12 @@ install(TARGETS husky_sim_node RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINAT
 # the devel and install spaces.
 set(PYBIND11_PYTHON_VERSION 3)
 find_package(pybind11 REQUIRED)
-pybind11_add_module(_core python/bindings.cpp)
-target_link_libraries(_core PRIVATE ${PROJECT_NAME}_core)
-set_target_properties(_core PROPERTIES
+# (target names are global in a catkin workspace: ${PROJECT_NAME}_py, file _core)
+pybind11_add_module(${PROJECT_NAME}_py python/bindings.cpp)
+target_link_libraries(${PROJECT_NAME}_py PRIVATE ${PROJECT_NAME}_core)
+set_target_properties(${PROJECT_NAME}_py PROPERTIES OUTPUT_NAME _core
   LIBRARY_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_PYTHON_DESTINATION})
-install(TARGETS _core LIBRARY DESTINATION ${CATKIN_PACKAGE_PYTHON_DESTINATION})
+install(TARGETS ${PROJECT_NAME}_py LIBRARY DESTINATION ${CATKIN_PACKAGE_PYTHON_DESTINATION})
 
 install(TARGETS ${PROJECT_NAME}_core
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}

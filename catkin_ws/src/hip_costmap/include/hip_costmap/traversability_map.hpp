@@ -1,0 +1,114 @@
+// LiDAR clouds -> OctoMap -> robot-centred 2D traversability grid -> costmap_2d
+// inflation -> the paper's normalised cost (section III, "Implementing geometric
+// costmaps").
+//
+// Occupancy lives in an octomap::OcTree with the usual hit/miss log-odds. For
+// speed the misses of a scan are applied only to voxels that are occupied now
+// (found through a per-column bit mask of occupied heights), not to every voxel
+// a ray crosses: free space never turns occupied by a miss, so the occupied set
+// follows the full insertion's closely (bench: grid_agreement) at a fraction of
+// its cost (bench: speedup_vs_octomap).
+#pragma once
+
+#include <octomap/OcTree.h>
+
+#include <Eigen/Geometry>
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "hip_costmap/cost_grid.hpp"
+#include "hip_costmap/inflation.hpp"
+
+namespace hip_costmap {
+
+struct CostmapParams {
+  // OctoMap
+  double resolution = 0.1;                 // m, voxels and grid cells
+  double max_range = 20.0;                 // m; longer returns clear up to here and mark nothing
+  double min_range = 0.3;                  // m; nearer returns are dropped
+  double prob_hit = 0.7, prob_miss = 0.4;  // octomap_server defaults
+  double clamp_min = 0.12, clamp_max = 0.97, occupancy_threshold = 0.5;
+  // Robot footprint in base_link: returns inside this box are the robot itself.
+  double footprint_x = 0.55, footprint_y = 0.35, footprint_z_min = -0.3, footprint_z_max = 1.0;
+  // 2D grid, centred on the robot, world-aligned in the map's frame.
+  double size = 40.0;              // m, side of the square grid
+  double recenter_distance = 2.0;  // m the robot may move before the grid follows
+  // Obstacles: occupied voxels whose height above the local ground lies in the band.
+  double band_min = 0.25, band_max = 1.2;  // m
+  double ground_window = 0.3;  // m, radius of the neighbourhood the ground is taken from
+  InflationParams inflation;
+  NormalizationParams normalization;
+
+  void validate() const;  // throws std::invalid_argument naming the field
+};
+
+// Parameters by their YAML / rosparam name (hip_bringup/config/hip_costmap*.yaml):
+// the names are the fields above, inflation's and normalization's flattened
+// (inscribed_radius, inflation_radius, cost_scaling_factor, alpha, temperature,
+// unknown_value). Throws std::invalid_argument for a name it does not know.
+void setParam(CostmapParams& params, const std::string& name, double value);
+double getParam(const CostmapParams& params, const std::string& name);
+const std::vector<std::string>& paramNames();
+
+struct ScanStats {
+  std::size_t points = 0;           // in the cloud
+  std::size_t dropped_invalid = 0;  // NaN / inf
+  std::size_t dropped_self = 0;     // inside the footprint
+  std::size_t dropped_near = 0;     // closer than min_range
+  std::size_t hits = 0;             // returns within max_range
+  std::size_t cleared = 0;          // voxels a ray turned from occupied to free
+};
+
+class TraversabilityMap {
+ public:
+  explicit TraversabilityMap(const CostmapParams& params);
+
+  // Inserts one cloud given in the map's frame (odom), taken from `sensor_origin`
+  // by a robot at `robot_pose` (base_link in the same frame).
+  ScanStats insertScan(const std::vector<Eigen::Vector3f>& points,
+                       const Eigen::Vector3d& sensor_origin, const Eigen::Isometry3d& robot_pose);
+  // Recomputes the 2D layers around the robot: obstacles, C' with inflation, C.
+  void updateGrid();
+
+  // The grid of the last updateGrid(): origin of cell (0, 0), size in cells.
+  Eigen::Vector2d origin() const;
+  double resolution() const { return params_.resolution; }
+  int cells() const { return n_; }
+  // 1 where an occupied voxel lies in the height band above the local ground.
+  const std::vector<std::uint8_t>& obstacles() const { return obstacles_; }
+  // costmap_2d values: 254 lethal, 253 inscribed, inflation, 0 free, 255 unknown.
+  const std::vector<std::uint8_t>& raw() const { return raw_; }
+  const CostGrid& cost() const { return cost_; }
+  const octomap::OcTree& octree() const { return *tree_; }
+  const CostmapParams& params() const { return params_; }
+
+  // The obstacle layer the same rule gives for any octree (e.g. one built by plain
+  // octomap insertion), on this map's current grid: for comparisons.
+  std::vector<std::uint8_t> obstaclesOf(const octomap::OcTree& tree) const;
+
+ private:
+  using Bits = unsigned __int128;  // occupied heights of one column: bit l = level l
+  static constexpr int kLevels = 128;
+
+  void recenter(const Eigen::Vector3d& robot);
+  void fillColumns(const octomap::OcTree& tree, std::vector<Bits>& columns) const;
+  std::vector<std::uint8_t> obstaclesFrom(const std::vector<Bits>& columns) const;
+  bool cellOf(const octomap::OcTreeKey& key, int& index, int& level) const;
+  void setBit(const octomap::OcTreeKey& key, bool occupied);
+
+  CostmapParams params_;
+  std::unique_ptr<octomap::OcTree> tree_;
+  int n_ = 0;  // grid side in cells
+  bool placed_ = false;
+  std::array<int, 2> origin_key_{0, 0};  // octree key of cell (0, 0) along x, y
+  int zbase_key_ = 0;                    // octree key of level 0
+  Eigen::Vector3d centre_ = Eigen::Vector3d::Zero();
+  std::vector<Bits> columns_;
+  std::vector<std::uint8_t> known_, obstacles_, raw_;
+  CostGrid cost_;
+};
+
+}  // namespace hip_costmap

@@ -1,0 +1,139 @@
+// Python module hip_costmap._core: the traversability map for in-process
+// evaluation and benchmarks, the same code as hip_costmap_node runs.
+#include <pybind11/eigen.h>
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include "hip_costmap/traversability_map.hpp"
+
+namespace py = pybind11;
+using namespace hip_costmap;
+
+namespace {
+
+CostmapParams paramsFrom(const py::dict& values) {
+  CostmapParams params;
+  for (const auto& item : values) {
+    setParam(params, py::str(item.first), item.second.cast<double>());
+  }
+  params.validate();
+  return params;
+}
+
+std::vector<Eigen::Vector3f> pointsFrom(
+    const py::array_t<float, py::array::c_style | py::array::forcecast>& a) {
+  if (a.ndim() != 2 || a.shape(1) != 3)
+    throw std::invalid_argument("points must be an N x 3 array");
+  std::vector<Eigen::Vector3f> points(a.shape(0));
+  auto r = a.unchecked<2>();
+  for (py::ssize_t i = 0; i < a.shape(0); ++i)
+    points[i] = Eigen::Vector3f(r(i, 0), r(i, 1), r(i, 2));
+  return points;
+}
+
+template <typename T>
+py::array_t<T> square(const std::vector<T>& v, int n) {
+  py::array_t<T> out({n, n});
+  std::copy(v.begin(), v.end(), out.mutable_data());
+  return out;
+}
+
+}  // namespace
+
+PYBIND11_MODULE(_core, m) {
+  m.doc() = "hip_costmap: LiDAR -> OctoMap -> traversability grid -> normalised cost (C++ core)";
+  m.def("param_names", &paramNames);
+  m.def("default_params", [] {
+    py::dict d;
+    const CostmapParams p;
+    for (const auto& name : paramNames()) d[py::str(name)] = getParam(p, name);
+    return d;
+  });
+
+  py::class_<TraversabilityMap>(m, "TraversabilityMap")
+      .def(py::init([](const py::dict& params) { return TraversabilityMap(paramsFrom(params)); }),
+           py::arg("params") = py::dict(), "Parameters by name; unknown names raise ValueError.")
+      .def(
+          "insert_scan",
+          [](TraversabilityMap& map,
+             const py::array_t<float, py::array::c_style | py::array::forcecast>& points,
+             const Eigen::Vector3d& origin, const Eigen::Matrix4d& robot_pose) {
+            Eigen::Isometry3d pose(robot_pose);
+            const ScanStats s = map.insertScan(pointsFrom(points), origin, pose);
+            py::dict d;
+            d["points"] = s.points;
+            d["dropped_invalid"] = s.dropped_invalid;
+            d["dropped_self"] = s.dropped_self;
+            d["dropped_near"] = s.dropped_near;
+            d["hits"] = s.hits;
+            d["cleared"] = s.cleared;
+            return d;
+          },
+          py::arg("points"), py::arg("sensor_origin"), py::arg("robot_pose"),
+          "Points N x 3 in the map frame, the sensor origin, the 4x4 base_link pose.")
+      .def("update_grid", &TraversabilityMap::updateGrid)
+      .def_property_readonly("origin", &TraversabilityMap::origin)
+      .def_property_readonly("resolution", &TraversabilityMap::resolution)
+      .def_property_readonly("cells", &TraversabilityMap::cells)
+      .def("obstacles", [](const TraversabilityMap& m) { return square(m.obstacles(), m.cells()); })
+      .def("raw", [](const TraversabilityMap& m) { return square(m.raw(), m.cells()); })
+      .def("cost", [](const TraversabilityMap& m) { return square(m.cost().data, m.cells()); })
+      .def("cost_at",
+           [](const TraversabilityMap& m, double x, double y) { return m.cost().at(x, y); })
+      .def(
+          "costs",
+          [](const TraversabilityMap& m,
+             const py::array_t<double, py::array::c_style | py::array::forcecast>& xy) {
+            if (xy.shape(xy.ndim() - 1) != 2)
+              throw std::invalid_argument("positions must end in 2 (x, y)");
+            std::vector<Eigen::Vector2d> positions(xy.size() / 2);
+            const double* d = xy.data();
+            for (std::size_t k = 0; k < positions.size(); ++k)
+              positions[k] = {d[2 * k], d[2 * k + 1]};
+            std::vector<float> out;
+            m.cost().costs(positions, out);
+            std::vector<py::ssize_t> shape(xy.shape(), xy.shape() + xy.ndim() - 1);
+            py::array_t<float> result(shape);
+            std::copy(out.begin(), out.end(), result.mutable_data());
+            return result;
+          },
+          "C_costmap at positions (..., 2) in the map frame; nearest cell, outside = unknown cost.")
+      .def("occupied_voxels", [](const TraversabilityMap& m) {
+        std::vector<Eigen::Vector3d> out;
+        const auto& t = m.octree();
+        for (auto it = t.begin_leafs(), end = t.end_leafs(); it != end; ++it) {
+          if (t.isNodeOccupied(*it)) out.emplace_back(it.getX(), it.getY(), it.getZ());
+        }
+        return out;
+      });
+
+  // OctoMap's plain insertion (as octomap_server does), for the benchmark's baseline.
+  py::class_<octomap::OcTree>(m, "PlainOcTree")
+      .def(py::init([](const py::dict& params) {
+        const CostmapParams p = paramsFrom(params);
+        auto tree = std::make_unique<octomap::OcTree>(p.resolution);
+        tree->setProbHit(p.prob_hit);
+        tree->setProbMiss(p.prob_miss);
+        tree->setClampingThresMin(p.clamp_min);
+        tree->setClampingThresMax(p.clamp_max);
+        tree->setOccupancyThres(p.occupancy_threshold);
+        return tree;
+      }))
+      .def("insert_point_cloud",
+           [](octomap::OcTree& tree,
+              const py::array_t<float, py::array::c_style | py::array::forcecast>& points,
+              const Eigen::Vector3d& origin, double max_range) {
+             octomap::Pointcloud cloud;
+             for (const Eigen::Vector3f& p : pointsFrom(points))
+               cloud.push_back(p.x(), p.y(), p.z());
+             tree.insertPointCloud(cloud, octomap::point3d(origin.x(), origin.y(), origin.z()),
+                                   max_range);
+           });
+  m.def(
+      "obstacles_of",
+      [](const TraversabilityMap& map, const octomap::OcTree& tree) {
+        return square(map.obstaclesOf(tree), map.cells());
+      },
+      "The obstacle layer `map`'s rule gives for another octree, on `map`'s current grid.");
+}

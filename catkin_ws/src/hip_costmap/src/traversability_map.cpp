@@ -1,0 +1,395 @@
+#include "hip_costmap/traversability_map.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+#include <unordered_set>
+
+namespace hip_costmap {
+
+namespace {
+
+constexpr std::uint8_t kNoGround = 255;
+
+void require(bool ok, const std::string& what) {
+  if (!ok) throw std::invalid_argument("costmap parameters: " + what);
+}
+
+using Bits = unsigned __int128;
+constexpr Bits kOne = 1;
+
+// Bits [a, b] (inclusive, clamped to 0..127); empty when a > b.
+Bits levelMask(int a, int b) {
+  a = std::max(a, 0);
+  b = std::min(b, 127);
+  if (a > b) return 0;
+  const Bits ones = b - a == 127 ? ~Bits(0) : ((kOne << (b - a + 1)) - 1);
+  return ones << a;
+}
+
+int lowestLevel(Bits bits) {
+  const auto low = static_cast<std::uint64_t>(bits);
+  if (low) return __builtin_ctzll(low);
+  const auto high = static_cast<std::uint64_t>(bits >> 64);
+  return high ? 64 + __builtin_ctzll(high) : -1;
+}
+
+struct KeyHash {
+  std::size_t operator()(const octomap::OcTreeKey& k) const {
+    return (static_cast<std::size_t>(k[0]) << 32) ^ (static_cast<std::size_t>(k[1]) << 16) ^ k[2];
+  }
+};
+
+}  // namespace
+
+void CostmapParams::validate() const {
+  require(resolution > 0.0 && std::isfinite(resolution), "resolution must be positive");
+  require(min_range >= 0.0 && max_range > min_range, "need 0 <= min_range < max_range");
+  require(prob_hit > 0.5 && prob_hit < 1.0, "prob_hit must be in (0.5, 1)");
+  require(prob_miss > 0.0 && prob_miss < 0.5, "prob_miss must be in (0, 0.5)");
+  require(clamp_min > 0.0 && clamp_min < occupancy_threshold && occupancy_threshold < clamp_max &&
+              clamp_max < 1.0,
+          "need 0 < clamp_min < occupancy_threshold < clamp_max < 1");
+  require(footprint_x >= 0 && footprint_y >= 0 && footprint_z_min <= footprint_z_max,
+          "footprint box is empty or negative");
+  require(size >= 4 * resolution && size / resolution <= 4000, "size must span 4..4000 cells");
+  require(recenter_distance >= 0 && recenter_distance < size / 4,
+          "recenter_distance must be in [0, size/4)");
+  require(band_min >= 0 && band_min < band_max, "need 0 <= band_min < band_max");
+  require(band_max < 0.5 * 128 * resolution, "band_max must be below 64 voxels");
+  require(ground_window >= 0 && ground_window < size / 4, "ground_window must be in [0, size/4)");
+  inflation.validate();
+  normalization.validate();
+}
+
+namespace {
+
+// Every numeric parameter, by name: the one table the node and the Python module share.
+std::vector<std::pair<std::string, double CostmapParams::*>> plainFields() {
+  return {{"resolution", &CostmapParams::resolution},
+          {"max_range", &CostmapParams::max_range},
+          {"min_range", &CostmapParams::min_range},
+          {"prob_hit", &CostmapParams::prob_hit},
+          {"prob_miss", &CostmapParams::prob_miss},
+          {"clamp_min", &CostmapParams::clamp_min},
+          {"clamp_max", &CostmapParams::clamp_max},
+          {"occupancy_threshold", &CostmapParams::occupancy_threshold},
+          {"footprint_x", &CostmapParams::footprint_x},
+          {"footprint_y", &CostmapParams::footprint_y},
+          {"footprint_z_min", &CostmapParams::footprint_z_min},
+          {"footprint_z_max", &CostmapParams::footprint_z_max},
+          {"size", &CostmapParams::size},
+          {"recenter_distance", &CostmapParams::recenter_distance},
+          {"band_min", &CostmapParams::band_min},
+          {"band_max", &CostmapParams::band_max},
+          {"ground_window", &CostmapParams::ground_window}};
+}
+
+double* field(CostmapParams& p, const std::string& name) {
+  for (const auto& [n, member] : plainFields()) {
+    if (n == name) return &(p.*member);
+  }
+  if (name == "inscribed_radius") return &p.inflation.inscribed_radius;
+  if (name == "inflation_radius") return &p.inflation.inflation_radius;
+  if (name == "cost_scaling_factor") return &p.inflation.cost_scaling_factor;
+  if (name == "alpha") return &p.normalization.alpha;
+  if (name == "temperature") return &p.normalization.temperature;
+  return nullptr;
+}
+
+}  // namespace
+
+const std::vector<std::string>& paramNames() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> n;
+    for (const auto& f : plainFields()) n.push_back(f.first);
+    for (const char* extra : {"inscribed_radius", "inflation_radius", "cost_scaling_factor",
+                              "alpha", "temperature", "unknown_value"}) {
+      n.emplace_back(extra);
+    }
+    return n;
+  }();
+  return names;
+}
+
+void setParam(CostmapParams& params, const std::string& name, double value) {
+  if (name == "unknown_value") {
+    params.normalization.unknown_value = static_cast<int>(std::lround(value));
+    return;
+  }
+  double* f = field(params, name);
+  if (!f) throw std::invalid_argument("costmap parameters: unknown parameter '" + name + "'");
+  *f = value;
+}
+
+double getParam(const CostmapParams& params, const std::string& name) {
+  if (name == "unknown_value") return params.normalization.unknown_value;
+  const double* f = field(const_cast<CostmapParams&>(params), name);
+  if (!f) throw std::invalid_argument("costmap parameters: unknown parameter '" + name + "'");
+  return *f;
+}
+
+TraversabilityMap::TraversabilityMap(const CostmapParams& params)
+    : params_(params), tree_(std::make_unique<octomap::OcTree>(params.resolution)) {
+  params_.validate();
+  tree_->setProbHit(params_.prob_hit);
+  tree_->setProbMiss(params_.prob_miss);
+  tree_->setClampingThresMin(params_.clamp_min);
+  tree_->setClampingThresMax(params_.clamp_max);
+  tree_->setOccupancyThres(params_.occupancy_threshold);
+  n_ = static_cast<int>(std::lround(params_.size / params_.resolution));
+}
+
+Eigen::Vector2d TraversabilityMap::origin() const {
+  const auto& t = *tree_;
+  // Corner of cell (0, 0): the lower edge of its voxel.
+  return Eigen::Vector2d(t.keyToCoord(origin_key_[0]), t.keyToCoord(origin_key_[1])) -
+         Eigen::Vector2d::Constant(0.5 * params_.resolution);
+}
+
+bool TraversabilityMap::cellOf(const octomap::OcTreeKey& key, int& index, int& level) const {
+  const int i = static_cast<int>(key[0]) - origin_key_[0];
+  const int j = static_cast<int>(key[1]) - origin_key_[1];
+  level = static_cast<int>(key[2]) - zbase_key_;
+  if (i < 0 || j < 0 || i >= n_ || j >= n_ || level < 0 || level >= kLevels) return false;
+  index = j * n_ + i;
+  return true;
+}
+
+void TraversabilityMap::setBit(const octomap::OcTreeKey& key, bool occupied) {
+  int index, level;
+  if (!cellOf(key, index, level)) return;
+  if (occupied) {
+    columns_[index] |= kOne << level;
+  } else {
+    columns_[index] &= ~(kOne << level);
+  }
+}
+
+void TraversabilityMap::fillColumns(const octomap::OcTree& tree, std::vector<Bits>& columns) const {
+  columns.assign(static_cast<std::size_t>(n_) * n_, 0);
+  const double res = params_.resolution;
+  const octomap::point3d lo(tree.keyToCoord(origin_key_[0]), tree.keyToCoord(origin_key_[1]),
+                            tree.keyToCoord(zbase_key_));
+  const octomap::point3d hi(lo.x() + (n_ - 1) * res, lo.y() + (n_ - 1) * res,
+                            lo.z() + (kLevels - 1) * res);
+  for (auto it = tree.begin_leafs_bbx(lo, hi), end = tree.end_leafs_bbx(); it != end; ++it) {
+    if (!tree.isNodeOccupied(*it)) continue;
+    // A pruned leaf stands for a cube of voxels.
+    const double half = 0.5 * it.getSize() - 0.5 * res;
+    const octomap::point3d c = it.getCoordinate();
+    const octomap::OcTreeKey k0 = tree.coordToKey(c - octomap::point3d(half, half, half));
+    const octomap::OcTreeKey k1 = tree.coordToKey(c + octomap::point3d(half, half, half));
+    for (int kx = k0[0]; kx <= k1[0]; ++kx) {
+      for (int ky = k0[1]; ky <= k1[1]; ++ky) {
+        for (int kz = k0[2]; kz <= k1[2]; ++kz) {
+          const int i = kx - origin_key_[0], j = ky - origin_key_[1], level = kz - zbase_key_;
+          if (i < 0 || j < 0 || i >= n_ || j >= n_ || level < 0 || level >= kLevels) continue;
+          columns[j * n_ + i] |= kOne << level;
+        }
+      }
+    }
+  }
+}
+
+void TraversabilityMap::recenter(const Eigen::Vector3d& robot) {
+  const auto& t = *tree_;
+  const double half = 0.5 * n_ * params_.resolution;
+  const octomap::OcTreeKey corner = t.coordToKey(octomap::point3d(
+      robot.x() - half, robot.y() - half, robot.z() - 0.5 * kLevels * params_.resolution));
+  const std::array<int, 2> key{corner[0], corner[1]};
+  // Keep what was observed where old and new grids overlap.
+  std::vector<std::uint8_t> known(static_cast<std::size_t>(n_) * n_, 0);
+  if (placed_) {
+    const int dx = key[0] - origin_key_[0], dy = key[1] - origin_key_[1];
+    for (int j = 0; j < n_; ++j) {
+      const int oj = j + dy;
+      if (oj < 0 || oj >= n_) continue;
+      for (int i = 0; i < n_; ++i) {
+        const int oi = i + dx;
+        if (oi >= 0 && oi < n_) known[j * n_ + i] = known_[oj * n_ + oi];
+      }
+    }
+  }
+  origin_key_ = key;
+  zbase_key_ = corner[2];
+  centre_ = robot;
+  placed_ = true;
+  known_ = std::move(known);
+  fillColumns(t, columns_);
+}
+
+ScanStats TraversabilityMap::insertScan(const std::vector<Eigen::Vector3f>& points,
+                                        const Eigen::Vector3d& sensor_origin,
+                                        const Eigen::Isometry3d& robot_pose) {
+  const Eigen::Vector3d robot = robot_pose.translation();
+  if (!placed_ ||
+      (robot.head<2>() - centre_.head<2>()).cwiseAbs().maxCoeff() > params_.recenter_distance ||
+      std::abs(robot.z() - centre_.z()) > params_.recenter_distance) {
+    recenter(robot);
+  }
+  ScanStats stats;
+  stats.points = points.size();
+  if (!sensor_origin.allFinite()) {
+    stats.dropped_invalid = points.size();
+    return stats;
+  }
+  const Eigen::Isometry3d to_base = robot_pose.inverse();
+  octomap::OcTree& tree = *tree_;
+  struct RayEnd {
+    Eigen::Vector3d end;
+    bool hit;
+  };
+  std::vector<RayEnd> rays;
+  rays.reserve(points.size());
+  std::unordered_set<octomap::OcTreeKey, KeyHash> hit_keys;
+  for (const Eigen::Vector3f& pf : points) {
+    if (!pf.allFinite()) {
+      ++stats.dropped_invalid;
+      continue;
+    }
+    const Eigen::Vector3d p = pf.cast<double>();
+    const Eigen::Vector3d b = to_base * p;
+    if (std::abs(b.x()) <= params_.footprint_x && std::abs(b.y()) <= params_.footprint_y &&
+        b.z() >= params_.footprint_z_min && b.z() <= params_.footprint_z_max) {
+      ++stats.dropped_self;
+      continue;
+    }
+    const Eigen::Vector3d d = p - sensor_origin;
+    const double range = d.norm();
+    if (range < params_.min_range) {
+      ++stats.dropped_near;
+      continue;
+    }
+    const bool hit = range <= params_.max_range;
+    rays.push_back(
+        {hit ? p : Eigen::Vector3d(sensor_origin + d * (params_.max_range / range)), hit});
+    octomap::OcTreeKey key;
+    if (hit && tree.coordToKeyChecked(octomap::point3d(p.x(), p.y(), p.z()), key)) {
+      hit_keys.insert(key);
+      ++stats.hits;
+    }
+  }
+
+  // Misses: walk each ray over the grid's columns (2D DDA); where the ray passes
+  // through the height of an occupied voxel, that voxel gets a miss.
+  const double res = params_.resolution;
+  const Eigen::Vector2d corner = origin();
+  const double zbase = tree.keyToCoord(zbase_key_) - 0.5 * res;
+  for (const RayEnd& ray : rays) {
+    const Eigen::Vector3d o = sensor_origin, d = ray.end - sensor_origin;
+    const double gx = (o.x() - corner.x()) / res, gy = (o.y() - corner.y()) / res;
+    const double ex = (ray.end.x() - corner.x()) / res, ey = (ray.end.y() - corner.y()) / res;
+    int i = static_cast<int>(std::floor(gx)), j = static_cast<int>(std::floor(gy));
+    const int ie = static_cast<int>(std::floor(ex)), je = static_cast<int>(std::floor(ey));
+    const int si = ex > gx ? 1 : -1, sj = ey > gy ? 1 : -1;
+    const double dx = ex - gx, dy = ey - gy;
+    const double tdx = dx != 0 ? std::abs(1.0 / dx) : INFINITY;
+    const double tdy = dy != 0 ? std::abs(1.0 / dy) : INFINITY;
+    double tx =
+        dx != 0 ? ((si > 0 ? std::floor(gx) + 1 - gx : gx - std::floor(gx)) * tdx) : INFINITY;
+    double ty =
+        dy != 0 ? ((sj > 0 ? std::floor(gy) + 1 - gy : gy - std::floor(gy)) * tdy) : INFINITY;
+    double t0 = 0.0;
+    while (true) {
+      const bool last = (i == ie && j == je);
+      const double t1 = last ? 1.0 : std::min({tx, ty, 1.0});
+      if (i >= 0 && j >= 0 && i < n_ && j < n_) {
+        const int index = j * n_ + i;
+        known_[index] = 1;
+        Bits& col = columns_[index];
+        if (col) {
+          const double za = o.z() + t0 * d.z(), zb = o.z() + t1 * d.z();
+          const int la = static_cast<int>(std::floor((std::min(za, zb) - zbase) / res));
+          const int lb = static_cast<int>(std::floor((std::max(za, zb) - zbase) / res));
+          Bits crossed = col & levelMask(la, lb);
+          while (crossed) {
+            const int level = lowestLevel(crossed);
+            crossed &= crossed - 1;
+            {
+              octomap::OcTreeKey key(static_cast<octomap::key_type>(origin_key_[0] + i),
+                                     static_cast<octomap::key_type>(origin_key_[1] + j),
+                                     static_cast<octomap::key_type>(zbase_key_ + level));
+              if (hit_keys.count(key)) continue;  // a hit of this scan wins, as in octomap
+              octomap::OcTreeNode* node = tree.updateNode(key, false, /*lazy_eval=*/true);
+              if (!tree.isNodeOccupied(node)) {
+                col &= ~(kOne << level);
+                ++stats.cleared;
+              }
+            }
+          }
+        }
+      }
+      if (last || t1 >= 1.0) break;
+      t0 = t1;
+      if (tx < ty) {
+        i += si;
+        tx += tdx;
+      } else {
+        j += sj;
+        ty += tdy;
+      }
+    }
+  }
+
+  for (const octomap::OcTreeKey& key : hit_keys) {
+    octomap::OcTreeNode* node = tree.updateNode(key, true, /*lazy_eval=*/true);
+    if (tree.isNodeOccupied(node)) setBit(key, true);
+  }
+  return stats;
+}
+
+std::vector<std::uint8_t> TraversabilityMap::obstaclesFrom(const std::vector<Bits>& columns) const {
+  const std::size_t cells = static_cast<std::size_t>(n_) * n_;
+  // Local ground: the lowest occupied level within ground_window (separable min filter).
+  std::vector<std::uint8_t> lowest(cells), rows(cells), ground(cells);
+  for (std::size_t c = 0; c < cells; ++c) {
+    const int l = lowestLevel(columns[c]);
+    lowest[c] = l < 0 ? kNoGround : static_cast<std::uint8_t>(l);
+  }
+  const int r = static_cast<int>(std::lround(params_.ground_window / params_.resolution));
+  for (int j = 0; j < n_; ++j) {
+    for (int i = 0; i < n_; ++i) {
+      std::uint8_t m = kNoGround;
+      for (int k = std::max(0, i - r); k <= std::min(n_ - 1, i + r); ++k)
+        m = std::min(m, lowest[j * n_ + k]);
+      rows[j * n_ + i] = m;
+    }
+  }
+  for (int j = 0; j < n_; ++j) {
+    for (int i = 0; i < n_; ++i) {
+      std::uint8_t m = kNoGround;
+      for (int k = std::max(0, j - r); k <= std::min(n_ - 1, j + r); ++k)
+        m = std::min(m, rows[k * n_ + i]);
+      ground[j * n_ + i] = m;
+    }
+  }
+  const int lo = static_cast<int>(std::ceil(params_.band_min / params_.resolution - 1e-9));
+  const int hi = static_cast<int>(std::floor(params_.band_max / params_.resolution + 1e-9));
+  std::vector<std::uint8_t> obstacles(cells, 0);
+  for (std::size_t c = 0; c < cells; ++c) {
+    if (ground[c] == kNoGround || !columns[c]) continue;
+    obstacles[c] = (columns[c] & levelMask(ground[c] + lo, ground[c] + hi)) ? 1 : 0;
+  }
+  return obstacles;
+}
+
+std::vector<std::uint8_t> TraversabilityMap::obstaclesOf(const octomap::OcTree& tree) const {
+  std::vector<Bits> columns;
+  fillColumns(tree, columns);
+  return obstaclesFrom(columns);
+}
+
+void TraversabilityMap::updateGrid() {
+  if (!placed_) recenter(Eigen::Vector3d::Zero());
+  obstacles_ = obstaclesFrom(columns_);
+  std::vector<std::uint8_t> marks(obstacles_.size());
+  for (std::size_t c = 0; c < marks.size(); ++c) {
+    marks[c] = obstacles_[c] ? kLethalCost : (known_[c] ? kFreeCost : kUnknownCost);
+  }
+  raw_ = inflate(marks, n_, n_, params_.resolution, params_.inflation);
+  cost_ = normalize(raw_, n_, n_, origin(), params_.resolution, params_.normalization);
+}
+
+}  // namespace hip_costmap

@@ -1,0 +1,207 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "hip_costmap/traversability_map.hpp"
+
+using namespace hip_costmap;
+
+namespace {
+
+// A robot at the origin of a flat world, LiDAR 0.75 m above the ground.
+const Eigen::Vector3d kSensor(0.0, 0.0, 0.75);
+
+Eigen::Isometry3d robotAt(double x, double y, double z = 0.165) {
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.translation() = Eigen::Vector3d(x, y, z);
+  return pose;
+}
+
+// A flat ground disc of returns at z = 0, every 0.1 m out to `radius`.
+void addGround(std::vector<Eigen::Vector3f>& pts, double radius, double z = 0.0) {
+  for (double x = -radius; x <= radius; x += 0.1) {
+    for (double y = -radius; y <= radius; y += 0.1) {
+      if (std::hypot(x, y) <= radius && std::hypot(x, y) > 0.8) pts.emplace_back(x, y, z);
+    }
+  }
+}
+
+// A vertical wall of returns at x = wx, y in [y0, y1], z in [0, height].
+void addWall(std::vector<Eigen::Vector3f>& pts, double wx, double y0, double y1, double height) {
+  for (double y = y0; y <= y1 + 1e-9; y += 0.05) {
+    for (double z = 0.05; z <= height + 1e-9; z += 0.05) pts.emplace_back(wx, y, z);
+  }
+}
+
+// Cell index of world (x, y) in the map's grid.
+int cellOf(const TraversabilityMap& map, double x, double y) {
+  const Eigen::Vector2d o = map.origin();
+  const int i = static_cast<int>(std::floor((x - o.x()) / map.resolution()));
+  const int j = static_cast<int>(std::floor((y - o.y()) / map.resolution()));
+  return j * map.cells() + i;
+}
+
+CostmapParams smallParams() {
+  CostmapParams p;
+  p.size = 20.0;
+  return p;
+}
+
+}  // namespace
+
+TEST(TraversabilityMap, AWallOfPointsGivesLethalCellsExactlyThere) {
+  TraversabilityMap map(smallParams());
+  std::vector<Eigen::Vector3f> pts;
+  addGround(pts, 6.0);
+  addWall(pts, 3.05, -1.0, 1.0, 1.0);
+  map.insertScan(pts, kSensor, robotAt(0, 0));
+  map.updateGrid();
+  for (double y = -0.95; y <= 0.95; y += 0.1) {
+    EXPECT_EQ(map.obstacles()[cellOf(map, 3.05, y)], 1) << y;
+    EXPECT_EQ(map.raw()[cellOf(map, 3.05, y)], kLethalCost) << y;
+  }
+  // Nothing else is an obstacle: the flat ground is not.
+  int count = 0;
+  for (std::uint8_t o : map.obstacles()) count += o;
+  EXPECT_EQ(count, 20 + 1);  // the wall's 2 m in 0.1 m cells (both ends inclusive)
+  EXPECT_EQ(map.obstacles()[cellOf(map, 2.0, 0.0)], 0);
+  EXPECT_EQ(map.obstacles()[cellOf(map, 4.0, 3.0)], 0);
+}
+
+TEST(TraversabilityMap, InflationFollowsTheFormulaAroundTheWall) {
+  TraversabilityMap map(smallParams());
+  std::vector<Eigen::Vector3f> pts;
+  addGround(pts, 6.0);
+  addWall(pts, 3.05, -1.0, 1.0, 1.0);
+  map.insertScan(pts, kSensor, robotAt(0, 0));
+  map.updateGrid();
+  const InflationParams& inf = map.params().inflation;
+  for (int k = 1; k <= 6; ++k) {  // cells k*0.1 m in front of the wall's middle
+    const double d = k * 0.1;
+    EXPECT_EQ(map.raw()[cellOf(map, 3.05 - d, 0.05)], inflationCost(d, inf)) << d;
+  }
+}
+
+TEST(TraversabilityMap, PointsOutsideTheHeightBandAreIgnored) {
+  CostmapParams p = smallParams();
+  p.band_min = 0.25;
+  p.band_max = 1.0;
+  TraversabilityMap map(p);
+  std::vector<Eigen::Vector3f> pts;
+  addGround(pts, 6.0);
+  for (double y = -1; y <= 1; y += 0.05) {
+    pts.emplace_back(2.05, y, 0.12);  // a kerb below the band
+    pts.emplace_back(4.05, y, 2.5);   // a canopy above it
+    pts.emplace_back(5.05, y, 0.6);   // in it
+  }
+  map.insertScan(pts, kSensor, robotAt(0, 0));
+  map.updateGrid();
+  EXPECT_EQ(map.obstacles()[cellOf(map, 2.05, 0.0)], 0);
+  EXPECT_EQ(map.obstacles()[cellOf(map, 4.05, 0.0)], 0);
+  EXPECT_EQ(map.obstacles()[cellOf(map, 5.05, 0.0)], 1);
+}
+
+TEST(TraversabilityMap, AHillIsNotAnObstacle) {
+  TraversabilityMap map(smallParams());
+  std::vector<Eigen::Vector3f> pts;
+  // Ground rising at 25 degrees from x = 2 m, seen densely.
+  for (double x = -6; x <= 8; x += 0.05) {
+    for (double y = -3; y <= 3; y += 0.1) {
+      if (std::hypot(x, y) < 0.8) continue;
+      pts.emplace_back(x, y, x > 2 ? std::tan(25 * M_PI / 180) * (x - 2) : 0.0);
+    }
+  }
+  map.insertScan(pts, kSensor, robotAt(0, 0));
+  map.updateGrid();
+  int count = 0;
+  for (std::uint8_t o : map.obstacles()) count += o;
+  EXPECT_EQ(count, 0);
+}
+
+TEST(TraversabilityMap, AClearedObstacleDisappearsAfterRaysPassThroughIt) {
+  TraversabilityMap map(smallParams());
+  std::vector<Eigen::Vector3f> with_box;
+  addGround(with_box, 6.0);
+  addWall(with_box, 3.05, -0.3, 0.3, 0.6);
+  map.insertScan(with_box, kSensor, robotAt(0, 0));
+  map.updateGrid();
+  ASSERT_EQ(map.obstacles()[cellOf(map, 3.05, 0.0)], 1);
+  // The box is gone: rays now reach the ground behind it, through where it stood.
+  std::vector<Eigen::Vector3f> without;
+  addGround(without, 6.0);
+  for (double y = -0.5; y <= 0.5; y += 0.02) {
+    for (double z = 0.0; z <= 0.7; z += 0.05) without.emplace_back(6.0, y, z);  // a far wall
+  }
+  int scans = 0;
+  while (map.obstacles()[cellOf(map, 3.05, 0.0)] && scans < 10) {
+    map.insertScan(without, kSensor, robotAt(0, 0));
+    map.updateGrid();
+    ++scans;
+  }
+  EXPECT_EQ(map.obstacles()[cellOf(map, 3.05, 0.0)], 0);
+  EXPECT_LE(scans, 3);  // log-odds: a hit +0.85, each miss -0.41
+}
+
+TEST(TraversabilityMap, UnknownCellsAreMarkedAndSeenCellsAreNot) {
+  TraversabilityMap map(smallParams());
+  std::vector<Eigen::Vector3f> pts;
+  addGround(pts, 4.0);
+  map.insertScan(pts, kSensor, robotAt(0, 0));
+  map.updateGrid();
+  EXPECT_EQ(map.raw()[cellOf(map, 2.0, 1.0)], kFreeCost);
+  EXPECT_EQ(map.raw()[cellOf(map, 8.0, 8.0)], kUnknownCost);
+}
+
+TEST(TraversabilityMap, EmptyAndNanCloudsAreHandled) {
+  TraversabilityMap map(smallParams());
+  ScanStats s = map.insertScan({}, kSensor, robotAt(0, 0));
+  EXPECT_EQ(s.points, 0u);
+  map.updateGrid();
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  const float inf = std::numeric_limits<float>::infinity();
+  s = map.insertScan({{nan, 0, 0}, {1, inf, 0}, {nan, nan, nan}}, kSensor, robotAt(0, 0));
+  EXPECT_EQ(s.dropped_invalid, 3u);
+  EXPECT_EQ(s.hits, 0u);
+  map.updateGrid();
+  for (float c : map.cost().data) ASSERT_TRUE(std::isfinite(c));
+  // A NaN sensor origin drops the whole cloud instead of corrupting the map.
+  s = map.insertScan({{1, 0, 0}}, Eigen::Vector3d(nan, 0, 0), robotAt(0, 0));
+  EXPECT_EQ(s.dropped_invalid, 1u);
+}
+
+TEST(TraversabilityMap, ReturnsOnTheRobotItselfAreDropped) {
+  TraversabilityMap map(smallParams());
+  const ScanStats s = map.insertScan({{0.3f, 0.1f, 0.4f}, {-0.4f, -0.2f, 0.2f}, {3.0f, 0.f, 0.5f}},
+                                     kSensor, robotAt(0, 0));
+  EXPECT_EQ(s.dropped_self, 2u);
+  EXPECT_EQ(s.hits, 1u);
+}
+
+TEST(TraversabilityMap, TheGridFollowsTheRobot) {
+  TraversabilityMap map(smallParams());
+  std::vector<Eigen::Vector3f> pts;
+  addWall(pts, 3.05, -1.0, 1.0, 1.0);
+  addGround(pts, 6.0);
+  map.insertScan(pts, kSensor, robotAt(0, 0));
+  map.updateGrid();
+  const Eigen::Vector2d before = map.origin();
+  // 5 m on: the grid recentres, and the wall (now behind) is still in the map.
+  map.insertScan({}, kSensor + Eigen::Vector3d(5, 0, 0), robotAt(5, 0));
+  map.updateGrid();
+  EXPECT_NEAR(map.origin().x() - before.x(), 5.0, 0.11);
+  EXPECT_EQ(map.obstacles()[cellOf(map, 3.05, 0.0)], 1);
+}
+
+TEST(CostmapParams, NamedAccessAndValidation) {
+  CostmapParams p;
+  setParam(p, "band_min", 0.4);
+  setParam(p, "inflation_radius", 0.7);
+  setParam(p, "alpha", 3.0);
+  EXPECT_DOUBLE_EQ(p.band_min, 0.4);
+  EXPECT_DOUBLE_EQ(p.inflation.inflation_radius, 0.7);
+  EXPECT_DOUBLE_EQ(getParam(p, "alpha"), 3.0);
+  EXPECT_THROW(setParam(p, "band_mn", 1.0), std::invalid_argument);
+  p.band_max = 0.1;  // below band_min
+  EXPECT_THROW(TraversabilityMap{p}, std::invalid_argument);
+}
