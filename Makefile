@@ -1,6 +1,6 @@
 # HIP: the two commands of the README, and the pieces they are made of.
 # Every target sets up what it needs first (tools/setup.sh is idempotent).
-.PHONY: setup build test lint format demo install clean bench-sim pictures
+.PHONY: setup build test lint format demo install clean bench-sim bench-costmap costmap-sweep pictures
 
 setup:
 	tools/setup.sh
@@ -30,9 +30,22 @@ clean:
 bench-sim: setup
 	tools/run.sh python bench/bench_sim.py
 
-# Top-down map and camera frames of the shipped worlds -> docs/images/
+# hip_costmap: one update against OctoMap's plain insertion -> bench/results/costmap.json
+bench-costmap: setup
+	tools/run.sh python bench/bench_costmap.py
+
+# The costmap's height-band dilemma on held-out layouts -> bench/results/costmap_band_sweep.json
+costmap-sweep: setup
+	tools/run.sh python bench/costmap_band_sweep.py
+
+# Top-down map and camera frames of the shipped worlds, and costmaps -> docs/images/
 pictures: setup
 	tools/run.sh python -m husky_sim.pictures catkin_ws/src/hip_bringup/worlds/in_distribution.yaml \
 	  --layout-seed 0 --x 4.5 --y 3.0 --yaw 0.6 --out docs/images
 	tools/run.sh python -m husky_sim.pictures catkin_ws/src/hip_bringup/worlds/out_of_distribution.yaml \
 	  --layout-seed 0 --x -3.0 --y -1.5 --yaw 0.5 --out docs/images
+	for v in "" grass_lethal; do \
+	  tools/run.sh python -m hip_costmap.picture catkin_ws/src/hip_bringup/worlds/in_distribution.yaml \
+	    --config catkin_ws/src/hip_bringup/config/hip_costmap.yaml \
+	    $${v:+--variant catkin_ws/src/hip_bringup/config/hip_costmap_$$v.yaml} \
+	    --seed 1 --seconds 20 --out docs/images/costmap_in_distribution$${v:+_$$v}.png; done

@@ -7,7 +7,8 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 
-find_package(catkin REQUIRED)
+set(_ros_deps roscpp sensor_msgs nav_msgs visualization_msgs geometry_msgs tf2_ros hip_msgs)
+find_package(catkin REQUIRED COMPONENTS ${_ros_deps})
 catkin_python_setup()
 find_package(Eigen3 REQUIRED)
 find_package(octomap REQUIRED)
@@ -15,6 +16,7 @@ find_package(octomap REQUIRED)
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME}_core
+  CATKIN_DEPENDS ${_ros_deps}
   DEPENDS EIGEN3 OCTOMAP
 )
 
@@ -27,6 +29,13 @@ add_library(${PROJECT_NAME}_core
 target_include_directories(${PROJECT_NAME}_core PUBLIC include ${EIGEN3_INCLUDE_DIRS} ${OCTOMAP_INCLUDE_DIRS})
 target_link_libraries(${PROJECT_NAME}_core PUBLIC ${OCTOMAP_LIBRARIES})
 target_compile_options(${PROJECT_NAME}_core PRIVATE -Wall -Wextra)
+
+# The ROS node: message conversion and timing over the core.
+add_executable(hip_costmap_node nodes/hip_costmap_node.cpp)
+target_include_directories(hip_costmap_node PRIVATE ${catkin_INCLUDE_DIRS})
+target_link_libraries(hip_costmap_node ${PROJECT_NAME}_core ${catkin_LIBRARIES})
+add_dependencies(hip_costmap_node ${catkin_EXPORTED_TARGETS})
+install(TARGETS hip_costmap_node RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 # Python module hip_costmap._core inside the hip_costmap Python package.
 set(PYBIND11_PYTHON_VERSION 3)

@@ -10,6 +10,12 @@
   <depend>eigen</depend>
   <depend>octomap</depend>
   <depend>pybind11-dev</depend>
+  <depend>roscpp</depend>
+  <depend>sensor_msgs</depend>
+  <depend>nav_msgs</depend>
+  <depend>geometry_msgs</depend>
+  <depend>visualization_msgs</depend>
+  <depend>tf2_ros</depend>
   <depend>hip_msgs</depend>
   <test_depend>gtest</test_depend>
 </package>

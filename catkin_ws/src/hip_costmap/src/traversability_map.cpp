@@ -4,7 +4,6 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
-#include <unordered_set>
 
 namespace hip_costmap {
 
@@ -35,17 +34,66 @@ int lowestLevel(Bits bits) {
   return high ? 64 + __builtin_ctzll(high) : -1;
 }
 
-struct KeyHash {
-  std::size_t operator()(const octomap::OcTreeKey& k) const {
-    return (static_cast<std::size_t>(k[0]) << 32) ^ (static_cast<std::size_t>(k[1]) << 16) ^ k[2];
+// Morton (Z-order) code of a key: sorting by it makes consecutive octree
+// updates share their paths from the root, which keeps them in cache.
+std::uint64_t spreadBits(std::uint64_t v) {
+  v &= 0xffff;
+  v = (v | (v << 16)) & 0x0000ff0000ffull;
+  v = (v | (v << 8)) & 0x00f00f00f00full;
+  v = (v | (v << 4)) & 0x0c30c30c30c3ull;
+  v = (v | (v << 2)) & 0x249249249249ull;
+  return v;
+}
+std::uint64_t compactBits(std::uint64_t v) {
+  v &= 0x249249249249ull;
+  v = (v | (v >> 2)) & 0x0c30c30c30c3ull;
+  v = (v | (v >> 4)) & 0x00f00f00f00full;
+  v = (v | (v >> 8)) & 0x0000ff0000ffull;
+  v = (v | (v >> 16)) & 0xffff;
+  return v;
+}
+octomap::OcTreeKey keyOf(std::uint64_t code) {
+  return octomap::OcTreeKey(static_cast<octomap::key_type>(compactBits(code)),
+                            static_cast<octomap::key_type>(compactBits(code >> 1)),
+                            static_cast<octomap::key_type>(compactBits(code >> 2)));
+}
+std::uint64_t morton(const octomap::OcTreeKey& k) {
+  return spreadBits(k[0]) | (spreadBits(k[1]) << 1) | (spreadBits(k[2]) << 2);
+}
+
+// Minimum over the (2r+1)^2 neighbourhood of each cell of an n x n grid, as a
+// separable filter over a copy padded by r so the inner loops vectorise.
+std::vector<std::uint8_t> minFilter(const std::vector<std::uint8_t>& in, int n, int r) {
+  const int w = n + 2 * r;
+  std::vector<std::uint8_t> padded(static_cast<std::size_t>(w) * w, kNoGround);
+  for (int j = 0; j < n; ++j) std::copy_n(&in[j * n], n, &padded[(j + r) * w + r]);
+  std::vector<std::uint8_t> rows(static_cast<std::size_t>(w) * n);  // w rows of n
+  for (int j = 0; j < w; ++j) {
+    const std::uint8_t* src = &padded[j * w];
+    std::uint8_t* out = &rows[j * n];
+    std::copy_n(src, n, out);
+    for (int k = 1; k <= 2 * r; ++k) {
+      for (int i = 0; i < n; ++i) out[i] = std::min(out[i], src[i + k]);
+    }
   }
-};
+  std::vector<std::uint8_t> result(static_cast<std::size_t>(n) * n);
+  for (int j = 0; j < n; ++j) {
+    std::uint8_t* out = &result[j * n];
+    std::copy_n(&rows[j * n], n, out);
+    for (int k = 1; k <= 2 * r; ++k) {
+      const std::uint8_t* src = &rows[(j + k) * n];
+      for (int i = 0; i < n; ++i) out[i] = std::min(out[i], src[i]);
+    }
+  }
+  return result;
+}
 
 }  // namespace
 
 void CostmapParams::validate() const {
   require(resolution > 0.0 && std::isfinite(resolution), "resolution must be positive");
   require(min_range >= 0.0 && max_range > min_range, "need 0 <= min_range < max_range");
+  require(clearing_height > 0.0, "clearing_height must be positive");
   require(prob_hit > 0.5 && prob_hit < 1.0, "prob_hit must be in (0.5, 1)");
   require(prob_miss > 0.0 && prob_miss < 0.5, "prob_miss must be in (0, 0.5)");
   require(clamp_min > 0.0 && clamp_min < occupancy_threshold && occupancy_threshold < clamp_max &&
@@ -59,6 +107,9 @@ void CostmapParams::validate() const {
   require(band_min >= 0 && band_min < band_max, "need 0 <= band_min < band_max");
   require(band_max < 0.5 * 128 * resolution, "band_max must be below 64 voxels");
   require(ground_window >= 0 && ground_window < size / 4, "ground_window must be in [0, size/4)");
+  require(overhang_window >= ground_window && overhang_window < size / 4,
+          "overhang_window must be in [ground_window, size/4)");
+  require(overhang_step > band_max, "overhang_step must exceed band_max");
   inflation.validate();
   normalization.validate();
 }
@@ -70,6 +121,7 @@ std::vector<std::pair<std::string, double CostmapParams::*>> plainFields() {
   return {{"resolution", &CostmapParams::resolution},
           {"max_range", &CostmapParams::max_range},
           {"min_range", &CostmapParams::min_range},
+          {"clearing_height", &CostmapParams::clearing_height},
           {"prob_hit", &CostmapParams::prob_hit},
           {"prob_miss", &CostmapParams::prob_miss},
           {"clamp_min", &CostmapParams::clamp_min},
@@ -83,7 +135,9 @@ std::vector<std::pair<std::string, double CostmapParams::*>> plainFields() {
           {"recenter_distance", &CostmapParams::recenter_distance},
           {"band_min", &CostmapParams::band_min},
           {"band_max", &CostmapParams::band_max},
-          {"ground_window", &CostmapParams::ground_window}};
+          {"ground_window", &CostmapParams::ground_window},
+          {"overhang_window", &CostmapParams::overhang_window},
+          {"overhang_step", &CostmapParams::overhang_step}};
 }
 
 double* field(CostmapParams& p, const std::string& name) {
@@ -139,6 +193,7 @@ TraversabilityMap::TraversabilityMap(const CostmapParams& params)
   tree_->setClampingThresMax(params_.clamp_max);
   tree_->setOccupancyThres(params_.occupancy_threshold);
   n_ = static_cast<int>(std::lround(params_.size / params_.resolution));
+  tiles_ = (n_ + 7) / 8;
 }
 
 Eigen::Vector2d TraversabilityMap::origin() const {
@@ -153,7 +208,7 @@ bool TraversabilityMap::cellOf(const octomap::OcTreeKey& key, int& index, int& l
   const int j = static_cast<int>(key[1]) - origin_key_[1];
   level = static_cast<int>(key[2]) - zbase_key_;
   if (i < 0 || j < 0 || i >= n_ || j >= n_ || level < 0 || level >= kLevels) return false;
-  index = j * n_ + i;
+  index = tiled(i, j);
   return true;
 }
 
@@ -165,10 +220,11 @@ void TraversabilityMap::setBit(const octomap::OcTreeKey& key, bool occupied) {
   } else {
     columns_[index] &= ~(kOne << level);
   }
+  markColumn(index);
 }
 
 void TraversabilityMap::fillColumns(const octomap::OcTree& tree, std::vector<Bits>& columns) const {
-  columns.assign(static_cast<std::size_t>(n_) * n_, 0);
+  columns.assign(static_cast<std::size_t>(tiles_) * tiles_ * 64, 0);
   const double res = params_.resolution;
   const octomap::point3d lo(tree.keyToCoord(origin_key_[0]), tree.keyToCoord(origin_key_[1]),
                             tree.keyToCoord(zbase_key_));
@@ -186,7 +242,7 @@ void TraversabilityMap::fillColumns(const octomap::OcTree& tree, std::vector<Bit
         for (int kz = k0[2]; kz <= k1[2]; ++kz) {
           const int i = kx - origin_key_[0], j = ky - origin_key_[1], level = kz - zbase_key_;
           if (i < 0 || j < 0 || i >= n_ || j >= n_ || level < 0 || level >= kLevels) continue;
-          columns[j * n_ + i] |= kOne << level;
+          columns[tiled(i, j)] |= kOne << level;
         }
       }
     }
@@ -218,6 +274,8 @@ void TraversabilityMap::recenter(const Eigen::Vector3d& robot) {
   placed_ = true;
   known_ = std::move(known);
   fillColumns(t, columns_);
+  nonempty_.assign((columns_.size() + 63) / 64, 0);
+  for (int c = 0; c < static_cast<int>(columns_.size()); ++c) markColumn(c);
 }
 
 ScanStats TraversabilityMap::insertScan(const std::vector<Eigen::Vector3f>& points,
@@ -243,7 +301,8 @@ ScanStats TraversabilityMap::insertScan(const std::vector<Eigen::Vector3f>& poin
   };
   std::vector<RayEnd> rays;
   rays.reserve(points.size());
-  std::unordered_set<octomap::OcTreeKey, KeyHash> hit_keys;
+  std::vector<std::uint64_t> hit_codes;  // Morton codes of this scan's hit voxels
+  hit_codes.reserve(points.size());
   for (const Eigen::Vector3f& pf : points) {
     if (!pf.allFinite()) {
       ++stats.dropped_invalid;
@@ -267,20 +326,28 @@ ScanStats TraversabilityMap::insertScan(const std::vector<Eigen::Vector3f>& poin
         {hit ? p : Eigen::Vector3d(sensor_origin + d * (params_.max_range / range)), hit});
     octomap::OcTreeKey key;
     if (hit && tree.coordToKeyChecked(octomap::point3d(p.x(), p.y(), p.z()), key)) {
-      hit_keys.insert(key);
+      hit_codes.push_back(morton(key));
       ++stats.hits;
     }
   }
+  std::sort(hit_codes.begin(), hit_codes.end());
+  hit_codes.erase(std::unique(hit_codes.begin(), hit_codes.end()), hit_codes.end());
 
   // Misses: walk each ray over the grid's columns (2D DDA); where the ray passes
   // through the height of an occupied voxel, that voxel gets a miss.
   const double res = params_.resolution;
   const Eigen::Vector2d corner = origin();
   const double zbase = tree.keyToCoord(zbase_key_) - 0.5 * res;
+  const double ceiling = robot.z() + params_.clearing_height;
+  std::vector<std::uint64_t> miss_codes;  // occupied voxels some ray crossed
   for (const RayEnd& ray : rays) {
-    const Eigen::Vector3d o = sensor_origin, d = ray.end - sensor_origin;
+    const Eigen::Vector3d o = sensor_origin;
+    Eigen::Vector3d d = ray.end - sensor_origin;
+    if (o.z() >= ceiling) continue;
+    if (ray.end.z() > ceiling) d *= (ceiling - o.z()) / d.z();  // trace up to the ceiling only
+    const Eigen::Vector3d end = o + d;
     const double gx = (o.x() - corner.x()) / res, gy = (o.y() - corner.y()) / res;
-    const double ex = (ray.end.x() - corner.x()) / res, ey = (ray.end.y() - corner.y()) / res;
+    const double ex = (end.x() - corner.x()) / res, ey = (end.y() - corner.y()) / res;
     int i = static_cast<int>(std::floor(gx)), j = static_cast<int>(std::floor(gy));
     const int ie = static_cast<int>(std::floor(ex)), je = static_cast<int>(std::floor(ey));
     const int si = ex > gx ? 1 : -1, sj = ey > gy ? 1 : -1;
@@ -291,49 +358,57 @@ ScanStats TraversabilityMap::insertScan(const std::vector<Eigen::Vector3f>& poin
         dx != 0 ? ((si > 0 ? std::floor(gx) + 1 - gx : gx - std::floor(gx)) * tdx) : INFINITY;
     double ty =
         dy != 0 ? ((sj > 0 ? std::floor(gy) + 1 - gy : gy - std::floor(gy)) * tdy) : INFINITY;
+    const double z0 = (o.z() - zbase) / res, dz = d.z() / res;
+    // Branch-free stepping: the x-or-y choice is unpredictable on diagonal rays.
+    const int steps = std::abs(ie - i) + std::abs(je - j);
     double t0 = 0.0;
-    while (true) {
-      const bool last = (i == ie && j == je);
-      const double t1 = last ? 1.0 : std::min({tx, ty, 1.0});
-      if (i >= 0 && j >= 0 && i < n_ && j < n_) {
-        const int index = j * n_ + i;
-        known_[index] = 1;
-        Bits& col = columns_[index];
-        if (col) {
-          const double za = o.z() + t0 * d.z(), zb = o.z() + t1 * d.z();
-          const int la = static_cast<int>(std::floor((std::min(za, zb) - zbase) / res));
-          const int lb = static_cast<int>(std::floor((std::max(za, zb) - zbase) / res));
-          Bits crossed = col & levelMask(la, lb);
+    for (int k = 0; k <= steps; ++k) {
+      const double t1 = k == steps ? 1.0 : std::min(std::min(tx, ty), 1.0);
+      if (static_cast<unsigned>(i) < static_cast<unsigned>(n_) &&
+          static_cast<unsigned>(j) < static_cast<unsigned>(n_)) {
+        known_[j * n_ + i] = 1;
+        const int index = tiled(i, j);
+        if ((nonempty_[index >> 6] >> (index & 63)) & 1) {
+          // Height in levels above level 0 where the ray enters and leaves the
+          // cell (positive: level 0 lies far below the robot, so casts floor).
+          const double za = z0 + t0 * dz, zb = z0 + t1 * dz;
+          const int la = static_cast<int>(std::min(za, zb)),
+                    lb = static_cast<int>(std::max(za, zb));
+          Bits crossed = columns_[index] & levelMask(la, lb);
           while (crossed) {
             const int level = lowestLevel(crossed);
             crossed &= crossed - 1;
-            {
-              octomap::OcTreeKey key(static_cast<octomap::key_type>(origin_key_[0] + i),
-                                     static_cast<octomap::key_type>(origin_key_[1] + j),
-                                     static_cast<octomap::key_type>(zbase_key_ + level));
-              if (hit_keys.count(key)) continue;  // a hit of this scan wins, as in octomap
-              octomap::OcTreeNode* node = tree.updateNode(key, false, /*lazy_eval=*/true);
-              if (!tree.isNodeOccupied(node)) {
-                col &= ~(kOne << level);
-                ++stats.cleared;
-              }
-            }
+            miss_codes.push_back(
+                morton(octomap::OcTreeKey(static_cast<octomap::key_type>(origin_key_[0] + i),
+                                          static_cast<octomap::key_type>(origin_key_[1] + j),
+                                          static_cast<octomap::key_type>(zbase_key_ + level))));
           }
         }
       }
-      if (last || t1 >= 1.0) break;
       t0 = t1;
-      if (tx < ty) {
-        i += si;
-        tx += tdx;
-      } else {
-        j += sj;
-        ty += tdy;
-      }
+      const bool along_x = tx < ty;
+      i += along_x ? si : 0;
+      j += along_x ? 0 : sj;
+      tx += along_x ? tdx : 0.0;
+      ty += along_x ? 0.0 : tdy;
     }
   }
 
-  for (const octomap::OcTreeKey& key : hit_keys) {
+  // One miss per crossed voxel per scan, and none where this scan also hit: the
+  // rules of octomap's computeUpdate().
+  std::sort(miss_codes.begin(), miss_codes.end());
+  miss_codes.erase(std::unique(miss_codes.begin(), miss_codes.end()), miss_codes.end());
+  for (const std::uint64_t code : miss_codes) {
+    if (std::binary_search(hit_codes.begin(), hit_codes.end(), code)) continue;
+    const octomap::OcTreeKey key = keyOf(code);
+    octomap::OcTreeNode* node = tree.updateNode(key, false, /*lazy_eval=*/true);
+    if (!tree.isNodeOccupied(node)) {
+      setBit(key, false);
+      ++stats.cleared;
+    }
+  }
+  for (const std::uint64_t code : hit_codes) {
+    const octomap::OcTreeKey key = keyOf(code);
     octomap::OcTreeNode* node = tree.updateNode(key, true, /*lazy_eval=*/true);
     if (tree.isNodeOccupied(node)) setBit(key, true);
   }
@@ -342,35 +417,39 @@ ScanStats TraversabilityMap::insertScan(const std::vector<Eigen::Vector3f>& poin
 
 std::vector<std::uint8_t> TraversabilityMap::obstaclesFrom(const std::vector<Bits>& columns) const {
   const std::size_t cells = static_cast<std::size_t>(n_) * n_;
-  // Local ground: the lowest occupied level within ground_window (separable min filter).
-  std::vector<std::uint8_t> lowest(cells), rows(cells), ground(cells);
+  // Lowest occupied level per column, kNoGround where empty.
+  std::vector<std::uint8_t> lowest(cells, kNoGround);
+  for (int j = 0; j < n_; ++j) {
+    for (int i = 0; i < n_; ++i) {
+      const int l = lowestLevel(columns[tiled(i, j)]);
+      if (l >= 0) lowest[j * n_ + i] = static_cast<std::uint8_t>(l);
+    }
+  }
+  // Local ground: the lowest level within ground_window. Where that is far above
+  // the lowest level within overhang_window, the column sees only an overhang (a
+  // canopy whose ground the LiDAR did not reach) and the wider ground counts.
+  const double res = params_.resolution;
+  const std::vector<std::uint8_t> near =
+      minFilter(lowest, n_, static_cast<int>(std::lround(params_.ground_window / res)));
+  const std::vector<std::uint8_t> wide =
+      minFilter(lowest, n_, static_cast<int>(std::lround(params_.overhang_window / res)));
+  const int step = static_cast<int>(std::lround(params_.overhang_step / res));
+  std::vector<std::uint8_t> ground(cells);
   for (std::size_t c = 0; c < cells; ++c) {
-    const int l = lowestLevel(columns[c]);
-    lowest[c] = l < 0 ? kNoGround : static_cast<std::uint8_t>(l);
-  }
-  const int r = static_cast<int>(std::lround(params_.ground_window / params_.resolution));
-  for (int j = 0; j < n_; ++j) {
-    for (int i = 0; i < n_; ++i) {
-      std::uint8_t m = kNoGround;
-      for (int k = std::max(0, i - r); k <= std::min(n_ - 1, i + r); ++k)
-        m = std::min(m, lowest[j * n_ + k]);
-      rows[j * n_ + i] = m;
-    }
-  }
-  for (int j = 0; j < n_; ++j) {
-    for (int i = 0; i < n_; ++i) {
-      std::uint8_t m = kNoGround;
-      for (int k = std::max(0, j - r); k <= std::min(n_ - 1, j + r); ++k)
-        m = std::min(m, rows[k * n_ + i]);
-      ground[j * n_ + i] = m;
-    }
+    ground[c] = (near[c] != kNoGround && wide[c] != kNoGround && near[c] - wide[c] > step)
+                    ? wide[c]
+                    : near[c];
   }
   const int lo = static_cast<int>(std::ceil(params_.band_min / params_.resolution - 1e-9));
   const int hi = static_cast<int>(std::floor(params_.band_max / params_.resolution + 1e-9));
   std::vector<std::uint8_t> obstacles(cells, 0);
-  for (std::size_t c = 0; c < cells; ++c) {
-    if (ground[c] == kNoGround || !columns[c]) continue;
-    obstacles[c] = (columns[c] & levelMask(ground[c] + lo, ground[c] + hi)) ? 1 : 0;
+  for (int j = 0; j < n_; ++j) {
+    for (int i = 0; i < n_; ++i) {
+      const int c = j * n_ + i;
+      const Bits column = columns[tiled(i, j)];
+      if (ground[c] == kNoGround || !column) continue;
+      obstacles[c] = (column & levelMask(ground[c] + lo, ground[c] + hi)) ? 1 : 0;
+    }
   }
   return obstacles;
 }

@@ -26,9 +26,12 @@ namespace hip_costmap {
 
 struct CostmapParams {
   // OctoMap
-  double resolution = 0.1;                 // m, voxels and grid cells
-  double max_range = 20.0;                 // m; longer returns clear up to here and mark nothing
-  double min_range = 0.3;                  // m; nearer returns are dropped
+  double resolution = 0.1;  // m, voxels and grid cells
+  double max_range = 20.0;  // m; longer returns clear up to here and mark nothing
+  double min_range = 0.3;   // m; nearer returns are dropped
+  // m above base_link: rays clear voxels and mark cells observed only below this;
+  // a ray far overhead says nothing about obstacles on the ground.
+  double clearing_height = 2.5;
   double prob_hit = 0.7, prob_miss = 0.4;  // octomap_server defaults
   double clamp_min = 0.12, clamp_max = 0.97, occupancy_threshold = 0.5;
   // Robot footprint in base_link: returns inside this box are the robot itself.
@@ -39,6 +42,9 @@ struct CostmapParams {
   // Obstacles: occupied voxels whose height above the local ground lies in the band.
   double band_min = 0.25, band_max = 1.2;  // m
   double ground_window = 0.3;  // m, radius of the neighbourhood the ground is taken from
+  // A column whose ground (above) is more than overhang_step above the lowest
+  // level within overhang_window sees an overhang: the wider ground counts.
+  double overhang_window = 1.0, overhang_step = 1.5;  // m
   InflationParams inflation;
   NormalizationParams normalization;
 
@@ -96,17 +102,32 @@ class TraversabilityMap {
   void recenter(const Eigen::Vector3d& robot);
   void fillColumns(const octomap::OcTree& tree, std::vector<Bits>& columns) const;
   std::vector<std::uint8_t> obstaclesFrom(const std::vector<Bits>& columns) const;
+  // Index into columns_ of grid cell (i, j): 8x8 tiles, so that a ray's
+  // consecutive cells share cache lines (the array is larger than L2).
+  int tiled(int i, int j) const {
+    return (((j >> 3) * tiles_ + (i >> 3)) << 6) | ((j & 7) << 3) | (i & 7);
+  }
+  // Tiled column index and level of a voxel key; false outside the grid.
   bool cellOf(const octomap::OcTreeKey& key, int& index, int& level) const;
   void setBit(const octomap::OcTreeKey& key, bool occupied);
 
   CostmapParams params_;
   std::unique_ptr<octomap::OcTree> tree_;
-  int n_ = 0;  // grid side in cells
+  int n_ = 0;      // grid side in cells
+  int tiles_ = 0;  // grid side in 8x8 tiles
   bool placed_ = false;
   std::array<int, 2> origin_key_{0, 0};  // octree key of cell (0, 0) along x, y
   int zbase_key_ = 0;                    // octree key of level 0
   Eigen::Vector3d centre_ = Eigen::Vector3d::Zero();
-  std::vector<Bits> columns_;
+  std::vector<Bits> columns_;  // tiled(i, j) order
+  // One bit per column: any occupied voxel? Rays test this compact bitset (it
+  // stays in cache) before they touch the 16-byte column.
+  std::vector<std::uint64_t> nonempty_;  // tiled(i, j) order
+  void markColumn(int index) {
+    const std::uint64_t bit = 1ull << (index & 63);
+    nonempty_[index >> 6] =
+        columns_[index] ? (nonempty_[index >> 6] | bit) : (nonempty_[index >> 6] & ~bit);
+  }
   std::vector<std::uint8_t> known_, obstacles_, raw_;
   CostGrid cost_;
 };

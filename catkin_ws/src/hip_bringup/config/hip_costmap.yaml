@@ -1,0 +1,46 @@
+# hip_costmap/hip_costmap_node: the Costmap baseline's and HIP's geometric cost.
+# Every key is a hip_costmap::CostmapParams field (see traversability_map.hpp);
+# unknown keys are reported by the node and refused by the Python module.
+
+# OctoMap (octomap_server's probabilities)
+resolution: 0.1          # m, voxels and grid cells
+max_range: 20.0          # m; longer returns clear space up to here
+min_range: 0.3           # m
+prob_hit: 0.7
+prob_miss: 0.4
+clamp_min: 0.12
+clamp_max: 0.97
+occupancy_threshold: 0.5
+# The robot's own box in base_link: returns inside are dropped
+footprint_x: 0.55
+footprint_y: 0.35
+footprint_z_min: -0.3
+footprint_z_max: 1.0
+# Robot-centred grid
+size: 40.0               # m
+recenter_distance: 2.0   # m
+# Obstacles: occupied voxels this high above the local ground (lowest voxel within
+# ground_window). The band that grass falls in is the paper's dilemma: see
+# hip_costmap_grass_lethal.yaml and hip_costmap_grass_passable.yaml. This default
+# has the best balanced accuracy in bench/results/costmap_band_sweep.json
+# (make costmap-sweep; docs/COSTMAP.md).
+band_min: 1.0
+band_max: 1.2
+ground_window: 0.3
+overhang_window: 1.0     # m: a column whose ground is overhang_step above the lowest level
+overhang_step: 1.5       # within this window sees a canopy, not the ground
+# costmap_2d inflation: 254 lethal, 253 within the inscribed radius, then
+# 252 * exp(-w (d - r_inscribed)) out to the inflation radius
+inscribed_radius: 0.33   # m, the Husky's half width
+inflation_radius: 0.55   # m (costmap_2d default)
+cost_scaling_factor: 10.0
+# The paper's normalisation C = alpha * exp(C'/T) / sum exp(C'/T)
+alpha: 6.4               # eta / H
+temperature: 1.0
+unknown_value: 0         # C' of unknown cells: 0 = free
+
+# The node's own
+odom_frame: odom
+base_frame: base_link
+publish_rate: 2.0        # Hz, grid updates and publications
+marker_rate: 0.5         # Hz, occupied voxel markers

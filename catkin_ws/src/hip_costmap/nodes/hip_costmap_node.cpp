@@ -1,0 +1,226 @@
+// hip_costmap_node: feeds LiDAR clouds to hip_costmap::TraversabilityMap and
+// publishes its layers. Message conversion and timing only.
+//
+// Subscribes lidar/points (sensor_msgs/PointCloud2, any frame tf knows).
+// Publishes ~grid (nav_msgs/OccupancyGrid: C' scaled to 0..100, -1 unknown, for
+// rviz), ~cost (hip_msgs/CostGrid: the normalised C the planner reads) and
+// ~occupied_voxels (visualization_msgs/MarkerArray). Parameters: the core's, by
+// name (hip_bringup/config/hip_costmap.yaml), plus the node's own below.
+#include <geometry_msgs/TransformStamped.h>
+#include <hip_msgs/CostGrid.h>
+#include <nav_msgs/OccupancyGrid.h>
+#include <ros/ros.h>
+#include <sensor_msgs/PointCloud2.h>
+#include <sensor_msgs/point_cloud2_iterator.h>
+#include <tf2_ros/buffer.h>
+#include <tf2_ros/transform_listener.h>
+#include <visualization_msgs/MarkerArray.h>
+
+#include <chrono>
+#include <set>
+
+#include "hip_costmap/traversability_map.hpp"
+
+namespace {
+
+using hip_costmap::CostmapParams;
+using hip_costmap::TraversabilityMap;
+
+Eigen::Isometry3d toEigen(const geometry_msgs::Transform& t) {
+  Eigen::Isometry3d e = Eigen::Isometry3d::Identity();
+  e.linear() = Eigen::Quaterniond(t.rotation.w, t.rotation.x, t.rotation.y, t.rotation.z)
+                   .normalized()
+                   .toRotationMatrix();
+  e.translation() = Eigen::Vector3d(t.translation.x, t.translation.y, t.translation.z);
+  return e;
+}
+
+// C' (0..254, 255 unknown) as an OccupancyGrid value: 0..100, -1 unknown.
+std::int8_t occupancyOf(std::uint8_t c) {
+  if (c == hip_costmap::kUnknownCost) return -1;
+  if (c == hip_costmap::kLethalCost) return 100;
+  if (c == hip_costmap::kInscribedCost) return 99;
+  return static_cast<std::int8_t>(c * 98 / 252);
+}
+
+class HipCostmapNode {
+ public:
+  HipCostmapNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) : tf_listener_(tf_) {
+    CostmapParams params;
+    std::set<std::string> known{"odom_frame", "base_frame", "publish_rate", "marker_rate"};
+    for (const std::string& name : hip_costmap::paramNames()) {
+      known.insert(name);
+      double value;
+      if (pnh.getParam(name, value)) {
+        hip_costmap::setParam(params, name, value);
+      } else {
+        int as_int;
+        if (pnh.getParam(name, as_int)) hip_costmap::setParam(params, name, as_int);
+      }
+    }
+    std::vector<std::string> names;
+    pnh.getParamNames(names);
+    const std::string prefix = pnh.getNamespace() + "/";
+    for (const std::string& full : names) {
+      if (full.rfind(prefix, 0) != 0) continue;
+      const std::string name = full.substr(prefix.size());
+      if (name.find('/') == std::string::npos && !known.count(name)) {
+        ROS_WARN("hip_costmap: unknown parameter '%s' is ignored", name.c_str());
+      }
+    }
+    map_ = std::make_unique<TraversabilityMap>(params);  // validates
+    odom_frame_ = pnh.param<std::string>("odom_frame", "odom");
+    base_frame_ = pnh.param<std::string>("base_frame", "base_link");
+    grid_pub_ = pnh.advertise<nav_msgs::OccupancyGrid>("grid", 1);
+    cost_pub_ = pnh.advertise<hip_msgs::CostGrid>("cost", 1);
+    voxels_pub_ = pnh.advertise<visualization_msgs::MarkerArray>("occupied_voxels", 1);
+    cloud_sub_ = nh.subscribe("lidar/points", 2, &HipCostmapNode::onCloud, this);
+    publish_timer_ = nh.createTimer(ros::Duration(1.0 / pnh.param("publish_rate", 2.0)),
+                                    &HipCostmapNode::publishGrid, this);
+    marker_timer_ = nh.createTimer(ros::Duration(1.0 / pnh.param("marker_rate", 0.5)),
+                                   &HipCostmapNode::publishVoxels, this);
+    report_timer_ = nh.createWallTimer(ros::WallDuration(10.0), &HipCostmapNode::report, this);
+    ROS_INFO("hip_costmap: %.0f m grid at %.2f m, height band [%.2f, %.2f] m, alpha %.2f",
+             params.size, params.resolution, params.band_min, params.band_max,
+             params.normalization.alpha);
+  }
+
+ private:
+  void onCloud(const sensor_msgs::PointCloud2& cloud) {
+    geometry_msgs::TransformStamped sensor, base;
+    try {
+      sensor = tf_.lookupTransform(odom_frame_, cloud.header.frame_id, cloud.header.stamp,
+                                   ros::Duration(0.2));
+      base = tf_.lookupTransform(odom_frame_, base_frame_, cloud.header.stamp, ros::Duration(0.2));
+    } catch (const tf2::TransformException& e) {
+      ROS_WARN_THROTTLE(5.0, "hip_costmap: cloud skipped, no transform: %s", e.what());
+      return;
+    }
+    const Eigen::Isometry3d to_odom = toEigen(sensor.transform);
+    std::vector<Eigen::Vector3f> points;
+    points.reserve(cloud.width * cloud.height);
+    try {
+      sensor_msgs::PointCloud2ConstIterator<float> x(cloud, "x"), y(cloud, "y"), z(cloud, "z");
+      for (; x != x.end(); ++x, ++y, ++z) {
+        points.push_back((to_odom * Eigen::Vector3d(*x, *y, *z)).cast<float>());
+      }
+    } catch (const std::runtime_error& e) {
+      ROS_WARN_THROTTLE(5.0, "hip_costmap: cloud skipped: %s", e.what());
+      return;
+    }
+    const auto start = std::chrono::steady_clock::now();
+    const hip_costmap::ScanStats stats =
+        map_->insertScan(points, to_odom.translation(), toEigen(base.transform));
+    insert_ms_ +=
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    ++scans_;
+    if (stats.dropped_invalid) {
+      ROS_WARN_THROTTLE(10.0, "hip_costmap: %zu of %zu points were NaN/inf and were dropped",
+                        stats.dropped_invalid, stats.points);
+    }
+    stamp_ = cloud.header.stamp;
+    dirty_ = true;
+  }
+
+  void publishGrid(const ros::TimerEvent&) {
+    if (!dirty_) return;
+    const auto start = std::chrono::steady_clock::now();
+    map_->updateGrid();
+    grid_ms_ +=
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    ++grids_;
+    dirty_ = false;
+    const int n = map_->cells();
+    const Eigen::Vector2d origin = map_->origin();
+    nav_msgs::MapMetaData info;
+    info.map_load_time = stamp_;
+    info.resolution = static_cast<float>(map_->resolution());
+    info.width = info.height = n;
+    info.origin.position.x = origin.x();
+    info.origin.position.y = origin.y();
+    info.origin.orientation.w = 1.0;
+    if (grid_pub_.getNumSubscribers()) {
+      nav_msgs::OccupancyGrid grid;
+      grid.header.stamp = stamp_;
+      grid.header.frame_id = odom_frame_;
+      grid.info = info;
+      grid.data.resize(map_->raw().size());
+      for (std::size_t k = 0; k < grid.data.size(); ++k) grid.data[k] = occupancyOf(map_->raw()[k]);
+      grid_pub_.publish(grid);
+    }
+    hip_msgs::CostGrid cost;
+    cost.header.stamp = stamp_;
+    cost.header.frame_id = odom_frame_;
+    cost.info = info;
+    cost.data = map_->cost().data;
+    cost.max_cost = map_->cost().max_cost;
+    cost.unknown_cost = map_->cost().outside_cost;
+    cost_pub_.publish(cost);
+  }
+
+  void publishVoxels(const ros::TimerEvent&) {
+    if (!voxels_pub_.getNumSubscribers()) return;
+    visualization_msgs::Marker m;
+    m.header.stamp = stamp_;
+    m.header.frame_id = odom_frame_;
+    m.ns = "occupied_voxels";
+    m.type = visualization_msgs::Marker::CUBE_LIST;
+    m.pose.orientation.w = 1.0;
+    m.scale.x = m.scale.y = m.scale.z = map_->resolution();
+    m.color.r = 0.9f;
+    m.color.g = 0.5f;
+    m.color.b = 0.1f;
+    m.color.a = 0.8f;
+    const auto& tree = map_->octree();
+    for (auto it = tree.begin_leafs(), end = tree.end_leafs(); it != end; ++it) {
+      if (!tree.isNodeOccupied(*it)) continue;
+      geometry_msgs::Point p;
+      p.x = it.getX();
+      p.y = it.getY();
+      p.z = it.getZ();
+      m.points.push_back(p);
+    }
+    visualization_msgs::MarkerArray array;
+    array.markers.push_back(m);
+    voxels_pub_.publish(array);
+  }
+
+  void report(const ros::WallTimerEvent&) {
+    if (scans_ == 0) {
+      ROS_WARN("hip_costmap: no clouds on lidar/points in the last 10 s");
+      return;
+    }
+    ROS_INFO("hip_costmap: %.1f scans/s (insert %.1f ms), %.1f grids/s (update %.1f ms)",
+             scans_ / 10.0, insert_ms_ / scans_, grids_ / 10.0, grids_ ? grid_ms_ / grids_ : 0.0);
+    scans_ = grids_ = 0;
+    insert_ms_ = grid_ms_ = 0.0;
+  }
+
+  tf2_ros::Buffer tf_;
+  tf2_ros::TransformListener tf_listener_;
+  std::unique_ptr<TraversabilityMap> map_;
+  std::string odom_frame_, base_frame_;
+  ros::Publisher grid_pub_, cost_pub_, voxels_pub_;
+  ros::Subscriber cloud_sub_;
+  ros::Timer publish_timer_, marker_timer_;
+  ros::WallTimer report_timer_;
+  ros::Time stamp_;
+  bool dirty_ = false;
+  int scans_ = 0, grids_ = 0;
+  double insert_ms_ = 0.0, grid_ms_ = 0.0;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  ros::init(argc, argv, "hip_costmap");
+  ros::NodeHandle nh, pnh("~");
+  try {
+    HipCostmapNode node(nh, pnh);
+    ros::spin();
+  } catch (const std::exception& e) {
+    ROS_FATAL("hip_costmap: %s", e.what());
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,48 @@
+"""hip_costmap's Python module: the same core, parameters by name, finite costs."""
+
+from pathlib import Path
+
+import hip_costmap
+import numpy as np
+import pytest
+from hip_costmap.picture import load_params
+
+CONFIG = Path(__file__).resolve().parents[2] / "hip_bringup" / "config"
+
+
+def test_shipped_configs_load_and_the_extremes_differ_only_in_the_band():
+    base = load_params(CONFIG / "hip_costmap.yaml")
+    assert set(base) <= set(hip_costmap.param_names())
+    lethal = load_params(CONFIG / "hip_costmap.yaml", CONFIG / "hip_costmap_grass_lethal.yaml")
+    passable = load_params(CONFIG / "hip_costmap.yaml", CONFIG / "hip_costmap_grass_passable.yaml")
+    assert lethal["band_min"] < 0.55 < 0.95 < passable["band_min"]  # grass is 0.55-0.95 m
+    assert {k for k in base if base[k] != lethal[k]} <= {"band_min"}
+    hip_costmap.TraversabilityMap(lethal)  # valid
+
+
+def test_unknown_parameter_is_named():
+    with pytest.raises(ValueError, match="unknown parameter 'band_mni'"):
+        hip_costmap.TraversabilityMap({"band_mni": 0.3})
+
+
+def test_wall_is_lethal_and_costs_are_bounded():
+    costmap = hip_costmap.TraversabilityMap({"size": 20.0, "band_min": 0.25})
+    ground = [
+        (x, y, 0.0)
+        for x in np.arange(-5, 5, 0.1)
+        for y in np.arange(-5, 5, 0.1)
+        if np.hypot(x, y) > 1.0
+    ]
+    wall = [(3.05, y, z) for y in np.arange(-1, 1, 0.05) for z in np.arange(0.05, 1.0, 0.05)]
+    pose = np.eye(4)
+    pose[2, 3] = 0.165
+    stats = costmap.insert_scan(np.array(ground + wall, dtype=np.float32), [0, 0, 0.75], pose)
+    assert stats["hits"] == len(ground) + len(wall)
+    costmap.update_grid()
+    at = costmap.costs(np.array([[[3.05, 0.0], [0.0, 2.5]]]))
+    assert at.shape == (1, 2)
+    assert at[0, 0] == pytest.approx(costmap.cost().max(), rel=1e-6)  # the wall: lethal
+    assert at[0, 0] > 100 * at[0, 1]
+    cost = costmap.cost()
+    assert np.isfinite(cost).all() and cost.max() <= 6.4
+    assert (costmap.raw() == 254).sum() == costmap.obstacles().sum()
