@@ -9,7 +9,7 @@ namespace hip_costmap {
 
 namespace {
 
-constexpr std::uint8_t kNoGround = 255;
+constexpr std::uint8_t kNoGround = 255;  // == TraversabilityMap::kEmptyColumn
 
 void require(bool ok, const std::string& what) {
   if (!ok) throw std::invalid_argument("costmap parameters: " + what);
@@ -25,6 +25,13 @@ Bits levelMask(int a, int b) {
   if (a > b) return 0;
   const Bits ones = b - a == 127 ? ~Bits(0) : ((kOne << (b - a + 1)) - 1);
   return ones << a;
+}
+
+int highestLevel(Bits bits) {
+  const auto high = static_cast<std::uint64_t>(bits >> 64);
+  if (high) return 127 - __builtin_clzll(high);
+  const auto low = static_cast<std::uint64_t>(bits);
+  return low ? 63 - __builtin_clzll(low) : -1;
 }
 
 int lowestLevel(Bits bits) {
@@ -203,24 +210,29 @@ Eigen::Vector2d TraversabilityMap::origin() const {
          Eigen::Vector2d::Constant(0.5 * params_.resolution);
 }
 
-bool TraversabilityMap::cellOf(const octomap::OcTreeKey& key, int& index, int& level) const {
-  const int i = static_cast<int>(key[0]) - origin_key_[0];
-  const int j = static_cast<int>(key[1]) - origin_key_[1];
+bool TraversabilityMap::cellOf(const octomap::OcTreeKey& key, int& i, int& j, int& level) const {
+  i = static_cast<int>(key[0]) - origin_key_[0];
+  j = static_cast<int>(key[1]) - origin_key_[1];
   level = static_cast<int>(key[2]) - zbase_key_;
-  if (i < 0 || j < 0 || i >= n_ || j >= n_ || level < 0 || level >= kLevels) return false;
-  index = tiled(i, j);
-  return true;
+  return i >= 0 && j >= 0 && i < n_ && j < n_ && level >= 0 && level < kLevels;
+}
+
+void TraversabilityMap::markColumn(int i, int j) {
+  const Bits column = columns_[tiled(i, j)];
+  top_[j * n_ + i] = column ? static_cast<std::uint8_t>(highestLevel(column)) : kEmptyColumn;
+  bottom_[j * n_ + i] = column ? static_cast<std::uint8_t>(lowestLevel(column)) : kEmptyColumn;
 }
 
 void TraversabilityMap::setBit(const octomap::OcTreeKey& key, bool occupied) {
-  int index, level;
-  if (!cellOf(key, index, level)) return;
+  int i, j, level;
+  if (!cellOf(key, i, j, level)) return;
+  Bits& column = columns_[tiled(i, j)];
   if (occupied) {
-    columns_[index] |= kOne << level;
+    column |= kOne << level;
   } else {
-    columns_[index] &= ~(kOne << level);
+    column &= ~(kOne << level);
   }
-  markColumn(index);
+  markColumn(i, j);
 }
 
 void TraversabilityMap::fillColumns(const octomap::OcTree& tree, std::vector<Bits>& columns) const {
@@ -274,8 +286,11 @@ void TraversabilityMap::recenter(const Eigen::Vector3d& robot) {
   placed_ = true;
   known_ = std::move(known);
   fillColumns(t, columns_);
-  nonempty_.assign((columns_.size() + 63) / 64, 0);
-  for (int c = 0; c < static_cast<int>(columns_.size()); ++c) markColumn(c);
+  top_.assign(static_cast<std::size_t>(n_) * n_, kEmptyColumn);
+  bottom_.assign(static_cast<std::size_t>(n_) * n_, kEmptyColumn);
+  for (int j = 0; j < n_; ++j) {
+    for (int i = 0; i < n_; ++i) markColumn(i, j);
+  }
 }
 
 ScanStats TraversabilityMap::insertScan(const std::vector<Eigen::Vector3f>& points,
@@ -366,15 +381,15 @@ ScanStats TraversabilityMap::insertScan(const std::vector<Eigen::Vector3f>& poin
       const double t1 = k == steps ? 1.0 : std::min(std::min(tx, ty), 1.0);
       if (static_cast<unsigned>(i) < static_cast<unsigned>(n_) &&
           static_cast<unsigned>(j) < static_cast<unsigned>(n_)) {
-        known_[j * n_ + i] = 1;
-        const int index = tiled(i, j);
-        if ((nonempty_[index >> 6] >> (index & 63)) & 1) {
-          // Height in levels above level 0 where the ray enters and leaves the
-          // cell (positive: level 0 lies far below the robot, so casts floor).
-          const double za = z0 + t0 * dz, zb = z0 + t1 * dz;
-          const int la = static_cast<int>(std::min(za, zb)),
-                    lb = static_cast<int>(std::max(za, zb));
-          Bits crossed = columns_[index] & levelMask(la, lb);
+        const int cell = j * n_ + i;
+        known_[cell] = 1;
+        // Height in levels above level 0 where the ray enters and leaves the
+        // cell (positive: level 0 lies far below the robot, so casts floor).
+        const double za = z0 + t0 * dz, zb = z0 + t1 * dz;
+        const int la = static_cast<int>(std::min(za, zb));
+        if (top_[cell] != kEmptyColumn && la <= top_[cell]) {
+          const int lb = static_cast<int>(std::max(za, zb));
+          Bits crossed = columns_[tiled(i, j)] & levelMask(la, lb);
           while (crossed) {
             const int level = lowestLevel(crossed);
             crossed &= crossed - 1;
@@ -415,16 +430,10 @@ ScanStats TraversabilityMap::insertScan(const std::vector<Eigen::Vector3f>& poin
   return stats;
 }
 
-std::vector<std::uint8_t> TraversabilityMap::obstaclesFrom(const std::vector<Bits>& columns) const {
+std::vector<std::uint8_t> TraversabilityMap::obstaclesFrom(
+    const std::vector<Bits>& columns, const std::vector<std::uint8_t>& lowest,
+    const std::vector<std::uint8_t>& top) const {
   const std::size_t cells = static_cast<std::size_t>(n_) * n_;
-  // Lowest occupied level per column, kNoGround where empty.
-  std::vector<std::uint8_t> lowest(cells, kNoGround);
-  for (int j = 0; j < n_; ++j) {
-    for (int i = 0; i < n_; ++i) {
-      const int l = lowestLevel(columns[tiled(i, j)]);
-      if (l >= 0) lowest[j * n_ + i] = static_cast<std::uint8_t>(l);
-    }
-  }
   // Local ground: the lowest level within ground_window. Where that is far above
   // the lowest level within overhang_window, the column sees only an overhang (a
   // canopy whose ground the LiDAR did not reach) and the wider ground counts.
@@ -446,9 +455,9 @@ std::vector<std::uint8_t> TraversabilityMap::obstaclesFrom(const std::vector<Bit
   for (int j = 0; j < n_; ++j) {
     for (int i = 0; i < n_; ++i) {
       const int c = j * n_ + i;
-      const Bits column = columns[tiled(i, j)];
-      if (ground[c] == kNoGround || !column) continue;
-      obstacles[c] = (column & levelMask(ground[c] + lo, ground[c] + hi)) ? 1 : 0;
+      // Only columns reaching into the band are loaded.
+      if (ground[c] == kNoGround || top[c] == kEmptyColumn || top[c] < ground[c] + lo) continue;
+      obstacles[c] = (columns[tiled(i, j)] & levelMask(ground[c] + lo, ground[c] + hi)) ? 1 : 0;
     }
   }
   return obstacles;
@@ -457,12 +466,21 @@ std::vector<std::uint8_t> TraversabilityMap::obstaclesFrom(const std::vector<Bit
 std::vector<std::uint8_t> TraversabilityMap::obstaclesOf(const octomap::OcTree& tree) const {
   std::vector<Bits> columns;
   fillColumns(tree, columns);
-  return obstaclesFrom(columns);
+  std::vector<std::uint8_t> lowest(columns.size(), kEmptyColumn), top(columns.size(), kEmptyColumn);
+  for (int j = 0; j < n_; ++j) {
+    for (int i = 0; i < n_; ++i) {
+      const Bits column = columns[tiled(i, j)];
+      if (!column) continue;
+      lowest[j * n_ + i] = static_cast<std::uint8_t>(lowestLevel(column));
+      top[j * n_ + i] = static_cast<std::uint8_t>(highestLevel(column));
+    }
+  }
+  return obstaclesFrom(columns, lowest, top);
 }
 
 void TraversabilityMap::updateGrid() {
   if (!placed_) recenter(Eigen::Vector3d::Zero());
-  obstacles_ = obstaclesFrom(columns_);
+  obstacles_ = obstaclesFrom(columns_, bottom_, top_);
   std::vector<std::uint8_t> marks(obstacles_.size());
   for (std::size_t c = 0; c < marks.size(); ++c) {
     marks[c] = obstacles_[c] ? kLethalCost : (known_[c] ? kFreeCost : kUnknownCost);

@@ -101,14 +101,17 @@ class TraversabilityMap {
 
   void recenter(const Eigen::Vector3d& robot);
   void fillColumns(const octomap::OcTree& tree, std::vector<Bits>& columns) const;
-  std::vector<std::uint8_t> obstaclesFrom(const std::vector<Bits>& columns) const;
+  // `lowest` and `top`: per cell (row-major) the lowest and highest occupied level.
+  std::vector<std::uint8_t> obstaclesFrom(const std::vector<Bits>& columns,
+                                          const std::vector<std::uint8_t>& lowest,
+                                          const std::vector<std::uint8_t>& top) const;
   // Index into columns_ of grid cell (i, j): 8x8 tiles, so that a ray's
   // consecutive cells share cache lines (the array is larger than L2).
   int tiled(int i, int j) const {
     return (((j >> 3) * tiles_ + (i >> 3)) << 6) | ((j & 7) << 3) | (i & 7);
   }
-  // Tiled column index and level of a voxel key; false outside the grid.
-  bool cellOf(const octomap::OcTreeKey& key, int& index, int& level) const;
+  // Grid cell and level of a voxel key; false outside the grid.
+  bool cellOf(const octomap::OcTreeKey& key, int& i, int& j, int& level) const;
   void setBit(const octomap::OcTreeKey& key, bool occupied);
 
   CostmapParams params_;
@@ -120,14 +123,12 @@ class TraversabilityMap {
   int zbase_key_ = 0;                    // octree key of level 0
   Eigen::Vector3d centre_ = Eigen::Vector3d::Zero();
   std::vector<Bits> columns_;  // tiled(i, j) order
-  // One bit per column: any occupied voxel? Rays test this compact bitset (it
-  // stays in cache) before they touch the 16-byte column.
-  std::vector<std::uint64_t> nonempty_;  // tiled(i, j) order
-  void markColumn(int index) {
-    const std::uint64_t bit = 1ull << (index & 63);
-    nonempty_[index >> 6] =
-        columns_[index] ? (nonempty_[index >> 6] | bit) : (nonempty_[index >> 6] & ~bit);
-  }
+  // Highest and lowest occupied level per column (kEmptyColumn if none),
+  // row-major. A ray above the top (most rays over most ground) skips the
+  // column without loading it; the ground estimate reads only the bottoms.
+  static constexpr std::uint8_t kEmptyColumn = 255;
+  std::vector<std::uint8_t> top_, bottom_;
+  void markColumn(int i, int j);
   std::vector<std::uint8_t> known_, obstacles_, raw_;
   CostGrid cost_;
 };
