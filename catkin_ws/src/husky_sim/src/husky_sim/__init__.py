@@ -4,6 +4,13 @@ The simulation itself is the C++ core (``_core``); this package re-exports it
 and adds the Python-only tools (pictures of worlds and sensor frames).
 """
 
+# The compiled _core lives in the devel/install space's husky_sim folder. catkin's
+# devel relay puts this source folder first on sys.path, so a process that inherits
+# that path (multiprocessing's spawn) finds this file directly: look further.
+from pkgutil import extend_path
+
+__path__ = extend_path(__path__, __name__)
+
 from husky_sim._core import Simulator, SimulatorOptions, WorldFileError
 
 __all__ = ["Simulator", "SimulatorOptions", "WorldFileError"]

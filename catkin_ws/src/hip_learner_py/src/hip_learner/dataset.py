@@ -1,0 +1,66 @@
+"""Reading collected chunks for training: a shuffling stream over chunk files.
+
+A dataset folder (hip_learner.data) holds `layout*-chunk*.npz` files. Training
+streams them in a seeded random order, a few chunks at a time, shuffling the
+examples of those chunks together: memory stays at a few chunks however large
+the dataset grows.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterator
+from pathlib import Path
+
+import numpy as np
+import torch
+
+KEYS = ("rgb", "depth", "past", "future", "action_index")
+
+
+def chunk_files(folder: str | Path) -> list[Path]:
+    files = sorted(Path(folder).glob("layout*-chunk*.npz"))
+    files = [f for f in files if not f.name.endswith(".tmp.npz")]
+    if not files:
+        raise FileNotFoundError(f"no chunks (layout*-chunk*.npz) in {folder}: run `make collect`")
+    return files
+
+
+def load_chunk(path: Path) -> dict[str, np.ndarray]:
+    with np.load(path) as data:
+        return {k: data[k] for k in KEYS}
+
+
+def count_examples(folder: str | Path) -> int:
+    total = 0
+    for f in chunk_files(folder):
+        with np.load(f) as data:
+            total += len(data["past"])
+    return total
+
+
+def batches(
+    folder: str | Path,
+    batch_size: int,
+    seed: int,
+    chunks_at_once: int = 4,
+    limit: int | None = None,
+    drop_last: bool = True,
+) -> Iterator[dict[str, torch.Tensor]]:
+    """One pass over the dataset in random order, as dicts of tensors (at most `limit` examples)."""
+    rng = np.random.default_rng(seed)
+    files = chunk_files(folder)
+    files = [files[i] for i in rng.permutation(len(files))]
+    seen = 0
+    for start in range(0, len(files), chunks_at_once):
+        group = [load_chunk(f) for f in files[start : start + chunks_at_once]]
+        merged = {k: np.concatenate([g[k] for g in group]) for k in KEYS}
+        order = rng.permutation(len(merged["past"]))
+        stop = len(order) - batch_size + 1 if drop_last else len(order)
+        for b in range(0, stop, batch_size):
+            idx = order[b : b + batch_size]
+            if limit is not None:
+                idx = idx[: limit - seen]
+            yield {k: torch.from_numpy(np.ascontiguousarray(merged[k][idx])) for k in KEYS}
+            seen += len(idx)
+            if limit is not None and seen >= limit:
+                return
