@@ -1,6 +1,6 @@
 # HIP: the two commands of the README, and the pieces they are made of.
 # Every target sets up what it needs first (tools/setup.sh is idempotent).
-.PHONY: setup build test lint format demo install clean bench-sim bench-costmap costmap-sweep pictures
+.PHONY: setup build test lint format demo install clean bench-sim bench-costmap bench-learner costmap-sweep pictures collect train library export
 
 setup:
 	tools/setup.sh
@@ -49,3 +49,25 @@ pictures: setup
 	    --config catkin_ws/src/hip_bringup/config/hip_costmap.yaml \
 	    $${v:+--variant catkin_ws/src/hip_bringup/config/hip_costmap_$$v.yaml} \
 	    --seed 1 --seconds 20 --out docs/images/costmap_in_distribution$${v:+_$$v}.png; done
+
+# The learner (python -m hip_learner <command> --help). Data in data/ (never committed).
+KIND ?= dim
+MODALITY ?= rgbd
+RUN ?= runs/$(KIND)_$(MODALITY)
+collect: setup
+	tools/run.sh python -m hip_learner collect --out data/train --layouts 0 1 2 3 4 5 6 7 --chunks-per-layout 50
+	tools/run.sh python -m hip_learner collect --out data/val --layouts 8 9 --chunks-per-layout 10
+
+train: setup
+	tools/run.sh python -m hip_learner train --train data/train --val data/val --out $(RUN) \
+	  --kind $(KIND) --modality $(MODALITY)
+
+library: setup
+	tools/run.sh python -m hip_learner library --data data/train --out models/trajectory_library.csv
+
+export: setup
+	tools/run.sh python -m hip_learner export --run $(RUN) --out models/$(KIND)_$(MODALITY).pt
+
+# Scoring K=200 trajectories, batched vs one at a time -> bench/results/learner.json
+bench-learner: setup
+	tools/run.sh python bench/bench_learner.py

@@ -5,8 +5,12 @@
 set -eo pipefail
 ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 VENV=${HIP_VENV:-$ROOT/.venv}
+# A sourced file sees this script's arguments, and catkin's setup.bash parses them: hide them.
+args=("$@")
+set --
 # shellcheck disable=SC1091
 source "$ROOT/catkin_ws/devel/setup.bash"
+set -- "${args[@]}"
 if [ "${1:-}" = python ]; then
   shift
   exec "$VENV/bin/python" "$@"

@@ -4,8 +4,8 @@ import numpy as np
 import pytest
 
 from hip_learner.scoring import (
+    PoseHistory,
     ScoringError,
-    check_model_file,
     clamp_log_likelihoods,
     trajectories_from_request,
 )
@@ -55,11 +55,25 @@ def test_clamp_at_eta_and_refuse_nan():
         clamp_log_likelihoods(np.array([1.0, math.nan]), 64.0)
 
 
-def test_model_file_checks(tmp_path):
-    with pytest.raises(ScoringError, match="does not exist"):
-        check_model_file(tmp_path / "missing.pt")
-    with pytest.raises(ScoringError, match="is not a file"):
-        check_model_file(tmp_path)
-    model = tmp_path / "m.pt"
-    model.write_bytes(b"x")
-    assert check_model_file(model) == model
+def test_pose_history_gives_past_positions_in_the_robot_frame():
+    history = PoseHistory(step=0.2)
+    # Driving along +y at 1 m/s, facing +y, odometry at 30 Hz for 3 s.
+    for k in range(91):
+        t = k / 30
+        history.add(t, 5.0, t, math.pi / 2)
+    past = history.past(10)
+    assert past.shape == (10, 2)
+    # 0.2 s apart, behind the robot (negative x in its frame), oldest first.
+    np.testing.assert_allclose(past[:, 0], -0.2 * np.arange(10, 0, -1), atol=1e-5)
+    np.testing.assert_allclose(past[:, 1], 0.0, atol=1e-5)
+
+
+def test_pose_history_pads_and_resets():
+    history = PoseHistory()
+    with pytest.raises(ScoringError, match="no odometry"):
+        history.past(10)
+    history.add(1.0, 2.0, 0.0, 0.0)
+    np.testing.assert_allclose(history.past(10), 0.0)  # standing still since the start
+    history.add(1.2, 2.2, 0.0, 0.0)
+    history.add(0.1, 0.0, 0.0, 0.0)  # time went back: a new episode
+    np.testing.assert_allclose(history.past(3), 0.0)

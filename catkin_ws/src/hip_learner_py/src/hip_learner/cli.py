@@ -38,6 +38,91 @@ def _collect(args: argparse.Namespace) -> None:
     print(json.dumps(collect(config)))
 
 
+def _train(args: argparse.Namespace) -> None:
+    from hip_learner.train import TrainConfig, train
+
+    config = TrainConfig(
+        train=str(args.train),
+        val=str(args.val),
+        out=str(args.out),
+        kind=args.kind,
+        modality=args.modality,
+        epochs=args.epochs,
+        batch_size=args.batch_size,
+        lr=args.lr,
+        sigma=args.sigma,
+        seed=args.seed,
+        threads=args.threads,
+        max_steps=args.max_steps,
+    )
+    print(json.dumps(train(config)))
+
+
+def _library(args: argparse.Namespace) -> None:
+    import numpy as np
+
+    from hip_learner import dataset
+    from hip_learner.library import fit_library, save_library
+
+    futures = np.concatenate(
+        [dataset.load_chunk(f)["future"] for f in dataset.chunk_files(args.data)]
+    )
+    library = fit_library(futures, k=args.k, seed=args.seed)
+    save_library(
+        args.out,
+        library,
+        [
+            f"k-means (scikit-learn, n_init=4, seed {args.seed}) over "
+            f"{len(futures)} training futures of {args.data}"
+        ],
+    )
+    print(f"{args.out}: K={len(library)} from {len(futures)} futures")
+
+
+def _export(args: argparse.Namespace) -> None:
+    import csv
+
+    import torch
+
+    from hip_learner import dataset
+    from hip_learner.data import ActionSpace
+    from hip_learner.export import ETA, save_model
+    from hip_learner.model import ModelConfig
+    from hip_learner.train import TrainConfig, build
+
+    run = Path(args.run)
+    config = TrainConfig(**json.loads((run / "config.json").read_text()))
+    saved = torch.load(run / "checkpoint.pt", weights_only=False)
+    model = build(config)
+    model.load_state_dict(saved["model"])
+    rows = list(csv.DictReader(open(run / "log.csv")))
+    mc = ModelConfig(modality=config.modality)
+    meta = {
+        "kind": config.kind,
+        "modality": config.modality,
+        "H": mc.horizon,
+        "H_past": mc.past,
+        "input": {
+            "rgb": "uint8 / 255",
+            "depth": "m / depth_max, clamped to [0, 1]; non-finite -> 1",
+            "size": [100, 100],
+        },
+        "depth_max": mc.depth_max,
+        "sigma": config.sigma,
+        "eta": ETA,
+        "dataset_size": dataset.count_examples(config.train),
+        "train_data": config.train,
+        "epochs": saved["state"]["epoch"],
+        "steps": saved["state"]["step"],
+        "train_seconds": saved["state"]["seconds"],
+        "val_loss": float(rows[-1]["val_loss"]) if rows else None,
+        "model_config": mc.to_dict(),
+    }
+    if config.kind == "bc":
+        meta["actions"] = ActionSpace.load(CONFIG / "action_space.yaml").actions().tolist()
+    print(save_model(model, args.out, meta))
+
+
 def main(argv: list[str] | None = None) -> None:
     parser = argparse.ArgumentParser(prog="python -m hip_learner", description=__doc__)
     sub = parser.add_subparsers(dest="command", required=True)
@@ -57,6 +142,35 @@ def main(argv: list[str] | None = None) -> None:
     p.add_argument("--examples-per-chunk", type=int, default=500)
     p.add_argument("--workers", type=int, default=2)
     p.set_defaults(run=_collect)
+
+    p = sub.add_parser("train", help="train the imitative model (dim) or BC; resumable")
+    p.add_argument("--train", type=Path, required=True, help="dataset folder of training layouts")
+    p.add_argument("--val", type=Path, required=True, help="dataset folder of validation layouts")
+    p.add_argument("--out", type=Path, required=True, help="run folder (checkpoint, log.csv)")
+    p.add_argument("--kind", choices=["dim", "bc"], default="dim")
+    p.add_argument("--modality", choices=["rgbd", "rgb", "depth"], default="rgbd")
+    p.add_argument("--epochs", type=int, default=4)
+    p.add_argument("--batch-size", type=int, default=32)
+    p.add_argument("--lr", type=float, default=1e-3)
+    p.add_argument(
+        "--sigma", type=float, default=0.01, help="training perturbation of the futures (m)"
+    )
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--threads", type=int, default=2)
+    p.add_argument("--max-steps", type=int, default=None)
+    p.set_defaults(run=_train)
+
+    p = sub.add_parser("library", help="K-means trajectory library from training futures")
+    p.add_argument("--data", type=Path, required=True)
+    p.add_argument("--out", type=Path, required=True)
+    p.add_argument("--k", type=int, default=200)
+    p.add_argument("--seed", type=int, default=0)
+    p.set_defaults(run=_library)
+
+    p = sub.add_parser("export", help="TorchScript file with metadata from a training run")
+    p.add_argument("--run", type=Path, required=True)
+    p.add_argument("--out", type=Path, required=True)
+    p.set_defaults(run=_export)
 
     args = parser.parse_args(argv)
     args.run(args)

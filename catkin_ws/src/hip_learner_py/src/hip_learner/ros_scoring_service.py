@@ -1,55 +1,119 @@
-"""rospy glue of the scoring service: converts hip_msgs/ScoreTrajectories to and from
-the ROS-free checks in :mod:`hip_learner.scoring`.
+"""rospy glue of the scoring service: camera and odometry in, hip_msgs/ScoreTrajectories
+answered with the TorchScript imitative model. The checks and the pose history are
+the ROS-free parts in :mod:`hip_learner.scoring`.
 
 Every failure is an error response naming the problem; the node keeps serving.
 """
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 import rospy
+import torch
+from nav_msgs.msg import Odometry
+from sensor_msgs.msg import Image
 
-from hip_learner.scoring import ScoringError, check_model_file, trajectories_from_request
+from hip_learner.export import ETA, ModelLoadError, load_model, model_id
+from hip_learner.model import ModelConfig, image_tensor
+from hip_learner.scoring import (
+    PoseHistory,
+    ScoringError,
+    clamp_log_likelihoods,
+    image_arrays,
+    trajectories_from_request,
+)
 from hip_msgs.srv import ScoreTrajectories, ScoreTrajectoriesResponse
 
-# Paper Table I: the sigma-induced upper bound of log q.
-DEFAULT_ETA = 64.0
+
+def yaw_of(q) -> float:
+    return math.atan2(2 * (q.w * q.z + q.x * q.y), 1 - 2 * (q.y * q.y + q.z * q.z))
 
 
 class ScoringServiceNode:
     def __init__(self) -> None:
         self.model_path = rospy.get_param("~model_path")
-        self.eta = float(rospy.get_param("~eta", DEFAULT_ETA))
+        self.eta = float(rospy.get_param("~eta", ETA))
+        self.max_age = float(rospy.get_param("~max_observation_age", 1.0))
+        torch.set_num_threads(int(rospy.get_param("~threads", 1)))
         self.model = None
+        self.meta: dict = {}
         self.model_error = ""
+        self.history = PoseHistory()
+        self.rgb = self.depth = None
         self._load_model()
+        rospy.Subscriber("camera/rgb/image_raw", Image, self._on_rgb, queue_size=1)
+        rospy.Subscriber("camera/depth/image_raw", Image, self._on_depth, queue_size=1)
+        rospy.Subscriber("odom", Odometry, self._on_odom, queue_size=10)
         self.service = rospy.Service("~score_trajectories", ScoreTrajectories, self.handle)
         rospy.loginfo("scoring service ready at %s", self.service.resolved_name)
 
     def _load_model(self) -> None:
-        """Tries to load the model; on failure remembers and logs why."""
         try:
-            check_model_file(self.model_path)
-            # Loading the TorchScript DIM arrives with the learner (issue 5).
-            raise ScoringError(f"{self.model_path}: loading TorchScript models is not built yet")
-        except ScoringError as error:
+            self.model, self.meta = load_model(self.model_path, kind="dim")
+            self.config = ModelConfig(
+                modality=self.meta["modality"],
+                horizon=self.meta["H"],
+                past=self.meta["H_past"],
+                depth_max=self.meta.get("depth_max", 30.0),
+            )
+            self.id = model_id(self.model_path, self.meta)
+            rospy.loginfo("scoring with %s", self.id)
+        except ModelLoadError as error:
+            self.model = None
             self.model_error = f"no model loaded: {error}"
             rospy.logerr(self.model_error)
 
-    def _score(self, trajectories: np.ndarray) -> np.ndarray:
+    def _on_rgb(self, msg: Image) -> None:
+        self.rgb = msg
+
+    def _on_depth(self, msg: Image) -> None:
+        self.depth = msg
+
+    def _on_odom(self, msg: Odometry) -> None:
+        p = msg.pose.pose
+        self.history.add(
+            msg.header.stamp.to_sec(), p.position.x, p.position.y, yaw_of(p.orientation)
+        )
+
+    def _score(self, trajectories: np.ndarray) -> tuple[np.ndarray, rospy.Time]:
         if self.model is None:
             self._load_model()  # the file may have appeared since the last request
         if self.model is None:
             raise ScoringError(self.model_error)
-        raise ScoringError("scoring is not built yet")
+        if self.rgb is None or self.depth is None:
+            raise ScoringError("no camera image received yet on camera/rgb and camera/depth")
+        past = self.history.past(self.config.past)
+        now = self.history.latest[0]
+        age = now - self.rgb.header.stamp.to_sec()
+        if age > self.max_age:
+            raise ScoringError(
+                f"stale observation: the camera image is {age:.2f} s older than odometry"
+            )
+        rgb, depth = image_arrays(self.rgb, self.depth)
+        with torch.no_grad():
+            image = image_tensor(
+                torch.from_numpy(rgb.copy())[None],
+                torch.from_numpy(depth.copy())[None],
+                self.config,
+            )
+            scores = self.model.score(
+                image, torch.from_numpy(past)[None], torch.from_numpy(trajectories)
+            )
+        return clamp_log_likelihoods(scores.numpy(), self.eta), self.rgb.header.stamp
 
     def handle(self, request) -> ScoreTrajectoriesResponse:
         response = ScoreTrajectoriesResponse(eta=self.eta)
         try:
+            horizon = self.meta.get("H") if self.model is not None else None
             trajectories = trajectories_from_request(
-                request.positions, request.num_trajectories, request.horizon
+                request.positions, request.num_trajectories, request.horizon, horizon
             )
-            response.log_likelihoods = self._score(trajectories).tolist()
+            scores, stamp = self._score(trajectories)
+            response.log_likelihoods = scores.tolist()
+            response.model_id = self.id
+            response.observation_stamp = stamp
             response.success = True
         except ScoringError as error:
             response.success = False

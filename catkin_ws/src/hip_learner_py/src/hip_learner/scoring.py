@@ -8,7 +8,6 @@ drove on the costmap alone.
 from __future__ import annotations
 
 from collections.abc import Sequence
-from pathlib import Path
 
 import numpy as np
 
@@ -57,11 +56,53 @@ def clamp_log_likelihoods(log_likelihoods: np.ndarray, eta: float) -> np.ndarray
     return np.minimum(values, np.float32(eta))
 
 
-def check_model_file(path: str | Path) -> Path:
-    """Returns the model path if it is a readable file, else raises naming the problem."""
-    path = Path(path)
-    if not path.exists():
-        raise ScoringError(f"model file {path} does not exist")
-    if not path.is_file():
-        raise ScoringError(f"model path {path} is not a file")
-    return path
+class PoseHistory:
+    """The robot's recent odometry poses at 5 Hz, for the model's past positions.
+
+    Poses arrive at any rate; one is kept every `step` seconds. `past(n)` gives
+    the n kept positions before the latest pose in the robot frame of the latest
+    pose, oldest first, padded with the oldest when fewer exist (the robot is
+    taken to have stood there).
+    """
+
+    def __init__(self, step: float = 0.2, keep: int = 50):
+        self.step = step
+        self.keep = keep
+        self.kept: list[tuple[float, float, float, float]] = []  # (t, x, y, yaw)
+        self.latest: tuple[float, float, float, float] | None = None
+
+    def add(self, t: float, x: float, y: float, yaw: float) -> None:
+        if self.latest is not None and t < self.latest[0]:
+            self.kept.clear()  # time went backwards: a reset or a new episode
+        self.latest = (t, x, y, yaw)
+        if not self.kept or t >= self.kept[-1][0] + self.step - 1e-6:
+            self.kept.append(self.latest)
+            del self.kept[: -self.keep]
+
+    def past(self, n: int) -> np.ndarray:
+        if self.latest is None:
+            raise ScoringError("no odometry received yet")
+        t, x, y, yaw = self.latest
+        before = [p for p in self.kept if p[0] < t - 1e-6][-n:]
+        if not before:
+            before = [self.latest]
+        before = [before[0]] * (n - len(before)) + before
+        c, s = np.cos(yaw), np.sin(yaw)
+        d = np.array([[p[1] - x, p[2] - y] for p in before])
+        return np.stack([c * d[:, 0] + s * d[:, 1], -s * d[:, 0] + c * d[:, 1]], 1).astype(
+            np.float32
+        )
+
+
+def image_arrays(rgb_msg, depth_msg, width: int = 100, height: int = 100):
+    """sensor_msgs/Image rgb8 and 32FC1 -> numpy (H, W, 3) uint8 and (H, W) float32."""
+    for msg, encoding in ((rgb_msg, "rgb8"), (depth_msg, "32FC1")):
+        if msg.encoding != encoding:
+            raise ScoringError(f"image encoding is {msg.encoding}, expected {encoding}")
+        if (msg.width, msg.height) != (width, height):
+            raise ScoringError(
+                f"image is {msg.width}x{msg.height}, the model reads {width}x{height}"
+            )
+    rgb = np.frombuffer(rgb_msg.data, dtype=np.uint8).reshape(height, width, 3)
+    depth = np.frombuffer(depth_msg.data, dtype=np.float32).reshape(height, width)
+    return rgb, depth

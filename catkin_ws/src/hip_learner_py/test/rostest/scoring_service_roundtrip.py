@@ -4,12 +4,20 @@
 import math
 import unittest
 
+import numpy as np
 import rospy
 import rostest
+import torch
+from nav_msgs.msg import Odometry
+from sensor_msgs.msg import Image
 
+from hip_learner.export import save_model
+from hip_learner.model import ImitativeModel, ModelConfig
 from hip_msgs.srv import ScoreTrajectories, ScoreTrajectoriesRequest
 
 SERVICE = "/hip_scoring/score_trajectories"
+REAL = "/hip_scoring_real/score_trajectories"
+MODEL = "/tmp/hip_rostest_scoring_dim.pt"
 
 
 def request(k: int, h: int, values=None) -> ScoreTrajectoriesRequest:
@@ -39,6 +47,67 @@ class ScoringServiceRoundTrip(unittest.TestCase):
         self.assertFalse(response.success)
         self.assertIn("NaN", response.message)
         self.assertIn("index 1", response.message)
+
+    def test_real_model_scores_k_trajectories(self):
+        torch.manual_seed(0)
+        save_model(
+            ImitativeModel(ModelConfig()),
+            MODEL,
+            {
+                "kind": "dim",
+                "modality": "rgbd",
+                "H": 10,
+                "H_past": 10,
+                "sigma": 0.01,
+                "eta": 64.0,
+                "depth_max": 30.0,
+            },
+        )
+        rospy.wait_for_service(REAL, timeout=30.0)
+        score = rospy.ServiceProxy(REAL, ScoreTrajectories)
+        # Before any observation: refused, and the reason says what is missing.
+        response = score(request(200, 10))
+        self.assertFalse(response.success)
+        self.assertIn("no camera image", response.message)
+        rgb_pub = rospy.Publisher("/test/rgb", Image, queue_size=1, latch=True)
+        depth_pub = rospy.Publisher("/test/depth", Image, queue_size=1, latch=True)
+        odom_pub = rospy.Publisher("/test/odom", Odometry, queue_size=10, latch=True)
+        stamp = rospy.Time(100.0)
+        rgb = Image(
+            height=100,
+            width=100,
+            encoding="rgb8",
+            step=300,
+            data=np.random.default_rng(0).integers(0, 255, 30000, dtype=np.uint8).tobytes(),
+        )
+        depth = Image(
+            height=100,
+            width=100,
+            encoding="32FC1",
+            step=400,
+            data=np.full(10000, 5.0, dtype=np.float32).tobytes(),
+        )
+        rgb.header.stamp = depth.header.stamp = stamp
+        odom = Odometry()
+        odom.header.stamp = stamp
+        odom.pose.pose.orientation.w = 1.0
+        rgb_pub.publish(rgb)
+        depth_pub.publish(depth)
+        odom_pub.publish(odom)
+        deadline = rospy.Time.now() + rospy.Duration(20.0)
+        while rospy.Time.now() < deadline:
+            response = score(request(200, 10))
+            if response.success:
+                break
+            rospy.sleep(0.2)
+        self.assertTrue(response.success, response.message)
+        self.assertEqual(len(response.log_likelihoods), 200)
+        self.assertTrue(all(math.isfinite(v) and v <= 64.0 for v in response.log_likelihoods))
+        self.assertIn("hip_rostest_scoring_dim.pt@", response.model_id)
+        self.assertEqual(response.observation_stamp, stamp)
+        # A malformed request is refused and the node stays up.
+        self.assertFalse(score(request(5, 10, [math.nan] * 100)).success)
+        self.assertTrue(score(request(3, 10)).success)
 
     def test_missing_model_is_reported_and_node_keeps_serving(self):
         for _ in range(3):
