@@ -120,7 +120,50 @@ def _export(args: argparse.Namespace) -> None:
     }
     if config.kind == "bc":
         meta["actions"] = ActionSpace.load(CONFIG / "action_space.yaml").actions().tolist()
-    print(save_model(model, args.out, meta))
+    path = save_model(model, args.out, meta)
+    card = Path(args.out).with_suffix(".md")
+    card.write_text(model_card(path, meta, rows, config))
+    print(path, card)
+
+
+def model_card(path: Path, meta: dict, rows: list[dict], config) -> str:
+    """The model card beside an exported model: how it was made, from its run's records."""
+    import os
+    import platform
+
+    loss = "NLL (nats, perturbed futures)" if config.kind == "dim" else "cross-entropy (nats)"
+    what = (
+        "Deep Imitative Model q(tau | o)"
+        if meta["kind"] == "dim"
+        else "goal-conditioned behaviour cloning"
+    )
+    last = rows[-1] if rows else {}
+    epochs = meta["steps"] * config.batch_size / max(meta["dataset_size"], 1)
+    machine = f"{os.cpu_count()} CPU cores ({platform.processor() or platform.machine()})"
+    lines = [
+        f"# {path.name}",
+        "",
+        f"- kind: {meta['kind']} ({what}), modality {meta['modality']}",
+        f"- data: {meta['dataset_size']} training examples in `{config.train}`, "
+        f"validation `{config.val}`",
+        f"- training: {meta['steps']} steps of batch {config.batch_size} ({epochs:.2f} epochs), "
+        f"Adam lr {config.lr}, sigma {config.sigma}, seed {config.seed}",
+        f"- final {loss}: train {last.get('train_loss', 'n/a')}, validation {meta['val_loss']}",
+        f"- training time: {meta['train_seconds'] / 3600:.2f} h on {machine}, "
+        f"{config.threads} torch threads",
+        f"- code version: {meta['code_version']}",
+        "",
+        "Reproduce:",
+        "",
+        "```sh",
+        "make collect",
+        f"python -m hip_learner train --train {config.train} --val {config.val} --out <run> "
+        f"--kind {config.kind} --modality {config.modality} --epochs {config.epochs}",
+        f"python -m hip_learner export --run <run> --out models/{path.name}",
+        "```",
+        "",
+    ]
+    return "\n".join(lines)
 
 
 def main(argv: list[str] | None = None) -> None:

@@ -61,6 +61,10 @@ class CollectorConfig:
     chunks_per_layout: int = 10
     examples_per_chunk: int = 500
     max_episode_s: float = 60.0
+    # How often each yaw rate of the action space is drawn (uniform over speeds).
+    # Uniform turning makes a random walk that the trapped heuristic (3 m in 10 s)
+    # ends within seconds; favouring straighter driving keeps more of the data.
+    yaw_weights: tuple[float, ...] = (0.1, 0.2, 0.4, 0.2, 0.1)
     # Seconds of samples removed before each event: the event fires after its own
     # window (stuck: 4 s still, trapped: 10 s), and a future reaches 2 s ahead.
     drop_before_stuck: float = 8.0
@@ -114,6 +118,11 @@ def run_episode(
     removal of the sequence that led into an event, and why the episode ended.
     """
     actions = space.actions()
+    weights = np.tile(np.asarray(config.yaw_weights, dtype=float), len(space.speeds))
+    if len(config.yaw_weights) != len(space.yaw_rates):
+        raise ValueError(f"yaw_weights has {len(config.yaw_weights)} entries for "
+                         f"{len(space.yaw_rates)} yaw rates")
+    weights /= weights.sum()
     episode_seed = int(rng.integers(1 << 62))
     if start is None:
         sim.reset(episode_seed)
@@ -124,7 +133,7 @@ def run_episode(
     end, drop_after = None, None
     while end is None:
         if hold == 0:
-            index = int(rng.integers(len(actions)))
+            index = int(rng.choice(len(actions), p=weights))
             hold = int(rng.integers(space.hold_frames[0], space.hold_frames[1] + 1))
         if frame % FRAMES_PER_STEP == 0:
             odom = sim.odometry()
