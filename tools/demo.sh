@@ -7,7 +7,8 @@ set -euo pipefail
 ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 missing=()
 [ -f "$ROOT/catkin_ws/src/hip_bringup/launch/sim.launch" ] || missing+=("hip_bringup/launch/sim.launch (issue #6)")
-[ -n "$(ls "$ROOT"/models/*.pt 2>/dev/null)" ] || missing+=("a trained model in models/ (issue #5)")
+[ -f "$ROOT/models/dim_rgbd.pt" ] || missing+=("models/dim_rgbd.pt, the trained imitative model (issue #5)")
+[ -f "$ROOT/models/trajectory_library.csv" ] || missing+=("models/trajectory_library.csv (issue #5)")
 if [ ${#missing[@]} -gt 0 ]; then
   echo "[demo] the main job cannot run yet; missing:"
   printf '  - %s\n' "${missing[@]}"
