@@ -13,27 +13,16 @@ exported the same way (the timing does not depend on the weights). One thread.
 from __future__ import annotations
 
 import json
-import statistics
 import tempfile
-import time
 from pathlib import Path
 
 import torch
+from timing import median_ms
 
 from hip_learner.export import load_model, save_model
 from hip_learner.model import ImitativeModel, ModelConfig
 
 ROOT = Path(__file__).resolve().parents[1]
-
-
-def median_ms(fn, repeats: int) -> float:
-    fn()
-    times = []
-    for _ in range(repeats):
-        start = time.perf_counter()
-        fn()
-        times.append(time.perf_counter() - start)
-    return 1e3 * statistics.median(times)
 
 
 def main() -> None:

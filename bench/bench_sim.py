@@ -25,21 +25,12 @@ import time
 from pathlib import Path
 
 import numpy as np
+from timing import median_ms
 
 import husky_sim
 
 ROOT = Path(__file__).resolve().parents[1]
 WORLDS = ROOT / "catkin_ws" / "src" / "hip_bringup" / "worlds"
-
-
-def median_ms(fn, repeats: int) -> float:
-    fn()  # warm up
-    times = []
-    for _ in range(repeats):
-        start = time.perf_counter()
-        fn()
-        times.append(time.perf_counter() - start)
-    return 1e3 * statistics.median(times)
 
 
 class PybulletScene:

@@ -42,8 +42,9 @@ def test_the_drive_into_a_bush_is_dropped(tmp_path):
     # 4 s later; the 8 s before the stuck event are removed.
     forward = tmp_path / "forward.yaml"
     forward.write_text("speeds: [1.0]\nyaw_rates: [0.0]\nhold_frames: [30, 30]\n")
-    config = CollectorConfig(world=TINY, action_space=str(forward), out=str(tmp_path),
-                             yaw_weights=(1.0,))
+    config = CollectorConfig(
+        world=TINY, action_space=str(forward), out=str(tmp_path), yaw_weights=(1.0,)
+    )
     sim = husky_sim.Simulator(TINY)
     samples, keep, end = run_episode(
         sim, np.random.default_rng(0), ActionSpace.load(forward), config, start=(-6.0, 0.0, 0.0)

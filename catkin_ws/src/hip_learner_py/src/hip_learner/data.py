@@ -120,8 +120,10 @@ def run_episode(
     actions = space.actions()
     weights = np.tile(np.asarray(config.yaw_weights, dtype=float), len(space.speeds))
     if len(config.yaw_weights) != len(space.yaw_rates):
-        raise ValueError(f"yaw_weights has {len(config.yaw_weights)} entries for "
-                         f"{len(space.yaw_rates)} yaw rates")
+        raise ValueError(
+            f"yaw_weights has {len(config.yaw_weights)} entries for "
+            f"{len(space.yaw_rates)} yaw rates"
+        )
     weights /= weights.sum()
     episode_seed = int(rng.integers(1 << 62))
     if start is None:

@@ -112,18 +112,9 @@ class ImitativeModel(nn.Module):
 
     def log_prob_given_context(self, future: torch.Tensor, context: torch.Tensor) -> torch.Tensor:
         """Exact log q of (B, H, 2) futures given (B, context); nats, shape (B,)."""
-        hidden = torch.tanh(self.init_hidden(context))
-        previous = torch.zeros_like(future[:, 0])
-        step = torch.zeros_like(future[:, 0])
-        log_prob = torch.zeros(future.shape[0], dtype=future.dtype, device=future.device)
-        for h in range(self.horizon):
-            hidden = self.cell(torch.cat([previous, step], dim=1), hidden)
-            mu, scale = self._step(hidden, context)
-            z = (future[:, h] - previous - mu) / scale
-            log_prob = log_prob - 0.5 * (z * z).sum(1) - math.log(2 * math.pi) - scale.log().sum(1)
-            step = future[:, h] - previous
-            previous = future[:, h]
-        return log_prob
+        z, log_scale = self._invert(future, context)
+        log_normal = -0.5 * (z * z).sum(dim=(1, 2)) - self.horizon * math.log(2 * math.pi)
+        return log_normal - log_scale
 
     def forward(
         self, image: torch.Tensor, past: torch.Tensor, future: torch.Tensor
@@ -155,17 +146,23 @@ class ImitativeModel(nn.Module):
 
     def encode(self, future: torch.Tensor, context: torch.Tensor) -> torch.Tensor:
         """The inverse: trajectories (B, H, 2) -> noise (B, H, 2) given (B, context)."""
+        return self._invert(future, context)[0]
+
+    def _invert(self, future: torch.Tensor, context: torch.Tensor):
+        """Noise (B, H, 2) of the futures and the sum of their log scales (B,)."""
         hidden = torch.tanh(self.init_hidden(context))
         previous = torch.zeros_like(future[:, 0])
         step = torch.zeros_like(previous)
-        out = []
+        zs = []
+        log_scale = torch.zeros(future.shape[0], dtype=future.dtype, device=future.device)
         for h in range(self.horizon):
             hidden = self.cell(torch.cat([previous, step], dim=1), hidden)
             mu, scale = self._step(hidden, context)
-            out.append((future[:, h] - previous - mu) / scale)
+            zs.append((future[:, h] - previous - mu) / scale)
+            log_scale = log_scale + scale.log().sum(1)
             step = future[:, h] - previous
             previous = future[:, h]
-        return torch.stack(out, dim=1)
+        return torch.stack(zs, dim=1), log_scale
 
     @torch.jit.export
     def sample(self, image: torch.Tensor, past: torch.Tensor, n: int) -> torch.Tensor:

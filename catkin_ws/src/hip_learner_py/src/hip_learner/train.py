@@ -81,6 +81,18 @@ def validate(model: nn.Module, config: TrainConfig) -> float:
     return total / count
 
 
+def save_checkpoint(path: Path, model: nn.Module, optimiser, state: dict) -> None:
+    torch.save(
+        {
+            "model": model.state_dict(),
+            "optimiser": optimiser.state_dict(),
+            "state": state,
+            "torch_rng": torch.get_rng_state(),
+        },
+        path,
+    )
+
+
 def train(config: TrainConfig) -> dict:
     from tqdm import tqdm
 
