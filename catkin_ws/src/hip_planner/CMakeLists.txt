@@ -19,6 +19,9 @@ catkin_package(
 # ROS-free core: trajectory library, cost terms, PID tracking, baselines.
 add_library(${PROJECT_NAME}_core
   src/directive_cost.cpp
+  src/hybrid_planner.cpp
+  src/pid_tracker.cpp
+  src/trajectory_library.cpp
 )
 target_include_directories(${PROJECT_NAME}_core PUBLIC include ${EIGEN3_INCLUDE_DIRS})
 target_compile_options(${PROJECT_NAME}_core PRIVATE -Wall -Wextra)
@@ -31,6 +34,8 @@ install(TARGETS ${PROJECT_NAME}_core
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
-  catkin_add_gtest(test_directive_cost test/test_directive_cost.cpp)
-  target_link_libraries(test_directive_cost ${PROJECT_NAME}_core GTest::gtest_main)
+  foreach(name directive_cost trajectory_library hybrid_planner pid_tracker)
+    catkin_add_gtest(test_${name} test/test_${name}.cpp)
+    target_link_libraries(test_${name} ${PROJECT_NAME}_core GTest::gtest_main)
+  endforeach()
 endif()

@@ -1,0 +1,106 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "hip_planner/hybrid_planner.hpp"
+
+using namespace hip_planner;
+
+namespace {
+
+// Three straight 2 m trajectories: ahead, 30 degrees left, 30 degrees right.
+TrajectoryLibrary fan() {
+  std::vector<Trajectory> ts;
+  for (double angle : {0.0, M_PI / 6, -M_PI / 6}) {
+    Trajectory t;
+    for (int h = 1; h <= 10; ++h)
+      t.positions.emplace_back(0.2 * h * std::cos(angle), 0.2 * h * std::sin(angle));
+    ts.push_back(t);
+  }
+  return TrajectoryLibrary(ts);
+}
+
+// A costmap with cost 1 per position where y > 0.3 (something on the left).
+void leftIsCostly(const std::vector<Eigen::Vector2d>& p, std::vector<float>& out) {
+  out.resize(p.size());
+  for (std::size_t i = 0; i < p.size(); ++i) out[i] = p[i].y() > 0.3 ? 1.f : 0.f;
+}
+void nothingThere(const std::vector<Eigen::Vector2d>& p, std::vector<float>& out) {
+  out.assign(p.size(), 0.f);
+}
+
+}  // namespace
+
+TEST(HybridPlanner, CombinesTheTermsWithPhi) {
+  HybridPlannerParams params;
+  params.phi = 0.75;
+  params.directive.width = 10.0;  // every end inside the goal region: no directive cost
+  const HybridPlanner planner(params);
+  const std::vector<double> log_q{-10.0, 20.0, 0.0};  // the learner likes the left one
+  const Plan plan = planner.plan(fan(), {0, 0, 0}, {20, 0}, leftIsCostly, log_q);
+  ASSERT_EQ(plan.costs.size(), 3u);
+  // left: positions h = 4..10 have y = 0.4..1.0 > 0.3: 7 of them
+  EXPECT_DOUBLE_EQ(plan.costs[1].costmap, 7.0);
+  EXPECT_DOUBLE_EQ(plan.costs[1].learned, -20.0);
+  EXPECT_DOUBLE_EQ(plan.costs[1].total, 0.75 * 7.0 + 0.25 * -20.0);  // 0.25
+  EXPECT_DOUBLE_EQ(plan.costs[0].total, 0.25 * 10.0);                // 2.5
+  EXPECT_DOUBLE_EQ(plan.costs[2].total, 0.0);
+  EXPECT_EQ(plan.index, 2u);  // right: nothing against it
+  EXPECT_TRUE(plan.learner_used);
+  // Learner only (phi = 0): the left one, which the learner likes best.
+  params.phi = 0.0;
+  EXPECT_EQ(HybridPlanner(params).plan(fan(), {0, 0, 0}, {20, 0}, leftIsCostly, log_q).index, 1u);
+}
+
+TEST(HybridPlanner, DirectiveCostSteersTowardsTheGoal) {
+  HybridPlannerParams params;  // directive: 2 m wide, delta 64
+  const HybridPlanner planner(params);
+  const Plan plan =
+      planner.plan(fan(), {0, 0, 0}, {0, 20}, nothingThere, std::nullopt);  // goal on the left
+  EXPECT_EQ(plan.index, 1u);
+  EXPECT_DOUBLE_EQ(plan.costs[0].directive, 64.0);
+  EXPECT_DOUBLE_EQ(plan.costs[1].directive, 64.0);  // 30 degrees is still outside +-1 m at 1..5 m
+  // Ahead and right pay delta too: the left one, the only one near the goal direction, wins.
+}
+
+TEST(HybridPlanner, WithoutTheLearnerItPlansOnTheCostmapAlone) {
+  const HybridPlanner planner;
+  const Plan plan = planner.plan(fan(), {0, 0, 0}, {20, 0}, leftIsCostly, std::nullopt);
+  EXPECT_FALSE(plan.learner_used);
+  EXPECT_DOUBLE_EQ(plan.phi, 1.0);
+  EXPECT_TRUE(std::isnan(plan.costs[0].learned));
+  EXPECT_DOUBLE_EQ(plan.costs[1].total, 7.0);  // its end (1.73, 1.0) is just inside the rectangle
+  EXPECT_EQ(plan.index, 0u);  // ahead and right tie at 0: ahead ends nearer the goal
+}
+
+TEST(HybridPlanner, TiesGoToTheEndNearestTheGoalThenTheLowestIndex) {
+  HybridPlannerParams params;
+  params.directive.width = 10.0;
+  const HybridPlanner planner(params);
+  const std::vector<double> same{0.0, 0.0, 0.0};
+  EXPECT_EQ(planner.plan(fan(), {0, 0, 0}, {10, -3}, nothingThere, same).index,
+            2u);  // right is nearer
+  EXPECT_EQ(planner.plan(fan(), {0, 0, 0}, {10, 3}, nothingThere, same).index, 1u);
+  // Mirror-symmetric goal for left and right, ahead nearest: ahead.
+  EXPECT_EQ(planner.plan(fan(), {0, 0, 0}, {10, 0}, nothingThere, same).index, 0u);
+}
+
+TEST(HybridPlanner, PlacesTheLibraryAtTheRobot) {
+  HybridPlannerParams params;
+  params.directive.width = 10.0;
+  const HybridPlanner planner(params);
+  const Plan plan =
+      planner.plan(fan(), {5, 5, M_PI / 2}, {5, 25}, nothingThere, std::vector<double>{1, 0, 0});
+  EXPECT_EQ(plan.index, 0u);
+  EXPECT_NEAR(plan.trajectory.positions.back().x(), 5.0, 1e-12);
+  EXPECT_NEAR(plan.trajectory.positions.back().y(), 7.0, 1e-12);
+}
+
+TEST(HybridPlanner, RejectsBadInput) {
+  HybridPlannerParams params;
+  params.phi = 1.5;
+  EXPECT_THROW(HybridPlanner{params}, std::invalid_argument);
+  const HybridPlanner planner;
+  EXPECT_THROW(planner.plan(fan(), {0, 0, 0}, {1, 0}, nothingThere, std::vector<double>{1.0}),
+               std::invalid_argument);
+}
