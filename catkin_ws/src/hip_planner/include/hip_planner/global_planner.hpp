@@ -1,0 +1,32 @@
+// The Oracle's global planner: A* on a coarse global obstacle grid built from the
+// world's rigid objects (unaware of slopes, as in the paper), 8-connected, with
+// the robot's radius added to the obstacles.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <vector>
+
+namespace hip_planner {
+
+struct OccupancyGrid {
+  Eigen::Vector2d origin = Eigen::Vector2d::Zero();  // corner of cell (0, 0)
+  double resolution = 0.25;                          // m per cell
+  int width = 0, height = 0;
+  std::vector<std::uint8_t> blocked;  // row-major, x fastest; nonzero: obstacle
+
+  bool inside(int i, int j) const { return i >= 0 && j >= 0 && i < width && j < height; }
+  bool isBlocked(int i, int j) const { return !inside(i, j) || blocked[j * width + i] != 0; }
+};
+
+// Grows the obstacles by `radius` metres (a disc), so that a path through free
+// cells keeps the robot's centre that far from every obstacle.
+OccupancyGrid inflateObstacles(const OccupancyGrid& grid, double radius);
+
+// The shortest 8-connected path from start to goal through free cells, as cell
+// centres from start to goal; empty when the goal cannot be reached. A start or
+// goal inside an obstacle is moved to the nearest free cell within 1 m.
+std::vector<Eigen::Vector2d> planPath(const OccupancyGrid& grid, const Eigen::Vector2d& start,
+                                      const Eigen::Vector2d& goal);
+
+}  // namespace hip_planner

@@ -1,0 +1,106 @@
+#include "hip_planner/global_planner.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <queue>
+
+namespace hip_planner {
+
+OccupancyGrid inflateObstacles(const OccupancyGrid& grid, double radius) {
+  OccupancyGrid out = grid;
+  const int r = static_cast<int>(std::ceil(radius / grid.resolution));
+  for (int j = 0; j < grid.height; ++j) {
+    for (int i = 0; i < grid.width; ++i) {
+      if (!grid.blocked[j * grid.width + i]) continue;
+      for (int dj = -r; dj <= r; ++dj) {
+        for (int di = -r; di <= r; ++di) {
+          if (std::hypot(di, dj) * grid.resolution > radius + 1e-9 ||
+              !grid.inside(i + di, j + dj)) {
+            continue;
+          }
+          out.blocked[(j + dj) * grid.width + (i + di)] = 1;
+        }
+      }
+    }
+  }
+  return out;
+}
+
+namespace {
+
+bool nearestFree(const OccupancyGrid& g, int& i, int& j) {
+  if (!g.isBlocked(i, j)) return true;
+  const int r = static_cast<int>(std::ceil(1.0 / g.resolution));
+  double best = std::numeric_limits<double>::infinity();
+  int bi = i, bj = j;
+  for (int dj = -r; dj <= r; ++dj) {
+    for (int di = -r; di <= r; ++di) {
+      if (!g.isBlocked(i + di, j + dj) && std::hypot(di, dj) < best) {
+        best = std::hypot(di, dj);
+        bi = i + di;
+        bj = j + dj;
+      }
+    }
+  }
+  if (!std::isfinite(best)) return false;
+  i = bi;
+  j = bj;
+  return true;
+}
+
+}  // namespace
+
+std::vector<Eigen::Vector2d> planPath(const OccupancyGrid& g, const Eigen::Vector2d& start,
+                                      const Eigen::Vector2d& goal) {
+  auto cell = [&](const Eigen::Vector2d& p, int& i, int& j) {
+    i = static_cast<int>(std::floor((p.x() - g.origin.x()) / g.resolution));
+    j = static_cast<int>(std::floor((p.y() - g.origin.y()) / g.resolution));
+  };
+  int si, sj, gi, gj;
+  cell(start, si, sj);
+  cell(goal, gi, gj);
+  if (!g.inside(si, sj) || !g.inside(gi, gj) || !nearestFree(g, si, sj) ||
+      !nearestFree(g, gi, gj)) {
+    return {};
+  }
+  const int n = g.width * g.height;
+  std::vector<double> cost(n, std::numeric_limits<double>::infinity());
+  std::vector<int> parent(n, -1);
+  using Entry = std::pair<double, int>;  // (f = g + h, index)
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open;
+  const int s = sj * g.width + si, t = gj * g.width + gi;
+  auto heuristic = [&](int i, int j) { return std::hypot(i - gi, j - gj); };
+  cost[s] = 0;
+  open.push({heuristic(si, sj), s});
+  while (!open.empty()) {
+    const auto [f, u] = open.top();
+    open.pop();
+    if (u == t) break;
+    const int ui = u % g.width, uj = u / g.width;
+    if (f > cost[u] + heuristic(ui, uj) + 1e-9) continue;  // a stale entry
+    for (int dj = -1; dj <= 1; ++dj) {
+      for (int di = -1; di <= 1; ++di) {
+        if ((di == 0 && dj == 0) || g.isBlocked(ui + di, uj + dj)) continue;
+        // No corner cutting between two blocked cells.
+        if (di && dj && (g.isBlocked(ui + di, uj) || g.isBlocked(ui, uj + dj))) continue;
+        const int v = (uj + dj) * g.width + (ui + di);
+        const double c = cost[u] + std::hypot(di, dj);
+        if (c < cost[v]) {
+          cost[v] = c;
+          parent[v] = u;
+          open.push({c + heuristic(ui + di, uj + dj), v});
+        }
+      }
+    }
+  }
+  if (!std::isfinite(cost[t])) return {};
+  std::vector<Eigen::Vector2d> path;
+  for (int v = t; v != -1; v = parent[v]) {
+    path.push_back(g.origin + g.resolution * Eigen::Vector2d(v % g.width + 0.5, v / g.width + 0.5));
+  }
+  std::reverse(path.begin(), path.end());
+  return path;
+}
+
+}  // namespace hip_planner
