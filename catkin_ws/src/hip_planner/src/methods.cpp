@@ -1,0 +1,89 @@
+#include "hip_planner/methods.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace hip_planner {
+
+namespace {
+const std::pair<const char*, Method> kNames[] = {
+    {"hip", Method::Hip},           {"costmap", Method::Costmap}, {"learner", Method::Learner},
+    {"straight", Method::Straight}, {"random", Method::Random},   {"bc", Method::Bc},
+    {"oracle", Method::Oracle}};
+}  // namespace
+
+Method parseMethod(const std::string& name) {
+  std::string known;
+  for (const auto& [n, m] : kNames) {
+    if (name == n) return m;
+    known += (known.empty() ? "" : ", ") + std::string(n);
+  }
+  throw std::invalid_argument("method '" + name + "' is not one of " + known);
+}
+
+const char* toString(Method method) {
+  for (const auto& [n, m] : kNames) {
+    if (m == method) return n;
+  }
+  return "?";
+}
+
+double phiOf(Method method, double phi) {
+  switch (method) {
+    case Method::Costmap:
+      return 1.0;
+    case Method::Learner:
+      return 0.0;
+    default:
+      return phi;
+  }
+}
+
+bool scoresLibrary(Method m) {
+  return m == Method::Hip || m == Method::Costmap || m == Method::Learner;
+}
+bool needsLearner(Method m) { return m == Method::Hip || m == Method::Learner; }
+
+Trajectory straightPlan(const Pose2D& robot, const Eigen::Vector2d& goal, double speed, int horizon,
+                        double dt) {
+  const Eigen::Vector2d start(robot.x, robot.y);
+  const Eigen::Vector2d to_goal = goal - start;
+  const double distance = to_goal.norm();
+  const Eigen::Vector2d direction = distance > 1e-9
+                                        ? Eigen::Vector2d(to_goal / distance)
+                                        : Eigen::Vector2d(std::cos(robot.yaw), std::sin(robot.yaw));
+  Trajectory plan;
+  plan.dt = dt;
+  for (int h = 1; h <= horizon; ++h) {
+    plan.positions.push_back(start + std::min(distance, speed * dt * h) * direction);
+  }
+  return plan;
+}
+
+RandomDriver::RandomDriver(std::vector<double> speeds, std::vector<double> yaw_rates,
+                           double hold_min, double hold_max, unsigned long seed)
+    : speeds_(std::move(speeds)),
+      yaw_rates_(std::move(yaw_rates)),
+      hold_min_(hold_min),
+      hold_max_(hold_max),
+      rng_(seed) {
+  if (speeds_.empty() || yaw_rates_.empty()) {
+    throw std::invalid_argument("random driver: empty action space");
+  }
+  if (!(hold_min > 0 && hold_min <= hold_max)) {
+    throw std::invalid_argument("random driver: need 0 < hold_min <= hold_max");
+  }
+}
+
+Command RandomDriver::command(double time) {
+  if (time >= until_) {
+    std::uniform_int_distribution<std::size_t> v(0, speeds_.size() - 1),
+        w(0, yaw_rates_.size() - 1);
+    current_ = {speeds_[v(rng_)], yaw_rates_[w(rng_)]};
+    until_ = time + std::uniform_real_distribution<double>(hold_min_, hold_max_)(rng_);
+  }
+  return current_;
+}
+
+}  // namespace hip_planner
