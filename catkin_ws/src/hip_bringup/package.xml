@@ -10,6 +10,8 @@
   <exec_depend>hip_learner_py</exec_depend>
   <exec_depend>husky_sim</exec_depend>
   <exec_depend>hip_costmap</exec_depend>
+  <exec_depend>hip_planner</exec_depend>
+  <exec_depend>rviz</exec_depend>
   <test_depend>roslaunch</test_depend>
   <test_depend>rostest</test_depend>
 </package>

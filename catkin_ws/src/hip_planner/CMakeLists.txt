@@ -7,12 +7,15 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 
-find_package(catkin REQUIRED)
+set(_ros_deps roscpp geometry_msgs nav_msgs visualization_msgs tf2_ros tf2_geometry_msgs hip_msgs
+  hip_costmap)
+find_package(catkin REQUIRED COMPONENTS ${_ros_deps})
 find_package(Eigen3 REQUIRED)
 
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME}_core
+  CATKIN_DEPENDS ${_ros_deps}
   DEPENDS EIGEN3
 )
 
@@ -27,6 +30,13 @@ add_library(${PROJECT_NAME}_core
 )
 target_include_directories(${PROJECT_NAME}_core PUBLIC include ${EIGEN3_INCLUDE_DIRS})
 target_compile_options(${PROJECT_NAME}_core PRIVATE -Wall -Wextra)
+
+# The ROS node: message conversion, service calls and timing over the core.
+add_executable(hip_planner_node nodes/hip_planner_node.cpp)
+target_include_directories(hip_planner_node PRIVATE ${catkin_INCLUDE_DIRS})
+target_link_libraries(hip_planner_node ${PROJECT_NAME}_core ${catkin_LIBRARIES})
+add_dependencies(hip_planner_node ${catkin_EXPORTED_TARGETS})
+install(TARGETS hip_planner_node RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 install(TARGETS ${PROJECT_NAME}_core
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}

@@ -1,0 +1,26 @@
+# hip_planner/hip_planner_node. Paper eq. 1:
+#   L = C_directive + (1 - phi) (-log q) + phi sum C_costmap
+method: hip              # hip | costmap | learner | straight | random | bc | oracle
+phi: 0.75                # paper's phi*; costmap forces 1, learner 0
+replan_rate: 1.0         # Hz (paper f_L)
+control_rate: 10.0       # Hz of cmd_vel (in lockstep the simulator advances on it)
+# Directive cost: delta when a trajectory ends outside a rectangle along the
+# robot-to-goal axis, centred `offset` ahead (or at the goal when nearer), of
+# `width` across and `length` along (paper: 2 m wide, 3 m ahead; the rest open).
+directive_width: 2.0     # m
+directive_offset: 3.0    # m
+directive_length: 4.0    # m: ends 1..5 m ahead count, so 2 s at 1 m/s can reach it
+directive_delta: 64.0    # cost outside, on eta's scale
+goal_radius: 1.0         # m: within it the goal is reached
+time_limit: 120.0        # s from the goal to a TIMEOUT failure
+learner_timeout: 0.5     # s to wait for the scoring service before planning costmap-only
+scoring_service: /hip_scoring/score_trajectories
+cost_topic: /hip_costmap/cost
+events_topic: /husky_sim/collision_events
+odom_frame: odom
+# PID position tracker (hip_planner/pid_tracker.hpp)
+pid_lookahead: 0.4       # s ahead on the plan
+pid_kp_speed: 1.2
+pid_kp_yaw: 2.5
+pid_kd_yaw: 0.15
+seed: 0                  # the Random baseline's

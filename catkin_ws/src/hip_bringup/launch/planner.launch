@@ -1,0 +1,15 @@
+<launch>
+  <!-- The planner: odometry, cost grid and goals in, cmd_vel out. -->
+  <arg name="method" default="hip"/>
+  <arg name="phi" default="0.75"/>
+  <arg name="library" default="$(optenv HIP_MODELS_DIR /nonexistent)/trajectory_library.csv"/>
+  <arg name="seed" default="0"/>
+  <node pkg="hip_planner" type="hip_planner_node" name="hip_planner" output="screen" required="true">
+    <rosparam command="load" file="$(find hip_bringup)/config/hip_planner.yaml"/>
+    <rosparam command="load" file="$(find hip_bringup)/config/action_space.yaml"/>
+    <param name="method" value="$(arg method)"/>
+    <param name="phi" value="$(arg phi)"/>
+    <param name="library_file" value="$(arg library)"/>
+    <param name="seed" value="$(arg seed)"/>
+  </node>
+</launch>

@@ -1,0 +1,36 @@
+<launch>
+  <!-- The whole stack in simulation: husky_sim, hip_costmap, the scoring service
+       and hip_planner, on simulated time. A goal comes from goal_x/goal_y (odom
+       frame, which starts at the robot) or from rviz's 2D Nav Goal. -->
+  <arg name="world" default="in_distribution"/>
+  <arg name="layout_seed" default="100" doc="evaluation layouts are >= 100"/>
+  <arg name="seed" default="0" doc="episode seed: start pose"/>
+  <arg name="method" default="hip"/>
+  <arg name="phi" default="0.75"/>
+  <arg name="model" default="$(optenv HIP_MODELS_DIR /nonexistent)/dim_rgbd.pt"/>
+  <arg name="costmap_variant" default=""/>
+  <arg name="lockstep" default="true"/>
+  <arg name="rviz" default="false"/>
+  <arg name="headless" default="true" doc="false: rviz unless rviz is set otherwise"/>
+
+  <param name="/use_sim_time" value="true"/>
+  <include file="$(find hip_bringup)/launch/husky_sim.launch">
+    <arg name="world" value="$(arg world)"/>
+    <arg name="layout_seed" value="$(arg layout_seed)"/>
+    <arg name="seed" value="$(arg seed)"/>
+    <arg name="lockstep" value="$(arg lockstep)"/>
+  </include>
+  <include file="$(find hip_bringup)/launch/costmap.launch">
+    <arg name="variant" value="$(arg costmap_variant)"/>
+  </include>
+  <include file="$(find hip_bringup)/launch/learner.launch">
+    <arg name="model" value="$(arg model)"/>
+  </include>
+  <include file="$(find hip_bringup)/launch/planner.launch">
+    <arg name="method" value="$(arg method)"/>
+    <arg name="phi" value="$(arg phi)"/>
+    <arg name="seed" value="$(arg seed)"/>
+  </include>
+  <node if="$(eval rviz or not headless)" pkg="rviz" type="rviz" name="rviz"
+        args="-d $(find hip_bringup)/rviz/hip.rviz"/>
+</launch>
