@@ -4,6 +4,8 @@
   <arg name="phi" default="0.75"/>
   <arg name="library" default="$(optenv HIP_MODELS_DIR /nonexistent)/trajectory_library.csv"/>
   <arg name="seed" default="0"/>
+  <arg name="goal_x" default="" doc="a first goal in the odom frame; none: wait for one"/>
+  <arg name="goal_y" default="0.0"/>
   <node pkg="hip_planner" type="hip_planner_node" name="hip_planner" output="screen" required="true">
     <rosparam command="load" file="$(find hip_bringup)/config/hip_planner.yaml"/>
     <rosparam command="load" file="$(find hip_bringup)/config/action_space.yaml"/>
@@ -11,5 +13,7 @@
     <param name="phi" value="$(arg phi)"/>
     <param name="library_file" value="$(arg library)"/>
     <param name="seed" value="$(arg seed)"/>
+    <param if="$(eval goal_x != '')" name="goal_x" value="$(arg goal_x)"/>
+    <param if="$(eval goal_x != '')" name="goal_y" value="$(arg goal_y)"/>
   </node>
 </launch>

@@ -8,6 +8,9 @@
   <arg name="method" default="hip"/>
   <arg name="phi" default="0.75"/>
   <arg name="model" default="$(optenv HIP_MODELS_DIR /nonexistent)/dim_rgbd.pt"/>
+  <arg name="library" default="$(optenv HIP_MODELS_DIR /nonexistent)/trajectory_library.csv"/>
+  <arg name="goal_x" default="" doc="goal in the odom frame (the start is its origin, x ahead)"/>
+  <arg name="goal_y" default="0.0"/>
   <arg name="costmap_variant" default=""/>
   <arg name="lockstep" default="true"/>
   <arg name="rviz" default="false"/>
@@ -30,6 +33,9 @@
     <arg name="method" value="$(arg method)"/>
     <arg name="phi" value="$(arg phi)"/>
     <arg name="seed" value="$(arg seed)"/>
+    <arg name="library" value="$(arg library)"/>
+    <arg name="goal_x" value="$(arg goal_x)"/>
+    <arg name="goal_y" value="$(arg goal_y)"/>
   </include>
   <node if="$(eval rviz or not headless)" pkg="rviz" type="rviz" name="rviz"
         args="-d $(find hip_bringup)/rviz/hip.rviz"/>

@@ -26,6 +26,7 @@
 #include <tf2_ros/transform_broadcaster.h>
 #include <visualization_msgs/MarkerArray.h>
 
+#include <cmath>
 #include <cstring>
 #include <memory>
 
@@ -198,8 +199,13 @@ class HuskySimNode {
   void stepOnce() {
     const bool stale = !lockstep_ && clock_ - last_cmd_ > cmd_timeout_;
     const husky_sim::FrameResult r = sim_->step(stale ? 0.0 : v_, stale ? 0.0 : w_);
-    clock_ += sim_->frameDt();
-    stamp_ = ros::Time(clock_);
+    // The clock from the frame count, not a running sum: at 30 Hz every third frame
+    // is then exactly a multiple of 0.1 s, so 10 Hz sim-time timers of the stack
+    // fire on it (a sum of 1/30 s drifts below and a lockstep run would deadlock).
+    ++frames_;
+    stamp_.fromNSec(static_cast<std::uint64_t>(std::llround(
+        static_cast<long double>(frames_) * 1e9L / sim_->world().spec().sim.frame_rate_hz)));
+    clock_ = stamp_.toSec();
     publishClock();
     publishState();
     if (r.camera_due) publishCamera();
@@ -443,6 +449,7 @@ class HuskySimNode {
   int lockstep_frames_ = 3, credits_ = 0;
   double real_time_factor_ = 1.0, cmd_timeout_ = 0.5;
   double clock_ = 0.0, last_cmd_ = -1e9;
+  std::uint64_t frames_ = 0;  // frames since the node started (the clock; resets do not rewind it)
   double v_ = 0.0, w_ = 0.0;
   ros::Time stamp_;
   std::string map_frame_, odom_frame_, base_frame_, camera_frame_, lidar_frame_;

@@ -1,0 +1,239 @@
+#!/usr/bin/env python3
+"""The main job: HIP drives the simulated Husky to a goal at least 10 m away.
+
+Starts sim.launch (lockstep, headless) with the shipped models, draws a seeded
+goal inside the geofence, away from obstacles and at least --min-distance from
+the seeded start, prints progress once per replan (distance to goal, replans,
+the chosen plan's cost terms), then the outcome, and writes a top-down PNG of
+the episode: the world, the driven path, the last costmap and the library at
+one replan coloured by total cost.
+
+    python demo.py [--world in_distribution] [--layout 100] [--seed 0] [--method hip] [--out PNG]
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+import os
+import sys
+import threading
+import time
+from pathlib import Path
+
+import numpy as np
+import rospkg
+import rospy
+from nav_msgs.msg import OccupancyGrid, Odometry
+from visualization_msgs.msg import MarkerArray
+
+import husky_sim
+from hip_msgs.msg import EpisodeStatus
+
+
+def pick_goal(world: str, layout: int, seed: int, min_distance: float):
+    """The start the simulator will use for `seed`, and a seeded reachable-looking goal."""
+    sim = husky_sim.Simulator(world, layout)
+    sim.reset(seed)
+    start = sim.state()
+    rng = np.random.default_rng(seed)
+    x0, x1, y0, y1 = sim.world_info()["geofence"]
+    for _ in range(10000):
+        gx, gy = rng.uniform(x0 + 1, x1 - 1), rng.uniform(y0 + 1, y1 - 1)
+        if (
+            math.hypot(gx - start["x"], gy - start["y"]) >= min_distance
+            and sim.rigid_clearance(gx, gy) > 1.5
+        ):
+            return sim, start, (gx, gy)
+    raise SystemExit(f"no goal {min_distance} m from the start in {world}")
+
+
+class Recorder:
+    def __init__(self):
+        self.lock = threading.Lock()
+        self.path, self.status, self.grid, self.library = [], None, None, None
+        rospy.Subscriber("/ground_truth/odom", Odometry, self.on_odom, queue_size=50)
+        rospy.Subscriber("/hip_planner/status", EpisodeStatus, self.on_status, queue_size=10)
+        rospy.Subscriber("/hip_costmap/grid", OccupancyGrid, self.on_grid, queue_size=1)
+        rospy.Subscriber("/hip_planner/library", MarkerArray, self.on_library, queue_size=1)
+
+    def on_odom(self, msg):
+        with self.lock:
+            self.path.append((msg.pose.pose.position.x, msg.pose.pose.position.y))
+
+    def on_status(self, msg):
+        with self.lock:
+            new = self.status is None or (msg.replans, msg.state) != (
+                self.status.replans,
+                self.status.state,
+            )
+            if new:
+                c = msg.chosen
+                terms = (
+                    f"directive {c.directive:5.1f} + learned {c.learned:7.2f} "
+                    f"(x{1 - msg.phi:.2f}) + costmap {c.costmap:6.3f} (x{msg.phi:.2f})"
+                )
+                degraded = "" if msg.learner_available else "  [costmap only]"
+                print(
+                    f"[demo] t={msg.elapsed:5.1f} s  to goal {msg.distance_to_goal:5.1f} m  "
+                    f"replans {msg.replans:3d}  plan #{c.index}: {c.total:7.2f} = {terms}"
+                    f"{degraded}",
+                    flush=True,
+                )
+            self.status = msg
+
+    def on_grid(self, msg):
+        with self.lock:
+            self.grid = msg
+
+    def on_library(self, msg):
+        with self.lock:
+            if self.library is None or len(self.path) % 5 == 0:
+                self.library = msg
+
+
+def draw(out: Path, sim, start, goal, recorder: Recorder, status: EpisodeStatus, map_odom):
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from husky_sim.pictures import draw_world
+
+    fig, ax = plt.subplots(figsize=(8, 8), dpi=120)
+    draw_world(ax, sim.world_info())
+    to_map = lambda x, y: map_odom(x, y)  # noqa: E731
+    if recorder.grid is not None:
+        g = recorder.grid
+        data = np.array(g.data, dtype=float).reshape(g.info.height, g.info.width)
+        rgba = np.zeros(data.shape + (4,))
+        rgba[data >= 99] = (0, 0, 0, 0.85)
+        inflated = (data > 0) & (data < 99)
+        rgba[inflated] = np.stack(
+            [np.zeros(inflated.sum())] * 3 + [0.15 + 0.5 * data[inflated] / 98], 1
+        )
+        ox, oy = to_map(g.info.origin.position.x, g.info.origin.position.y)
+        res = g.info.resolution
+        ax.imshow(
+            rgba,
+            origin="lower",
+            extent=(ox, ox + res * g.info.width, oy, oy + res * g.info.height),
+            interpolation="nearest",
+        )
+    if recorder.library is not None:
+        for m in recorder.library.markers:
+            pts = np.array([to_map(p.x, p.y) for p in m.points])
+            ax.plot(
+                pts[:, 0],
+                pts[:, 1],
+                color=(m.color.r, m.color.g, m.color.b),
+                linewidth=2.5 if m.scale.x > 0.05 else 0.6,
+                alpha=0.9,
+            )
+    path = np.array(recorder.path)
+    if len(path):
+        ax.plot(path[:, 0], path[:, 1], color="red", linewidth=2, label="driven path")
+    ax.plot(
+        start["x"],
+        start["y"],
+        "o",
+        color="white",
+        markeredgecolor="black",
+        markersize=9,
+        label="start",
+    )
+    ax.plot(*goal, "*", color="yellow", markeredgecolor="black", markersize=16, label="goal")
+    margin = 8
+    xs = [start["x"], goal[0]] + (list(path[:, 0]) if len(path) else [])
+    ys = [start["y"], goal[1]] + (list(path[:, 1]) if len(path) else [])
+    ax.set_xlim(min(xs) - margin, max(xs) + margin)
+    ax.set_ylim(min(ys) - margin, max(ys) + margin)
+    outcome = {EpisodeStatus.SUCCEEDED: "goal reached", EpisodeStatus.FAILED: "failed"}.get(
+        status.state, "stopped"
+    )
+    ax.set_title(
+        f"{status.method} (phi {status.phi:.2f}): {outcome} after {status.elapsed:.1f} s, "
+        f"{status.path_length:.1f} m; library coloured by total cost (blue low, red high)",
+        fontsize=8,
+    )
+    fig.tight_layout()
+    out.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(out)
+    plt.close(fig)
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--world", default="in_distribution")
+    parser.add_argument("--layout", type=int, default=100)
+    parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--method", default="hip")
+    parser.add_argument("--min-distance", type=float, default=10.0)
+    parser.add_argument("--timeout", type=float, default=600.0, help="wall seconds")
+    parser.add_argument("--out", type=Path, default=Path("docs/images/demo.png"))
+    args = parser.parse_args()
+
+    import roslaunch
+
+    bringup = Path(rospkg.RosPack().get_path("hip_bringup"))
+    world = str(bringup / "worlds" / f"{args.world}.yaml")
+    sim, start, goal = pick_goal(world, args.layout, args.seed, args.min_distance)
+    # The odom frame starts at the robot's start pose: the goal in it.
+    c, s = math.cos(start["yaw"]), math.sin(start["yaw"])
+    dx, dy = goal[0] - start["x"], goal[1] - start["y"]
+    goal_odom = (c * dx + s * dy, -s * dx + c * dy)
+    map_odom = lambda x, y: (start["x"] + c * x - s * y, start["y"] + s * x + c * y)  # noqa: E731
+    print(
+        f"[demo] {args.world} layout {args.layout}, seed {args.seed}: start ({start['x']:.1f}, "
+        f"{start['y']:.1f}), goal ({goal[0]:.1f}, {goal[1]:.1f}), "
+        f"{math.hypot(dx, dy):.1f} m away; method {args.method}",
+        flush=True,
+    )
+
+    uuid = roslaunch.rlutil.get_or_generate_uuid(None, False)
+    roslaunch.configure_logging(uuid)
+    launch_args = [
+        f"world:={args.world}",
+        f"layout_seed:={args.layout}",
+        f"seed:={args.seed}",
+        f"method:={args.method}",
+        f"goal_x:={goal_odom[0]:.3f}",
+        f"goal_y:={goal_odom[1]:.3f}",
+    ]
+    launch = roslaunch.parent.ROSLaunchParent(
+        uuid, [(str(bringup / "launch" / "sim.launch"), launch_args)], is_core=True
+    )
+    launch.start()
+    try:
+        rospy.init_node("hip_demo", disable_signals=True)
+        recorder = Recorder()
+        started = time.time()
+        while time.time() - started < args.timeout:
+            with recorder.lock:
+                status = recorder.status
+            if status is not None and status.state in (
+                EpisodeStatus.SUCCEEDED,
+                EpisodeStatus.FAILED,
+            ):
+                break
+            time.sleep(0.2)
+        status = recorder.status or EpisodeStatus()
+        draw(args.out, sim, start, goal, recorder, status, map_odom)
+        if status.state == EpisodeStatus.SUCCEEDED:
+            print(
+                f"[demo] goal reached in {status.elapsed:.1f} s (simulated), {status.path_length:.1f} m, "
+                f"{status.replans} replans; picture: {args.out}"
+            )
+            code = 0
+        else:
+            why = status.message or "no outcome before the timeout"
+            print(f"[demo] FAILED ({why}) after {status.elapsed:.1f} s; picture: {args.out}")
+            code = 1
+    finally:
+        launch.shutdown()
+    sys.exit(code)
+
+
+if __name__ == "__main__":
+    os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
+    main()
