@@ -221,7 +221,8 @@ def main() -> None:
         draw(args.out, sim, start, goal, recorder, status, map_odom)
         if status.state == EpisodeStatus.SUCCEEDED:
             print(
-                f"[demo] goal reached in {status.elapsed:.1f} s (simulated), {status.path_length:.1f} m, "
+                f"[demo] goal reached in {status.elapsed:.1f} s (simulated), "
+                f"{status.path_length:.1f} m, "
                 f"{status.replans} replans; picture: {args.out}"
             )
             code = 0
