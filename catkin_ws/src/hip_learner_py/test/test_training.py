@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 import torch
 
-from hip_learner.library import fit_library, load_library, save_library
+from hip_learner.library import fit_library, forward_futures, load_library, save_library
 from hip_learner.train import TrainConfig, train
 
 
@@ -70,3 +70,12 @@ def test_library_is_kmeans_of_futures_and_round_trips(tmp_path):
     assert path.read_text().startswith("# hip-trajectory-library-v1\n# K=3 H=10")
     with pytest.raises(ValueError, match="fewer than K"):
         fit_library(futures[:2], k=3)
+
+
+def test_library_leaves_out_futures_that_end_behind():
+    futures = np.zeros((3, 10, 2), np.float32)
+    futures[0, -1] = (2.0, 0.0)
+    futures[1, -1] = (-1.0, 0.5)  # a U-turn or a bounce
+    futures[2, -1] = (0.5, 1.5)
+    kept = forward_futures(futures)
+    assert len(kept) == 2 and (kept[:, -1, 0] > 0).all()

@@ -62,21 +62,19 @@ def _library(args: argparse.Namespace) -> None:
     import numpy as np
 
     from hip_learner import dataset
-    from hip_learner.library import fit_library, save_library
+    from hip_learner.library import fit_library, forward_futures, save_library
 
     futures = np.concatenate(
         [dataset.load_chunk(f)["future"] for f in dataset.chunk_files(args.data)]
     )
-    library = fit_library(futures, k=args.k, seed=args.seed)
-    save_library(
-        args.out,
-        library,
-        [
-            f"k-means (scikit-learn, n_init=4, seed {args.seed}) over "
-            f"{len(futures)} training futures of {args.data}"
-        ],
+    forward = forward_futures(futures)
+    library = fit_library(forward, k=args.k, seed=args.seed)
+    provenance = (
+        f"k-means (scikit-learn, n_init=4, seed {args.seed}) over the {len(forward)} "
+        f"of {len(futures)} training futures of {args.data} that end ahead (x >= 0.1 m)"
     )
-    print(f"{args.out}: K={len(library)} from {len(futures)} futures")
+    save_library(args.out, library, [provenance])
+    print(f"{args.out}: K={len(library)} from {len(forward)} of {len(futures)} futures")
 
 
 def _export(args: argparse.Namespace) -> None:

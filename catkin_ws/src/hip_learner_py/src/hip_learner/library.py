@@ -21,6 +21,17 @@ import numpy as np
 HEADER = "hip-trajectory-library-v1"
 
 
+def forward_futures(futures: np.ndarray, min_end_x: float = 0.1) -> np.ndarray:
+    """The futures that end ahead of the robot: the ones a forward-driving tracker can follow.
+
+    Random driving also records rare U-turns and bounces off obstacles that end behind
+    the start; a library trajectory like that would win whenever the goal is behind and
+    then make the robot spin in place under the PID (seen in the demo), so they are left
+    out of the library (not of the learner's data).
+    """
+    return futures[futures[:, -1, 0] >= min_end_x]
+
+
 def fit_library(futures: np.ndarray, k: int = 200, seed: int = 0) -> np.ndarray:
     """K-means over (N, H, 2) futures -> (K, H, 2) centroids, ordered by their end's angle."""
     from sklearn.cluster import KMeans
