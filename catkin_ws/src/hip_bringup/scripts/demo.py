@@ -112,14 +112,19 @@ def draw(out: Path, sim, start, goal, recorder: Recorder, status: EpisodeStatus,
         rgba[inflated] = np.stack(
             [np.zeros(inflated.sum())] * 3 + [0.15 + 0.5 * data[inflated] / 98], 1
         )
-        ox, oy = to_map(g.info.origin.position.x, g.info.origin.position.y)
+        # The grid is axis-aligned in odom, the start pose's frame: rotate it into the map.
+        from matplotlib.transforms import Affine2D
+
+        ox, oy = g.info.origin.position.x, g.info.origin.position.y
         res = g.info.resolution
-        ax.imshow(
+        image = ax.imshow(
             rgba,
             origin="lower",
             extent=(ox, ox + res * g.info.width, oy, oy + res * g.info.height),
             interpolation="nearest",
         )
+        to_map_frame = Affine2D().rotate(start["yaw"]).translate(start["x"], start["y"])
+        image.set_transform(to_map_frame + ax.transData)
     if recorder.library is not None:
         for m in recorder.library.markers:
             pts = np.array([to_map(p.x, p.y) for p in m.points])
