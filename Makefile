@@ -21,7 +21,7 @@ install: setup
 	tools/build.sh install
 
 demo: setup
-	tools/demo.sh
+	tools/demo.sh $(ARGS)
 
 clean:
 	rm -rf catkin_ws/build catkin_ws/devel catkin_ws/install catkin_ws/*.log
