@@ -11,9 +11,11 @@ directive_width: 2.0     # m
 directive_offset: 3.0    # m
 directive_length: 4.0    # m: ends 1..5 m ahead count, so 2 s at 1 m/s can reach it
 directive_delta: 64.0    # cost outside, on eta's scale
+directive_near_goal_length: 2.0  # m: nearer than the offset, ends must lie within 1 m of the goal
 goal_radius: 1.0         # m: within it the goal is reached
 time_limit: 120.0        # s from the goal to a TIMEOUT failure
 learner_timeout: 0.5     # s to wait for the scoring service before planning costmap-only
+learner_wait: 60.0       # s (wall) to wait for the scoring service at start (HIP, Learner)
 scoring_service: /hip_scoring/score_trajectories
 cost_topic: /hip_costmap/cost
 events_topic: /husky_sim/collision_events

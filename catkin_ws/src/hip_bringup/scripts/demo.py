@@ -241,5 +241,9 @@ def main() -> None:
 
 
 if __name__ == "__main__":
+    import signal
+
     os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
+    # A SIGTERM (e.g. from `timeout`) still shuts the launched nodes down.
+    signal.signal(signal.SIGTERM, lambda *_: sys.exit(1))
     main()

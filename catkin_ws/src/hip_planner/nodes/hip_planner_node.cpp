@@ -17,6 +17,7 @@
 #include <hip_msgs/ScoreTrajectories.h>
 #include <nav_msgs/Odometry.h>
 #include <nav_msgs/Path.h>
+#include <ros/master.h>
 #include <ros/ros.h>
 #include <tf2_geometry_msgs/tf2_geometry_msgs.h>
 #include <tf2_ros/buffer.h>
@@ -64,6 +65,8 @@ class HipPlannerNode {
     hp.directive.offset = pnh.param("directive_offset", hp.directive.offset);
     hp.directive.length = pnh.param("directive_length", hp.directive.length);
     hp.directive.delta = pnh.param("directive_delta", hp.directive.delta);
+    hp.directive.near_goal_length =
+        pnh.param("directive_near_goal_length", hp.directive.near_goal_length);
     hp.phi = phiOf(method_, hp.phi);
     planner_ = std::make_unique<HybridPlanner>(hp);
     PidParams pid;
@@ -100,6 +103,26 @@ class HipPlannerNode {
     events_sub_ =
         nh.subscribe(pnh.param<std::string>("events_topic", "/husky_sim/collision_events"), 10,
                      &HipPlannerNode::onEvent, this);
+    if (needsLearner(method_)) {
+      // The learner (torch) starts slower than the rest: hold the first cmd_vel (in
+      // lockstep that holds simulated time) until its service is registered, for at
+      // most learner_wait wall seconds. Asked of the master alone, so nothing blocks.
+      waiting_for_learner_ = true;
+      const double wait = pnh.param("learner_wait", 60.0);
+      const ros::WallTime until = ros::WallTime::now() + ros::WallDuration(wait);
+      ROS_INFO("hip_planner: waiting up to %.0f s for %s", wait, scoring_.getService().c_str());
+      wait_timer_ =
+          nh.createWallTimer(ros::WallDuration(0.2), [this, until](const ros::WallTimerEvent&) {
+            const bool up = serviceRegistered(scoring_.getService());
+            if (!up && ros::WallTime::now() < until) return;
+            if (!up)
+              ROS_WARN("hip_planner: %s is not up: starting on the costmap alone",
+                       scoring_.getService().c_str());
+            waiting_for_learner_ = false;
+            wait_timer_.stop();
+            cmd_pub_.publish(geometry_msgs::Twist());  // lets a lockstep simulator move again
+          });
+    }
     control_timer_ = nh.createTimer(ros::Duration(1.0 / pnh.param("control_rate", 10.0)),
                                     &HipPlannerNode::control, this);
     if (pnh.hasParam("goal_x")) {
@@ -245,8 +268,16 @@ class HipPlannerNode {
     publishStatus();
   }
 
+  static bool serviceRegistered(const std::string& name) {
+    XmlRpc::XmlRpcValue request, response, payload;
+    request[0] = ros::this_node::getName();
+    request[1] = name;
+    return ros::master::execute("lookupService", request, response, payload, false);
+  }
+
   void control(const ros::TimerEvent& event) {
-    geometry_msgs::Twist cmd;  // zero unless driving
+    if (waiting_for_learner_) return;  // see the constructor
+    geometry_msgs::Twist cmd;          // zero unless driving
     const ros::Time now = ros::Time::now();
     if (active_ && have_pose_) {
       const double distance = (goal_ - Eigen::Vector2d(pose_.x, pose_.y)).norm();
@@ -366,6 +397,8 @@ class HipPlannerNode {
   ros::Publisher cmd_pub_, path_pub_, library_pub_, status_pub_;
   ros::Subscriber odom_sub_, cost_sub_, goal_sub_, events_sub_;
   ros::Timer control_timer_;
+  ros::WallTimer wait_timer_;
+  bool waiting_for_learner_ = false;
   std::string odom_frame_, message_, learner_message_;
   double goal_radius_ = 1.0, time_limit_ = 120.0, replan_period_ = 1.0, learner_timeout_ = 0.5;
   Pose2D pose_, last_;

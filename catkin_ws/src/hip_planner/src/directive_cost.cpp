@@ -17,6 +17,7 @@ void DirectiveCostParams::validate() const {
   positive(width, "width");
   positive(offset, "offset");
   positive(length, "length");
+  positive(near_goal_length, "near_goal_length");
   if (!(delta >= 0.0) || !std::isfinite(delta)) {
     throw std::invalid_argument("directive cost: delta must be >= 0, got " + std::to_string(delta));
   }
@@ -32,13 +33,15 @@ void DirectiveCost::setGoal(const Eigen::Vector2d& robot, const Eigen::Vector2d&
   // At the goal itself any direction will do: keep the previous axis.
   if (distance > 1e-9) axis_ = to_goal / distance;
   centre_ = robot + std::min(params_.offset, distance) * axis_;
+  length_ = distance < params_.offset ? std::min(params_.length, params_.near_goal_length)
+                                      : params_.length;
 }
 
 bool DirectiveCost::inRegion(const Eigen::Vector2d& end) const {
   const Eigen::Vector2d d = end - centre_;
   const double along = d.dot(axis_);
   const double across = axis_.x() * d.y() - axis_.y() * d.x();
-  return std::abs(along) <= 0.5 * params_.length && std::abs(across) <= 0.5 * params_.width;
+  return std::abs(along) <= 0.5 * length_ && std::abs(across) <= 0.5 * params_.width;
 }
 
 }  // namespace hip_planner

@@ -84,7 +84,7 @@ def _export(args: argparse.Namespace) -> None:
 
     from hip_learner import dataset
     from hip_learner.data import ActionSpace
-    from hip_learner.export import ETA, save_model
+    from hip_learner.export import ETA, code_version, save_model
     from hip_learner.model import ModelConfig
     from hip_learner.train import TrainConfig, build
 
@@ -115,6 +115,7 @@ def _export(args: argparse.Namespace) -> None:
         "train_seconds": saved["state"]["seconds"],
         "val_loss": float(rows[-1]["val_loss"]) if rows else None,
         "model_config": mc.to_dict(),
+        "code_version": code_version(),
     }
     if config.kind == "bc":
         meta["actions"] = ActionSpace.load(CONFIG / "action_space.yaml").actions().tolist()
@@ -182,7 +183,7 @@ def main(argv: list[str] | None = None) -> None:
     p.add_argument("--chunks-per-layout", type=int, default=50)
     p.add_argument("--examples-per-chunk", type=int, default=500)
     p.add_argument("--workers", type=int, default=2)
-    p.set_defaults(run=_collect)
+    p.set_defaults(handler=_collect)
 
     p = sub.add_parser("train", help="train the imitative model (dim) or BC; resumable")
     p.add_argument("--train", type=Path, required=True, help="dataset folder of training layouts")
@@ -199,19 +200,19 @@ def main(argv: list[str] | None = None) -> None:
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--threads", type=int, default=2)
     p.add_argument("--max-steps", type=int, default=None)
-    p.set_defaults(run=_train)
+    p.set_defaults(handler=_train)
 
     p = sub.add_parser("library", help="K-means trajectory library from training futures")
     p.add_argument("--data", type=Path, required=True)
     p.add_argument("--out", type=Path, required=True)
     p.add_argument("--k", type=int, default=200)
     p.add_argument("--seed", type=int, default=0)
-    p.set_defaults(run=_library)
+    p.set_defaults(handler=_library)
 
     p = sub.add_parser("export", help="TorchScript file with metadata from a training run")
     p.add_argument("--run", type=Path, required=True)
     p.add_argument("--out", type=Path, required=True)
-    p.set_defaults(run=_export)
+    p.set_defaults(handler=_export)
 
     args = parser.parse_args(argv)
-    args.run(args)
+    args.handler(args)

@@ -14,15 +14,18 @@ struct DirectiveCostParams {
   // 2 s trajectory at the Husky's 1 m/s can end inside it.
   double length = 4.0;
   double delta = 64.0;  // cost outside the region; the paper leaves it open (eta's scale)
+  // m, the region's length once the goal is nearer than `offset`: the region then
+  // centres on the goal and shrinks to this, so plans that stop short pay delta.
+  double near_goal_length = 2.0;
 
   // Throws std::invalid_argument naming the field when a value is impossible.
   void validate() const;
 };
 
 // The goal rectangle for a robot at `robot` heading for `goal` (both in the
-// same world frame). Near the goal the centre moves to the goal itself
-// (centre distance min(offset, |goal - robot|)) so the region never lies
-// beyond it.
+// same world frame). Near the goal (nearer than `offset`) the centre moves to the
+// goal itself and the length shrinks to near_goal_length, so the region never
+// lies beyond the goal and a robot that dawdles short of it pays delta.
 class DirectiveCost {
  public:
   explicit DirectiveCost(const DirectiveCostParams& params = {});
@@ -42,6 +45,7 @@ class DirectiveCost {
   DirectiveCostParams params_;
   Eigen::Vector2d centre_ = Eigen::Vector2d::Zero();
   Eigen::Vector2d axis_ = Eigen::Vector2d::UnitX();  // unit vector robot -> goal
+  double length_ = 4.0;                              // along the axis, now
 };
 
 }  // namespace hip_planner
