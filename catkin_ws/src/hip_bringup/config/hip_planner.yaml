@@ -9,7 +9,7 @@ control_rate: 10.0       # Hz of cmd_vel (in lockstep the simulator advances on 
 # `width` across and `length` along (paper: 2 m wide, 3 m ahead; the rest open).
 directive_width: 2.0     # m
 directive_offset: 3.0    # m
-directive_length: 4.0    # m: ends 1..5 m ahead count, so 2 s at 1 m/s can reach it
+directive_length: 3.0    # m: ends 1.5..4.5 m ahead count: 2 s at >= 0.75 m/s (see directive_cost.hpp)
 directive_delta: 64.0    # cost outside, on eta's scale
 directive_near_goal_length: 2.0  # m: nearer than the offset, ends must lie within 1 m of the goal
 goal_radius: 1.0         # m: within it the goal is reached

@@ -10,7 +10,9 @@ using hip_planner::DirectiveCost;
 using hip_planner::DirectiveCostParams;
 
 TEST(DirectiveCost, RectangleAlongTheGoalAxis) {
-  DirectiveCost cost;  // width 2, offset 3, length 4 -> 1..5 m ahead, +-1 m across
+  DirectiveCostParams params;
+  params.length = 4.0;  // width 2, offset 3, length 4 -> 1..5 m ahead, +-1 m across
+  DirectiveCost cost(params);
   cost.setGoal(Vector2d(0, 0), Vector2d(20, 0));
   EXPECT_EQ(cost(Vector2d(2.0, 0.0)), 0.0);
   EXPECT_EQ(cost(Vector2d(1.0, 0.99)), 0.0);
@@ -23,6 +25,7 @@ TEST(DirectiveCost, RectangleAlongTheGoalAxis) {
 
 TEST(DirectiveCost, RotatesAndTranslatesWithRobotAndGoal) {
   DirectiveCostParams params;
+  params.length = 4.0;
   params.delta = 10.0;
   DirectiveCost cost(params);
   const Vector2d robot(5, 5);
@@ -46,8 +49,9 @@ TEST(DirectiveCost, NearTheGoalTheRegionCentresOnItAndShrinks) {
   EXPECT_TRUE(cost.inRegion(Vector2d(2.5, 0.5)));  // at the goal
   EXPECT_FALSE(cost.inRegion(Vector2d(1.2, 0)));   // dawdling 1.3 m short
   EXPECT_FALSE(cost.inRegion(Vector2d(-0.6, 0)));  // behind the robot
-  cost.setGoal(Vector2d(0, 0), Vector2d(10, 0));   // far again: the full 1..5 m
-  EXPECT_TRUE(cost.inRegion(Vector2d(1.2, 0)));
+  cost.setGoal(Vector2d(0, 0), Vector2d(10, 0));   // far again: the full 1.5..4.5 m
+  EXPECT_TRUE(cost.inRegion(Vector2d(1.6, 0)));
+  EXPECT_FALSE(cost.inRegion(Vector2d(1.2, 0)));  // too slow a plan
 }
 
 TEST(DirectiveCost, ImpossibleParametersAreRejectedByName) {

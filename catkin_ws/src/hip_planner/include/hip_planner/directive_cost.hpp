@@ -10,9 +10,11 @@ namespace hip_planner {
 struct DirectiveCostParams {
   double width = 2.0;   // m, across the robot-to-goal axis (paper: 2 m)
   double offset = 3.0;  // m, from the robot to the rectangle's centre along the axis (paper: 3 m)
-  // m, along the axis; the paper leaves it open. 4 m spans 1..5 m ahead, so a
-  // 2 s trajectory at the Husky's 1 m/s can end inside it.
-  double length = 4.0;
+  // m, along the axis; the paper leaves it open. 3 m spans 1.5..4.5 m ahead: a
+  // 2 s trajectory must average 0.75 m/s to end inside. With 4 m (1..5 m) the
+  // imitative model's preference for slow futures crept below the trapped
+  // heuristic's 0.3 m/s (seen in the demo).
+  double length = 3.0;
   double delta = 64.0;  // cost outside the region; the paper leaves it open (eta's scale)
   // m, the region's length once the goal is nearer than `offset`: the region then
   // centres on the goal and shrinks to this, so plans that stop short pay delta.
