@@ -5,6 +5,7 @@ find_package(catkin REQUIRED)
 catkin_package()
 
 install(DIRECTORY launch config worlds rviz DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+catkin_install_python(PROGRAMS scripts/demo.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
   find_package(roslaunch REQUIRED)
