@@ -1,0 +1,75 @@
+#!/usr/bin/env python3
+"""rostest: the full stack accepts a goal, replans at 1 Hz, survives losing the learner."""
+
+import time
+import unittest
+
+import rosnode
+import rospy
+import rostest
+from geometry_msgs.msg import PoseStamped
+from nav_msgs.msg import Path
+from std_srvs.srv import SetBool
+
+from hip_msgs.msg import EpisodeStatus
+
+
+class HipStackCheck(unittest.TestCase):
+    def test_goal_learner_loss_and_arrival(self):
+        rospy.init_node("hip_stack_check")
+        statuses = []
+        rospy.Subscriber("/hip_planner/status", EpisodeStatus, statuses.append)
+        plans = []
+        rospy.Subscriber("/hip_planner/plan", Path, lambda m: plans.append(m.header.stamp.to_sec()))
+        goal_pub = rospy.Publisher("/move_base_simple/goal", PoseStamped, queue_size=1, latch=True)
+
+        def wait_for(predicate, what, wall=120.0):
+            deadline = time.time() + wall
+            while time.time() < deadline and not rospy.is_shutdown():
+                if statuses and predicate(statuses[-1]):
+                    return statuses[-1]
+                time.sleep(0.1)
+            self.fail(
+                f"timed out waiting for {what}; last status: {statuses[-1] if statuses else None}"
+            )
+
+        # rviz's 2D Nav Goal: a PoseStamped in the map frame. 11 m ahead of the start.
+        rospy.sleep(1.0)
+        goal = PoseStamped()
+        goal.header.frame_id = "map"
+        goal.header.stamp = rospy.Time(0)
+        goal.pose.position.x, goal.pose.position.y = 3.0, -8.0
+        goal.pose.orientation.w = 1.0
+        goal_pub.publish(goal)
+        active = wait_for(
+            lambda s: s.state == EpisodeStatus.ACTIVE and s.replans >= 3 and s.learner_available,
+            "three hybrid replans",
+        )
+        self.assertEqual(active.method, "hip")
+        self.assertAlmostEqual(active.phi, 0.75, places=5)
+        self.assertLess(abs(active.goal.x - 11.0), 0.1)  # in odom, which starts at the start
+        # Replans at 1 Hz of simulated time.
+        self.assertGreaterEqual(len(plans), 3)
+        gaps = [b - a for a, b in zip(plans, plans[1:])]
+        self.assertTrue(all(abs(g - 1.0) < 0.15 for g in gaps), gaps)
+
+        # Kill the learner with the simulator paused, so that the robot is still on its way.
+        pause = rospy.ServiceProxy("/husky_sim/pause", SetBool)
+        pause(True)
+        rosnode.kill_nodes(["/hip_scoring"])
+        while "/hip_scoring" in rosnode.get_node_names():
+            time.sleep(0.1)  # wall time: simulated time stands still while paused
+        pause(False)
+        degraded = wait_for(
+            lambda s: s.state == EpisodeStatus.ACTIVE and not s.learner_available,
+            "the costmap-only fallback",
+        )
+        self.assertIn("scoring service", degraded.message)
+        self.assertAlmostEqual(degraded.phi, 1.0, places=5)
+        done = wait_for(lambda s: s.state != EpisodeStatus.ACTIVE, "the end of the episode", 240.0)
+        self.assertEqual(done.state, EpisodeStatus.SUCCEEDED, done.message)
+        self.assertLess(done.distance_to_goal, 1.0)
+
+
+if __name__ == "__main__":
+    rostest.rosrun("hip_bringup", "hip_stack_check", HipStackCheck)
