@@ -45,18 +45,24 @@ Eigen::Vector2d PidTracker::target(double time) const {
 
 Command PidTracker::update(double time, const Pose2D& robot, double dt) {
   if (!has_plan_ || !(dt > 0)) return last_;
-  const Eigen::Vector2d d = target(time + params_.lookahead) - Eigen::Vector2d(robot.x, robot.y);
+  const Eigen::Vector2d here(robot.x, robot.y);
   const double c = std::cos(robot.yaw), s = std::sin(robot.yaw);
+  // Steering: towards where the plan will be `lookahead` from now.
+  const Eigen::Vector2d d = target(time + params_.lookahead) - here;
   const double along = c * d.x() + s * d.y(), across = -s * d.x() + c * d.y();
-  // Heading error towards the target; none when it is (almost) reached.
   const double yaw_error = d.norm() > 0.05 ? std::atan2(across, along) : 0.0;
-  const double speed_error = along;
-
+  // Speed: the plan's own speed now (feed-forward) plus P(ID) on how far the robot
+  // is behind where the plan is now. Without the feed-forward a fresh plan at each
+  // 1 Hz replan starts with a small error and the robot settled at half the plan's
+  // speed (seen in the demo).
+  const Eigen::Vector2d now_error = target(time) - here;
+  const double speed_error = c * now_error.x() + s * now_error.y();
+  const double feed_forward = (target(time + 0.05) - target(time - 0.05)).norm() / 0.1;
   integral_speed_ = std::clamp(integral_speed_ + speed_error * dt, -params_.integral_limit,
                                params_.integral_limit);
   integral_yaw_ =
       std::clamp(integral_yaw_ + yaw_error * dt, -params_.integral_limit, params_.integral_limit);
-  double v = params_.kp_speed * speed_error + params_.ki_speed * integral_speed_ +
+  double v = feed_forward + params_.kp_speed * speed_error + params_.ki_speed * integral_speed_ +
              params_.kd_speed * (speed_error - previous_speed_error_) / dt;
   double w = params_.kp_yaw * yaw_error + params_.ki_yaw * integral_yaw_ +
              params_.kd_yaw * (yaw_error - previous_yaw_error_) / dt;
