@@ -50,7 +50,7 @@ class HipStackCheck(unittest.TestCase):
         self.assertLess(abs(active.goal.x - 11.0), 0.1)  # in odom, which starts at the start
         # Replans at 1 Hz of simulated time.
         self.assertGreaterEqual(len(plans), 3)
-        gaps = [b - a for a, b in zip(plans, plans[1:])]
+        gaps = [b - a for a, b in zip(plans, plans[1:], strict=False)]
         self.assertTrue(all(abs(g - 1.0) < 0.15 for g in gaps), gaps)
 
         # Kill the learner with the simulator paused, so that the robot is still on its way.
