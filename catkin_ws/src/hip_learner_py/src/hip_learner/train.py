@@ -162,15 +162,7 @@ def train(config: TrainConfig) -> dict:
                     f.flush()
                     bar.set_postfix(train=f"{np.mean(running):.2f}", val=f"{val:.2f}")
                     running = []
-                    torch.save(
-                        {
-                            "model": model.state_dict(),
-                            "optimiser": optimiser.state_dict(),
-                            "state": state,
-                            "torch_rng": torch.get_rng_state(),
-                        },
-                        checkpoint,
-                    )
+                    save_checkpoint(checkpoint, model, optimiser, state)
                 if config.max_steps is not None and state["step"] >= config.max_steps:
                     done = True
                     break
@@ -179,15 +171,7 @@ def train(config: TrainConfig) -> dict:
     bar.close()
     val = validate(model, config)
     state["seconds"] = time.time() - start
-    torch.save(
-        {
-            "model": model.state_dict(),
-            "optimiser": optimiser.state_dict(),
-            "state": state,
-            "torch_rng": torch.get_rng_state(),
-        },
-        checkpoint,
-    )
+    save_checkpoint(checkpoint, model, optimiser, state)
     return {
         "steps": state["step"],
         "epochs": state["epoch"],
