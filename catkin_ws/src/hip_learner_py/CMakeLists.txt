@@ -20,6 +20,7 @@ catkin_package(CATKIN_DEPENDS rospy hip_msgs std_msgs)
 
 catkin_install_python(PROGRAMS
   nodes/scoring_service_node
+  nodes/control_service_node
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
 )
 

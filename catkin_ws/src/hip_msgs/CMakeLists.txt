@@ -13,6 +13,7 @@ add_message_files(
 add_service_files(
   FILES
   ResetEpisode.srv
+  PredictControl.srv
   ScoreTrajectories.srv
 )
 generate_messages(DEPENDENCIES std_msgs geometry_msgs nav_msgs)

@@ -12,11 +12,20 @@ directive_offset: 3.0    # m
 directive_length: 3.0    # m: ends 1.5..4.5 m ahead count: 2 s at >= 0.75 m/s (see directive_cost.hpp)
 directive_delta: 64.0    # cost outside, on eta's scale
 directive_near_goal_length: 2.0  # m: nearer than the offset, ends must lie within 1 m of the goal
+directive_distance_weight: 16.0  # per m outside the region, on top of delta (ours: orders the
+                                 # trajectories that all miss it; 0 gives the paper's flat delta)
 goal_radius: 1.0         # m: within it the goal is reached
 time_limit: 120.0        # s from the goal to a TIMEOUT failure
 learner_timeout: 0.5     # s to wait for the scoring service before planning costmap-only
-learner_wait: 60.0       # s (wall) to wait for the scoring service at start (HIP, Learner)
+learner_wait: 60.0       # s (wall) to wait for the learner's service at start (HIP, Learner, BC)
 scoring_service: /hip_scoring/score_trajectories
+bc_service: /hip_control/predict_control   # BC: hip_learner_py control_service_node
+bc_rate: 5.0             # Hz: BC asks for a new control (the rate of its training data)
+# Oracle: A* on the simulator's global obstacle map (rigid objects only, no slopes)
+global_map_topic: /husky_sim/global_map
+map_frame: map           # frame of the global map; tf map -> odom places it
+oracle_inflation: 0.6    # m added to the obstacles: the Husky's half-diagonal, 0.6 m
+oracle_speed: 1.0        # m/s along the path
 cost_topic: /hip_costmap/cost
 events_topic: /husky_sim/collision_events
 odom_frame: odom

@@ -8,6 +8,7 @@
   <arg name="method" default="hip"/>
   <arg name="phi" default="0.75"/>
   <arg name="model" default="$(optenv HIP_MODELS_DIR /nonexistent)/dim_rgbd.pt"/>
+  <arg name="bc_model" default="$(optenv HIP_MODELS_DIR /nonexistent)/bc_rgbd.pt"/>
   <arg name="library" default="$(optenv HIP_MODELS_DIR /nonexistent)/trajectory_library.csv"/>
   <arg name="goal_x" default="" doc="goal in the odom frame (the start is its origin, x ahead)"/>
   <arg name="goal_y" default="0.0"/>
@@ -27,7 +28,9 @@
     <arg name="variant" value="$(arg costmap_variant)"/>
   </include>
   <include file="$(find hip_bringup)/launch/learner.launch">
+    <arg name="method" value="$(arg method)"/>
     <arg name="model" value="$(arg model)"/>
+    <arg name="bc_model" value="$(arg bc_model)"/>
   </include>
   <include file="$(find hip_bringup)/launch/planner.launch">
     <arg name="method" value="$(arg method)"/>

@@ -70,13 +70,16 @@ class Recorder:
             if new:
                 c = msg.chosen
                 terms = (
-                    f"directive {c.directive:5.1f} + learned {c.learned:7.2f} "
-                    f"(x{1 - msg.phi:.2f}) + costmap {c.costmap:6.3f} (x{msg.phi:.2f})"
+                    f"  plan #{c.index}: {c.total:7.2f} = directive {c.directive:5.1f} + learned "
+                    f"{c.learned:7.2f} (x{1 - msg.phi:.2f}) + costmap {c.costmap:6.3f} "
+                    f"(x{msg.phi:.2f})"
+                    if math.isfinite(msg.phi)
+                    else ""
                 )
                 degraded = "" if msg.learner_available else "  [costmap only]"
                 print(
                     f"[demo] t={msg.elapsed:5.1f} s  to goal {msg.distance_to_goal:5.1f} m  "
-                    f"replans {msg.replans:3d}  plan #{c.index}: {c.total:7.2f} = {terms}"
+                    f"replans {msg.replans:3d}{terms}"
                     f"{degraded}",
                     flush=True,
                 )
@@ -157,7 +160,8 @@ def draw(out: Path, sim, start, goal, recorder: Recorder, status: EpisodeStatus,
         status.state, "stopped"
     )
     ax.set_title(
-        f"{status.method} (phi {status.phi:.2f}): {outcome} after {status.elapsed:.1f} s, "
+        f"{status.method}{f' (phi {status.phi:.2f})' if math.isfinite(status.phi) else ''}: "
+        f"{outcome} after {status.elapsed:.1f} s, "
         f"{status.path_length:.1f} m; library coloured by total cost (blue low, red high)",
         fontsize=8,
     )

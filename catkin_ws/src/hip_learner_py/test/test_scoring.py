@@ -7,6 +7,8 @@ from hip_learner.scoring import (
     PoseHistory,
     ScoringError,
     clamp_log_likelihoods,
+    control_from_logits,
+    goal_within,
     trajectories_from_request,
 )
 
@@ -77,3 +79,23 @@ def test_pose_history_pads_and_resets():
     history.add(1.2, 2.2, 0.0, 0.0)
     history.add(0.1, 0.0, 0.0, 0.0)  # time went back: a new episode
     np.testing.assert_allclose(history.past(3), 0.0)
+
+
+def test_bc_goal_keeps_near_goals_and_brings_far_ones_to_the_trained_distance():
+    np.testing.assert_allclose(goal_within((1.0, 0.5), 2.0), [1.0, 0.5])
+    np.testing.assert_allclose(goal_within((12.0, -9.0), 2.0), [1.6, -1.2], rtol=1e-6)
+    with pytest.raises(ScoringError, match="two finite numbers"):
+        goal_within((np.nan, 0.0), 2.0)
+    with pytest.raises(ScoringError, match="goal_distance must be positive"):
+        goal_within((1.0, 0.0), 0.0)
+
+
+def test_bc_control_is_the_most_likely_action():
+    actions = [[0.25, 0.0], [1.0, 0.75], [0.5, -1.5]]
+    index, probability, control = control_from_logits(np.array([0.0, 2.0, 1.0]), actions)
+    assert (index, control) == (1, (1.0, 0.75))
+    assert probability == pytest.approx(np.exp(2) / (1 + np.exp(1) + np.exp(2)))
+    with pytest.raises(ScoringError, match="3 logits but its metadata lists 2 actions"):
+        control_from_logits(np.zeros(3), actions[:2])
+    with pytest.raises(ScoringError, match="non-finite"):
+        control_from_logits(np.array([0.0, np.inf, 1.0]), actions)

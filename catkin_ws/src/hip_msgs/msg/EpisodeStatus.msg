@@ -34,6 +34,12 @@ float32 elapsed           # seconds since the goal was received
 float32 path_length       # metres driven since the goal was received
 uint32 replans            # replanning steps since the goal was received
 
+# Wall-clock time of the last replanning step (costs of all K trajectories, learner call
+# included, and the choice; publishing excluded) and of its learner service call alone,
+# milliseconds; NaN where the method makes no such step or call.
+float32 plan_cycle_ms
+float32 learner_call_ms
+
 # Cost terms of the trajectory chosen at the last replan.
 PlanCosts chosen
 # Human-readable detail (why it failed, what degraded).

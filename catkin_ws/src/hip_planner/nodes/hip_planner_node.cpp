@@ -2,10 +2,13 @@
 // the core's planner and PID tracker. Message conversion, service calls and timing.
 //
 // Subscribes odom, ~cost_topic (hip_msgs/CostGrid), /move_base_simple/goal
-// (geometry_msgs/PoseStamped, any frame tf knows) and ~events_topic
-// (hip_msgs/CollisionEvent). Calls the scoring service (~scoring_service) with a
-// timeout; while the learner is down or too slow, HIP and Learner plan on the
-// costmap alone (status learner_available false) and resume when it answers.
+// (geometry_msgs/PoseStamped, any frame tf knows), ~events_topic
+// (hip_msgs/CollisionEvent) and, for the Oracle, ~global_map_topic
+// (nav_msgs/OccupancyGrid in ~map_frame, with tf map -> odom). Calls the scoring
+// service (~scoring_service) with a timeout; while the learner is down or too slow,
+// HIP and Learner plan on the costmap alone (status learner_available false) and
+// resume when it answers. BC asks ~bc_service (hip_msgs/PredictControl) for its
+// control at ~bc_rate and stands still while it does not answer.
 // Publishes cmd_vel at ~control_rate (always: in lockstep the simulator advances
 // on it), ~plan (nav_msgs/Path), ~library (MarkerArray coloured by total cost) and
 // ~status (hip_msgs/EpisodeStatus) at each replan.
@@ -14,7 +17,9 @@
 #include <hip_msgs/CollisionEvent.h>
 #include <hip_msgs/CostGrid.h>
 #include <hip_msgs/EpisodeStatus.h>
+#include <hip_msgs/PredictControl.h>
 #include <hip_msgs/ScoreTrajectories.h>
+#include <nav_msgs/OccupancyGrid.h>
 #include <nav_msgs/Odometry.h>
 #include <nav_msgs/Path.h>
 #include <ros/master.h>
@@ -24,6 +29,7 @@
 #include <tf2_ros/transform_listener.h>
 #include <visualization_msgs/MarkerArray.h>
 
+#include <Eigen/Geometry>
 #include <chrono>
 #include <cmath>
 #include <future>
@@ -31,6 +37,7 @@
 #include <optional>
 
 #include "hip_costmap/cost_grid.hpp"
+#include "hip_planner/global_planner.hpp"
 #include "hip_planner/hybrid_planner.hpp"
 #include "hip_planner/methods.hpp"
 #include "hip_planner/pid_tracker.hpp"
@@ -39,6 +46,12 @@
 namespace {
 
 using namespace hip_planner;
+
+using Clock = std::chrono::steady_clock;
+
+double msSince(Clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
 
 double yawOf(const geometry_msgs::Quaternion& q) {
   return std::atan2(2 * (q.w * q.z + q.x * q.y), 1 - 2 * (q.y * q.y + q.z * q.z));
@@ -67,7 +80,10 @@ class HipPlannerNode {
     hp.directive.delta = pnh.param("directive_delta", hp.directive.delta);
     hp.directive.near_goal_length =
         pnh.param("directive_near_goal_length", hp.directive.near_goal_length);
+    hp.directive.distance_weight =
+        pnh.param("directive_distance_weight", hp.directive.distance_weight);
     hp.phi = phiOf(method_, hp.phi);
+    phi_ = hp.phi;
     planner_ = std::make_unique<HybridPlanner>(hp);
     PidParams pid;
     pid.lookahead = pnh.param("pid_lookahead", pid.lookahead);
@@ -91,6 +107,12 @@ class HipPlannerNode {
                                              hold.at(1) / 30.0, pnh.param("seed", 0));
     scoring_ = nh.serviceClient<hip_msgs::ScoreTrajectories>(
         pnh.param<std::string>("scoring_service", "/hip_scoring/score_trajectories"), true);
+    bc_ = nh.serviceClient<hip_msgs::PredictControl>(
+        pnh.param<std::string>("bc_service", "/hip_control/predict_control"), true);
+    if (method_ == Method::Bc) replan_period_ = 1.0 / pnh.param("bc_rate", 5.0);
+    map_frame_ = pnh.param<std::string>("map_frame", "map");
+    oracle_inflation_ = pnh.param("oracle_inflation", 0.6);
+    oracle_speed_ = pnh.param("oracle_speed", 1.0);
 
     cmd_pub_ = nh.advertise<geometry_msgs::Twist>("cmd_vel", 1);
     path_pub_ = pnh.advertise<nav_msgs::Path>("plan", 1);
@@ -103,21 +125,24 @@ class HipPlannerNode {
     events_sub_ =
         nh.subscribe(pnh.param<std::string>("events_topic", "/husky_sim/collision_events"), 10,
                      &HipPlannerNode::onEvent, this);
-    if (needsLearner(method_)) {
+    if (method_ == Method::Oracle) {
+      map_sub_ = nh.subscribe(pnh.param<std::string>("global_map_topic", "/husky_sim/global_map"),
+                              1, &HipPlannerNode::onGlobalMap, this);
+    }
+    if (needsLearner(method_) || method_ == Method::Bc) {
       // The learner (torch) starts slower than the rest: hold the first cmd_vel (in
       // lockstep that holds simulated time) until its service is registered, for at
       // most learner_wait wall seconds. Asked of the master alone, so nothing blocks.
       waiting_for_learner_ = true;
+      const std::string service = method_ == Method::Bc ? bc_.getService() : scoring_.getService();
       const double wait = pnh.param("learner_wait", 60.0);
       const ros::WallTime until = ros::WallTime::now() + ros::WallDuration(wait);
-      ROS_INFO("hip_planner: waiting up to %.0f s for %s", wait, scoring_.getService().c_str());
-      wait_timer_ =
-          nh.createWallTimer(ros::WallDuration(0.2), [this, until](const ros::WallTimerEvent&) {
-            const bool up = serviceRegistered(scoring_.getService());
+      ROS_INFO("hip_planner: waiting up to %.0f s for %s", wait, service.c_str());
+      wait_timer_ = nh.createWallTimer(
+          ros::WallDuration(0.2), [this, until, service](const ros::WallTimerEvent&) {
+            const bool up = serviceRegistered(service);
             if (!up && ros::WallTime::now() < until) return;
-            if (!up)
-              ROS_WARN("hip_planner: %s is not up: starting on the costmap alone",
-                       scoring_.getService().c_str());
+            if (!up) ROS_WARN("hip_planner: %s is not up: starting without it", service.c_str());
             waiting_for_learner_ = false;
             wait_timer_.stop();
             cmd_pub_.publish(geometry_msgs::Twist());  // lets a lockstep simulator move again
@@ -157,6 +182,84 @@ class HipPlannerNode {
     grid.max_cost = msg.max_cost;
     grid.outside_cost = msg.unknown_cost;
     cost_ = std::move(grid);
+  }
+
+  void onGlobalMap(const nav_msgs::OccupancyGrid& msg) {
+    if (msg.header.frame_id != map_frame_) {
+      ROS_WARN("hip_planner: global map in %s, expected %s: ignored", msg.header.frame_id.c_str(),
+               map_frame_.c_str());
+      return;
+    }
+    OccupancyGrid grid;
+    grid.origin = Eigen::Vector2d(msg.info.origin.position.x, msg.info.origin.position.y);
+    grid.resolution = msg.info.resolution;
+    grid.width = static_cast<int>(msg.info.width);
+    grid.height = static_cast<int>(msg.info.height);
+    grid.blocked.resize(msg.data.size());
+    for (std::size_t k = 0; k < msg.data.size(); ++k) grid.blocked[k] = msg.data[k] >= 50;
+    global_map_ = inflateObstacles(grid, oracle_inflation_);
+    ROS_INFO("hip_planner: global map %dx%d at %.2f m, obstacles grown by %.2f m", grid.width,
+             grid.height, grid.resolution, oracle_inflation_);
+  }
+
+  // The Oracle's plan: A* on the global map from the robot to the goal (both taken
+  // into the map frame), shortcut, back in odom, as a timed plan. Empty when the
+  // goal cannot be reached; the robot's position when the map or tf is missing.
+  std::optional<Trajectory> oraclePlan() {
+    const Trajectory stay = polylinePlan(pose_, {}, 0.0, library_->horizon(), (*library_)[0].dt);
+    if (!global_map_) {
+      oracle_message_ = "no global map yet";
+      return stay;
+    }
+    Eigen::Isometry2d map_from_odom = Eigen::Isometry2d::Identity();
+    try {
+      const geometry_msgs::TransformStamped t =
+          tf_.lookupTransform(map_frame_, odom_frame_, ros::Time(0));
+      map_from_odom.translation() << t.transform.translation.x, t.transform.translation.y;
+      map_from_odom.linear() = Eigen::Rotation2Dd(yawOf(t.transform.rotation)).toRotationMatrix();
+    } catch (const tf2::TransformException& e) {
+      oracle_message_ = std::string("no transform ") + map_frame_ + " -> " + odom_frame_;
+      return stay;
+    }
+    oracle_message_.clear();
+    const Eigen::Vector2d start = map_from_odom * Eigen::Vector2d(pose_.x, pose_.y);
+    std::vector<Eigen::Vector2d> path =
+        shortcutPath(*global_map_, planPath(*global_map_, start, map_from_odom * goal_));
+    if (path.empty()) return std::nullopt;
+    for (Eigen::Vector2d& p : path) p = map_from_odom.inverse() * p;
+    return polylinePlan(pose_, path, oracle_speed_, library_->horizon(), (*library_)[0].dt);
+  }
+
+  // The BC model's control for the goal, within the timeout, or nothing.
+  std::optional<Command> bcControl() {
+    if (!bc_.isValid() || !bc_.exists()) {
+      bc_ = ros::NodeHandle().serviceClient<hip_msgs::PredictControl>(bc_.getService(), true);
+      learner_message_ = "control service " + bc_.getService() + " is not available";
+      return std::nullopt;
+    }
+    auto call = std::make_shared<hip_msgs::PredictControl>();
+    call->request.header.stamp = ros::Time::now();
+    call->request.header.frame_id = "base_link";
+    const Eigen::Vector2d d = goal_ - Eigen::Vector2d(pose_.x, pose_.y);
+    const double c = std::cos(pose_.yaw), s = std::sin(pose_.yaw);
+    call->request.goal_x = c * d.x() + s * d.y();
+    call->request.goal_y = -s * d.x() + c * d.y();
+    ros::ServiceClient client = bc_;
+    auto answer =
+        std::async(std::launch::async, [client, call]() mutable { return client.call(*call); });
+    if (answer.wait_for(std::chrono::duration<double>(learner_timeout_)) !=
+        std::future_status::ready) {
+      learner_message_ =
+          "control service took longer than " + std::to_string(learner_timeout_) + " s";
+      pending_ = std::move(answer);
+      return std::nullopt;
+    }
+    if (!answer.get() || !call->response.success) {
+      learner_message_ = "control service refused: " + call->response.message;
+      return std::nullopt;
+    }
+    learner_message_.clear();
+    return Command{call->response.linear, call->response.angular};
   }
 
   void onGoal(const geometry_msgs::PoseStamped& msg) {
@@ -221,10 +324,13 @@ class HipPlannerNode {
     }
     auto call = std::make_shared<hip_msgs::ScoreTrajectories>(srv);
     ros::ServiceClient client = scoring_;
+    const Clock::time_point start = Clock::now();
     auto answer =
         std::async(std::launch::async, [client, call]() mutable { return client.call(*call); });
-    if (answer.wait_for(std::chrono::duration<double>(learner_timeout_)) !=
-        std::future_status::ready) {
+    const bool in_time = answer.wait_for(std::chrono::duration<double>(learner_timeout_)) ==
+                         std::future_status::ready;
+    learner_call_ms_ = msSince(start);
+    if (!in_time) {
       learner_message_ =
           "scoring service took longer than " + std::to_string(learner_timeout_) + " s";
       pending_ = std::move(answer);  // let it finish in the background
@@ -241,8 +347,35 @@ class HipPlannerNode {
 
   void replan(const ros::Time& now) {
     ++replans_;
+    const Clock::time_point start = Clock::now();
+    plan_cycle_ms_ = learner_call_ms_ = NAN;
+    if (method_ == Method::Random) {
+      last_plan_ = now;  // it drives without plans; the status still comes at each step
+      publishStatus();
+      return;
+    }
+    if (method_ == Method::Bc) {
+      const std::optional<Command> c = bcControl();
+      learner_available_ = c.has_value();
+      if (!c) ROS_WARN_THROTTLE(5.0, "hip_planner: BC stands still: %s", learner_message_.c_str());
+      bc_command_ = c.value_or(Command{});
+      learner_call_ms_ = plan_cycle_ms_ = msSince(start);
+      last_plan_ = now;
+      publishStatus();
+      return;
+    }
     if (method_ == Method::Straight) {
       plan_ = straightPlan(pose_, goal_, 1.0, library_->horizon(), (*library_)[0].dt);
+    } else if (method_ == Method::Oracle) {
+      const std::optional<Trajectory> plan = oraclePlan();
+      if (!plan) {
+        finish(hip_msgs::EpisodeStatus::FAILED, hip_msgs::EpisodeStatus::UNREACHABLE,
+               "no path to the goal on the global map");
+        return;
+      }
+      if (!oracle_message_.empty())
+        ROS_WARN_THROTTLE(5.0, "hip_planner: oracle waits: %s", oracle_message_.c_str());
+      plan_ = *plan;
     } else if (scoresLibrary(method_)) {
       std::optional<std::vector<double>> scores;
       if (needsLearner(method_)) {
@@ -260,9 +393,10 @@ class HipPlannerNode {
       };
       last_result_ = planner_->plan(*library_, pose_, goal_, lookup, scores);
       plan_ = last_result_.trajectory;
-      publishLibrary(now);
     }
     tracker_->setPlan(plan_, pose_, now.toSec());
+    plan_cycle_ms_ = msSince(start);
+    if (scoresLibrary(method_)) publishLibrary(now);
     last_plan_ = now;
     publishPlan(now);
     publishStatus();
@@ -286,23 +420,30 @@ class HipPlannerNode {
                "within goal radius");
       } else if ((now - goal_time_).toSec() > time_limit_) {
         finish(hip_msgs::EpisodeStatus::FAILED, hip_msgs::EpisodeStatus::TIMEOUT, "time limit");
-      } else if (method_ == Method::Random) {
-        const Command c = random_->command(now.toSec());
-        cmd.linear.x = c.v;
-        cmd.angular.z = c.w;
-      } else if (method_ == Method::Bc || method_ == Method::Oracle) {
-        finish(hip_msgs::EpisodeStatus::FAILED, hip_msgs::EpisodeStatus::NONE,
-               std::string("method ") + toString(method_) + " is not available in the node yet");
-      } else {
-        if (last_plan_.isZero() || (now - last_plan_).toSec() >= replan_period_ - 1e-6) replan(now);
+      } else if (last_plan_.isZero() || (now - last_plan_).toSec() >= replan_period_ - 1e-6) {
+        replan(now);
+      }
+      if (active_) {  // replan() may have ended the episode (an unreachable goal)
         const double dt =
             event.last_real.isZero() ? 0.1 : (event.current_real - event.last_real).toSec();
-        const Command c = tracker_->update(now.toSec(), pose_, dt > 0 ? dt : 0.1);
+        const Command c = command(now, dt > 0 ? dt : 0.1);
         cmd.linear.x = c.v;
         cmd.angular.z = c.w;
       }
     }
     cmd_pub_.publish(cmd);
+  }
+
+  // The command of the method in use between replans.
+  Command command(const ros::Time& now, double dt) {
+    switch (method_) {
+      case Method::Random:
+        return random_->command(now.toSec());
+      case Method::Bc:
+        return bc_command_;
+      default:
+        return tracker_->update(now.toSec(), pose_, dt);
+    }
   }
 
   void publishPlan(const ros::Time& now) {
@@ -362,7 +503,10 @@ class HipPlannerNode {
     s.state = state_;
     s.failure = failure_;
     s.method = toString(method_);
-    s.phi = static_cast<float>(last_result_.phi);
+    // The phi in use (1 while the learner is away); NaN for methods without eq. 1.
+    s.phi = !scoresLibrary(method_)      ? NAN
+            : last_result_.costs.empty() ? static_cast<float>(phi_)
+                                         : static_cast<float>(last_result_.phi);
     s.learner_available = learner_available_;
     s.goal.x = goal_.x();
     s.goal.y = goal_.y();
@@ -372,6 +516,8 @@ class HipPlannerNode {
     s.elapsed = static_cast<float>((ros::Time::now() - goal_time_).toSec());
     s.path_length = static_cast<float>(path_length_);
     s.replans = replans_;
+    s.plan_cycle_ms = static_cast<float>(plan_cycle_ms_);
+    s.learner_call_ms = static_cast<float>(learner_call_ms_);
     if (!last_result_.costs.empty()) {
       const TrajectoryCost& c = last_result_.costs[last_result_.index];
       s.chosen.index = static_cast<std::uint32_t>(last_result_.index);
@@ -380,7 +526,9 @@ class HipPlannerNode {
       s.chosen.costmap = static_cast<float>(c.costmap);
       s.chosen.total = static_cast<float>(c.total);
     }
-    s.message = !message_.empty() ? message_ : learner_message_;
+    s.message = !message_.empty()           ? message_
+                : !learner_message_.empty() ? learner_message_
+                                            : oracle_message_;
     status_pub_.publish(s);
   }
 
@@ -392,15 +540,19 @@ class HipPlannerNode {
   std::unique_ptr<TrajectoryLibrary> library_;
   std::unique_ptr<RandomDriver> random_;
   std::optional<hip_costmap::CostGrid> cost_;
-  ros::ServiceClient scoring_;
+  ros::ServiceClient scoring_, bc_;
+  std::optional<OccupancyGrid> global_map_;
+  Command bc_command_;
   std::future<bool> pending_;
   ros::Publisher cmd_pub_, path_pub_, library_pub_, status_pub_;
-  ros::Subscriber odom_sub_, cost_sub_, goal_sub_, events_sub_;
+  ros::Subscriber odom_sub_, cost_sub_, goal_sub_, events_sub_, map_sub_;
   ros::Timer control_timer_;
   ros::WallTimer wait_timer_;
   bool waiting_for_learner_ = false;
-  std::string odom_frame_, message_, learner_message_;
+  std::string odom_frame_, map_frame_, message_, learner_message_, oracle_message_;
   double goal_radius_ = 1.0, time_limit_ = 120.0, replan_period_ = 1.0, learner_timeout_ = 0.5;
+  double oracle_inflation_ = 0.6, oracle_speed_ = 1.0, phi_ = 0.75;
+  double plan_cycle_ms_ = NAN, learner_call_ms_ = NAN;
   Pose2D pose_, last_;
   bool have_pose_ = false, have_last_ = false, active_ = false, learner_available_ = true;
   Eigen::Vector2d goal_ = Eigen::Vector2d::Zero();

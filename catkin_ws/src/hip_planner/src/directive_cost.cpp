@@ -21,6 +21,10 @@ void DirectiveCostParams::validate() const {
   if (!(delta >= 0.0) || !std::isfinite(delta)) {
     throw std::invalid_argument("directive cost: delta must be >= 0, got " + std::to_string(delta));
   }
+  if (!(distance_weight >= 0.0) || !std::isfinite(distance_weight)) {
+    throw std::invalid_argument("directive cost: distance_weight must be >= 0, got " +
+                                std::to_string(distance_weight));
+  }
 }
 
 DirectiveCost::DirectiveCost(const DirectiveCostParams& params) : params_(params) {
@@ -38,10 +42,14 @@ void DirectiveCost::setGoal(const Eigen::Vector2d& robot, const Eigen::Vector2d&
 }
 
 bool DirectiveCost::inRegion(const Eigen::Vector2d& end) const {
+  return distanceToRegion(end) <= 0.0;
+}
+
+double DirectiveCost::distanceToRegion(const Eigen::Vector2d& end) const {
   const Eigen::Vector2d d = end - centre_;
-  const double along = d.dot(axis_);
-  const double across = axis_.x() * d.y() - axis_.y() * d.x();
-  return std::abs(along) <= 0.5 * length_ && std::abs(across) <= 0.5 * params_.width;
+  const double along = std::abs(d.dot(axis_)) - 0.5 * length_;
+  const double across = std::abs(axis_.x() * d.y() - axis_.y() * d.x()) - 0.5 * params_.width;
+  return std::hypot(std::max(along, 0.0), std::max(across, 0.0));
 }
 
 }  // namespace hip_planner

@@ -103,4 +103,30 @@ std::vector<Eigen::Vector2d> planPath(const OccupancyGrid& g, const Eigen::Vecto
   return path;
 }
 
+bool segmentFree(const OccupancyGrid& g, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  const double length = (b - a).norm();
+  const int steps = std::max(1, static_cast<int>(std::ceil(length / (0.25 * g.resolution))));
+  for (int k = 0; k <= steps; ++k) {
+    const Eigen::Vector2d p = a + (b - a) * (static_cast<double>(k) / steps);
+    const int i = static_cast<int>(std::floor((p.x() - g.origin.x()) / g.resolution));
+    const int j = static_cast<int>(std::floor((p.y() - g.origin.y()) / g.resolution));
+    if (g.isBlocked(i, j)) return false;
+  }
+  return true;
+}
+
+std::vector<Eigen::Vector2d> shortcutPath(const OccupancyGrid& g,
+                                          const std::vector<Eigen::Vector2d>& path) {
+  if (path.size() < 3) return path;
+  std::vector<Eigen::Vector2d> out{path.front()};
+  std::size_t from = 0;
+  while (from + 1 < path.size()) {
+    std::size_t to = from + 1;  // always free: neighbouring cells of the A* path
+    while (to + 1 < path.size() && segmentFree(g, path[from], path[to + 1])) ++to;
+    out.push_back(path[to]);
+    from = to;
+  }
+  return out;
+}
+
 }  // namespace hip_planner

@@ -48,15 +48,37 @@ bool needsLearner(Method m) { return m == Method::Hip || m == Method::Learner; }
 Trajectory straightPlan(const Pose2D& robot, const Eigen::Vector2d& goal, double speed, int horizon,
                         double dt) {
   const Eigen::Vector2d start(robot.x, robot.y);
-  const Eigen::Vector2d to_goal = goal - start;
-  const double distance = to_goal.norm();
-  const Eigen::Vector2d direction = distance > 1e-9
-                                        ? Eigen::Vector2d(to_goal / distance)
-                                        : Eigen::Vector2d(std::cos(robot.yaw), std::sin(robot.yaw));
+  return polylinePlan(robot, {start, goal}, speed, horizon, dt);
+}
+
+Trajectory polylinePlan(const Pose2D& robot, const std::vector<Eigen::Vector2d>& waypoints,
+                        double speed, int horizon, double dt) {
+  std::vector<Eigen::Vector2d> legs{Eigen::Vector2d(robot.x, robot.y)};
+  for (std::size_t k = 1; k < waypoints.size(); ++k) {
+    if ((waypoints[k] - legs.back()).norm() > 1e-9) legs.push_back(waypoints[k]);
+  }
   Trajectory plan;
   plan.dt = dt;
+  std::size_t leg = 0;
+  double along = 0;  // metres travelled on legs[leg] -> legs[leg + 1]
   for (int h = 1; h <= horizon; ++h) {
-    plan.positions.push_back(start + std::min(distance, speed * dt * h) * direction);
+    double step = speed * dt;
+    while (leg + 1 < legs.size()) {
+      const double remaining = (legs[leg + 1] - legs[leg]).norm() - along;
+      if (step <= remaining) {
+        along += step;
+        break;
+      }
+      step -= remaining;
+      ++leg;
+      along = 0;
+    }
+    if (leg + 1 < legs.size()) {
+      const Eigen::Vector2d d = (legs[leg + 1] - legs[leg]).normalized();
+      plan.positions.push_back(legs[leg] + along * d);
+    } else {
+      plan.positions.push_back(legs.back());
+    }
   }
   return plan;
 }

@@ -17,10 +17,21 @@ TEST(DirectiveCost, RectangleAlongTheGoalAxis) {
   EXPECT_EQ(cost(Vector2d(2.0, 0.0)), 0.0);
   EXPECT_EQ(cost(Vector2d(1.0, 0.99)), 0.0);
   EXPECT_EQ(cost(Vector2d(5.0, -1.0)), 0.0);
-  EXPECT_EQ(cost(Vector2d(0.9, 0.0)), 64.0);   // too short
-  EXPECT_EQ(cost(Vector2d(2.0, 1.01)), 64.0);  // beside
-  EXPECT_EQ(cost(Vector2d(-2.0, 0.0)), 64.0);  // behind
-  EXPECT_EQ(cost(Vector2d(5.1, 0.0)), 64.0);   // beyond
+  // Outside: delta plus 16 per metre to the region.
+  EXPECT_NEAR(cost(Vector2d(0.9, 0.0)), 64.0 + 16 * 0.1, 1e-9);    // too short
+  EXPECT_NEAR(cost(Vector2d(2.0, 1.01)), 64.0 + 16 * 0.01, 1e-9);  // beside
+  EXPECT_NEAR(cost(Vector2d(-2.0, 0.0)), 64.0 + 16 * 3.0, 1e-9);   // behind
+  EXPECT_NEAR(cost(Vector2d(5.1, 0.0)), 64.0 + 16 * 0.1, 1e-9);    // beyond
+  EXPECT_NEAR(cost(Vector2d(8.0, 5.0)), 64.0 + 16 * 5.0, 1e-9);    // off a corner (3-4-5)
+}
+
+TEST(DirectiveCost, WithoutTheDistanceWeightItIsThePapersFlatDelta) {
+  DirectiveCostParams params;
+  params.distance_weight = 0.0;
+  DirectiveCost cost(params);
+  cost.setGoal(Vector2d(0, 0), Vector2d(20, 0));
+  EXPECT_EQ(cost(Vector2d(-2.0, 0.0)), 64.0);
+  EXPECT_EQ(cost(Vector2d(3.0, 0.0)), 0.0);
 }
 
 TEST(DirectiveCost, RotatesAndTranslatesWithRobotAndGoal) {
@@ -34,7 +45,7 @@ TEST(DirectiveCost, RotatesAndTranslatesWithRobotAndGoal) {
   EXPECT_TRUE(cost.inRegion(Vector2d(5.9, 1.5)));
   EXPECT_FALSE(cost.inRegion(Vector2d(7.0, 3.0)));
   EXPECT_FALSE(cost.inRegion(Vector2d(5.0, 7.0)));
-  EXPECT_EQ(cost(Vector2d(7.0, 3.0)), 10.0);
+  EXPECT_NEAR(cost(Vector2d(7.0, 3.0)), 10.0 + 16 * 1.0, 1e-9);
   // A diagonal goal: 2 m along the 45 degree axis is inside, 2 m along +x is not.
   cost.setGoal(Vector2d(0, 0), Vector2d(10, 10));
   EXPECT_TRUE(cost.inRegion(Vector2d(std::sqrt(2.0), std::sqrt(2.0))));

@@ -61,3 +61,17 @@ TEST(GlobalPlanner, UnreachableGoalGivesNoPath) {
   EXPECT_TRUE(planPath(g, {5, 5}, {15, 5}).empty());
   EXPECT_TRUE(planPath(g, {5, 5}, {50, 5}).empty());  // outside the grid
 }
+
+TEST(GlobalPlanner, ShortcutKeepsFewFreeLegsAroundTheWall) {
+  const OccupancyGrid g = inflateObstacles(walled(), 0.5);
+  const auto path = planPath(g, {5, 5}, {15, 5});
+  const auto legs = shortcutPath(g, path);
+  ASSERT_GE(legs.size(), 3u);  // it must turn at least once at the wall's end
+  EXPECT_LT(legs.size(), 8u);
+  EXPECT_LT(legs.size(), path.size() / 5);
+  EXPECT_EQ(legs.front(), path.front());
+  EXPECT_EQ(legs.back(), path.back());
+  for (std::size_t k = 1; k < legs.size(); ++k) EXPECT_TRUE(segmentFree(g, legs[k - 1], legs[k]));
+  EXPECT_LE(length(legs), length(path) + 1e-9);   // never longer than the staircase
+  EXPECT_FALSE(segmentFree(g, {5, 5}, {15, 5}));  // through the wall
+}

@@ -58,9 +58,11 @@ TEST(HybridPlanner, DirectiveCostSteersTowardsTheGoal) {
   const Plan plan =
       planner.plan(fan(), {0, 0, 0}, {0, 20}, nothingThere, std::nullopt);  // goal on the left
   EXPECT_EQ(plan.index, 1u);
-  EXPECT_DOUBLE_EQ(plan.costs[0].directive, 64.0);
-  EXPECT_DOUBLE_EQ(plan.costs[1].directive, 64.0);  // 30 degrees is still outside +-1 m at 1..5 m
-  // Ahead and right pay delta too: the left one, the only one near the goal direction, wins.
+  // All three end outside the region (30 degrees left is still outside +-1 m): each
+  // pays delta, plus 16 per metre from the region, so the left one, nearest it, wins.
+  for (const TrajectoryCost& c : plan.costs) EXPECT_GE(c.directive, 64.0);
+  EXPECT_LT(plan.costs[1].directive, plan.costs[0].directive);
+  EXPECT_LT(plan.costs[0].directive, plan.costs[2].directive);
 }
 
 TEST(HybridPlanner, WithoutTheLearnerItPlansOnTheCostmapAlone) {

@@ -33,6 +33,23 @@ TEST(Methods, StraightPlanHeadsForTheGoalAndStopsThere) {
   EXPECT_NEAR(near.positions.back().x(), 0.5, 1e-12);
 }
 
+TEST(Methods, PolylinePlanTurnsAtTheWaypointsAtConstantSpeed) {
+  // 1 m east, then north; 0.5 m per step.
+  const Trajectory plan = polylinePlan({0, 0, 0}, {{0, 0}, {1, 0}, {1, 3}}, 2.5, 10, 0.2);
+  ASSERT_EQ(plan.positions.size(), 10u);
+  EXPECT_TRUE(plan.positions[0].isApprox(Eigen::Vector2d(0.5, 0)));
+  EXPECT_TRUE(plan.positions[1].isApprox(Eigen::Vector2d(1, 0)));
+  EXPECT_TRUE(plan.positions[2].isApprox(Eigen::Vector2d(1, 0.5)));
+  EXPECT_TRUE(plan.positions[6].isApprox(Eigen::Vector2d(1, 2.5)));
+  for (int h = 7; h < 10; ++h) EXPECT_TRUE(plan.positions[h].isApprox(Eigen::Vector2d(1, 3)));
+  // The robot off the path's first point heads for the second waypoint directly.
+  const Trajectory off = polylinePlan({0, -1, 0}, {{0, 0}, {0, 3}}, 1.0, 5, 0.2);
+  EXPECT_TRUE(off.positions[0].isApprox(Eigen::Vector2d(0, -0.8)));
+  // No waypoints beyond the start: stay.
+  const Trajectory stay = polylinePlan({2, 2, 0}, {{2, 2}}, 1.0, 3, 0.2);
+  for (const auto& p : stay.positions) EXPECT_TRUE(p.isApprox(Eigen::Vector2d(2, 2)));
+}
+
 TEST(Methods, RandomDriverIsStickySeededAndUniform) {
   RandomDriver a({0.5, 1.0}, {-1.0, 0.0, 1.0}, 0.5, 2.0, 7),
       b({0.5, 1.0}, {-1.0, 0.0, 1.0}, 0.5, 2.0, 7);

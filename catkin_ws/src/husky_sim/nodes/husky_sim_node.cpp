@@ -4,7 +4,9 @@
 // Publishes /clock, odom (wheel odometry), ground_truth/odom, imu/data,
 // camera/rgb/{image_raw,camera_info}, camera/depth/{image_raw,camera_info},
 // lidar/points, tf (map -> odom -> base_link, static sensor frames),
-// ~world_markers (latched) and ~collision_events. Subscribes cmd_vel.
+// ~world_markers and ~global_map (latched; the Oracle's map: nav_msgs/OccupancyGrid in
+// the map frame, 100 where a rigid part blocks the robot or outside the geofence) and
+// ~collision_events. Subscribes cmd_vel.
 // Services ~reset (hip_msgs/ResetEpisode) and ~pause (std_srvs/SetBool).
 //
 // Lockstep mode (~lockstep true): each cmd_vel message allows ~lockstep_frames
@@ -14,6 +16,7 @@
 #include <geometry_msgs/Twist.h>
 #include <hip_msgs/CollisionEvent.h>
 #include <hip_msgs/ResetEpisode.h>
+#include <nav_msgs/OccupancyGrid.h>
 #include <nav_msgs/Odometry.h>
 #include <ros/ros.h>
 #include <rosgraph_msgs/Clock.h>
@@ -97,6 +100,7 @@ class HuskySimNode {
     cloud_pub_ = nh.advertise<sensor_msgs::PointCloud2>("lidar/points", 2);
     markers_pub_ = pnh.advertise<visualization_msgs::MarkerArray>("world_markers", 1, true);
     events_pub_ = pnh.advertise<hip_msgs::CollisionEvent>("collision_events", 10);
+    global_map_pub_ = pnh.advertise<nav_msgs::OccupancyGrid>("global_map", 1, true);
     cmd_sub_ = nh.subscribe("cmd_vel", 10, &HuskySimNode::onCmdVel, this);
     reset_srv_ = pnh.advertiseService("reset", &HuskySimNode::onReset, this);
     pause_srv_ = pnh.advertiseService("pause", &HuskySimNode::onPause, this);
@@ -111,6 +115,7 @@ class HuskySimNode {
     credits_ = lockstep_frames_;  // the first frames make the clock valid
     publishStaticFrames();
     publishWorldMarkers();
+    publishGlobalMap(pnh.param("global_map_resolution", 0.25));
     const auto s = sim_->state();
     ROS_INFO("husky_sim: world '%s' (layout %d, %zu objects), start (%.2f, %.2f), %s",
              sim_->world().spec().name.c_str(), layout_seed, sim_->world().objects().size(),
@@ -383,6 +388,30 @@ class HuskySimNode {
     static_tf_.sendTransform(tfs);
   }
 
+  void publishGlobalMap(double resolution) {
+    const husky_sim::World& world = sim_->world();
+    const husky_sim::ObstacleMap obstacles = world.obstacleMap(resolution);
+    nav_msgs::OccupancyGrid grid;
+    grid.header.frame_id = map_frame_;
+    grid.header.stamp = ros::Time::now();
+    grid.info.resolution = static_cast<float>(resolution);
+    grid.info.width = obstacles.width;
+    grid.info.height = obstacles.height;
+    grid.info.origin.position.x = obstacles.origin.x();
+    grid.info.origin.position.y = obstacles.origin.y();
+    grid.info.origin.orientation.w = 1.0;
+    grid.data.resize(obstacles.data.size());
+    for (int j = 0; j < obstacles.height; ++j) {
+      for (int i = 0; i < obstacles.width; ++i) {
+        const std::size_t k = static_cast<std::size_t>(j) * obstacles.width + i;
+        const Eigen::Vector2d centre =
+            obstacles.origin + resolution * Eigen::Vector2d(i + 0.5, j + 0.5);
+        grid.data[k] = obstacles.data[k] || !world.insideGeofence(centre) ? 100 : 0;
+      }
+    }
+    global_map_pub_.publish(grid);
+  }
+
   void publishWorldMarkers() {
     const husky_sim::World& world = sim_->world();
     visualization_msgs::MarkerArray array;
@@ -453,6 +482,7 @@ class HuskySimNode {
   double v_ = 0.0, w_ = 0.0;
   ros::Time stamp_;
   std::string map_frame_, odom_frame_, base_frame_, camera_frame_, lidar_frame_;
+  ros::Publisher global_map_pub_;
   ros::Publisher clock_pub_, odom_pub_, truth_pub_, imu_pub_, rgb_pub_, rgb_info_pub_, depth_pub_,
       depth_info_pub_, cloud_pub_, markers_pub_, events_pub_;
   ros::Subscriber cmd_sub_;

@@ -7,7 +7,7 @@ import unittest
 import rospy
 import rostest
 from geometry_msgs.msg import Twist
-from nav_msgs.msg import Odometry
+from nav_msgs.msg import OccupancyGrid, Odometry
 from sensor_msgs.msg import CameraInfo, Image, PointCloud2
 from visualization_msgs.msg import MarkerArray
 
@@ -71,6 +71,20 @@ class HuskySimNodeCheck(unittest.TestCase):
         markers = rospy.wait_for_message("/husky_sim/world_markers", MarkerArray, timeout=10.0)
         namespaces = {m.ns for m in markers.markers}
         self.assertTrue({"terrain", "tree", "bush", "wall", "tall_grass"} <= namespaces)
+        # The Oracle's map: rigid parts and the outside of the geofence occupied, the start free.
+        grid = rospy.wait_for_message("/husky_sim/global_map", OccupancyGrid, timeout=10.0)
+        self.assertEqual(grid.header.frame_id, "map")
+        self.assertAlmostEqual(grid.info.resolution, 0.25, places=5)
+
+        def at(x, y):
+            i = int((x - grid.info.origin.position.x) / grid.info.resolution)
+            j = int((y - grid.info.origin.position.y) / grid.info.resolution)
+            return grid.data[j * grid.info.width + i]
+
+        self.assertEqual(at(-8.0, -8.0), 0)
+        self.assertEqual(grid.data[0], 100)  # the terrain's corner, outside the geofence
+        occupied = sum(1 for v in grid.data if v == 100) / len(grid.data)
+        self.assertTrue(0.0 < occupied < 0.6, occupied)
 
 
 if __name__ == "__main__":

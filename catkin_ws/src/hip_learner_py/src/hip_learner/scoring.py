@@ -106,3 +106,37 @@ def image_arrays(rgb_msg, depth_msg, width: int = 100, height: int = 100):
     rgb = np.frombuffer(rgb_msg.data, dtype=np.uint8).reshape(height, width, 3)
     depth = np.frombuffer(depth_msg.data, dtype=np.float32).reshape(height, width)
     return rgb, depth
+
+
+def goal_within(goal: Sequence[float], max_distance: float) -> np.ndarray:
+    """The BC model's goal: (x, y) in the robot frame, brought to at most max_distance.
+
+    BC was trained with goals 2 s ahead (the sequence's last future position); a
+    far goal keeps its direction at the trained distance.
+    """
+    g = np.asarray(goal, dtype=np.float32)
+    if g.shape != (2,) or not np.isfinite(g).all():
+        raise ScoringError(f"goal must be two finite numbers, got {list(goal)}")
+    if max_distance <= 0:
+        raise ScoringError(f"goal_distance must be positive, got {max_distance}")
+    distance = float(np.hypot(g[0], g[1]))
+    return g if distance <= max_distance else (g * (max_distance / distance)).astype(np.float32)
+
+
+def control_from_logits(logits: np.ndarray, actions) -> tuple[int, float, tuple[float, float]]:
+    """The most likely action of BC logits: (index, probability, (v, w)).
+
+    `actions` is the model's action table (metadata "actions": one (v, w) per logit).
+    """
+    logits = np.asarray(logits, dtype=np.float64)
+    if not np.isfinite(logits).all():
+        raise ScoringError("the model produced non-finite logits")
+    if actions is None or len(actions) != len(logits):
+        raise ScoringError(
+            f"the model has {len(logits)} logits but its metadata lists "
+            f"{0 if actions is None else len(actions)} actions"
+        )
+    index = int(np.argmax(logits))
+    p = np.exp(logits - logits.max())
+    v, w = actions[index]
+    return index, float(p[index] / p.sum()), (float(v), float(w))

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""rostest: round trips of hip_msgs/ScoreTrajectories against the real node."""
+"""rostest: round trips of hip_msgs/ScoreTrajectories and PredictControl against the real nodes."""
 
 import math
 import unittest
@@ -12,12 +12,20 @@ from nav_msgs.msg import Odometry
 from sensor_msgs.msg import Image
 
 from hip_learner.export import save_model
-from hip_learner.model import ImitativeModel, ModelConfig
-from hip_msgs.srv import ScoreTrajectories, ScoreTrajectoriesRequest
+from hip_learner.model import BehaviourCloning, ImitativeModel, ModelConfig
+from hip_msgs.srv import (
+    PredictControl,
+    PredictControlRequest,
+    ScoreTrajectories,
+    ScoreTrajectoriesRequest,
+)
 
 SERVICE = "/hip_scoring/score_trajectories"
 REAL = "/hip_scoring_real/score_trajectories"
 MODEL = "/tmp/hip_rostest_scoring_dim.pt"
+CONTROL = "/hip_control_real/predict_control"
+BC_MODEL = "/tmp/hip_rostest_control_bc.pt"
+META = {"H": 10, "H_past": 10, "sigma": 0.01, "eta": 64.0, "depth_max": 30.0}
 
 
 def request(k: int, h: int, values=None) -> ScoreTrajectoriesRequest:
@@ -25,6 +33,36 @@ def request(k: int, h: int, values=None) -> ScoreTrajectoriesRequest:
     req.header.frame_id = "base_link"
     req.positions = values if values is not None else [0.1 * i for i in range(k * h * 2)]
     return req
+
+
+def publish_observation(ns: str) -> rospy.Time:
+    """A camera frame and an odometry pose on the topics under ns (latched); their stamp."""
+    rgb_pub = rospy.Publisher(f"{ns}/rgb", Image, queue_size=1, latch=True)
+    depth_pub = rospy.Publisher(f"{ns}/depth", Image, queue_size=1, latch=True)
+    odom_pub = rospy.Publisher(f"{ns}/odom", Odometry, queue_size=10, latch=True)
+    stamp = rospy.Time(100.0)
+    rgb = Image(
+        height=100,
+        width=100,
+        encoding="rgb8",
+        step=300,
+        data=np.random.default_rng(0).integers(0, 255, 30000, dtype=np.uint8).tobytes(),
+    )
+    depth = Image(
+        height=100,
+        width=100,
+        encoding="32FC1",
+        step=400,
+        data=np.full(10000, 5.0, dtype=np.float32).tobytes(),
+    )
+    rgb.header.stamp = depth.header.stamp = stamp
+    odom = Odometry()
+    odom.header.stamp = stamp
+    odom.pose.pose.orientation.w = 1.0
+    rgb_pub.publish(rgb)
+    depth_pub.publish(depth)
+    odom_pub.publish(odom)
+    return stamp
 
 
 class ScoringServiceRoundTrip(unittest.TestCase):
@@ -53,15 +91,7 @@ class ScoringServiceRoundTrip(unittest.TestCase):
         save_model(
             ImitativeModel(ModelConfig()),
             MODEL,
-            {
-                "kind": "dim",
-                "modality": "rgbd",
-                "H": 10,
-                "H_past": 10,
-                "sigma": 0.01,
-                "eta": 64.0,
-                "depth_max": 30.0,
-            },
+            {"kind": "dim", "modality": "rgbd", **META},
         )
         rospy.wait_for_service(REAL, timeout=30.0)
         score = rospy.ServiceProxy(REAL, ScoreTrajectories)
@@ -69,31 +99,7 @@ class ScoringServiceRoundTrip(unittest.TestCase):
         response = score(request(200, 10))
         self.assertFalse(response.success)
         self.assertIn("no camera image", response.message)
-        rgb_pub = rospy.Publisher("/test/rgb", Image, queue_size=1, latch=True)
-        depth_pub = rospy.Publisher("/test/depth", Image, queue_size=1, latch=True)
-        odom_pub = rospy.Publisher("/test/odom", Odometry, queue_size=10, latch=True)
-        stamp = rospy.Time(100.0)
-        rgb = Image(
-            height=100,
-            width=100,
-            encoding="rgb8",
-            step=300,
-            data=np.random.default_rng(0).integers(0, 255, 30000, dtype=np.uint8).tobytes(),
-        )
-        depth = Image(
-            height=100,
-            width=100,
-            encoding="32FC1",
-            step=400,
-            data=np.full(10000, 5.0, dtype=np.float32).tobytes(),
-        )
-        rgb.header.stamp = depth.header.stamp = stamp
-        odom = Odometry()
-        odom.header.stamp = stamp
-        odom.pose.pose.orientation.w = 1.0
-        rgb_pub.publish(rgb)
-        depth_pub.publish(depth)
-        odom_pub.publish(odom)
+        stamp = publish_observation("/test")
         deadline = rospy.Time.now() + rospy.Duration(20.0)
         while rospy.Time.now() < deadline:
             response = score(request(200, 10))
@@ -108,6 +114,34 @@ class ScoringServiceRoundTrip(unittest.TestCase):
         # A malformed request is refused and the node stays up.
         self.assertFalse(score(request(5, 10, [math.nan] * 100)).success)
         self.assertTrue(score(request(3, 10)).success)
+
+    def test_bc_control_for_a_goal(self):
+        torch.manual_seed(0)
+        actions = [[v, w] for v in (0.25, 0.5, 0.75, 1.0) for w in (-1.5, -0.75, 0.0, 0.75, 1.5)]
+        save_model(
+            BehaviourCloning(ModelConfig(), len(actions)),
+            BC_MODEL,
+            {"kind": "bc", "modality": "rgbd", "actions": actions, **META},
+        )
+        rospy.wait_for_service(CONTROL, timeout=30.0)
+        control = rospy.ServiceProxy(CONTROL, PredictControl)
+        publish_observation("/test_bc")
+        deadline = rospy.Time.now() + rospy.Duration(20.0)
+        while rospy.Time.now() < deadline:
+            response = control(PredictControlRequest(goal_x=12.0, goal_y=-3.0))
+            if response.success:
+                break
+            rospy.sleep(0.2)
+        self.assertTrue(response.success, response.message)
+        self.assertIn([response.linear, response.angular], actions)
+        self.assertEqual(actions[response.action_index], [response.linear, response.angular])
+        self.assertTrue(0.0 < response.probability <= 1.0)
+        self.assertIn("hip_rostest_control_bc.pt@", response.model_id)
+        # A NaN goal is refused by name and the node keeps serving.
+        refused = control(PredictControlRequest(goal_x=math.nan, goal_y=0.0))
+        self.assertFalse(refused.success)
+        self.assertIn("goal must be two finite numbers", refused.message)
+        self.assertTrue(control(PredictControlRequest(goal_x=1.0, goal_y=0.0)).success)
 
     def test_missing_model_is_reported_and_node_keeps_serving(self):
         for _ in range(3):

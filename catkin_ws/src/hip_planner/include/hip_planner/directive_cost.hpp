@@ -19,6 +19,12 @@ struct DirectiveCostParams {
   // m, the region's length once the goal is nearer than `offset`: the region then
   // centres on the goal and shrinks to this, so plans that stop short pay delta.
   double near_goal_length = 2.0;
+  // Cost per metre an end lies outside the region, on top of delta (ours, not the
+  // paper's). It only orders the trajectories that all pay delta, e.g. near the
+  // goal when none of the library reaches the shrunken region: the paper's flat
+  // delta then leaves the choice to the other terms, which steered our robot to a
+  // standstill 2.8 m short of the goal (trapped). Inside-before-outside is unchanged.
+  double distance_weight = 16.0;
 
   // Throws std::invalid_argument naming the field when a value is impossible.
   void validate() const;
@@ -34,9 +40,12 @@ class DirectiveCost {
 
   void setGoal(const Eigen::Vector2d& robot, const Eigen::Vector2d& goal);
   bool inRegion(const Eigen::Vector2d& end) const;
-  // delta outside the region, 0 inside.
+  // Metres from `end` to the region (0 inside).
+  double distanceToRegion(const Eigen::Vector2d& end) const;
+  // 0 inside the region, delta + distance_weight * distance outside.
   double operator()(const Eigen::Vector2d& end) const {
-    return inRegion(end) ? 0.0 : params_.delta;
+    const double d = distanceToRegion(end);
+    return d <= 0.0 ? 0.0 : params_.delta + params_.distance_weight * d;
   }
 
   const Eigen::Vector2d& centre() const { return centre_; }

@@ -29,4 +29,14 @@ OccupancyGrid inflateObstacles(const OccupancyGrid& grid, double radius);
 std::vector<Eigen::Vector2d> planPath(const OccupancyGrid& grid, const Eigen::Vector2d& start,
                                       const Eigen::Vector2d& goal);
 
+// True when the straight segment from a to b crosses only free cells (sampled at a
+// quarter cell).
+bool segmentFree(const OccupancyGrid& grid, const Eigen::Vector2d& a, const Eigen::Vector2d& b);
+
+// The path with every waypoint dropped that the robot can skip on a free straight
+// segment (greedy line of sight from each kept waypoint): A*'s 8-connected
+// staircase becomes a few straight legs, which the PID follows without zigzag.
+std::vector<Eigen::Vector2d> shortcutPath(const OccupancyGrid& grid,
+                                          const std::vector<Eigen::Vector2d>& path);
+
 }  // namespace hip_planner

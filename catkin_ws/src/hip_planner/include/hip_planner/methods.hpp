@@ -35,6 +35,12 @@ bool needsLearner(Method method);   // Hip, Learner
 Trajectory straightPlan(const Pose2D& robot, const Eigen::Vector2d& goal, double speed, int horizon,
                         double dt);
 
+// The same along a polyline (the Oracle's global path): from the robot's position
+// through waypoints[1..] (waypoints[0] is where the path starts, at the robot),
+// stopping at the last. Empty waypoints: the robot stays where it is.
+Trajectory polylinePlan(const Pose2D& robot, const std::vector<Eigen::Vector2d>& waypoints,
+                        double speed, int horizon, double dt);
+
 // Sticky random driving: a uniformly drawn (v, w) of the action space, held for a
 // uniformly drawn duration, as the data collector drives (but uniform over yaw).
 class RandomDriver {

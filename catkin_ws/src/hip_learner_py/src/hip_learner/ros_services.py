@@ -1,0 +1,186 @@
+"""rospy glue of the learner's two services, both over camera and odometry:
+
+* the scoring service (hip_msgs/ScoreTrajectories), answered with the imitative model;
+* the control service (hip_msgs/PredictControl) of the Behaviour Cloning baseline.
+
+The checks, the pose history and the BC's goal and action handling are the
+ROS-free parts in :mod:`hip_learner.scoring`. Every failure is an error response
+naming the problem; the node keeps serving.
+"""
+
+from __future__ import annotations
+
+import math
+
+import rospy
+import torch
+from nav_msgs.msg import Odometry
+from sensor_msgs.msg import Image
+
+from hip_learner.export import ETA, ModelLoadError, load_model, model_id
+from hip_learner.model import ModelConfig, image_tensor
+from hip_learner.scoring import (
+    PoseHistory,
+    ScoringError,
+    clamp_log_likelihoods,
+    control_from_logits,
+    goal_within,
+    image_arrays,
+    trajectories_from_request,
+)
+from hip_msgs.srv import (
+    PredictControl,
+    PredictControlResponse,
+    ScoreTrajectories,
+    ScoreTrajectoriesResponse,
+)
+
+
+def yaw_of(q) -> float:
+    return math.atan2(2 * (q.w * q.z + q.x * q.y), 1 - 2 * (q.y * q.y + q.z * q.z))
+
+
+class LearnerNode:
+    """A TorchScript model of `kind` and the latest observation: image and past positions."""
+
+    kind = ""
+
+    def __init__(self) -> None:
+        self.model_path = rospy.get_param("~model_path")
+        self.max_age = float(rospy.get_param("~max_observation_age", 1.0))
+        torch.set_num_threads(int(rospy.get_param("~threads", 1)))
+        self.model = None
+        self.meta: dict = {}
+        self.model_error = ""
+        self.id = ""
+        self.history = PoseHistory()
+        self.rgb = self.depth = None
+        self._load_model()
+        rospy.Subscriber("camera/rgb/image_raw", Image, self._on_rgb, queue_size=1)
+        rospy.Subscriber("camera/depth/image_raw", Image, self._on_depth, queue_size=1)
+        rospy.Subscriber("odom", Odometry, self._on_odom, queue_size=10)
+
+    def _load_model(self) -> None:
+        try:
+            self.model, self.meta = load_model(self.model_path, kind=self.kind)
+            self.config = ModelConfig(
+                modality=self.meta["modality"],
+                horizon=self.meta["H"],
+                past=self.meta["H_past"],
+                depth_max=self.meta.get("depth_max", 30.0),
+            )
+            self.id = model_id(self.model_path, self.meta)
+            rospy.loginfo("%s model: %s", self.kind, self.id)
+        except ModelLoadError as error:
+            self.model = None
+            self.model_error = f"no model loaded: {error}"
+            rospy.logerr(self.model_error)
+
+    def _on_rgb(self, msg: Image) -> None:
+        self.rgb = msg
+
+    def _on_depth(self, msg: Image) -> None:
+        self.depth = msg
+
+    def _on_odom(self, msg: Odometry) -> None:
+        p = msg.pose.pose
+        self.history.add(
+            msg.header.stamp.to_sec(), p.position.x, p.position.y, yaw_of(p.orientation)
+        )
+
+    def observation(self) -> tuple[torch.Tensor, torch.Tensor, rospy.Time]:
+        """(1, C, H, W) image, (1, H_past, 2) past positions and the image's stamp."""
+        if self.model is None:
+            self._load_model()  # the file may have appeared since the last request
+        if self.model is None:
+            raise ScoringError(self.model_error)
+        if self.rgb is None or self.depth is None:
+            raise ScoringError("no camera image received yet on camera/rgb and camera/depth")
+        past = self.history.past(self.config.past)
+        age = self.history.latest[0] - self.rgb.header.stamp.to_sec()
+        if age > self.max_age:
+            raise ScoringError(
+                f"stale observation: the camera image is {age:.2f} s older than odometry"
+            )
+        rgb, depth = image_arrays(self.rgb, self.depth)
+        image = image_tensor(
+            torch.from_numpy(rgb.copy())[None], torch.from_numpy(depth.copy())[None], self.config
+        )
+        return image, torch.from_numpy(past)[None], self.rgb.header.stamp
+
+
+class ScoringServiceNode(LearnerNode):
+    """~score_trajectories: K trajectories in, K log-likelihoods (clamped at eta) out."""
+
+    kind = "dim"
+
+    def __init__(self) -> None:
+        super().__init__()
+        self.eta = float(rospy.get_param("~eta", ETA))
+        self.service = rospy.Service("~score_trajectories", ScoreTrajectories, self.handle)
+        rospy.loginfo("scoring service ready at %s", self.service.resolved_name)
+
+    def handle(self, request) -> ScoreTrajectoriesResponse:
+        response = ScoreTrajectoriesResponse(eta=self.eta)
+        try:
+            horizon = self.meta.get("H") if self.model is not None else None
+            trajectories = trajectories_from_request(
+                request.positions, request.num_trajectories, request.horizon, horizon
+            )
+            image, past, stamp = self.observation()
+            with torch.no_grad():
+                scores = self.model.score(image, past, torch.from_numpy(trajectories))
+            response.log_likelihoods = clamp_log_likelihoods(scores.numpy(), self.eta).tolist()
+            response.model_id = self.id
+            response.observation_stamp = stamp
+            response.success = True
+        except ScoringError as error:
+            response.success = False
+            response.message = str(error)
+            rospy.logwarn_throttle(5.0, "scoring request refused: %s", error)
+        return response
+
+
+class ControlServiceNode(LearnerNode):
+    """~predict_control: a goal in the robot frame in, the BC model's (v, w) out."""
+
+    kind = "bc"
+
+    def __init__(self) -> None:
+        super().__init__()
+        self.goal_distance = float(rospy.get_param("~goal_distance", 2.0))
+        self.service = rospy.Service("~predict_control", PredictControl, self.handle)
+        rospy.loginfo("control service ready at %s", self.service.resolved_name)
+
+    def handle(self, request) -> PredictControlResponse:
+        response = PredictControlResponse()
+        try:
+            goal = goal_within((request.goal_x, request.goal_y), self.goal_distance)
+            image, past, stamp = self.observation()
+            with torch.no_grad():
+                logits = self.model(image, past, torch.from_numpy(goal)[None])
+            index, probability, (v, w) = control_from_logits(
+                logits[0].numpy(), self.meta.get("actions")
+            )
+            response.linear, response.angular = v, w
+            response.action_index, response.probability = index, probability
+            response.model_id = self.id
+            response.observation_stamp = stamp
+            response.success = True
+        except ScoringError as error:
+            response.success = False
+            response.message = str(error)
+            rospy.logwarn_throttle(5.0, "control request refused: %s", error)
+        return response
+
+
+def main_scoring() -> None:
+    rospy.init_node("hip_scoring_service")
+    ScoringServiceNode()
+    rospy.spin()
+
+
+def main_control() -> None:
+    rospy.init_node("hip_control_service")
+    ControlServiceNode()
+    rospy.spin()
