@@ -1,6 +1,6 @@
 # HIP: the two commands of the README, and the pieces they are made of.
 # Every target sets up what it needs first (tools/setup.sh is idempotent).
-.PHONY: setup build test lint format demo install clean bench-sim bench-costmap bench-learner costmap-sweep pictures collect train library export
+.PHONY: setup build test lint format demo install clean bench-sim bench-costmap bench-learner bench-planner costmap-sweep pictures rviz-screenshot collect train library export
 
 setup:
 	tools/setup.sh
@@ -50,6 +50,10 @@ pictures: setup
 	    $${v:+--variant catkin_ws/src/hip_bringup/config/hip_costmap_$$v.yaml} \
 	    --seed 1 --seconds 20 --out docs/images/costmap_in_distribution$${v:+_$$v}.png; done
 
+# rviz showing the running stack, on a virtual screen (Xvfb) -> docs/images/rviz.png
+rviz-screenshot: setup
+	tools/run.sh python catkin_ws/src/hip_bringup/scripts/rviz_screenshot.py --out docs/images/rviz.png
+
 # The learner (python -m hip_learner <command> --help). Data in data/ (never committed).
 KIND ?= dim
 MODALITY ?= rgbd
@@ -71,3 +75,7 @@ export: setup
 # Scoring K=200 trajectories, batched vs one at a time -> bench/results/learner.json
 bench-learner: setup
 	tools/run.sh python bench/bench_learner.py
+
+# hip_planner_node: one replanning step against its scoring-service call -> bench/results/planner.json
+bench-planner: setup
+	tools/run.sh /usr/bin/python3 bench/bench_planner.py

@@ -29,6 +29,7 @@ oracle_speed: 1.0        # m/s along the path
 cost_topic: /hip_costmap/cost
 events_topic: /husky_sim/collision_events
 odom_frame: odom
+marker_height: 1.2       # m above the odom plane for the ~library markers (clear of grass in rviz)
 # PID position tracker (hip_planner/pid_tracker.hpp)
 pid_lookahead: 0.4       # s ahead on the plan
 pid_kp_speed: 1.2

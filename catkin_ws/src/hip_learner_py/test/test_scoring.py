@@ -1,4 +1,5 @@
 import math
+from types import SimpleNamespace
 
 import numpy as np
 import pytest
@@ -9,6 +10,7 @@ from hip_learner.scoring import (
     clamp_log_likelihoods,
     control_from_logits,
     goal_within,
+    image_arrays,
     trajectories_from_request,
 )
 
@@ -99,3 +101,48 @@ def test_bc_control_is_the_most_likely_action():
         control_from_logits(np.zeros(3), actions[:2])
     with pytest.raises(ScoringError, match="non-finite"):
         control_from_logits(np.array([0.0, np.inf, 1.0]), actions)
+
+
+def _image(encoding, pixels: np.ndarray, pad: int = 0):
+    height, width = pixels.shape[:2]
+    rows = pixels.reshape(height, -1).view(np.uint8)
+    data = np.concatenate([rows, np.zeros((height, pad), np.uint8)], axis=1).tobytes()
+    return SimpleNamespace(
+        encoding=encoding,
+        width=width,
+        height=height,
+        step=rows.shape[1] + pad,
+        is_bigendian=0,
+        data=data,
+    )
+
+
+def test_camera_images_of_a_real_robot_become_the_models_input():
+    # A 200 x 160 bgr8 frame with padded rows and a 16UC1 depth in millimetres.
+    bgr = np.zeros((160, 200, 3), np.uint8)
+    bgr[..., 0] = 255  # blue
+    bgr[:80, :, 2] = 7
+    depth_mm = np.full((160, 200), 2500, np.uint16)
+    depth_mm[:, :100] = 0  # no return
+    rgb, depth = image_arrays(_image("bgr8", bgr, pad=8), _image("16UC1", depth_mm))
+    assert rgb.shape == (100, 100, 3) and depth.shape == (100, 100)
+    assert (rgb[..., 2] == 255).all() and rgb[0, 0, 0] == 7 and rgb[99, 0, 0] == 0
+    assert np.isinf(depth[:, :50]).all() and np.allclose(depth[:, 50:], 2.5)
+    # The simulator's own format passes unchanged.
+    same = np.random.default_rng(0).random((100, 100), dtype=np.float32)
+    colour = np.random.default_rng(1).integers(0, 255, (100, 100, 3), dtype=np.uint8)
+    rgb, depth = image_arrays(_image("rgb8", colour), _image("32FC1", same))
+    assert np.array_equal(rgb, colour) and np.array_equal(depth, same)
+
+
+def test_unusable_images_are_named():
+    colour = np.zeros((100, 100, 3), np.uint8)
+    depth = np.zeros((100, 100), np.float32)
+    with pytest.raises(ScoringError, match="colour image encoding is mono8"):
+        image_arrays(_image("mono8", colour), _image("32FC1", depth))
+    with pytest.raises(ScoringError, match="depth image encoding is 8UC1"):
+        image_arrays(_image("rgb8", colour), _image("8UC1", depth))
+    short = _image("rgb8", colour)
+    short.data = short.data[:-300]
+    with pytest.raises(ScoringError, match="too few"):
+        image_arrays(short, _image("32FC1", depth))

@@ -113,6 +113,7 @@ class HipPlannerNode {
     map_frame_ = pnh.param<std::string>("map_frame", "map");
     oracle_inflation_ = pnh.param("oracle_inflation", 0.6);
     oracle_speed_ = pnh.param("oracle_speed", 1.0);
+    marker_height_ = pnh.param("marker_height", 1.2);
 
     cmd_pub_ = nh.advertise<geometry_msgs::Twist>("cmd_vel", 1);
     path_pub_ = pnh.advertise<nav_msgs::Path>("plan", 1);
@@ -484,11 +485,13 @@ class HipPlannerNode {
       geometry_msgs::Point start;
       start.x = pose_.x;
       start.y = pose_.y;
+      start.z = marker_height_;
       m.points.push_back(start);
       for (const Eigen::Vector2d& p : (*library_)[k].placedAt(pose_).positions) {
         geometry_msgs::Point q;
         q.x = p.x();
         q.y = p.y();
+        q.z = marker_height_;
         m.points.push_back(q);
       }
       array.markers.push_back(m);
@@ -551,7 +554,7 @@ class HipPlannerNode {
   bool waiting_for_learner_ = false;
   std::string odom_frame_, map_frame_, message_, learner_message_, oracle_message_;
   double goal_radius_ = 1.0, time_limit_ = 120.0, replan_period_ = 1.0, learner_timeout_ = 0.5;
-  double oracle_inflation_ = 0.6, oracle_speed_ = 1.0, phi_ = 0.75;
+  double oracle_inflation_ = 0.6, oracle_speed_ = 1.0, phi_ = 0.75, marker_height_ = 1.2;
   double plan_cycle_ms_ = NAN, learner_call_ms_ = NAN;
   Pose2D pose_, last_;
   bool have_pose_ = false, have_last_ = false, active_ = false, learner_available_ = true;

@@ -114,7 +114,6 @@ class HuskySimNode {
     }
     credits_ = lockstep_frames_;  // the first frames make the clock valid
     publishStaticFrames();
-    publishWorldMarkers();
     publishGlobalMap(pnh.param("global_map_resolution", 0.25));
     const auto s = sim_->state();
     ROS_INFO("husky_sim: world '%s' (layout %d, %zu objects), start (%.2f, %.2f), %s",
@@ -213,6 +212,8 @@ class HuskySimNode {
     clock_ = stamp_.toSec();
     publishClock();
     publishState();
+    // The markers live in the map frame: sent once tf knows it, or rviz drops them.
+    if (frames_ == 1) publishWorldMarkers();
     if (r.camera_due) publishCamera();
     if (r.lidar_due) publishLidar();
     std::size_t contact = 0;
@@ -420,6 +421,7 @@ class HuskySimNode {
     terrain.ns = "terrain";
     terrain.type = visualization_msgs::Marker::TRIANGLE_LIST;
     terrain.pose.orientation.w = 1.0;
+    terrain.frame_locked = true;
     terrain.scale.x = terrain.scale.y = terrain.scale.z = 1.0;
     terrain.color = color(world.spec().terrain.color);
     // Every other vertex keeps the marker small; the shape of the hills survives.
@@ -447,6 +449,7 @@ class HuskySimNode {
       m.header.frame_id = map_frame_;
       m.ns = cls.name;
       m.id = id++;
+      m.frame_locked = true;  // re-placed as tf changes (map -> odom moves at resets)
       m.color = color(cls.parts[p.part_index].color);
       Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
       pose.linear() = Eigen::AngleAxisd(p.yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();

@@ -95,17 +95,53 @@ class PoseHistory:
 
 
 def image_arrays(rgb_msg, depth_msg, width: int = 100, height: int = 100):
-    """sensor_msgs/Image rgb8 and 32FC1 -> numpy (H, W, 3) uint8 and (H, W) float32."""
-    for msg, encoding in ((rgb_msg, "rgb8"), (depth_msg, "32FC1")):
-        if msg.encoding != encoding:
-            raise ScoringError(f"image encoding is {msg.encoding}, expected {encoding}")
-        if (msg.width, msg.height) != (width, height):
-            raise ScoringError(
-                f"image is {msg.width}x{msg.height}, the model reads {width}x{height}"
-            )
-    rgb = np.frombuffer(rgb_msg.data, dtype=np.uint8).reshape(height, width, 3)
-    depth = np.frombuffer(depth_msg.data, dtype=np.float32).reshape(height, width)
-    return rgb, depth
+    """sensor_msgs/Image colour and depth -> numpy (height, width, 3) uint8 and metres float32.
+
+    Colour: rgb8, bgr8, rgba8 or bgra8; depth: 32FC1 (metres) or 16UC1 (millimetres,
+    as RealSense drivers publish; 0 = no return). Other sizes than the model's are
+    resampled to it by nearest neighbour (a real camera also differs from the
+    simulated one in field of view: the model saw 100 degrees).
+    """
+    channels = {"rgb8": 3, "bgr8": 3, "rgba8": 4, "bgra8": 4}
+    if rgb_msg.encoding not in channels:
+        raise ScoringError(
+            f"colour image encoding is {rgb_msg.encoding}, expected one of {', '.join(channels)}"
+        )
+    if depth_msg.encoding not in ("32FC1", "16UC1"):
+        raise ScoringError(f"depth image encoding is {depth_msg.encoding}, expected 32FC1 or 16UC1")
+    n = channels[rgb_msg.encoding]
+    rgb = _pixels(rgb_msg, np.uint8, n).reshape(rgb_msg.height, rgb_msg.width, n)[..., :3]
+    if rgb_msg.encoding.startswith("bgr"):
+        rgb = rgb[..., ::-1]
+    if depth_msg.encoding == "32FC1":
+        depth = _pixels(depth_msg, np.float32, 1).reshape(depth_msg.height, depth_msg.width)
+    else:
+        raw = _pixels(depth_msg, np.uint16, 1).reshape(depth_msg.height, depth_msg.width)
+        depth = np.where(raw == 0, np.inf, raw.astype(np.float32) / 1000.0).astype(np.float32)
+    return _resample(rgb, height, width), _resample(depth, height, width)
+
+
+def _pixels(msg, dtype, channels: int) -> np.ndarray:
+    """The pixels of an Image message without row padding, in host byte order."""
+    row = msg.width * channels * np.dtype(dtype).itemsize
+    if msg.step < row or len(msg.data) < msg.step * msg.height:
+        raise ScoringError(
+            f"{msg.encoding} image of {msg.width}x{msg.height} has step {msg.step} and "
+            f"{len(msg.data)} bytes: too few"
+        )
+    data = np.frombuffer(msg.data, dtype=np.uint8).reshape(msg.height, msg.step)[:, :row]
+    pixels = np.ascontiguousarray(data).view(dtype)
+    if bool(msg.is_bigendian) == np.little_endian:  # not in host order
+        pixels = pixels.byteswap()
+    return pixels
+
+
+def _resample(image: np.ndarray, height: int, width: int) -> np.ndarray:
+    if image.shape[:2] == (height, width):
+        return image
+    rows = (np.arange(height) * image.shape[0]) // height
+    cols = (np.arange(width) * image.shape[1]) // width
+    return np.ascontiguousarray(image[rows][:, cols])
 
 
 def goal_within(goal: Sequence[float], max_distance: float) -> np.ndarray:

@@ -1,0 +1,92 @@
+#!/usr/bin/env python3
+"""A screenshot of rviz showing the running stack, taken on a virtual X screen (Xvfb).
+
+`make rviz-screenshot` (writes docs/images/rviz.png): starts Xvfb, runs
+sim.launch with rviz:=true and the demo's seeded goal, waits for a few hybrid
+replans, grabs the screen. rviz draws with Mesa's software OpenGL here.
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+import os
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import rospkg
+import rospy
+from demo import pick_goal  # the demo's seeded start and goal
+
+from hip_msgs.msg import EpisodeStatus
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--layout", type=int, default=100)
+    parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--replans", type=int, default=8, help="replans before the screenshot")
+    parser.add_argument("--display", default=":94")
+    parser.add_argument("--out", type=Path, default=Path("docs/images/rviz.png"))
+    args = parser.parse_args()
+
+    import roslaunch
+    from PIL import ImageGrab
+
+    xvfb = subprocess.Popen(
+        ["Xvfb", args.display, "-screen", "0", "1280x800x24", "-nolisten", "tcp"],
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.DEVNULL,
+    )
+    os.environ["DISPLAY"] = args.display
+    bringup = Path(rospkg.RosPack().get_path("hip_bringup"))
+    world = str(bringup / "worlds" / "in_distribution.yaml")
+    _, start, goal = pick_goal(world, args.layout, args.seed, 10.0)
+    c, s = math.cos(start["yaw"]), math.sin(start["yaw"])
+    dx, dy = goal[0] - start["x"], goal[1] - start["y"]
+    uuid = roslaunch.rlutil.get_or_generate_uuid(None, False)
+    roslaunch.configure_logging(uuid)
+    launch_args = [
+        f"layout_seed:={args.layout}",
+        f"seed:={args.seed}",
+        f"goal_x:={c * dx + s * dy:.3f}",
+        f"goal_y:={-s * dx + c * dy:.3f}",
+        "rviz:=true",
+    ]
+    launch = roslaunch.parent.ROSLaunchParent(
+        uuid, [(str(bringup / "launch" / "sim.launch"), launch_args)], is_core=True
+    )
+    code = 1
+    try:
+        launch.start()
+        rospy.init_node("hip_rviz_screenshot", disable_signals=True)
+        last: list[EpisodeStatus] = []
+        rospy.Subscriber("/hip_planner/status", EpisodeStatus, lambda m: last.append(m))
+        deadline = time.time() + 240
+        while time.time() < deadline and not (last and last[-1].replans >= args.replans):
+            time.sleep(0.2)
+        if not last:
+            print("[rviz-screenshot] the planner never replanned", file=sys.stderr)
+        else:
+            # Pause the simulation so that rviz catches up with the last replan.
+            from std_srvs.srv import SetBool
+
+            rospy.ServiceProxy("/husky_sim/pause", SetBool)(True)
+            time.sleep(3.0)
+            args.out.parent.mkdir(parents=True, exist_ok=True)
+            ImageGrab.grab(xdisplay=args.display).save(args.out)
+            print(f"[rviz-screenshot] {args.out} after {last[-1].replans} replans")
+            code = 0
+    finally:
+        launch.shutdown()
+        xvfb.terminate()
+    sys.exit(code)
+
+
+if __name__ == "__main__":
+    import signal
+
+    signal.signal(signal.SIGTERM, lambda *_: sys.exit(1))
+    main()

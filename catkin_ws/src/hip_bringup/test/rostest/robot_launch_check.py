@@ -1,0 +1,43 @@
+#!/usr/bin/env python3
+"""rostest: robot.launch finds a Husky's topics, replans with the learner, drives."""
+
+import time
+import unittest
+
+import rospy
+import rostest
+from geometry_msgs.msg import PoseStamped, Twist
+
+from hip_msgs.msg import EpisodeStatus
+
+
+class RobotLaunchCheck(unittest.TestCase):
+    def test_hybrid_replans_drive_the_husky_topic(self):
+        rospy.init_node("robot_launch_check")
+        statuses, commands = [], []
+        rospy.Subscriber("/hip_planner/status", EpisodeStatus, statuses.append)
+        rospy.Subscriber("/husky_velocity_controller/cmd_vel", Twist, commands.append)
+        goal_pub = rospy.Publisher("/move_base_simple/goal", PoseStamped, queue_size=1, latch=True)
+        goal = PoseStamped()
+        goal.header.frame_id = "odom"
+        goal.pose.position.x = 10.0
+        goal.pose.orientation.w = 1.0
+        deadline = time.time() + 150.0
+        while time.time() < deadline:
+            if not statuses:
+                goal_pub.publish(goal)  # until the planner has it (it starts with the learner)
+            s = statuses[-1] if statuses else None
+            if s and s.state == EpisodeStatus.ACTIVE and s.replans >= 3 and s.learner_available:
+                break
+            time.sleep(0.5)
+        self.assertTrue(statuses, "no status from the planner")
+        s = statuses[-1]
+        self.assertEqual(s.state, EpisodeStatus.ACTIVE, s.message)
+        self.assertTrue(s.learner_available, s.message)
+        self.assertGreaterEqual(s.replans, 3)
+        self.assertGreater(s.chosen.costmap + abs(s.chosen.learned), 0.0)  # both terms computed
+        self.assertTrue(any(c.linear.x > 0.1 for c in commands), "the Husky was never driven")
+
+
+if __name__ == "__main__":
+    rostest.rosrun("hip_bringup", "robot_launch_check", RobotLaunchCheck)
