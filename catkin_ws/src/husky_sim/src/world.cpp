@@ -223,7 +223,11 @@ ObstacleMap World::obstacleMap(double resolution) const {
   map.data.assign(static_cast<std::size_t>(map.width) * map.height, 0);
   for (const Primitive& prim : primitives_) {
     if (!blocks(prim)) continue;
-    const double r = prim.footprintRadius();
+    // A cell is blocked when the footprint comes within its half-diagonal of the cell's
+    // centre: every cell the footprint touches, so that a 0.2 m wall still shows on a
+    // 0.25 m grid (no cell centre need lie inside it).
+    const double reach = resolution * std::sqrt(0.5);
+    const double r = prim.footprintRadius() + reach;
     const int x0 = std::max(0, static_cast<int>((prim.base.x() - r - map.origin.x()) / resolution));
     const int x1 = std::min(map.width - 1,
                             static_cast<int>((prim.base.x() + r - map.origin.x()) / resolution));
@@ -233,7 +237,7 @@ ObstacleMap World::obstacleMap(double resolution) const {
     for (int y = y0; y <= y1; ++y) {
       for (int x = x0; x <= x1; ++x) {
         const Eigen::Vector2d centre = map.origin + resolution * Eigen::Vector2d(x + 0.5, y + 0.5);
-        if (prim.footprintDistance(centre) <= 0.0) map.data[y * map.width + x] = 1;
+        if (prim.footprintDistance(centre) <= reach) map.data[y * map.width + x] = 1;
       }
     }
   }

@@ -60,6 +60,12 @@ TEST(World, FixedObjectsStandWhereTheFileSays) {
   EXPECT_TRUE(map.at(Eigen::Vector2d(1.5, 6.0)));    // the wall
   EXPECT_FALSE(map.at(Eigen::Vector2d(5.0, 4.5)));   // under the canopy
   EXPECT_FALSE(map.at(Eigen::Vector2d(-3.6, 0.2)));  // grass
+  // On a grid coarser than the 0.2 m wall, the wall still blocks every cell it touches.
+  const ObstacleMap coarse = world.obstacleMap(0.25);
+  for (double x = -1.9; x <= 1.9; x += 0.1) {
+    EXPECT_TRUE(coarse.at(Eigen::Vector2d(x, 6.0))) << x;
+  }
+  EXPECT_FALSE(coarse.at(Eigen::Vector2d(0.0, 5.2)));  // 0.8 m in front of the wall
   EXPECT_EQ(world.rigidLabelNear(Eigen::Vector2d(4.6, 0.0), 0.2), "rigid obstacle");
   EXPECT_DOUBLE_EQ(world.speedFactor(Eigen::Vector2d(-3.4, 0.0), 0.3), 0.7);
   EXPECT_DOUBLE_EQ(world.speedFactor(Eigen::Vector2d(0.0, 0.0), 0.3), 1.0);
