@@ -25,6 +25,7 @@ add_library(${PROJECT_NAME}_core
   src/global_planner.cpp
   src/hybrid_planner.cpp
   src/methods.cpp
+  src/navigator.cpp
   src/pid_tracker.cpp
   src/trajectory_library.cpp
 )
@@ -46,7 +47,8 @@ install(TARGETS ${PROJECT_NAME}_core
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
-  foreach(name directive_cost trajectory_library hybrid_planner pid_tracker global_planner methods)
+  foreach(name directive_cost trajectory_library hybrid_planner pid_tracker global_planner methods
+      navigator)
     catkin_add_gtest(test_${name} test/test_${name}.cpp)
     target_link_libraries(test_${name} ${PROJECT_NAME}_core GTest::gtest_main)
   endforeach()

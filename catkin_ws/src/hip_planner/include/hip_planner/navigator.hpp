@@ -1,0 +1,131 @@
+// One robot driving to one goal with one method: every decision hip_planner_node
+// makes, without ROS, so that the node and the in-process evaluation
+// (hip_planner._core, issue 7) drive the same way. The caller brings time, pose and
+// perception (costmap lookup, learner calls, the Oracle's map placement); the
+// navigator replans when due, tracks the plan with the PID and ends the episode.
+#pragma once
+
+#include <Eigen/Geometry>
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "hip_planner/global_planner.hpp"
+#include "hip_planner/hybrid_planner.hpp"
+#include "hip_planner/methods.hpp"
+#include "hip_planner/pid_tracker.hpp"
+#include "hip_planner/trajectory_library.hpp"
+
+namespace hip_planner {
+
+struct NavigatorParams {
+  Method method = Method::Hip;
+  HybridPlannerParams planner;
+  PidParams pid;
+  double goal_radius = 1.0;       // m: within it the goal is reached
+  double time_limit = 120.0;      // s from the goal to a Timeout failure
+  double replan_period = 1.0;     // s between replans (paper f_L = 1 Hz)
+  double bc_period = 0.2;         // s between BC's controls (its data's 5 Hz)
+  double straight_speed = 1.0;    // m/s along Straight's line
+  double oracle_inflation = 0.6;  // m added to the global map's obstacles
+  double oracle_speed = 1.0;      // m/s along the Oracle's path
+  // Random: the discretised action space and how long an action is held.
+  std::vector<double> speeds{0.25, 0.5, 0.75, 1.0}, yaw_rates{-1.5, -0.75, 0.0, 0.75, 1.5};
+  double hold_min = 0.5, hold_max = 2.0;  // s
+  unsigned long seed = 0;
+  void validate() const;  // throws std::invalid_argument naming the field
+};
+
+// Codes as in hip_msgs/EpisodeStatus.
+enum class EpisodeState : std::uint8_t { Idle = 0, Active = 1, Succeeded = 2, Failed = 3 };
+enum class Failure : std::uint8_t {
+  None = 0,
+  Stuck = 1,  // the collision heuristics (hip_msgs/CollisionEvent codes)
+  Trapped = 2,
+  Capsized = 3,
+  Contact = 4,
+  Timeout = 5,
+  Unreachable = 6,
+};
+
+// What the learner answered: a value, or nothing and why; how long the call took.
+struct LearnerScores {
+  std::optional<std::vector<double>> log_likelihoods;  // one per library trajectory
+  std::string why;
+  double call_ms = NAN;
+};
+struct LearnerControl {
+  std::optional<Command> command;
+  std::string why;
+  double call_ms = NAN;
+};
+
+// What the robot perceives at one update; a method uses only its part.
+struct Perception {
+  CostmapLookup costmap;  // empty: no cost grid yet (every position costs 0)
+  // Hip, Learner: scores of the library in the robot frame.
+  std::function<LearnerScores(const TrajectoryLibrary&)> score;
+  // Bc: the control for a goal given in the robot frame.
+  std::function<LearnerControl(const Eigen::Vector2d&)> control;
+  // Oracle: the map frame's pose of the odom frame (tf map -> odom); absent: not known yet.
+  std::optional<Eigen::Isometry2d> map_from_odom;
+};
+
+struct NavigatorStatus {
+  EpisodeState state = EpisodeState::Idle;
+  Failure failure = Failure::None;
+  std::string message;  // why it failed, or what degrades it now (learner, map)
+  bool learner_available = true;
+  std::uint32_t replans = 0;
+  double elapsed = 0, path_length = 0, distance_to_goal = 0;
+  double plan_cycle_ms = NAN, learner_call_ms = NAN;  // the last replan's
+  double phi = NAN;  // in use (1 while the learner is away); NaN without eq. 1
+};
+
+class Navigator {
+ public:
+  Navigator(const NavigatorParams& params, TrajectoryLibrary library);
+
+  // A new goal in the odom frame at `time`: the episode restarts.
+  void setGoal(const Eigen::Vector2d& goal, double time);
+  // The Oracle's global obstacle grid, in the map frame (grown by oracle_inflation).
+  void setGlobalMap(const OccupancyGrid& map);
+  // One control step at `time` for the robot at `pose` (odom frame), `dt` after
+  // the last: replans first when due, then the command (zero unless driving).
+  Command update(double time, const Pose2D& pose, double dt, const Perception& perception);
+  // Ends an active episode from outside (a collision heuristic fired).
+  void fail(Failure failure, const std::string& why);
+
+  bool active() const { return status_.state == EpisodeState::Active; }
+  bool replanned() const { return replanned_; }  // during the last update
+  const NavigatorStatus& status() const { return status_; }
+  const Plan& lastPlan() const { return last_plan_; }  // library methods: every term
+  const Trajectory& plan() const { return plan_; }     // what the PID follows, odom frame
+  const Eigen::Vector2d& goal() const { return goal_; }
+  const TrajectoryLibrary& library() const { return library_; }
+  const NavigatorParams& params() const { return params_; }
+
+ private:
+  void replan(double time, const Pose2D& pose, const Perception& perception);
+  std::optional<Trajectory> oraclePlan(const Pose2D& pose, const Perception& perception);
+  void finish(EpisodeState state, Failure failure, const std::string& why);
+
+  NavigatorParams params_;
+  TrajectoryLibrary library_;
+  HybridPlanner planner_;
+  PidTracker tracker_;
+  RandomDriver random_;
+  std::optional<OccupancyGrid> global_map_;
+  NavigatorStatus status_;
+  Eigen::Vector2d goal_ = Eigen::Vector2d::Zero();
+  double goal_time_ = 0, last_replan_ = -1;
+  std::optional<Pose2D> last_pose_;
+  bool replanned_ = false;
+  Plan last_plan_;
+  Trajectory plan_;
+  Command bc_command_;
+};
+
+}  // namespace hip_planner

@@ -1,0 +1,203 @@
+#include "hip_planner/navigator.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace hip_planner {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double msSince(Clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+HybridPlannerParams withMethodPhi(const NavigatorParams& p) {
+  HybridPlannerParams hp = p.planner;
+  hp.phi = phiOf(p.method, hp.phi);
+  return hp;
+}
+
+}  // namespace
+
+void NavigatorParams::validate() const {
+  auto positive = [](double v, const char* name) {
+    if (!(v > 0) || !std::isfinite(v)) {
+      throw std::invalid_argument(std::string("navigator: ") + name + " must be positive, got " +
+                                  std::to_string(v));
+    }
+  };
+  positive(goal_radius, "goal_radius");
+  positive(time_limit, "time_limit");
+  positive(replan_period, "replan_period");
+  positive(bc_period, "bc_period");
+  positive(straight_speed, "straight_speed");
+  positive(oracle_speed, "oracle_speed");
+  if (!(oracle_inflation >= 0)) throw std::invalid_argument("navigator: oracle_inflation < 0");
+  planner.validate();
+  pid.validate();
+}
+
+Navigator::Navigator(const NavigatorParams& params, TrajectoryLibrary library)
+    : params_(params),
+      library_(std::move(library)),
+      planner_(withMethodPhi(params)),
+      tracker_(params.pid),
+      random_(params.speeds, params.yaw_rates, params.hold_min, params.hold_max, params.seed) {
+  params_.validate();
+  if (library_.size() == 0) throw std::invalid_argument("navigator: empty trajectory library");
+  status_.phi = scoresLibrary(params_.method) ? planner_.params().phi : NAN;
+}
+
+void Navigator::setGoal(const Eigen::Vector2d& goal, double time) {
+  goal_ = goal;
+  goal_time_ = time;
+  last_replan_ = -1;
+  const bool available = status_.learner_available;
+  status_ = NavigatorStatus();
+  status_.state = EpisodeState::Active;
+  status_.learner_available = available;
+  status_.phi = scoresLibrary(params_.method) ? planner_.params().phi : NAN;
+  if (last_pose_)
+    status_.distance_to_goal = (goal_ - Eigen::Vector2d(last_pose_->x, last_pose_->y)).norm();
+  last_plan_ = Plan();
+}
+
+void Navigator::setGlobalMap(const OccupancyGrid& map) {
+  if (map.width <= 0 || map.height <= 0 ||
+      map.blocked.size() != static_cast<std::size_t>(map.width) * map.height) {
+    throw std::invalid_argument("navigator: global map of " + std::to_string(map.width) + "x" +
+                                std::to_string(map.height) + " cells has " +
+                                std::to_string(map.blocked.size()) + " values");
+  }
+  global_map_ = inflateObstacles(map, params_.oracle_inflation);
+}
+
+void Navigator::fail(Failure failure, const std::string& why) {
+  if (active()) finish(EpisodeState::Failed, failure, why);
+}
+
+void Navigator::finish(EpisodeState state, Failure failure, const std::string& why) {
+  status_.state = state;
+  status_.failure = failure;
+  status_.message = why;
+  tracker_.stop();
+}
+
+Command Navigator::update(double time, const Pose2D& pose, double dt,
+                          const Perception& perception) {
+  replanned_ = false;
+  const Eigen::Vector2d here(pose.x, pose.y);
+  if (last_pose_ && active()) {
+    status_.path_length += (here - Eigen::Vector2d(last_pose_->x, last_pose_->y)).norm();
+  }
+  last_pose_ = pose;
+  if (!active()) return {};
+  status_.elapsed = time - goal_time_;
+  status_.distance_to_goal = (goal_ - here).norm();
+  if (status_.distance_to_goal < params_.goal_radius) {
+    finish(EpisodeState::Succeeded, Failure::None, "within goal radius");
+    return {};
+  }
+  if (status_.elapsed > params_.time_limit) {
+    finish(EpisodeState::Failed, Failure::Timeout, "time limit");
+    return {};
+  }
+  const double period = params_.method == Method::Bc ? params_.bc_period : params_.replan_period;
+  if (last_replan_ < 0 || time - last_replan_ >= period - 1e-6) replan(time, pose, perception);
+  if (!active()) return {};  // the replan ended it (an unreachable goal)
+  switch (params_.method) {
+    case Method::Random:
+      return random_.command(time);
+    case Method::Bc:
+      return bc_command_;
+    default:
+      return tracker_.update(time, pose, dt);
+  }
+}
+
+void Navigator::replan(double time, const Pose2D& pose, const Perception& perception) {
+  const Clock::time_point start = Clock::now();
+  replanned_ = true;
+  last_replan_ = time;
+  ++status_.replans;
+  status_.plan_cycle_ms = status_.learner_call_ms = NAN;
+  const Method method = params_.method;
+  const double dt = library_[0].dt;
+  const int horizon = library_.horizon();
+  if (method == Method::Random) return;  // it drives without plans
+  if (method == Method::Bc) {
+    LearnerControl c;
+    if (perception.control) {
+      const Eigen::Vector2d d = goal_ - Eigen::Vector2d(pose.x, pose.y);
+      const double cs = std::cos(pose.yaw), sn = std::sin(pose.yaw);
+      c = perception.control(Eigen::Vector2d(cs * d.x() + sn * d.y(), -sn * d.x() + cs * d.y()));
+    } else {
+      c.why = "no control service";
+    }
+    status_.learner_available = c.command.has_value();
+    status_.message = c.command ? "" : "BC stands still: " + c.why;
+    bc_command_ = c.command.value_or(Command{});
+    status_.learner_call_ms = c.call_ms;
+    status_.plan_cycle_ms = msSince(start);
+    return;
+  }
+  if (method == Method::Straight) {
+    plan_ = straightPlan(pose, goal_, params_.straight_speed, horizon, dt);
+  } else if (method == Method::Oracle) {
+    const std::optional<Trajectory> plan = oraclePlan(pose, perception);
+    if (!plan) {
+      finish(EpisodeState::Failed, Failure::Unreachable, "no path to the goal on the global map");
+      return;
+    }
+    plan_ = *plan;
+  } else {  // Hip, Costmap, Learner: eq. 1 over the library
+    std::optional<std::vector<double>> scores;
+    std::string why;
+    if (needsLearner(method)) {
+      LearnerScores s;
+      if (perception.score) {
+        s = perception.score(library_);
+      } else {
+        s.why = "no scoring service";
+      }
+      scores = std::move(s.log_likelihoods);
+      why = s.why;
+      status_.learner_call_ms = s.call_ms;
+    }
+    status_.learner_available = !needsLearner(method) || scores.has_value();
+    status_.message = status_.learner_available ? "" : "costmap only: " + why;
+    const CostmapLookup nothing_known = [](const std::vector<Eigen::Vector2d>& p,
+                                           std::vector<float>& out) { out.assign(p.size(), 0.f); };
+    last_plan_ = planner_.plan(library_, pose, goal_,
+                               perception.costmap ? perception.costmap : nothing_known, scores);
+    plan_ = last_plan_.trajectory;
+    status_.phi = last_plan_.phi;
+  }
+  tracker_.setPlan(plan_, pose, time);
+  status_.plan_cycle_ms = msSince(start);
+}
+
+std::optional<Trajectory> Navigator::oraclePlan(const Pose2D& pose, const Perception& perception) {
+  const int horizon = library_.horizon();
+  const double dt = library_[0].dt;
+  const Trajectory stay = polylinePlan(pose, {}, 0.0, horizon, dt);
+  if (!global_map_ || !perception.map_from_odom) {
+    status_.message =
+        !global_map_ ? "oracle waits: no global map yet" : "oracle waits: no transform map -> odom";
+    return stay;
+  }
+  status_.message.clear();
+  const Eigen::Isometry2d& map_from_odom = *perception.map_from_odom;
+  const Eigen::Vector2d start = map_from_odom * Eigen::Vector2d(pose.x, pose.y);
+  std::vector<Eigen::Vector2d> path =
+      shortcutPath(*global_map_, planPath(*global_map_, start, map_from_odom * goal_));
+  if (path.empty()) return std::nullopt;
+  for (Eigen::Vector2d& p : path) p = map_from_odom.inverse() * p;
+  return polylinePlan(pose, path, params_.oracle_speed, horizon, dt);
+}
+
+}  // namespace hip_planner

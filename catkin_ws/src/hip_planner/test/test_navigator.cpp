@@ -1,0 +1,216 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "hip_planner/navigator.hpp"
+
+using namespace hip_planner;
+
+namespace {
+
+// Arcs of 2 s at 1 m/s with yaw rates from -1 to 1 rad/s, 10 positions each.
+TrajectoryLibrary arcs() {
+  std::vector<Trajectory> ts;
+  for (double w = -1.0; w <= 1.0 + 1e-9; w += 0.25) {
+    Trajectory t;
+    double x = 0, y = 0, yaw = 0;
+    for (int k = 0; k < 10; ++k) {
+      for (int s = 0; s < 20; ++s) {  // 0.01 s steps
+        x += 0.01 * std::cos(yaw);
+        y += 0.01 * std::sin(yaw);
+        yaw += 0.01 * w;
+      }
+      t.positions.emplace_back(x, y);
+    }
+    ts.push_back(t);
+  }
+  return TrajectoryLibrary(ts);
+}
+
+// A unicycle that follows the commands exactly, at the 10 Hz control rate.
+struct Unicycle {
+  Pose2D pose;
+  double time = 0;
+  Command step(Navigator& nav, const Perception& perception) {
+    const Command c = nav.update(time, pose, 0.1, perception);
+    pose.x += 0.1 * c.v * std::cos(pose.yaw);
+    pose.y += 0.1 * c.v * std::sin(pose.yaw);
+    pose.yaw += 0.1 * c.w;
+    time += 0.1;
+    return c;
+  }
+  void run(Navigator& nav, const Perception& perception, double seconds) {
+    for (int k = 0; k < seconds * 10 && nav.active(); ++k) step(nav, perception);
+  }
+};
+
+NavigatorParams with(Method method) {
+  NavigatorParams p;
+  p.method = method;
+  return p;
+}
+
+}  // namespace
+
+TEST(Navigator, StraightReachesTheGoalAndCountsItsReplans) {
+  Navigator nav(with(Method::Straight), arcs());
+  nav.setGoal({8, 3}, 0.0);
+  Unicycle robot;
+  robot.run(nav, {}, 60);
+  const NavigatorStatus& s = nav.status();
+  EXPECT_EQ(s.state, EpisodeState::Succeeded);
+  EXPECT_LT(s.distance_to_goal, 1.0);
+  EXPECT_NEAR(s.path_length, std::hypot(8, 3) - 1.0, 0.6);
+  EXPECT_NEAR(s.replans, s.elapsed, 1.5);  // one per second
+  EXPECT_TRUE(std::isnan(s.phi));          // no eq. 1
+}
+
+TEST(Navigator, HipFallsBackToTheCostmapWhileTheLearnerIsAwayAndSaysWhy) {
+  Navigator nav(with(Method::Hip), arcs());
+  nav.setGoal({20, 0}, 0.0);
+  Unicycle robot;
+  bool learner_up = false;
+  Perception p;
+  p.score = [&](const TrajectoryLibrary& l) {
+    LearnerScores s;
+    s.call_ms = 3.0;
+    if (learner_up) {
+      s.log_likelihoods = std::vector<double>(l.size(), 10.0);
+    } else {
+      s.why = "scoring service /x is not available";
+    }
+    return s;
+  };
+  robot.step(nav, p);
+  EXPECT_TRUE(nav.replanned());
+  EXPECT_FALSE(nav.status().learner_available);
+  EXPECT_EQ(nav.status().message, "costmap only: scoring service /x is not available");
+  EXPECT_DOUBLE_EQ(nav.status().phi, 1.0);
+  EXPECT_DOUBLE_EQ(nav.status().learner_call_ms, 3.0);
+  EXPECT_GE(nav.status().plan_cycle_ms, 0.0);
+  learner_up = true;
+  for (int k = 0; k < 10; ++k) robot.step(nav, p);  // the next replan, 1 s later
+  EXPECT_TRUE(nav.status().learner_available);
+  EXPECT_TRUE(nav.status().message.empty());
+  EXPECT_DOUBLE_EQ(nav.status().phi, 0.75);
+  EXPECT_DOUBLE_EQ(nav.lastPlan().costs[0].learned, -10.0);
+  robot.run(nav, p, 60);
+  EXPECT_EQ(nav.status().state, EpisodeState::Succeeded);
+}
+
+TEST(Navigator, OracleWaitsForItsMapThenGoesAroundTheWall) {
+  Navigator nav(with(Method::Oracle), arcs());
+  // 20 x 20 m; a wall across x = 10 from y = 0 to 15.
+  OccupancyGrid g;
+  g.resolution = 0.25;
+  g.width = g.height = 80;
+  g.blocked.assign(80 * 80, 0);
+  for (int j = 0; j < 60; ++j) {
+    for (int i = 39; i < 41; ++i) g.blocked[j * 80 + i] = 1;
+  }
+  // The odom frame starts at (5, 5) of the map, turned by 90 degrees.
+  Eigen::Isometry2d map_from_odom = Eigen::Isometry2d::Identity();
+  map_from_odom.translation() << 5, 5;
+  map_from_odom.linear() = Eigen::Rotation2Dd(M_PI / 2).toRotationMatrix();
+  const Eigen::Vector2d goal_odom = map_from_odom.inverse() * Eigen::Vector2d(15, 5);
+  nav.setGoal(goal_odom, 0.0);
+  Unicycle robot;
+  robot.pose.yaw = -M_PI / 2;  // facing +x of the map
+  Perception p;
+  p.map_from_odom = map_from_odom;
+  const Command waiting = robot.step(nav, p);
+  EXPECT_EQ(waiting.v, 0.0);
+  EXPECT_EQ(nav.status().message, "oracle waits: no global map yet");
+  nav.setGlobalMap(g);
+  double top = 0;
+  for (int k = 0; k < 900 && nav.active(); ++k) {
+    robot.step(nav, p);
+    const Eigen::Vector2d in_map = map_from_odom * Eigen::Vector2d(robot.pose.x, robot.pose.y);
+    top = std::max(top, in_map.y());
+    if (in_map.y() < 15.0) EXPECT_TRUE(std::abs(in_map.x() - 10.0) > 0.5) << in_map.transpose();
+  }
+  EXPECT_EQ(nav.status().state, EpisodeState::Succeeded) << nav.status().message;
+  EXPECT_GT(top, 15.0);  // over the wall's end
+}
+
+TEST(Navigator, OracleWithoutAPathFailsUnreachable) {
+  Navigator nav(with(Method::Oracle), arcs());
+  OccupancyGrid g;
+  g.width = g.height = 40;
+  g.blocked.assign(40 * 40, 0);
+  for (int j = 0; j < 40; ++j) g.blocked[j * 40 + 20] = 1;  // a wall across the whole map
+  nav.setGlobalMap(g);
+  nav.setGoal({8, 2}, 0.0);
+  Unicycle robot;
+  robot.pose = {2, 2, 0};
+  Perception p;
+  p.map_from_odom = Eigen::Isometry2d::Identity();
+  robot.step(nav, p);
+  EXPECT_EQ(nav.status().state, EpisodeState::Failed);
+  EXPECT_EQ(nav.status().failure, Failure::Unreachable);
+}
+
+TEST(Navigator, BcDrivesTheAnsweredControlAtItsRateAndStopsWithoutIt) {
+  Navigator nav(with(Method::Bc), arcs());
+  nav.setGoal({0, 10}, 0.0);  // on the left
+  Unicycle robot;
+  int calls = 0;
+  Eigen::Vector2d asked;
+  bool up = true;
+  Perception p;
+  p.control = [&](const Eigen::Vector2d& goal) {
+    ++calls;
+    asked = goal;
+    LearnerControl c;
+    if (up) {
+      c.command = Command{0.5, 0.75};
+    } else {
+      c.why = "control service refused: stale observation";
+    }
+    return c;
+  };
+  const Command first = robot.step(nav, p);
+  EXPECT_DOUBLE_EQ(first.v, 0.5);
+  EXPECT_DOUBLE_EQ(first.w, 0.75);
+  EXPECT_NEAR(asked.x(), 0.0, 1e-9);  // the goal in the robot frame: on its left
+  EXPECT_NEAR(asked.y(), 10.0, 1e-9);
+  for (int k = 0; k < 9; ++k) robot.step(nav, p);
+  EXPECT_EQ(calls, 5);  // 5 Hz over 1 s
+  up = false;
+  Command c;
+  for (int k = 0; k < 2; ++k) c = robot.step(nav, p);
+  EXPECT_EQ(c.v, 0.0);
+  EXPECT_FALSE(nav.status().learner_available);
+  EXPECT_EQ(nav.status().message, "BC stands still: control service refused: stale observation");
+}
+
+TEST(Navigator, TimeLimitAndOutsideFailuresEndTheEpisode) {
+  NavigatorParams params = with(Method::Random);
+  params.time_limit = 3.0;
+  Navigator nav(params, arcs());
+  nav.setGoal({100, 0}, 0.0);
+  Unicycle robot;
+  robot.run(nav, {}, 10);
+  EXPECT_EQ(nav.status().state, EpisodeState::Failed);
+  EXPECT_EQ(nav.status().failure, Failure::Timeout);
+  EXPECT_EQ(robot.step(nav, {}).v, 0.0);  // stopped
+  nav.setGoal({100, 0}, robot.time);
+  EXPECT_TRUE(nav.active());
+  nav.fail(Failure::Trapped, "collision heuristic fired");
+  EXPECT_EQ(nav.status().failure, Failure::Trapped);
+  EXPECT_EQ(nav.status().message, "collision heuristic fired");
+}
+
+TEST(Navigator, RandomIsSeeded) {
+  NavigatorParams params = with(Method::Random);
+  params.seed = 3;
+  Navigator a(params, arcs()), b(params, arcs());
+  a.setGoal({50, 0}, 0.0);
+  b.setGoal({50, 0}, 0.0);
+  Unicycle ra, rb;
+  for (int k = 0; k < 100; ++k) {
+    const Command x = ra.step(a, {}), y = rb.step(b, {});
+    ASSERT_EQ(x.v, y.v);
+    ASSERT_EQ(x.w, y.w);
+  }
+}
