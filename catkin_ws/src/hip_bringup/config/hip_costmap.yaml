@@ -42,5 +42,6 @@ unknown_value: 0         # C' of unknown cells: 0 = free
 # The node's own
 odom_frame: odom
 base_frame: base_link
+tf_timeout: 0.5          # s to wait for the tf of a cloud that came first (it is skipped after)
 publish_rate: 2.0        # Hz, grid updates and publications
 marker_rate: 0.5         # Hz, occupied voxel markers

@@ -71,6 +71,7 @@ class HipCostmapNode {
     map_ = std::make_unique<TraversabilityMap>(params);  // validates
     odom_frame_ = pnh.param<std::string>("odom_frame", "odom");
     base_frame_ = pnh.param<std::string>("base_frame", "base_link");
+    tf_timeout_ = pnh.param("tf_timeout", 0.5);
     grid_pub_ = pnh.advertise<nav_msgs::OccupancyGrid>("grid", 1);
     cost_pub_ = pnh.advertise<hip_msgs::CostGrid>("cost", 1);
     voxels_pub_ = pnh.advertise<visualization_msgs::MarkerArray>("occupied_voxels", 1);
@@ -89,9 +90,12 @@ class HipCostmapNode {
   void onCloud(const sensor_msgs::PointCloud2& cloud) {
     geometry_msgs::TransformStamped sensor, base;
     try {
+      // The cloud can arrive before the tf of its own frame (another connection):
+      // wait for it (simulated time in lockstep, which the simulator keeps advancing).
       sensor = tf_.lookupTransform(odom_frame_, cloud.header.frame_id, cloud.header.stamp,
-                                   ros::Duration(0.2));
-      base = tf_.lookupTransform(odom_frame_, base_frame_, cloud.header.stamp, ros::Duration(0.2));
+                                   ros::Duration(tf_timeout_));
+      base = tf_.lookupTransform(odom_frame_, base_frame_, cloud.header.stamp,
+                                 ros::Duration(tf_timeout_));
     } catch (const tf2::TransformException& e) {
       ROS_WARN_THROTTLE(5.0, "hip_costmap: cloud skipped, no transform: %s", e.what());
       return;
@@ -200,6 +204,7 @@ class HipCostmapNode {
   tf2_ros::TransformListener tf_listener_;
   std::unique_ptr<TraversabilityMap> map_;
   std::string odom_frame_, base_frame_;
+  double tf_timeout_ = 0.5;
   ros::Publisher grid_pub_, cost_pub_, voxels_pub_;
   ros::Subscriber cloud_sub_;
   ros::Timer publish_timer_, marker_timer_;
