@@ -10,6 +10,7 @@ endif()
 set(_ros_deps roscpp geometry_msgs nav_msgs visualization_msgs tf2_ros tf2_geometry_msgs hip_msgs
   hip_costmap)
 find_package(catkin REQUIRED COMPONENTS ${_ros_deps})
+catkin_python_setup()
 find_package(Eigen3 REQUIRED)
 
 catkin_package(
@@ -38,6 +39,15 @@ target_include_directories(hip_planner_node PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(hip_planner_node ${PROJECT_NAME}_core ${catkin_LIBRARIES})
 add_dependencies(hip_planner_node ${catkin_EXPORTED_TARGETS})
 install(TARGETS hip_planner_node RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+
+# Python module hip_planner._core (the Navigator) inside the hip_planner Python package.
+set(PYBIND11_PYTHON_VERSION 3)
+find_package(pybind11 REQUIRED)
+pybind11_add_module(${PROJECT_NAME}_py python/bindings.cpp)
+target_link_libraries(${PROJECT_NAME}_py PRIVATE ${PROJECT_NAME}_core)
+set_target_properties(${PROJECT_NAME}_py PROPERTIES OUTPUT_NAME _core
+  LIBRARY_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_PYTHON_DESTINATION})
+install(TARGETS ${PROJECT_NAME}_py LIBRARY DESTINATION ${CATKIN_PACKAGE_PYTHON_DESTINATION})
 
 install(TARGETS ${PROJECT_NAME}_core
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}

@@ -16,5 +16,6 @@
   <depend>tf2_geometry_msgs</depend>
   <depend>hip_msgs</depend>
   <depend>hip_costmap</depend>
+  <depend>pybind11-dev</depend>
   <test_depend>gtest</test_depend>
 </package>

@@ -3,8 +3,8 @@
 * the scoring service (hip_msgs/ScoreTrajectories), answered with the imitative model;
 * the control service (hip_msgs/PredictControl) of the Behaviour Cloning baseline.
 
-The checks, the pose history and the BC's goal and action handling are the
-ROS-free parts in :mod:`hip_learner.scoring`. Every failure is an error response
+The model at work is :class:`hip_learner.inference.LoadedModel`, the checks and
+the pose history are in :mod:`hip_learner.scoring`: all ROS-free. Every failure is an error response
 naming the problem; the node keeps serving.
 """
 
@@ -12,22 +12,15 @@ from __future__ import annotations
 
 import math
 
+import numpy as np
 import rospy
 import torch
 from nav_msgs.msg import Odometry
 from sensor_msgs.msg import Image
 
-from hip_learner.export import ETA, ModelLoadError, load_model, model_id
-from hip_learner.model import ModelConfig, image_tensor
-from hip_learner.scoring import (
-    PoseHistory,
-    ScoringError,
-    clamp_log_likelihoods,
-    control_from_logits,
-    goal_within,
-    image_arrays,
-    trajectories_from_request,
-)
+from hip_learner.export import ETA, ModelLoadError
+from hip_learner.inference import LoadedModel
+from hip_learner.scoring import PoseHistory, ScoringError, image_arrays, trajectories_from_request
 from hip_msgs.srv import (
     PredictControl,
     PredictControlResponse,
@@ -62,14 +55,8 @@ class LearnerNode:
 
     def _load_model(self) -> None:
         try:
-            self.model, self.meta = load_model(self.model_path, kind=self.kind)
-            self.config = ModelConfig(
-                modality=self.meta["modality"],
-                horizon=self.meta["H"],
-                past=self.meta["H_past"],
-                depth_max=self.meta.get("depth_max", 30.0),
-            )
-            self.id = model_id(self.model_path, self.meta)
+            self.model = LoadedModel(self.model_path, self.kind)
+            self.meta, self.id = self.model.meta, self.model.id
             rospy.loginfo("%s model: %s", self.kind, self.id)
         except ModelLoadError as error:
             self.model = None
@@ -88,25 +75,22 @@ class LearnerNode:
             msg.header.stamp.to_sec(), p.position.x, p.position.y, yaw_of(p.orientation)
         )
 
-    def observation(self) -> tuple[torch.Tensor, torch.Tensor, rospy.Time]:
-        """(1, C, H, W) image, (1, H_past, 2) past positions and the image's stamp."""
+    def observation(self) -> tuple[np.ndarray, np.ndarray, np.ndarray, rospy.Time]:
+        """The latest frame (rgb, depth), the past positions and the frame's stamp."""
         if self.model is None:
             self._load_model()  # the file may have appeared since the last request
         if self.model is None:
             raise ScoringError(self.model_error)
         if self.rgb is None or self.depth is None:
             raise ScoringError("no camera image received yet on camera/rgb and camera/depth")
-        past = self.history.past(self.config.past)
+        past = self.history.past(self.model.config.past)
         age = self.history.latest[0] - self.rgb.header.stamp.to_sec()
         if age > self.max_age:
             raise ScoringError(
                 f"stale observation: the camera image is {age:.2f} s older than odometry"
             )
         rgb, depth = image_arrays(self.rgb, self.depth)
-        image = image_tensor(
-            torch.from_numpy(rgb.copy())[None], torch.from_numpy(depth.copy())[None], self.config
-        )
-        return image, torch.from_numpy(past)[None], self.rgb.header.stamp
+        return rgb, depth, past, self.rgb.header.stamp
 
 
 class ScoringServiceNode(LearnerNode):
@@ -127,10 +111,10 @@ class ScoringServiceNode(LearnerNode):
             trajectories = trajectories_from_request(
                 request.positions, request.num_trajectories, request.horizon, horizon
             )
-            image, past, stamp = self.observation()
-            with torch.no_grad():
-                scores = self.model.score(image, past, torch.from_numpy(trajectories))
-            response.log_likelihoods = clamp_log_likelihoods(scores.numpy(), self.eta).tolist()
+            rgb, depth, past, stamp = self.observation()
+            response.log_likelihoods = self.model.score(
+                rgb, depth, past, trajectories, self.eta
+            ).tolist()
             response.model_id = self.id
             response.observation_stamp = stamp
             response.success = True
@@ -155,12 +139,12 @@ class ControlServiceNode(LearnerNode):
     def handle(self, request) -> PredictControlResponse:
         response = PredictControlResponse()
         try:
-            goal = goal_within((request.goal_x, request.goal_y), self.goal_distance)
-            image, past, stamp = self.observation()
-            with torch.no_grad():
-                logits = self.model(image, past, torch.from_numpy(goal)[None])
-            index, probability, (v, w) = control_from_logits(
-                logits[0].numpy(), self.meta.get("actions")
+            goal = (request.goal_x, request.goal_y)
+            if not all(map(math.isfinite, goal)):
+                raise ScoringError(f"goal must be two finite numbers, got {list(goal)}")
+            rgb, depth, past, stamp = self.observation()
+            index, probability, (v, w) = self.model.control(
+                rgb, depth, past, goal, self.goal_distance
             )
             response.linear, response.angular = v, w
             response.action_index, response.probability = index, probability

@@ -1,0 +1,82 @@
+"""A shipped model at work, without ROS: the observation in, scores or a control out.
+
+`LoadedModel` is what the learner's services (`ros_services`) and the in-process
+evaluation (`hip_planner.episode`) both run, so a model scores the same under
+either. Errors are :class:`~hip_learner.scoring.ScoringError` naming the problem.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import torch
+
+from hip_learner.export import ETA, load_model, model_id
+from hip_learner.model import ModelConfig, image_tensor
+from hip_learner.scoring import (
+    ScoringError,
+    clamp_log_likelihoods,
+    control_from_logits,
+    goal_within,
+)
+
+
+class LoadedModel:
+    """A TorchScript model of `kind` ("dim" or "bc") with its metadata and input config.
+
+    Raises hip_learner.export.ModelLoadError when the file is missing or unusable.
+    """
+
+    def __init__(self, path: str, kind: str):
+        self.module, self.meta = load_model(path, kind=kind)
+        self.kind = kind
+        self.config = ModelConfig(
+            modality=self.meta["modality"],
+            horizon=self.meta["H"],
+            past=self.meta["H_past"],
+            depth_max=self.meta.get("depth_max", 30.0),
+        )
+        self.id = model_id(path, self.meta)
+
+    def image(self, rgb: np.ndarray, depth: np.ndarray) -> torch.Tensor:
+        """(100, 100, 3) uint8 and (100, 100) metres -> the model's (1, C, 100, 100) input."""
+        return image_tensor(
+            torch.from_numpy(np.ascontiguousarray(rgb))[None],
+            torch.from_numpy(np.ascontiguousarray(depth, dtype=np.float32))[None],
+            self.config,
+        )
+
+    @torch.no_grad()
+    def score(
+        self,
+        rgb: np.ndarray,
+        depth: np.ndarray,
+        past: np.ndarray,
+        trajectories: np.ndarray,
+        eta: float = ETA,
+    ) -> np.ndarray:
+        """log q of (K, H, 2) trajectories (robot frame) given the frame and (H_past, 2) past
+        positions, clamped at eta; the image is encoded once."""
+        if trajectories.ndim != 3 or trajectories.shape[1:] != (self.config.horizon, 2):
+            raise ScoringError(
+                f"trajectories of shape {trajectories.shape}, the model scores "
+                f"(K, {self.config.horizon}, 2)"
+            )
+        scores = self.module.score(
+            self.image(rgb, depth),
+            torch.from_numpy(np.asarray(past, dtype=np.float32))[None],
+            torch.from_numpy(np.asarray(trajectories, dtype=np.float32)),
+        )
+        return clamp_log_likelihoods(scores.numpy(), eta)
+
+    @torch.no_grad()
+    def control(
+        self, rgb: np.ndarray, depth: np.ndarray, past: np.ndarray, goal, goal_distance: float
+    ) -> tuple[int, float, tuple[float, float]]:
+        """BC: (action index, probability, (v, w)) for a goal (x, y) in the robot frame."""
+        g = goal_within(goal, goal_distance)
+        logits = self.module(
+            self.image(rgb, depth),
+            torch.from_numpy(np.asarray(past, dtype=np.float32))[None],
+            torch.from_numpy(g)[None],
+        )
+        return control_from_logits(logits[0].numpy(), self.meta.get("actions"))

@@ -1,0 +1,269 @@
+// Python module hip_planner._core: the Navigator (every decision hip_planner_node
+// makes) for in-process, lockstep evaluation. Perception comes as Python callables.
+#include <pybind11/eigen.h>
+#include <pybind11/functional.h>
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <chrono>
+
+#include "hip_planner/navigator.hpp"
+
+namespace py = pybind11;
+using namespace hip_planner;
+
+namespace {
+
+// Parameters by the names of hip_bringup/config/hip_planner.yaml (rates as rates).
+NavigatorParams paramsFrom(const py::dict& d) {
+  NavigatorParams p;
+  for (const auto& item : d) {
+    const std::string k = py::str(item.first);
+    const py::handle v = item.second;
+    DirectiveCostParams& dir = p.planner.directive;
+    if (k == "method") {
+      p.method = parseMethod(v.cast<std::string>());
+    } else if (k == "phi") {
+      p.planner.phi = v.cast<double>();
+    } else if (k == "directive_width") {
+      dir.width = v.cast<double>();
+    } else if (k == "directive_offset") {
+      dir.offset = v.cast<double>();
+    } else if (k == "directive_length") {
+      dir.length = v.cast<double>();
+    } else if (k == "directive_delta") {
+      dir.delta = v.cast<double>();
+    } else if (k == "directive_near_goal_length") {
+      dir.near_goal_length = v.cast<double>();
+    } else if (k == "directive_distance_weight") {
+      dir.distance_weight = v.cast<double>();
+    } else if (k == "pid_lookahead") {
+      p.pid.lookahead = v.cast<double>();
+    } else if (k == "pid_kp_speed") {
+      p.pid.kp_speed = v.cast<double>();
+    } else if (k == "pid_kp_yaw") {
+      p.pid.kp_yaw = v.cast<double>();
+    } else if (k == "pid_kd_yaw") {
+      p.pid.kd_yaw = v.cast<double>();
+    } else if (k == "goal_radius") {
+      p.goal_radius = v.cast<double>();
+    } else if (k == "time_limit") {
+      p.time_limit = v.cast<double>();
+    } else if (k == "replan_rate") {
+      p.replan_period = 1.0 / v.cast<double>();
+    } else if (k == "bc_rate") {
+      p.bc_period = 1.0 / v.cast<double>();
+    } else if (k == "oracle_inflation") {
+      p.oracle_inflation = v.cast<double>();
+    } else if (k == "oracle_speed") {
+      p.oracle_speed = v.cast<double>();
+    } else if (k == "speeds") {
+      p.speeds = v.cast<std::vector<double>>();
+    } else if (k == "yaw_rates") {
+      p.yaw_rates = v.cast<std::vector<double>>();
+    } else if (k == "hold_frames") {
+      const auto h = v.cast<std::vector<int>>();
+      if (h.size() != 2) throw std::invalid_argument("hold_frames must be [min, max]");
+      p.hold_min = h[0] / 30.0;
+      p.hold_max = h[1] / 30.0;
+    } else if (k == "seed") {
+      p.seed = v.cast<unsigned long>();
+    } else {
+      throw std::invalid_argument("unknown navigator parameter '" + k + "'");
+    }
+  }
+  return p;
+}
+
+const char* stateName(EpisodeState s) {
+  switch (s) {
+    case EpisodeState::Idle:
+      return "idle";
+    case EpisodeState::Active:
+      return "active";
+    case EpisodeState::Succeeded:
+      return "succeeded";
+    default:
+      return "failed";
+  }
+}
+
+const char* failureName(Failure f) {
+  static const char* names[] = {"none",    "stuck",   "trapped",    "capsized",
+                                "contact", "timeout", "unreachable"};
+  return names[static_cast<int>(f)];
+}
+
+double msSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+      .count();
+}
+
+py::array_t<double> asArray(const std::vector<Eigen::Vector2d>& positions) {
+  py::array_t<double> a({static_cast<py::ssize_t>(positions.size()), py::ssize_t{2}});
+  auto m = a.mutable_unchecked<2>();
+  for (std::size_t k = 0; k < positions.size(); ++k) {
+    m(k, 0) = positions[k].x();
+    m(k, 1) = positions[k].y();
+  }
+  return a;
+}
+
+}  // namespace
+
+PYBIND11_MODULE(_core, m) {
+  m.doc() = "hip_planner: the Navigator of hip_planner_node, for in-process evaluation (C++ core)";
+
+  py::class_<TrajectoryLibrary>(m, "TrajectoryLibrary")
+      .def_static("load", &TrajectoryLibrary::load, py::arg("path"))
+      .def("__len__", &TrajectoryLibrary::size)
+      .def_property_readonly("horizon", &TrajectoryLibrary::horizon)
+      .def(
+          "positions",
+          [](const TrajectoryLibrary& l) {
+            py::array_t<double> a({static_cast<py::ssize_t>(l.size()),
+                                   static_cast<py::ssize_t>(l.horizon()), py::ssize_t{2}});
+            auto w = a.mutable_unchecked<3>();
+            for (std::size_t k = 0; k < l.size(); ++k) {
+              for (int h = 0; h < l.horizon(); ++h) {
+                w(k, h, 0) = l[k].positions[h].x();
+                w(k, h, 1) = l[k].positions[h].y();
+              }
+            }
+            return a;
+          },
+          "(K, H, 2) positions in the robot frame.");
+
+  py::class_<Navigator>(m, "Navigator")
+      .def(py::init([](const py::dict& params, const TrajectoryLibrary& library) {
+             return std::make_unique<Navigator>(paramsFrom(params), library);
+           }),
+           py::arg("params"), py::arg("library"),
+           "Parameters by hip_planner.yaml's names; unknown names raise ValueError.")
+      .def(
+          "set_goal",
+          [](Navigator& n, double x, double y, double time) {
+            n.setGoal({x, y}, time);
+          },
+          py::arg("x"), py::arg("y"), py::arg("time"), "A goal in the odom frame at `time`.")
+      .def(
+          "set_global_map",
+          [](Navigator& n, const py::array_t<std::uint8_t, py::array::c_style>& grid,
+             const Eigen::Vector2d& origin, double resolution) {
+            if (grid.ndim() != 2) throw std::invalid_argument("the global map must be 2-D");
+            OccupancyGrid g;
+            g.origin = origin;
+            g.resolution = resolution;
+            g.height = static_cast<int>(grid.shape(0));
+            g.width = static_cast<int>(grid.shape(1));
+            g.blocked.assign(grid.data(), grid.data() + grid.size());
+            n.setGlobalMap(g);
+          },
+          py::arg("grid"), py::arg("origin"), py::arg("resolution"),
+          "The Oracle's obstacle grid (rows along y, nonzero blocked) in the map frame.")
+      .def(
+          "update",
+          [](Navigator& n, double time, const Eigen::Vector3d& pose, double dt,
+             const py::object& costmap, const py::object& score, const py::object& control,
+             const std::optional<Eigen::Vector3d>& map_from_odom) {
+            Perception p;
+            if (!costmap.is_none()) {
+              p.costmap = [costmap](const std::vector<Eigen::Vector2d>& xy,
+                                    std::vector<float>& out) {
+                const py::array_t<float, py::array::c_style | py::array::forcecast> c =
+                    costmap(asArray(xy));
+                if (static_cast<std::size_t>(c.size()) != xy.size())
+                  throw std::invalid_argument("costmap returned the wrong number of costs");
+                out.assign(c.data(), c.data() + c.size());
+              };
+            }
+            if (!score.is_none()) {
+              p.score = [score](const TrajectoryLibrary& l) {
+                LearnerScores s;
+                const auto start = std::chrono::steady_clock::now();
+                const py::object r = score(py::cast(l, py::return_value_policy::reference));
+                s.call_ms = msSince(start);
+                if (py::isinstance<py::str>(r)) {
+                  s.why = r.cast<std::string>();
+                } else {
+                  s.log_likelihoods = r.cast<std::vector<double>>();
+                }
+                return s;
+              };
+            }
+            if (!control.is_none()) {
+              p.control = [control](const Eigen::Vector2d& goal) {
+                LearnerControl c;
+                const auto start = std::chrono::steady_clock::now();
+                const py::object r = control(goal.x(), goal.y());
+                c.call_ms = msSince(start);
+                if (py::isinstance<py::str>(r)) {
+                  c.why = r.cast<std::string>();
+                } else {
+                  const auto vw = r.cast<std::pair<double, double>>();
+                  c.command = Command{vw.first, vw.second};
+                }
+                return c;
+              };
+            }
+            if (map_from_odom) {
+              Eigen::Isometry2d t = Eigen::Isometry2d::Identity();
+              t.translation() = map_from_odom->head<2>();
+              t.linear() = Eigen::Rotation2Dd((*map_from_odom)(2)).toRotationMatrix();
+              p.map_from_odom = t;
+            }
+            const Command c = n.update(time, Pose2D{pose(0), pose(1), pose(2)}, dt, p);
+            return std::make_pair(c.v, c.w);
+          },
+          py::arg("time"), py::arg("pose"), py::arg("dt"), py::arg("costmap") = py::none(),
+          py::arg("score") = py::none(), py::arg("control") = py::none(),
+          py::arg("map_from_odom") = py::none(),
+          "One control step: (v, w). pose (x, y, yaw) in odom. costmap(xy (N, 2)) -> N costs; "
+          "score(library) -> K log-likelihoods or a str saying why not; control(gx, gy) -> "
+          "(v, w) or a str; map_from_odom (x, y, yaw) for the Oracle.")
+      .def(
+          "fail",
+          [](Navigator& n, int failure, const std::string& why) {
+            n.fail(static_cast<Failure>(failure), why);
+          },
+          py::arg("failure"), py::arg("why"),
+          "1 stuck, 2 trapped, 3 capsized (CollisionEvent codes).")
+      .def_property_readonly("active", &Navigator::active)
+      .def_property_readonly("replanned", &Navigator::replanned)
+      .def_property_readonly("status",
+                             [](const Navigator& n) {
+                               const NavigatorStatus& s = n.status();
+                               py::dict d;
+                               d["state"] = stateName(s.state);
+                               d["failure"] = failureName(s.failure);
+                               d["message"] = s.message;
+                               d["learner_available"] = s.learner_available;
+                               d["replans"] = s.replans;
+                               d["elapsed"] = s.elapsed;
+                               d["path_length"] = s.path_length;
+                               d["distance_to_goal"] = s.distance_to_goal;
+                               d["plan_cycle_ms"] = s.plan_cycle_ms;
+                               d["learner_call_ms"] = s.learner_call_ms;
+                               d["phi"] = s.phi;
+                               return d;
+                             })
+      .def(
+          "last_costs",
+          [](const Navigator& n) {
+            const Plan& p = n.lastPlan();
+            py::array_t<double> a({static_cast<py::ssize_t>(p.costs.size()), py::ssize_t{4}});
+            auto w = a.mutable_unchecked<2>();
+            for (std::size_t k = 0; k < p.costs.size(); ++k) {
+              w(k, 0) = p.costs[k].directive;
+              w(k, 1) = p.costs[k].learned;
+              w(k, 2) = p.costs[k].costmap;
+              w(k, 3) = p.costs[k].total;
+            }
+            return py::make_tuple(a, p.index);
+          },
+          "(K x [directive, learned, costmap, total], chosen index) of the last library replan.")
+      .def(
+          "plan", [](const Navigator& n) { return asArray(n.plan().positions); },
+          "The plan the PID follows, (H, 2) in odom.");
+}
