@@ -1,0 +1,5 @@
+# Used by catkin_python_setup(); do not run directly.
+from catkin_pkg.python_setup import generate_distutils_setup
+from setuptools import setup
+
+setup(**generate_distutils_setup(packages=["hip_eval"], package_dir={"": "src"}))

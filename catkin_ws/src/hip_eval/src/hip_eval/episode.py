@@ -1,0 +1,273 @@
+"""One seeded episode in-process and in lockstep: the ROS stack's loop without ROS.
+
+The same parts as `sim.launch` run here, on the same parameter files: husky_sim
+(30 Hz frames), hip_costmap's TraversabilityMap (a LiDAR scan at 10 Hz, the grid
+updated at the node's publish rate), hip_planner's Navigator (the node's
+decisions, at the 10 Hz control rate) and hip_learner's LoadedModel (the
+services' code) on the latest camera frame and the 5 Hz pose history. Each
+control step lets the simulator run 3 frames, as lockstep's cmd_vel does.
+
+The start comes from the episode seed (the simulator's draw) and the goal from
+the same seed (`pick_goal`): every method meets the same start/goal pairs.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import asdict, dataclass
+from functools import lru_cache
+from pathlib import Path
+
+import numpy as np
+import rospkg
+import yaml
+from hip_costmap import TraversabilityMap, param_names
+from hip_planner import Navigator, TrajectoryLibrary
+
+import husky_sim
+from hip_learner.export import ModelLoadError
+from hip_learner.inference import LoadedModel
+from hip_learner.scoring import PoseHistory, ScoringError
+
+FRAMES_PER_CONTROL = 3  # 30 Hz frames per 10 Hz control step (husky_sim.yaml lockstep_frames)
+GLOBAL_MAP_RESOLUTION = 0.25  # m, husky_sim_node's global_map_resolution
+NAVIGATOR_KEYS = {
+    "phi", "directive_width", "directive_offset", "directive_length", "directive_delta",
+    "directive_near_goal_length", "directive_distance_weight", "pid_lookahead", "pid_kp_speed",
+    "pid_kp_yaw", "pid_kd_yaw", "goal_radius", "time_limit", "replan_rate", "bc_rate",
+    "oracle_inflation", "oracle_speed", "speeds", "yaw_rates", "hold_frames",
+}  # fmt: skip
+FAILURE_CODES = {"stuck": 1, "trapped": 2, "capsized": 3}
+
+
+@dataclass(frozen=True)
+class EpisodeSpec:
+    world: str  # a world of hip_bringup/worlds, without .yaml
+    layout: int  # layout seed (evaluation layouts are >= 100)
+    seed: int  # episode seed: start pose and goal
+    method: str  # hip | costmap | learner | straight | random | bc | oracle
+    phi: float = 0.75
+    model: str = "dim_rgbd.pt"  # in the models folder
+    bc_model: str = "bc_rgbd.pt"
+    costmap_variant: str = ""  # '' | grass_lethal | grass_passable
+    time_limit: float | None = None  # s; None: hip_planner.yaml's
+    min_goal_distance: float = 10.0  # m
+
+
+def bringup() -> Path:
+    return Path(rospkg.RosPack().get_path("hip_bringup"))
+
+
+def models_dir() -> Path:
+    """$HIP_MODELS_DIR (set by the workspace's setup.bash: the repository's models/)."""
+    import os
+
+    if "HIP_MODELS_DIR" not in os.environ:
+        raise RuntimeError("HIP_MODELS_DIR is not set: source catkin_ws/devel/setup.bash")
+    return Path(os.environ["HIP_MODELS_DIR"])
+
+
+def _yaml(name: str) -> dict:
+    return yaml.safe_load((bringup() / "config" / name).read_text()) or {}
+
+
+def pick_goal(sim: husky_sim.Simulator, seed: int, min_distance: float) -> tuple[float, float]:
+    """A goal (map frame) for the robot the simulator just reset with `seed`: inside the
+    geofence (1 m margin), at least `min_distance` from the start and 1.5 m from rigid parts."""
+    start = sim.state()
+    rng = np.random.default_rng(seed)
+    x0, x1, y0, y1 = sim.world_info()["geofence"]
+    for _ in range(10000):
+        gx, gy = rng.uniform(x0 + 1, x1 - 1), rng.uniform(y0 + 1, y1 - 1)
+        if (
+            math.hypot(gx - start["x"], gy - start["y"]) >= min_distance
+            and sim.rigid_clearance(gx, gy) > 1.5
+        ):
+            return float(gx), float(gy)
+    raise ValueError(f"no goal {min_distance} m from the start for seed {seed}")
+
+
+def global_map(sim: husky_sim.Simulator) -> tuple[np.ndarray, np.ndarray, float]:
+    """husky_sim_node's ~global_map: rigid parts and the outside of the geofence blocked."""
+    grid, origin, resolution = sim.obstacle_map(GLOBAL_MAP_RESOLUTION)
+    x0, x1, y0, y1 = sim.world_info()["geofence"]
+    xs = origin[0] + resolution * (np.arange(grid.shape[1]) + 0.5)
+    ys = origin[1] + resolution * (np.arange(grid.shape[0]) + 0.5)
+    inside = ((ys[:, None] >= y0) & (ys[:, None] <= y1)) & ((xs[None] >= x0) & (xs[None] <= x1))
+    return ((grid != 0) | ~inside).astype(np.uint8), np.asarray(origin), float(resolution)
+
+
+def _pose2(x: float, y: float, yaw: float) -> np.ndarray:
+    c, s = math.cos(yaw), math.sin(yaw)
+    return np.array([[c, -s, x], [s, c, y], [0, 0, 1.0]])
+
+
+def _rotation(roll: float, pitch: float, yaw: float) -> np.ndarray:
+    cr, sr, cp, sp, cy, sy = (f(a) for a in (roll, pitch, yaw) for f in (math.cos, math.sin))
+    rz = np.array([[cy, -sy, 0], [sy, cy, 0], [0, 0, 1]])
+    ry = np.array([[cp, 0, sp], [0, 1, 0], [-sp, 0, cp]])
+    rx = np.array([[1, 0, 0], [0, cr, -sr], [0, sr, cr]])
+    return rz @ ry @ rx
+
+
+def odom_base(state: dict, odom: dict) -> np.ndarray:
+    """odom -> base_link as husky_sim_node's tf gives it: wheel odometry in the plane,
+    height and tilt of the true pose."""
+    t = np.eye(4)
+    t[:3, :3] = _rotation(state["roll"], state["pitch"], odom["yaw"])
+    t[:3, 3] = (odom["x"], odom["y"], state["z"])
+    return t
+
+
+@lru_cache(maxsize=8)
+def _model(path: str, kind: str) -> LoadedModel:
+    return LoadedModel(path, kind)
+
+
+@lru_cache(maxsize=4)
+def _library(path: str) -> TrajectoryLibrary:
+    return TrajectoryLibrary.load(path)
+
+
+def costmap_params(variant: str) -> dict:
+    params = _yaml("hip_costmap.yaml")
+    if variant:
+        params.update(_yaml(f"hip_costmap_{variant}.yaml"))
+    return {k: float(v) for k, v in params.items() if k in param_names()}
+
+
+def navigator_params(spec: EpisodeSpec) -> dict:
+    params = {k: v for k, v in _yaml("hip_planner.yaml").items() if k in NAVIGATOR_KEYS}
+    params.update({k: v for k, v in _yaml("action_space.yaml").items() if k in NAVIGATOR_KEYS})
+    params.update(method=spec.method, phi=spec.phi, seed=spec.seed)
+    if spec.time_limit is not None:
+        params["time_limit"] = spec.time_limit
+    return params
+
+
+def run_episode(spec: EpisodeSpec, threads: int = 1) -> dict:
+    """Runs one episode to its end and returns its record (see `RECORD_FIELDS`)."""
+    import torch
+
+    torch.set_num_threads(threads)
+    wall = time.time()
+    world_file = str(bringup() / "worlds" / f"{spec.world}.yaml")
+    sim = husky_sim.Simulator(world_file, spec.layout)
+    sim.reset(spec.seed)
+    start = sim.state()
+    goal = pick_goal(sim, spec.seed, spec.min_goal_distance)
+    # The odom frame starts at the start pose (no odometry noise in husky_sim.yaml).
+    odom_from_map = np.linalg.inv(_pose2(start["x"], start["y"], start["yaw"]))
+    goal_odom = odom_from_map @ np.array([goal[0], goal[1], 1.0])
+
+    library = _library(str(models_dir() / "trajectory_library.csv"))
+    navigator = Navigator(navigator_params(spec), library)
+    navigator.set_goal(float(goal_odom[0]), float(goal_odom[1]), sim.time)
+    costmap = TraversabilityMap(costmap_params(spec.costmap_variant))
+    grid_every = round(1.0 / _yaml("hip_costmap.yaml").get("publish_rate", 2.0) / sim.frame_dt)
+    if spec.method == "oracle":
+        navigator.set_global_map(*global_map(sim))
+
+    model, model_error = None, ""
+    if spec.method in ("hip", "learner", "bc"):
+        kind, name = ("bc", spec.bc_model) if spec.method == "bc" else ("dim", spec.model)
+        try:
+            model = _model(str(models_dir() / name), kind)
+        except ModelLoadError as error:
+            model_error = f"no model loaded: {error}"
+    eta = float(_yaml("scoring_service.yaml").get("eta", 64.0))
+    goal_distance = float(_yaml("control_service.yaml").get("goal_distance", 2.0))
+    history = PoseHistory()
+    frame_rgbd: tuple[np.ndarray, np.ndarray] | None = None
+
+    def observation():
+        if model is None:
+            raise ScoringError(model_error)
+        if frame_rgbd is None:
+            raise ScoringError("no camera image yet")
+        return frame_rgbd[0], frame_rgbd[1], history.past(model.config.past)
+
+    def score(lib):
+        try:
+            rgb, depth, past = observation()
+            return model.score(rgb, depth, past, lib.positions(), eta)
+        except ScoringError as error:
+            return f"scoring service refused: {error}"
+
+    def control(gx, gy):
+        try:
+            rgb, depth, past = observation()
+            return model.control(rgb, depth, past, (gx, gy), goal_distance)[2]
+        except ScoringError as error:
+            return f"control service refused: {error}"
+
+    def costs(xy):
+        return costmap.costs(xy)
+
+    command = (0.0, 0.0)
+    frame = 0
+    have_grid = False
+    min_clearance = math.inf
+    learner_missing = 0
+    while navigator.active:
+        state, odom = sim.state(), sim.odometry()
+        history.add(sim.time, odom["x"], odom["y"], odom["yaw"])
+        min_clearance = min(min_clearance, sim.rigid_clearance(state["x"], state["y"]))
+        if frame % FRAMES_PER_CONTROL == 0:
+            map_odom = _pose2(state["x"], state["y"], state["yaw"]) @ np.linalg.inv(
+                _pose2(odom["x"], odom["y"], odom["yaw"])
+            )
+            command = navigator.update(
+                sim.time,
+                (odom["x"], odom["y"], odom["yaw"]),
+                FRAMES_PER_CONTROL * sim.frame_dt,
+                costmap=costs if have_grid else None,
+                score=score,
+                control=control,
+                map_from_odom=(
+                    map_odom[0, 2],
+                    map_odom[1, 2],
+                    math.atan2(map_odom[1, 0], map_odom[0, 0]),
+                ),
+            )
+            if navigator.replanned and not navigator.status["learner_available"]:
+                learner_missing += 1
+            if not navigator.active:
+                break
+        result = sim.step(*command)
+        frame += 1
+        if result["camera_due"] and model is not None:
+            rgb, depth, _ = sim.camera()
+            frame_rgbd = (rgb, depth)
+        if result["lidar_due"]:
+            state, odom = sim.state(), sim.odometry()
+            points, _, _ = sim.lidar()
+            # Into the odom frame, as hip_costmap_node's tf lookup does.
+            to_odom = odom_base(state, odom) @ np.linalg.inv(state["pose"]) @ sim.lidar_pose()
+            world = (points @ to_odom[:3, :3].T + to_odom[:3, 3]).astype(np.float32)
+            costmap.insert_scan(world, to_odom[:3, 3], odom_base(state, odom))
+        if frame % grid_every == 0:
+            costmap.update_grid()
+            have_grid = True
+        for event in result["events"]:
+            if event["type"] in FAILURE_CODES:
+                navigator.fail(FAILURE_CODES[event["type"]], "collision heuristic fired")
+    status = navigator.status
+    return {
+        **asdict(spec),
+        "success": status["state"] == "succeeded",
+        "outcome": status["state"],
+        "failure": status["failure"],
+        "message": status["message"],
+        "time": round(status["elapsed"], 3),
+        "path_length": round(status["path_length"], 3),
+        "distance_to_goal": round(status["distance_to_goal"], 3),
+        "goal_distance": round(math.hypot(goal[0] - start["x"], goal[1] - start["y"]), 3),
+        "min_clearance": round(float(min_clearance), 3),
+        "replans": status["replans"],
+        "learner_missing_replans": learner_missing,
+        "start": [round(start["x"], 3), round(start["y"], 3), round(start["yaw"], 4)],
+        "goal": [round(goal[0], 3), round(goal[1], 3)],
+        "wall_s": round(time.time() - wall, 2),
+    }
