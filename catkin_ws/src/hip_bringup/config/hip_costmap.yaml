@@ -37,6 +37,8 @@ cost_scaling_factor: 10.0
 # The paper's normalisation C = alpha * exp(C'/T) / sum exp(C'/T)
 alpha: 6.4               # eta / H
 temperature: 1.0
+grid_softmax: 1          # 1: the paper's formula (a lethal cell costs ~alpha / number of lethal
+                         # cells); 0: its stated intent, a lethal cell costs alpha (cost_grid.hpp)
 unknown_value: 0         # C' of unknown cells: 0 = free
 
 # The node's own

@@ -11,7 +11,7 @@ directive_width: 2.0     # m
 directive_offset: 3.0    # m
 directive_length: 3.0    # m: ends 1.5..4.5 m ahead count: 2 s at >= 0.75 m/s (see directive_cost.hpp)
 directive_delta: 64.0    # cost outside, on eta's scale
-directive_near_goal_length: 2.0  # m: nearer than the offset, ends must lie within 1 m of the goal
+directive_near_goal_radius: 1.0  # m: nearer than the offset, ends must lie this near the goal
 directive_distance_weight: 16.0  # per m outside the region, on top of delta (ours: orders the
                                  # trajectories that all miss it; 0 gives the paper's flat delta)
 goal_radius: 1.0         # m: within it the goal is reached

@@ -70,7 +70,12 @@ CostGrid normalize(const std::vector<std::uint8_t>& raw, int width, int height,
   grid.height = height;
   grid.max_cost = static_cast<float>(params.alpha);
   std::array<float, 256> cost{};
-  for (int c = 0; c < 256; ++c) cost[c] = static_cast<float>(params.alpha * weight[c] / sum);
+  for (int c = 0; c < 256; ++c) {
+    cost[c] = static_cast<float>(params.grid_softmax
+                                     ? params.alpha * weight[c] / sum
+                                     : params.alpha *
+                                           std::exp((value(c) - kLethalCost) / params.temperature));
+  }
   // Unknown cells outside the grid are not in the sum; never price them above alpha.
   grid.outside_cost = std::min(cost[kUnknownCost], grid.max_cost);
   grid.data.resize(raw.size());

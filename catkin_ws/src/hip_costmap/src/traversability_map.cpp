@@ -166,7 +166,7 @@ const std::vector<std::string>& paramNames() {
     std::vector<std::string> n;
     for (const auto& f : plainFields()) n.push_back(f.first);
     for (const char* extra : {"inscribed_radius", "inflation_radius", "cost_scaling_factor",
-                              "alpha", "temperature", "unknown_value"}) {
+                              "alpha", "temperature", "unknown_value", "grid_softmax"}) {
       n.emplace_back(extra);
     }
     return n;
@@ -179,6 +179,12 @@ void setParam(CostmapParams& params, const std::string& name, double value) {
     params.normalization.unknown_value = static_cast<int>(std::lround(value));
     return;
   }
+  if (name == "grid_softmax") {
+    if (value != 0.0 && value != 1.0)
+      throw std::invalid_argument("costmap parameters: grid_softmax must be 0 or 1");
+    params.normalization.grid_softmax = value != 0.0;
+    return;
+  }
   double* f = field(params, name);
   if (!f) throw std::invalid_argument("costmap parameters: unknown parameter '" + name + "'");
   *f = value;
@@ -186,6 +192,7 @@ void setParam(CostmapParams& params, const std::string& name, double value) {
 
 double getParam(const CostmapParams& params, const std::string& name) {
   if (name == "unknown_value") return params.normalization.unknown_value;
+  if (name == "grid_softmax") return params.normalization.grid_softmax ? 1.0 : 0.0;
   const double* f = field(const_cast<CostmapParams&>(params), name);
   if (!f) throw std::invalid_argument("costmap parameters: unknown parameter '" + name + "'");
   return *f;

@@ -23,6 +23,21 @@ TEST(Normalize, IsTheSoftmaxScaledByAlpha) {
   EXPECT_FLOAT_EQ(g.outside_cost, g.data[3]);
 }
 
+TEST(Normalize, WithoutTheGridSoftmaxEveryLethalCellCostsAlpha) {
+  // Three lethal cells, one inscribed (253), free and unknown: the sum no longer matters.
+  const std::vector<std::uint8_t> raw{kLethalCost, kLethalCost, kLethalCost, 253, 0, kUnknownCost};
+  NormalizationParams params;
+  params.grid_softmax = false;
+  const CostGrid g = normalize(raw, 3, 2, Eigen::Vector2d(0, 0), 1.0, params);
+  for (int k = 0; k < 3; ++k) EXPECT_FLOAT_EQ(g.data[k], 6.4f);
+  EXPECT_NEAR(g.data[3], 6.4 * std::exp(-1.0), 1e-5);
+  EXPECT_NEAR(g.data[4], 6.4 * std::exp(-254.0), 1e-30);
+  EXPECT_FLOAT_EQ(g.data[5], g.data[4]);  // unknown as free
+  // The grid softmax spreads alpha over the three instead.
+  params.grid_softmax = true;
+  EXPECT_LT(normalize(raw, 3, 2, Eigen::Vector2d(0, 0), 1.0, params).data[0], 6.4f / 2.9f);
+}
+
 TEST(Normalize, TemperatureScalesCPrime) {
   const std::vector<std::uint8_t> raw{0, 100};
   NormalizationParams params;

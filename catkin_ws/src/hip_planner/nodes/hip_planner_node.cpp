@@ -73,7 +73,7 @@ NavigatorParams navigatorParams(ros::NodeHandle& pnh) {
   d.offset = pnh.param("directive_offset", d.offset);
   d.length = pnh.param("directive_length", d.length);
   d.delta = pnh.param("directive_delta", d.delta);
-  d.near_goal_length = pnh.param("directive_near_goal_length", d.near_goal_length);
+  d.near_goal_radius = pnh.param("directive_near_goal_radius", d.near_goal_radius);
   d.distance_weight = pnh.param("directive_distance_weight", d.distance_weight);
   p.pid.lookahead = pnh.param("pid_lookahead", p.pid.lookahead);
   p.pid.kp_speed = pnh.param("pid_kp_speed", p.pid.kp_speed);

@@ -34,8 +34,8 @@ NavigatorParams paramsFrom(const py::dict& d) {
       dir.length = v.cast<double>();
     } else if (k == "directive_delta") {
       dir.delta = v.cast<double>();
-    } else if (k == "directive_near_goal_length") {
-      dir.near_goal_length = v.cast<double>();
+    } else if (k == "directive_near_goal_radius") {
+      dir.near_goal_radius = v.cast<double>();
     } else if (k == "directive_distance_weight") {
       dir.distance_weight = v.cast<double>();
     } else if (k == "pid_lookahead") {

@@ -17,7 +17,7 @@ void DirectiveCostParams::validate() const {
   positive(width, "width");
   positive(offset, "offset");
   positive(length, "length");
-  positive(near_goal_length, "near_goal_length");
+  positive(near_goal_radius, "near_goal_radius");
   if (!(delta >= 0.0) || !std::isfinite(delta)) {
     throw std::invalid_argument("directive cost: delta must be >= 0, got " + std::to_string(delta));
   }
@@ -36,9 +36,8 @@ void DirectiveCost::setGoal(const Eigen::Vector2d& robot, const Eigen::Vector2d&
   const double distance = to_goal.norm();
   // At the goal itself any direction will do: keep the previous axis.
   if (distance > 1e-9) axis_ = to_goal / distance;
-  centre_ = robot + std::min(params_.offset, distance) * axis_;
-  length_ = distance < params_.offset ? std::min(params_.length, params_.near_goal_length)
-                                      : params_.length;
+  near_goal_ = distance < params_.offset;
+  centre_ = near_goal_ ? goal : Eigen::Vector2d(robot + params_.offset * axis_);
 }
 
 bool DirectiveCost::inRegion(const Eigen::Vector2d& end) const {
@@ -47,7 +46,8 @@ bool DirectiveCost::inRegion(const Eigen::Vector2d& end) const {
 
 double DirectiveCost::distanceToRegion(const Eigen::Vector2d& end) const {
   const Eigen::Vector2d d = end - centre_;
-  const double along = std::abs(d.dot(axis_)) - 0.5 * length_;
+  if (near_goal_) return std::max(0.0, d.norm() - params_.near_goal_radius);
+  const double along = std::abs(d.dot(axis_)) - 0.5 * params_.length;
   const double across = std::abs(axis_.x() * d.y() - axis_.y() * d.x()) - 0.5 * params_.width;
   return std::hypot(std::max(along, 0.0), std::max(across, 0.0));
 }

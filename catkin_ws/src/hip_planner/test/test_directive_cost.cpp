@@ -52,15 +52,18 @@ TEST(DirectiveCost, RotatesAndTranslatesWithRobotAndGoal) {
   EXPECT_FALSE(cost.inRegion(Vector2d(2.0, 0.0)));
 }
 
-TEST(DirectiveCost, NearTheGoalTheRegionCentresOnItAndShrinks) {
-  DirectiveCost cost;  // near_goal_length 2: +-1 m along the axis around the goal
+TEST(DirectiveCost, NearTheGoalTheRegionIsTheGoalDisc) {
+  DirectiveCost cost;  // near_goal_radius 1
   cost.setGoal(Vector2d(0, 0), Vector2d(2.5, 0));
   EXPECT_NEAR(cost.centre().x(), 2.5, 1e-12);
   EXPECT_TRUE(cost.inRegion(Vector2d(1.6, 0)));    // 0.9 m short of the goal
   EXPECT_TRUE(cost.inRegion(Vector2d(2.5, 0.5)));  // at the goal
   EXPECT_FALSE(cost.inRegion(Vector2d(1.2, 0)));   // dawdling 1.3 m short
   EXPECT_FALSE(cost.inRegion(Vector2d(-0.6, 0)));  // behind the robot
-  cost.setGoal(Vector2d(0, 0), Vector2d(10, 0));   // far again: the full 1.5..4.5 m
+  // Beside the goal, 1.2 m out (where a box let the robot orbit): outside, 0.2 m.
+  EXPECT_NEAR(cost.distanceToRegion(Vector2d(2.5, 1.2)), 0.2, 1e-12);
+  EXPECT_NEAR(cost.distanceToRegion(Vector2d(1.7, 0.9)), std::hypot(0.8, 0.9) - 1.0, 1e-12);
+  cost.setGoal(Vector2d(0, 0), Vector2d(10, 0));  // far again: the full 1.5..4.5 m
   EXPECT_TRUE(cost.inRegion(Vector2d(1.6, 0)));
   EXPECT_FALSE(cost.inRegion(Vector2d(1.2, 0)));  // too slow a plan
 }

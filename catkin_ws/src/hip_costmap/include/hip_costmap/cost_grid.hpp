@@ -1,7 +1,11 @@
-// The normalised geometric cost C_costmap(x, y) on a 2D grid, and the paper's
-// transform from costmap_2d values C' (0..254, 255 unknown) to it:
-//   C = alpha * exp(C'/T) / sum_cells exp(C'/T)
-// computed stably (shifted by the maximum), so no cell exceeds alpha.
+// The normalised geometric cost C_costmap(x, y) on a 2D grid, and the transform
+// from costmap_2d values C' (0..254, 255 unknown) to it. The paper's formula:
+//   C = alpha * exp(C'/T) / sum_cells exp(C'/T)          (grid_softmax, the default)
+// computed stably (shifted by the maximum), so no cell exceeds alpha; but with n
+// lethal cells in the grid each costs only ~alpha/n. The paper's stated intent,
+// "its maximum value corresponds to eta/H", is the other mode:
+//   C = alpha * exp((C' - 254)/T)                        (grid_softmax false)
+// a lethal cell costs alpha whatever else the grid holds, a free one ~0.
 #pragma once
 
 #include <Eigen/Core>
@@ -14,6 +18,7 @@ struct NormalizationParams {
   double alpha = 6.4;        // upper bound of a cell's cost: eta / H (paper Table I)
   double temperature = 1.0;  // T: C' is divided by it before the softmax
   int unknown_value = 0;     // C' used for unknown (255) cells: 0 treats them as free
+  bool grid_softmax = true;  // the paper's formula; false: a lethal cell costs alpha (see above)
 
   void validate() const;  // throws std::invalid_argument naming the field
 };

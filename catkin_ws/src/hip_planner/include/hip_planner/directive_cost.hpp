@@ -16,9 +16,12 @@ struct DirectiveCostParams {
   // heuristic's 0.3 m/s (seen in the demo).
   double length = 3.0;
   double delta = 64.0;  // cost outside the region; the paper leaves it open (eta's scale)
-  // m, the region's length once the goal is nearer than `offset`: the region then
-  // centres on the goal and shrinks to this, so plans that stop short pay delta.
-  double near_goal_length = 2.0;
+  // m: once the goal is nearer than `offset`, the region is the disc of this radius
+  // around the goal (ours; the paper leaves it open). A box around the goal, as we
+  // had first (2 x 2 m), let the learner's favourite slow futures orbit the goal
+  // 1.2 m out, outside the 1 m goal radius, until "trapped" (6 of 12 development
+  // episodes); with the disc and distance_weight the end nearest the goal wins.
+  double near_goal_radius = 1.0;
   // Cost per metre an end lies outside the region, on top of delta (ours, not the
   // paper's). It only orders the trajectories that all pay delta, e.g. near the
   // goal when none of the library reaches the shrunken region: the paper's flat
@@ -31,9 +34,9 @@ struct DirectiveCostParams {
 };
 
 // The goal rectangle for a robot at `robot` heading for `goal` (both in the
-// same world frame). Near the goal (nearer than `offset`) the centre moves to the
-// goal itself and the length shrinks to near_goal_length, so the region never
-// lies beyond the goal and a robot that dawdles short of it pays delta.
+// same world frame). Near the goal (nearer than `offset`) the region becomes the
+// disc of near_goal_radius around the goal, so it never lies beyond the goal and
+// a plan that does not reach the goal pays delta.
 class DirectiveCost {
  public:
   explicit DirectiveCost(const DirectiveCostParams& params = {});
@@ -56,7 +59,7 @@ class DirectiveCost {
   DirectiveCostParams params_;
   Eigen::Vector2d centre_ = Eigen::Vector2d::Zero();
   Eigen::Vector2d axis_ = Eigen::Vector2d::UnitX();  // unit vector robot -> goal
-  double length_ = 4.0;                              // along the axis, now
+  bool near_goal_ = false;                           // the region is the goal disc
 };
 
 }  // namespace hip_planner

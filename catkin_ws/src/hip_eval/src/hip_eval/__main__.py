@@ -1,0 +1,59 @@
+"""python -m hip_eval {run,summary} --help"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import sys
+from pathlib import Path
+
+from hip_eval import campaign, stats
+
+
+def main(argv: list[str] | None = None) -> None:
+    parser = argparse.ArgumentParser(prog="python -m hip_eval", description=__doc__)
+    sub = parser.add_subparsers(dest="command", required=True)
+    run = sub.add_parser("run", help="run seeded episodes (resumable), append to a JSONL file")
+    run.add_argument("--worlds", nargs="+", default=["in_distribution"])
+    run.add_argument(
+        "--conditions", nargs="+", default=["hip"], help="method[,key=value...], e.g. hip,phi=0.5"
+    )
+    run.add_argument("--episodes", type=int, default=10, help="per world and condition")
+    run.add_argument("--first-seed", type=int, default=0)
+    run.add_argument("--first-layout", type=int, default=100, help="evaluation layouts: >= 100")
+    run.add_argument("--per-layout", type=int, default=10, help="episodes per layout")
+    run.add_argument("--workers", type=int, default=os.cpu_count() or 1)
+    run.add_argument("--ray-address", help="run the episodes on this Ray cluster instead")
+    run.add_argument("--out", type=Path, required=True, help="results file (JSONL)")
+    summary = sub.add_parser("summary", help="success rates, Wilson intervals, normalised")
+    summary.add_argument("results", type=Path, nargs="+")
+    args = parser.parse_args(argv)
+
+    if args.command == "run":
+        specs = campaign.episodes(
+            args.worlds,
+            args.conditions,
+            args.episodes,
+            args.first_seed,
+            args.first_layout,
+            args.per_layout,
+        )
+        print(json.dumps(campaign.run(specs, args.out, args.workers, args.ray_address)))
+    else:
+        records = [
+            json.loads(line) for p in args.results for line in p.read_text().splitlines() if line
+        ]
+        for world, conditions in stats.summarise(records).items():
+            print(world)
+            for name, e in sorted(conditions.items()):
+                lo, hi = e["ci95"]
+                norm = f"{e['normalised']:.2f}" if e["normalised"] is not None else "-"
+                print(
+                    f"  {name:32s} {e['successes']:4d}/{e['n']:<4d} {e['rate']:.2f} "
+                    f"[{lo:.2f}, {hi:.2f}]  normalised {norm}  {e['failures']}"
+                )
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,143 @@
+"""Campaigns: many seeded episodes in parallel worker processes, appended to a JSONL file.
+
+`python -m hip_eval run --help`. A condition is a method with optional settings,
+written `method[,key=value...]` (keys of EpisodeSpec: phi, model, bc_model,
+costmap_variant, time_limit), e.g. `hip`, `hip,phi=0.5`, `learner,model=dim_rgb.pt`.
+Episode k of a world uses seed `first_seed + k` and layout `first_layout + k // per_layout`,
+the same for every condition, so all methods meet the same start/goal pairs.
+
+Each finished episode is appended to the results file at once; a rerun skips the
+episodes already there (resume after an interruption) and the order of finishing
+does not matter (records carry their whole spec).
+"""
+
+from __future__ import annotations
+
+import json
+import multiprocessing
+import time
+from collections.abc import Iterable, Iterator
+from dataclasses import asdict, fields
+from pathlib import Path
+
+from hip_eval.episode import EpisodeSpec, run_episode
+
+SPEC_KEYS = [f.name for f in fields(EpisodeSpec)]
+SETTINGS = {
+    "phi": float,
+    "model": str,
+    "bc_model": str,
+    "costmap_variant": str,
+    "time_limit": float,
+}
+
+
+def parse_condition(text: str) -> dict:
+    """'hip,phi=0.5' -> {'method': 'hip', 'phi': 0.5}; unknown keys raise ValueError."""
+    method, *settings = text.split(",")
+    condition: dict = {"method": method.strip()}
+    for item in settings:
+        key, sep, value = item.partition("=")
+        key = key.strip()
+        if not sep or key not in SETTINGS:
+            raise ValueError(
+                f"condition {text!r}: {item!r} is not key=value with a key of {sorted(SETTINGS)}"
+            )
+        condition[key] = SETTINGS[key](value.strip())
+    return condition
+
+
+def episodes(
+    worlds: Iterable[str],
+    conditions: Iterable[str],
+    count: int,
+    first_seed: int = 0,
+    first_layout: int = 100,
+    per_layout: int = 10,
+) -> list[EpisodeSpec]:
+    """Every (world, condition, episode) as a spec, episode-major so that partial results
+    cover all conditions evenly."""
+    parsed = [parse_condition(c) for c in conditions]
+    return [
+        EpisodeSpec(world=w, layout=first_layout + k // per_layout, seed=first_seed + k, **c)
+        for k in range(count)
+        for w in worlds
+        for c in parsed
+    ]
+
+
+def key_of(record: dict) -> tuple:
+    return tuple(record.get(k) for k in SPEC_KEYS)
+
+
+def done_keys(path: Path) -> set[tuple]:
+    """The specs already in a results file (a torn last line from a kill is ignored)."""
+    keys: set[tuple] = set()
+    if path.exists():
+        for line in path.read_text().splitlines():
+            try:
+                keys.add(key_of(json.loads(line)))
+            except json.JSONDecodeError:
+                continue
+    return keys
+
+
+def _run(spec: EpisodeSpec) -> dict:
+    try:
+        return run_episode(spec)
+    except Exception as error:  # noqa: BLE001 - an episode's crash is a result to record
+        return {**asdict(spec), "success": False, "outcome": "error", "failure": "error",
+                "message": f"{type(error).__name__}: {error}"}  # fmt: skip
+
+
+def _local(specs: list[EpisodeSpec], workers: int) -> Iterator[dict]:
+    if workers <= 1:
+        yield from map(_run, specs)
+        return
+    with multiprocessing.get_context("spawn").Pool(workers) as pool:
+        yield from pool.imap_unordered(_run, specs)
+
+
+def _ray(specs: list[EpisodeSpec], address: str) -> Iterator[dict]:
+    import ray
+
+    ray.init(address=address, ignore_reinit_error=True)
+    remote = ray.remote(num_cpus=1)(_run)
+    pending = [remote.remote(s) for s in specs]
+    while pending:
+        ready, pending = ray.wait(pending, num_returns=1)
+        yield ray.get(ready[0])
+
+
+def run(
+    specs: list[EpisodeSpec],
+    out: Path,
+    workers: int = 2,
+    ray_address: str | None = None,
+    progress: bool = True,
+) -> dict:
+    """Runs the specs not yet in `out`, appending each record as it finishes."""
+    from tqdm import tqdm
+
+    out.parent.mkdir(parents=True, exist_ok=True)
+    done = done_keys(out)
+    todo = [s for s in specs if key_of(asdict(s)) not in done]
+    started = time.time()
+    bar = tqdm(total=len(specs), initial=len(specs) - len(todo), unit="ep", disable=not progress)
+    results = _ray(todo, ray_address) if ray_address else _local(todo, workers)
+    successes = 0
+    with out.open("a") as f:
+        for record in results:
+            f.write(json.dumps(record) + "\n")
+            f.flush()
+            successes += bool(record.get("success"))
+            bar.update(1)
+            bar.set_postfix(ok=f"{successes}/{bar.n - (len(specs) - len(todo))}")
+    bar.close()
+    seconds = time.time() - started
+    return {
+        "episodes": len(todo),
+        "skipped": len(specs) - len(todo),
+        "seconds": round(seconds, 1),
+        "episodes_per_hour": round(3600 * len(todo) / seconds, 1) if todo else None,
+    }

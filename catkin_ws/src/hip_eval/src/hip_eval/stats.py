@@ -1,0 +1,58 @@
+"""Success rates with 95% Wilson intervals, per condition and world, normalised by the oracle."""
+
+from __future__ import annotations
+
+import math
+from collections import Counter, defaultdict
+
+Z95 = 1.959963984540054
+
+
+def wilson(successes: int, n: int, z: float = Z95) -> tuple[float, float]:
+    """The Wilson score interval of a binomial proportion (0, 1 when n is 0)."""
+    if n == 0:
+        return 0.0, 1.0
+    p = successes / n
+    centre = (p + z * z / (2 * n)) / (1 + z * z / n)
+    half = z * math.sqrt(p * (1 - p) / n + z * z / (4 * n * n)) / (1 + z * z / n)
+    return max(0.0, centre - half), min(1.0, centre + half)
+
+
+def condition_name(record: dict) -> str:
+    """'hip', 'hip,phi=0.5', 'learner,model=dim_rgb.pt': the defaults are left out."""
+    name = record["method"]
+    if record["method"] in ("hip",) and record.get("phi", 0.75) != 0.75:
+        name += f",phi={record['phi']:g}"
+    if (
+        record["method"] in ("hip", "learner")
+        and record.get("model", "dim_rgbd.pt") != "dim_rgbd.pt"
+    ):
+        name += f",model={record['model']}"
+    if record.get("costmap_variant"):
+        name += f",costmap_variant={record['costmap_variant']}"
+    return name
+
+
+def summarise(records: list[dict]) -> dict:
+    """{world: {condition: {n, successes, rate, ci, normalised, failures}}}; `normalised` is
+    rate / oracle's rate on the same world (None without oracle episodes)."""
+    groups: dict = defaultdict(lambda: defaultdict(list))
+    for r in records:
+        groups[r["world"]][condition_name(r)].append(r)
+    out: dict = {}
+    for world, conditions in groups.items():
+        out[world] = {}
+        for name, rs in conditions.items():
+            n, k = len(rs), sum(bool(r["success"]) for r in rs)
+            out[world][name] = {
+                "n": n,
+                "successes": k,
+                "rate": k / n if n else 0.0,
+                "ci95": wilson(k, n),
+                "failures": dict(Counter(r["failure"] for r in rs if not r["success"])),
+            }
+        oracle = out[world].get("oracle")
+        for entry in out[world].values():
+            base = oracle["rate"] if oracle else 0.0
+            entry["normalised"] = entry["rate"] / base if base > 0 else None
+    return out
