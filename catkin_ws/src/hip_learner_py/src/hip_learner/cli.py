@@ -115,7 +115,11 @@ def _export(args: argparse.Namespace) -> None:
         "train_seconds": saved["state"]["seconds"],
         "val_loss": float(rows[-1]["val_loss"]) if rows else None,
         "model_config": mc.to_dict(),
-        "code_version": code_version(),
+        "code_version": (
+            (run / "code_version.txt").read_text().strip()
+            if (run / "code_version.txt").exists()
+            else code_version()
+        ),
     }
     if config.kind == "bc":
         meta["actions"] = ActionSpace.load(CONFIG / "action_space.yaml").actions().tolist()
@@ -157,7 +161,7 @@ def model_card(path: Path, meta: dict, rows: list[dict], config) -> str:
         "```sh",
         "make collect",
         f"python -m hip_learner train --train {config.train} --val {config.val} --out <run> "
-        f"--kind {config.kind} --modality {config.modality} --epochs {config.epochs}",
+        f"--kind {config.kind} --modality {config.modality} --max-steps {meta['steps']}",
         f"python -m hip_learner export --run <run> --out models/{path.name}",
         "```",
         "",

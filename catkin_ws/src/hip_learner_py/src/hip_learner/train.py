@@ -100,6 +100,11 @@ def train(config: TrainConfig) -> dict:
     out = Path(config.out)
     out.mkdir(parents=True, exist_ok=True)
     (out / "config.json").write_text(json.dumps(asdict(config), indent=2))
+    version = out / "code_version.txt"  # of the code that trained it (kept on resume)
+    if not version.exists():
+        from hip_learner.export import code_version
+
+        version.write_text(code_version() + "\n")
     torch.manual_seed(config.seed)
     model = build(config)
     optimiser = torch.optim.Adam(model.parameters(), lr=config.lr)

@@ -1,5 +1,9 @@
 #!/usr/bin/env python3
-"""rostest: robot.launch finds a Husky's topics, replans with the learner, drives."""
+"""rostest: the planner, given a goal 10 m ahead, replans with its learner and drives.
+
+~cmd_vel_topic: where the robot's commands go; ~method: the method expected in the
+status. Used by robot_launch.test (a Husky's topic names) and bc_stack.test.
+"""
 
 import time
 import unittest
@@ -11,12 +15,13 @@ from geometry_msgs.msg import PoseStamped, Twist
 from hip_msgs.msg import EpisodeStatus
 
 
-class RobotLaunchCheck(unittest.TestCase):
-    def test_hybrid_replans_drive_the_husky_topic(self):
-        rospy.init_node("robot_launch_check")
+class MethodDrivesCheck(unittest.TestCase):
+    def test_replans_with_the_learner_drive_the_robot(self):
+        rospy.init_node("method_drives_check")
+        method = rospy.get_param("~method", "hip")
         statuses, commands = [], []
         rospy.Subscriber("/hip_planner/status", EpisodeStatus, statuses.append)
-        rospy.Subscriber("/husky_velocity_controller/cmd_vel", Twist, commands.append)
+        rospy.Subscriber(rospy.get_param("~cmd_vel_topic", "/cmd_vel"), Twist, commands.append)
         goal_pub = rospy.Publisher("/move_base_simple/goal", PoseStamped, queue_size=1, latch=True)
         goal = PoseStamped()
         goal.header.frame_id = "odom"
@@ -35,9 +40,9 @@ class RobotLaunchCheck(unittest.TestCase):
         self.assertEqual(s.state, EpisodeStatus.ACTIVE, s.message)
         self.assertTrue(s.learner_available, s.message)
         self.assertGreaterEqual(s.replans, 3)
-        self.assertGreater(s.chosen.costmap + abs(s.chosen.learned), 0.0)  # both terms computed
-        self.assertTrue(any(c.linear.x > 0.1 for c in commands), "the Husky was never driven")
+        self.assertEqual(s.method, method)
+        self.assertTrue(any(c.linear.x > 0.1 for c in commands), "the robot was never driven")
 
 
 if __name__ == "__main__":
-    rostest.rosrun("hip_bringup", "robot_launch_check", RobotLaunchCheck)
+    rostest.rosrun("hip_bringup", "method_drives_check", MethodDrivesCheck)
