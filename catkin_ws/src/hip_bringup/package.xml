@@ -11,6 +11,7 @@
   <exec_depend>husky_sim</exec_depend>
   <exec_depend>hip_costmap</exec_depend>
   <exec_depend>hip_planner</exec_depend>
+  <exec_depend>hip_eval</exec_depend>
   <exec_depend>rviz</exec_depend>
   <test_depend>roslaunch</test_depend>
   <test_depend>rostest</test_depend>

@@ -11,5 +11,6 @@
   <exec_depend>hip_costmap</exec_depend>
   <exec_depend>hip_planner</exec_depend>
   <exec_depend>hip_learner_py</exec_depend>
-  <exec_depend>hip_bringup</exec_depend>
+  <!-- and, at run time, hip_bringup's worlds and config files (found by rospkg; not
+       declared: hip_bringup's demo depends on this package) -->
 </package>

@@ -28,24 +28,15 @@ from nav_msgs.msg import OccupancyGrid, Odometry
 from visualization_msgs.msg import MarkerArray
 
 import husky_sim
+from hip_eval import episode
 from hip_msgs.msg import EpisodeStatus
 
 
 def pick_goal(world: str, layout: int, seed: int, min_distance: float):
-    """The start the simulator will use for `seed`, and a seeded reachable-looking goal."""
+    """The start the simulator will use for `seed` and the evaluation's goal for it."""
     sim = husky_sim.Simulator(world, layout)
     sim.reset(seed)
-    start = sim.state()
-    rng = np.random.default_rng(seed)
-    x0, x1, y0, y1 = sim.world_info()["geofence"]
-    for _ in range(10000):
-        gx, gy = rng.uniform(x0 + 1, x1 - 1), rng.uniform(y0 + 1, y1 - 1)
-        if (
-            math.hypot(gx - start["x"], gy - start["y"]) >= min_distance
-            and sim.rigid_clearance(gx, gy) > 1.5
-        ):
-            return sim, start, (gx, gy)
-    raise SystemExit(f"no goal {min_distance} m from the start in {world}")
+    return sim, sim.state(), episode.pick_goal(sim, seed, min_distance)
 
 
 class Recorder:
