@@ -26,6 +26,12 @@ def main(argv: list[str] | None = None) -> None:
     run.add_argument("--workers", type=int, default=os.cpu_count() or 1)
     run.add_argument("--ray-address", help="run the episodes on this Ray cluster instead")
     run.add_argument("--out", type=Path, required=True, help="results file (JSONL)")
+    camp = sub.add_parser("campaign", help="run a campaign file (resumable)")
+    camp.add_argument("config", type=Path, help="e.g. hip_eval/config/campaign.yaml")
+    camp.add_argument("--out", type=Path, required=True, help="results file (JSONL)")
+    camp.add_argument("--episodes", type=int, help="at most this many per world and condition")
+    camp.add_argument("--workers", type=int, default=os.cpu_count() or 1)
+    camp.add_argument("--ray-address", help="run the episodes on this Ray cluster instead")
     summary = sub.add_parser("summary", help="success rates, Wilson intervals, normalised")
     summary.add_argument("results", type=Path, nargs="+")
     args = parser.parse_args(argv)
@@ -39,6 +45,9 @@ def main(argv: list[str] | None = None) -> None:
             args.first_layout,
             args.per_layout,
         )
+        print(json.dumps(campaign.run(specs, args.out, args.workers, args.ray_address)))
+    elif args.command == "campaign":
+        specs = campaign.from_config(args.config, args.episodes)
         print(json.dumps(campaign.run(specs, args.out, args.workers, args.ray_address)))
     else:
         records = [

@@ -66,6 +66,26 @@ def episodes(
     ]
 
 
+def from_config(path: Path, episodes_cap: int | None = None) -> list[EpisodeSpec]:
+    """The specs of a campaign file (config/campaign.yaml), optionally fewer episodes each."""
+    import yaml
+
+    config = yaml.safe_load(Path(path).read_text())
+    count = config["episodes"] if episodes_cap is None else min(episodes_cap, config["episodes"])
+    specs: list[EpisodeSpec] = []
+    for group in config["groups"]:
+        specs += episodes(
+            group["worlds"],
+            group["conditions"],
+            count,
+            config.get("first_seed", 0),
+            config.get("first_layout", 100),
+            config.get("per_layout", 10),
+        )
+    # Episode-major across groups too: a partial campaign covers every condition evenly.
+    return sorted(specs, key=lambda s: s.seed)
+
+
 def key_of(record: dict) -> tuple:
     return tuple(record.get(k) for k in SPEC_KEYS)
 

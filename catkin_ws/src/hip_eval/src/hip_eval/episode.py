@@ -120,6 +120,13 @@ def odom_base(state: dict, odom: dict) -> np.ndarray:
     return t
 
 
+@lru_cache(maxsize=1)
+def _code_version() -> str:
+    from hip_learner.export import code_version
+
+    return code_version()
+
+
 @lru_cache(maxsize=8)
 def _model(path: str, kind: str) -> LoadedModel:
     return LoadedModel(path, kind)
@@ -270,4 +277,5 @@ def run_episode(spec: EpisodeSpec, threads: int = 1) -> dict:
         "start": [round(start["x"], 3), round(start["y"], 3), round(start["yaw"], 4)],
         "goal": [round(goal[0], 3), round(goal[1], 3)],
         "wall_s": round(time.time() - wall, 2),
+        "code_version": _code_version(),
     }

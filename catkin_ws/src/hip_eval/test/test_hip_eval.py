@@ -1,0 +1,72 @@
+"""hip_eval: seeded in-process episodes, resumable campaigns, success statistics."""
+
+import json
+
+import pytest
+from hip_eval import campaign, stats
+from hip_eval.episode import EpisodeSpec, run_episode
+
+
+def _without_wall(record: dict) -> dict:
+    return {k: v for k, v in record.items() if k != "wall_s"}
+
+
+def test_conditions_parse_and_refuse_unknown_settings():
+    assert campaign.parse_condition("hip") == {"method": "hip"}
+    assert campaign.parse_condition("hip, phi=0.5") == {"method": "hip", "phi": 0.5}
+    assert campaign.parse_condition("learner,model=dim_rgb.pt")["model"] == "dim_rgb.pt"
+    with pytest.raises(ValueError, match="'speed=2' is not key=value with a key of"):
+        campaign.parse_condition("hip,speed=2")
+
+
+def test_every_condition_meets_the_same_seeds_and_layouts():
+    specs = campaign.episodes(["tiny"], ["hip", "oracle"], 25, first_layout=100, per_layout=10)
+    assert len(specs) == 50
+    by_method = {m: [(s.seed, s.layout) for s in specs if s.method == m] for m in ("hip", "oracle")}
+    assert by_method["hip"] == by_method["oracle"]
+    assert by_method["hip"][24] == (24, 102)
+
+
+def test_an_episode_replays_identically_and_the_oracle_reaches_its_goal():
+    spec = EpisodeSpec(world="in_distribution", layout=100, seed=0, method="oracle")
+    first, second = run_episode(spec), run_episode(spec)
+    assert _without_wall(first) == _without_wall(second)
+    assert first["success"] and first["distance_to_goal"] < 1.0
+    assert first["goal_distance"] >= 10.0
+    assert first["min_clearance"] > 0.0
+
+
+def test_hip_runs_with_the_shipped_models_in_process():
+    record = run_episode(EpisodeSpec(world="in_distribution", layout=100, seed=0, method="hip"))
+    assert record["outcome"] in ("succeeded", "failed")
+    assert record["replans"] >= 5
+    # Only the first replan comes before the first camera frame.
+    assert record["learner_missing_replans"] <= 1
+
+
+def test_a_campaign_appends_and_resumes(tmp_path):
+    out = tmp_path / "results.jsonl"
+    specs = campaign.episodes(["in_distribution"], ["straight"], 3)
+    campaign.run(specs[:2], out, workers=1, progress=False)
+    assert len(out.read_text().splitlines()) == 2
+    out.write_text(out.read_text() + '{"torn line')  # a kill mid-write
+    summary = campaign.run(specs, out, workers=1, progress=False)
+    assert summary["skipped"] == 2 and summary["episodes"] == 1
+    seeds = sorted(json.loads(line)["seed"] for line in out.read_text().splitlines()[:2])
+    assert seeds == [0, 1]
+
+
+def test_wilson_intervals_and_normalisation_by_the_oracle():
+    lo, hi = stats.wilson(5, 10)
+    assert lo == pytest.approx(0.2366, abs=1e-4) and hi == pytest.approx(0.7634, abs=1e-4)
+    assert stats.wilson(0, 10)[0] == 0.0 and stats.wilson(0, 10)[1] == pytest.approx(0.2775, 1e-3)
+    records = [
+        {"world": "w", "method": m, "phi": 0.75, "model": "dim_rgbd.pt", "success": s,
+         "failure": "none" if s else "stuck"}
+        for m, s in [("oracle", True), ("oracle", True), ("oracle", False), ("oracle", True),
+                     ("hip", True), ("hip", False), ("hip", False), ("hip", True)]
+    ]  # fmt: skip
+    summary = stats.summarise(records)["w"]
+    assert summary["oracle"]["rate"] == 0.75
+    assert summary["hip"]["normalised"] == pytest.approx(0.5 / 0.75)
+    assert summary["hip"]["failures"] == {"stuck": 2}
