@@ -22,8 +22,9 @@ import os
 import time
 from pathlib import Path
 
-import hip_costmap
 import numpy as np
+
+import hip_costmap
 
 ROOT = Path(__file__).resolve().parents[1]
 WORLD = ROOT / "catkin_ws" / "src" / "hip_bringup" / "worlds" / "in_distribution.yaml"

@@ -21,9 +21,9 @@ import json
 import os
 from pathlib import Path
 
-import hip_costmap
 import numpy as np
 
+import hip_costmap
 import husky_sim
 
 ROOT = Path(__file__).resolve().parents[1]

@@ -24,11 +24,11 @@ from pathlib import Path
 import numpy as np
 import rospkg
 import rospy
-from hip_eval import episode
 from nav_msgs.msg import OccupancyGrid, Odometry
 from visualization_msgs.msg import MarkerArray
 
 import husky_sim
+from hip_eval import episode
 from hip_msgs.msg import EpisodeStatus
 
 

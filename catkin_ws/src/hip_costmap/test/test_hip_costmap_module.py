@@ -2,9 +2,10 @@
 
 from pathlib import Path
 
-import hip_costmap
 import numpy as np
 import pytest
+
+import hip_costmap
 from hip_costmap.picture import load_params
 
 CONFIG = Path(__file__).resolve().parents[2] / "hip_bringup" / "config"

@@ -3,6 +3,7 @@
 import json
 
 import pytest
+
 from hip_eval import campaign, stats
 from hip_eval.episode import EpisodeSpec, run_episode
 

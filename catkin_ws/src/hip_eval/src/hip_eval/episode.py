@@ -22,13 +22,13 @@ from pathlib import Path
 import numpy as np
 import rospkg
 import yaml
-from hip_costmap import TraversabilityMap, param_names
-from hip_planner import Navigator, TrajectoryLibrary
 
 import husky_sim
+from hip_costmap import TraversabilityMap, param_names
 from hip_learner.export import ModelLoadError
 from hip_learner.inference import LoadedModel
 from hip_learner.scoring import PoseHistory, ScoringError
+from hip_planner import Navigator, TrajectoryLibrary
 
 FRAMES_PER_CONTROL = 3  # 30 Hz frames per 10 Hz control step (husky_sim.yaml lockstep_frames)
 GLOBAL_MAP_RESOLUTION = 0.25  # m, husky_sim_node's global_map_resolution
