@@ -45,7 +45,9 @@ std::int8_t occupancyOf(std::uint8_t c) {
 
 class HipCostmapNode {
  public:
-  HipCostmapNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) : tf_listener_(tf_) {
+  // tf without Nagle: a cloud waits for its transform (see onCloud).
+  HipCostmapNode(ros::NodeHandle& nh, ros::NodeHandle& pnh)
+      : tf_listener_(tf_, nh, true, ros::TransportHints().tcpNoDelay()) {
     CostmapParams params;
     std::set<std::string> known{"odom_frame", "base_frame", "publish_rate", "marker_rate"};
     for (const std::string& name : hip_costmap::paramNames()) {
@@ -75,7 +77,8 @@ class HipCostmapNode {
     grid_pub_ = pnh.advertise<nav_msgs::OccupancyGrid>("grid", 1);
     cost_pub_ = pnh.advertise<hip_msgs::CostGrid>("cost", 1);
     voxels_pub_ = pnh.advertise<visualization_msgs::MarkerArray>("occupied_voxels", 1);
-    cloud_sub_ = nh.subscribe("lidar/points", 2, &HipCostmapNode::onCloud, this);
+    cloud_sub_ = nh.subscribe("lidar/points", 2, &HipCostmapNode::onCloud, this,
+                              ros::TransportHints().tcpNoDelay());
     publish_timer_ = nh.createTimer(ros::Duration(1.0 / pnh.param("publish_rate", 2.0)),
                                     &HipCostmapNode::publishGrid, this);
     marker_timer_ = nh.createTimer(ros::Duration(1.0 / pnh.param("marker_rate", 0.5)),

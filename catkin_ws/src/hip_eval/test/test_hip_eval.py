@@ -71,3 +71,25 @@ def test_wilson_intervals_and_normalisation_by_the_oracle():
     assert summary["oracle"]["rate"] == 0.75
     assert summary["hip"]["normalised"] == pytest.approx(0.5 / 0.75)
     assert summary["hip"]["failures"] == {"stuck": 2}
+
+
+def test_ros_mode_gives_the_in_process_outcomes():
+    """sim.launch in lockstep and the in-process harness on the same episodes (development
+    layout 50). The methods without a learner must agree exactly; HIP's camera frames and
+    cost grids arrive asynchronously under ROS, so its pairs are reported, not required."""
+    from hip_eval.ros_episode import compare
+
+    specs = [
+        EpisodeSpec("in_distribution", 50, s, m) for s in (0, 1, 3) for m in ("straight", "oracle")
+    ]
+    specs += [EpisodeSpec("in_distribution", 50, s, "hip") for s in (0, 1)]
+    pairs = compare(specs)
+    report = [
+        (a["method"], a["seed"], a["outcome"], b["outcome"], a["time"], b["time"]) for a, b in pairs
+    ]
+    for a, b in pairs:
+        assert b["outcome"] in ("succeeded", "failed"), b  # the ROS episode ended
+        if a["method"] != "hip":
+            assert (a["outcome"], a["failure"]) == (b["outcome"], b["failure"]), report
+            assert abs(a["time"] - b["time"]) < 2.5, report
+    print(report)

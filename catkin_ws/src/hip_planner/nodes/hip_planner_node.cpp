@@ -97,7 +97,9 @@ NavigatorParams navigatorParams(ros::NodeHandle& pnh) {
 
 class HipPlannerNode {
  public:
-  HipPlannerNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) : tf_listener_(tf_) {
+  // tf without Nagle too (see the subscribers below).
+  HipPlannerNode(ros::NodeHandle& nh, ros::NodeHandle& pnh)
+      : tf_listener_(tf_, nh, true, ros::TransportHints().tcpNoDelay()) {
     const NavigatorParams params = navigatorParams(pnh);
     method_ = params.method;
     navigator_ = std::make_unique<Navigator>(
@@ -115,13 +117,16 @@ class HipPlannerNode {
     path_pub_ = pnh.advertise<nav_msgs::Path>("plan", 1);
     library_pub_ = pnh.advertise<visualization_msgs::MarkerArray>("library", 1);
     status_pub_ = pnh.advertise<hip_msgs::EpisodeStatus>("status", 1, true);
-    odom_sub_ = nh.subscribe("odom", 10, &HipPlannerNode::onOdom, this);
+    // TCP_NODELAY: without it Nagle's algorithm held odometry back for up to a second in
+    // lockstep (the pose froze while simulated time ran on and the robot crawled).
+    const ros::TransportHints fast = ros::TransportHints().tcpNoDelay();
+    odom_sub_ = nh.subscribe("odom", 10, &HipPlannerNode::onOdom, this, fast);
     cost_sub_ = nh.subscribe(pnh.param<std::string>("cost_topic", "/hip_costmap/cost"), 1,
-                             &HipPlannerNode::onCost, this);
+                             &HipPlannerNode::onCost, this, fast);
     goal_sub_ = nh.subscribe("/move_base_simple/goal", 1, &HipPlannerNode::onGoal, this);
     events_sub_ =
         nh.subscribe(pnh.param<std::string>("events_topic", "/husky_sim/collision_events"), 10,
-                     &HipPlannerNode::onEvent, this);
+                     &HipPlannerNode::onEvent, this, fast);
     if (method_ == Method::Oracle) {
       map_sub_ = nh.subscribe(pnh.param<std::string>("global_map_topic", "/husky_sim/global_map"),
                               1, &HipPlannerNode::onGlobalMap, this);
@@ -147,6 +152,15 @@ class HipPlannerNode {
     }
     control_timer_ = nh.createTimer(ros::Duration(1.0 / pnh.param("control_rate", 10.0)),
                                     &HipPlannerNode::control, this);
+    // A lockstep simulator advances only on cmd_vel, and this node's control timer only
+    // as simulated time advances: if the simulator ran its first frames before the timer
+    // existed, its next tick lies beyond the time the simulator waits at. Whenever no
+    // tick came for a wall second, a zero cmd_vel lets the simulator go on.
+    last_tick_ = ros::WallTime::now();
+    kick_timer_ = nh.createWallTimer(ros::WallDuration(0.5), [this](const ros::WallTimerEvent&) {
+      if (waiting_for_learner_ || (ros::WallTime::now() - last_tick_).toSec() < 1.0) return;
+      cmd_pub_.publish(geometry_msgs::Twist());
+    });
     if (pnh.hasParam("goal_x")) {
       // A goal from the launch file, in the odom frame.
       setGoal(Eigen::Vector2d(pnh.param("goal_x", 0.0), pnh.param("goal_y", 0.0)));
@@ -321,6 +335,7 @@ class HipPlannerNode {
   }
 
   void control(const ros::TimerEvent& event) {
+    last_tick_ = ros::WallTime::now();
     if (waiting_for_learner_) return;  // see the constructor
     Command c;                         // zero unless driving
     if (have_pose_ && navigator_->active()) {
@@ -450,7 +465,8 @@ class HipPlannerNode {
   ros::Publisher cmd_pub_, path_pub_, library_pub_, status_pub_;
   ros::Subscriber odom_sub_, cost_sub_, goal_sub_, events_sub_, map_sub_;
   ros::Timer control_timer_;
-  ros::WallTimer wait_timer_;
+  ros::WallTimer wait_timer_, kick_timer_;
+  ros::WallTime last_tick_;
   bool waiting_for_learner_ = false, have_pose_ = false;
   std::string odom_frame_, map_frame_;
   double learner_timeout_ = 0.5, marker_height_ = 1.2;

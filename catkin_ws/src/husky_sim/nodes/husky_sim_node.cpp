@@ -101,7 +101,9 @@ class HuskySimNode {
     markers_pub_ = pnh.advertise<visualization_msgs::MarkerArray>("world_markers", 1, true);
     events_pub_ = pnh.advertise<hip_msgs::CollisionEvent>("collision_events", 10);
     global_map_pub_ = pnh.advertise<nav_msgs::OccupancyGrid>("global_map", 1, true);
-    cmd_sub_ = nh.subscribe("cmd_vel", 10, &HuskySimNode::onCmdVel, this);
+    // TCP_NODELAY: lockstep waits on every cmd_vel; Nagle's algorithm would batch them.
+    cmd_sub_ = nh.subscribe("cmd_vel", 10, &HuskySimNode::onCmdVel, this,
+                            ros::TransportHints().tcpNoDelay());
     reset_srv_ = pnh.advertiseService("reset", &HuskySimNode::onReset, this);
     pause_srv_ = pnh.advertiseService("pause", &HuskySimNode::onPause, this);
 

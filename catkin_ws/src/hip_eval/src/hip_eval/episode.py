@@ -88,6 +88,20 @@ def pick_goal(sim: husky_sim.Simulator, seed: int, min_distance: float) -> tuple
     raise ValueError(f"no goal {min_distance} m from the start for seed {seed}")
 
 
+def start_and_goal(spec: EpisodeSpec):
+    """(simulator reset to the episode's start, start state, goal in the map frame, goal in
+    the odom frame). The odom frame starts at the start pose (husky_sim.yaml has no
+    odometry noise), x ahead: what sim.launch's goal_x/goal_y take."""
+    world_file = str(bringup() / "worlds" / f"{spec.world}.yaml")
+    sim = husky_sim.Simulator(world_file, spec.layout)
+    sim.reset(spec.seed)
+    start = sim.state()
+    goal = pick_goal(sim, spec.seed, spec.min_goal_distance)
+    odom_from_map = np.linalg.inv(_pose2(start["x"], start["y"], start["yaw"]))
+    goal_odom = odom_from_map @ np.array([goal[0], goal[1], 1.0])
+    return sim, start, goal, (float(goal_odom[0]), float(goal_odom[1]))
+
+
 def global_map(sim: husky_sim.Simulator) -> tuple[np.ndarray, np.ndarray, float]:
     """husky_sim_node's ~global_map: rigid parts and the outside of the geofence blocked."""
     grid, origin, resolution = sim.obstacle_map(GLOBAL_MAP_RESOLUTION)
@@ -159,18 +173,11 @@ def run_episode(spec: EpisodeSpec, threads: int = 1) -> dict:
 
     torch.set_num_threads(threads)
     wall = time.time()
-    world_file = str(bringup() / "worlds" / f"{spec.world}.yaml")
-    sim = husky_sim.Simulator(world_file, spec.layout)
-    sim.reset(spec.seed)
-    start = sim.state()
-    goal = pick_goal(sim, spec.seed, spec.min_goal_distance)
-    # The odom frame starts at the start pose (no odometry noise in husky_sim.yaml).
-    odom_from_map = np.linalg.inv(_pose2(start["x"], start["y"], start["yaw"]))
-    goal_odom = odom_from_map @ np.array([goal[0], goal[1], 1.0])
+    sim, start, goal, goal_odom = start_and_goal(spec)
 
     library = _library(str(models_dir() / "trajectory_library.csv"))
     navigator = Navigator(navigator_params(spec), library)
-    navigator.set_goal(float(goal_odom[0]), float(goal_odom[1]), sim.time)
+    navigator.set_goal(goal_odom[0], goal_odom[1], sim.time)
     costmap = TraversabilityMap(costmap_params(spec.costmap_variant))
     grid_every = round(1.0 / _yaml("hip_costmap.yaml").get("publish_rate", 2.0) / sim.frame_dt)
     if spec.method == "oracle":

@@ -49,9 +49,13 @@ class LearnerNode:
         self.history = PoseHistory()
         self.rgb = self.depth = None
         self._load_model()
-        rospy.Subscriber("camera/rgb/image_raw", Image, self._on_rgb, queue_size=1)
-        rospy.Subscriber("camera/depth/image_raw", Image, self._on_depth, queue_size=1)
-        rospy.Subscriber("odom", Odometry, self._on_odom, queue_size=10)
+        # tcp_nodelay: the latest frame and pose, not what Nagle's algorithm lets through.
+        for topic, kind, callback, queue in (
+            ("camera/rgb/image_raw", Image, self._on_rgb, 1),
+            ("camera/depth/image_raw", Image, self._on_depth, 1),
+            ("odom", Odometry, self._on_odom, 10),
+        ):
+            rospy.Subscriber(topic, kind, callback, queue_size=queue, tcp_nodelay=True)
 
     def _load_model(self) -> None:
         try:
