@@ -1,6 +1,6 @@
 # HIP: the two commands of the README, and the pieces they are made of.
 # Every target sets up what it needs first (tools/setup.sh is idempotent).
-.PHONY: setup build test lint format demo install clean bench-sim bench-costmap bench-learner bench-planner costmap-sweep pictures rviz-screenshot eval collect train library export
+.PHONY: setup build test lint format demo install clean bench-sim bench-costmap bench-learner bench-planner bench-eval costmap-sweep pictures rviz-screenshot eval collect train library export
 
 setup:
 	tools/setup.sh
@@ -79,6 +79,10 @@ bench-learner: setup
 # hip_planner_node: one replanning step against its scoring-service call -> bench/results/planner.json
 bench-planner: setup
 	tools/run.sh /usr/bin/python3 bench/bench_planner.py
+
+# The harness's speed: a sample of the campaign, extrapolated -> bench/results/eval.json
+bench-eval: setup
+	tools/run.sh python bench/bench_eval.py
 
 # The evaluation campaign (issue 7; resumable): every method, the phi sweep, the ablation.
 # EPISODES=20 for a shorter run; per-episode records in docs/results/campaign.jsonl.

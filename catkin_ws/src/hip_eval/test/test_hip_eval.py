@@ -93,3 +93,9 @@ def test_ros_mode_gives_the_in_process_outcomes():
             assert (a["outcome"], a["failure"]) == (b["outcome"], b["failure"]), report
             assert abs(a["time"] - b["time"]) < 2.5, report
     print(report)
+
+
+def test_a_campaign_refuses_to_start_without_its_models(tmp_path):
+    specs = campaign.episodes(["in_distribution"], ["learner,model=no_such_model.pt"], 1)
+    with pytest.raises(FileNotFoundError, match="no_such_model.pt"):
+        campaign.run(specs, tmp_path / "r.jsonl", workers=1, progress=False)

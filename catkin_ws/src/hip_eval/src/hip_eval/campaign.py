@@ -20,7 +20,7 @@ from collections.abc import Iterable, Iterator
 from dataclasses import asdict, fields
 from pathlib import Path
 
-from hip_eval.episode import EpisodeSpec, run_episode
+from hip_eval.episode import EpisodeSpec, model_path, run_episode
 
 SPEC_KEYS = [f.name for f in fields(EpisodeSpec)]
 SETTINGS = {
@@ -142,6 +142,9 @@ def run(
     out.parent.mkdir(parents=True, exist_ok=True)
     done = done_keys(out)
     todo = [s for s in specs if key_of(asdict(s)) not in done]
+    missing = sorted({str(p) for p in map(model_path, todo) if p is not None and not p.is_file()})
+    if missing:
+        raise FileNotFoundError(f"the campaign needs model files that do not exist: {missing}")
     started = time.time()
     bar = tqdm(total=len(specs), initial=len(specs) - len(todo), unit="ep", disable=not progress)
     results = _ray(todo, ray_address) if ray_address else _local(todo, workers)

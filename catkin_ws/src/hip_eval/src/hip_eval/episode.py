@@ -25,7 +25,6 @@ import yaml
 
 import husky_sim
 from hip_costmap import TraversabilityMap, param_names
-from hip_learner.export import ModelLoadError
 from hip_learner.inference import LoadedModel
 from hip_learner.scoring import PoseHistory, ScoringError
 from hip_planner import Navigator, TrajectoryLibrary
@@ -134,6 +133,15 @@ def odom_base(state: dict, odom: dict) -> np.ndarray:
     return t
 
 
+def model_path(spec: EpisodeSpec) -> Path | None:
+    """The model file an episode's method needs, or None."""
+    if spec.method == "bc":
+        return models_dir() / spec.bc_model
+    if spec.method in ("hip", "learner"):
+        return models_dir() / spec.model
+    return None
+
+
 @lru_cache(maxsize=1)
 def _code_version() -> str:
     from hip_learner.export import code_version
@@ -183,21 +191,17 @@ def run_episode(spec: EpisodeSpec, threads: int = 1) -> dict:
     if spec.method == "oracle":
         navigator.set_global_map(*global_map(sim))
 
-    model, model_error = None, ""
+    # A missing or wrong model raises ModelLoadError: an evaluation must not quietly
+    # become costmap-only, as the ROS stack (rightly, for a robot) would.
+    model = None
     if spec.method in ("hip", "learner", "bc"):
-        kind, name = ("bc", spec.bc_model) if spec.method == "bc" else ("dim", spec.model)
-        try:
-            model = _model(str(models_dir() / name), kind)
-        except ModelLoadError as error:
-            model_error = f"no model loaded: {error}"
+        model = _model(str(model_path(spec)), "bc" if spec.method == "bc" else "dim")
     eta = float(_yaml("scoring_service.yaml").get("eta", 64.0))
     goal_distance = float(_yaml("control_service.yaml").get("goal_distance", 2.0))
     history = PoseHistory()
     frame_rgbd: tuple[np.ndarray, np.ndarray] | None = None
 
     def observation():
-        if model is None:
-            raise ScoringError(model_error)
         if frame_rgbd is None:
             raise ScoringError("no camera image yet")
         return frame_rgbd[0], frame_rgbd[1], history.past(model.config.past)
