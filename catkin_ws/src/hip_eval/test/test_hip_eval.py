@@ -99,3 +99,20 @@ def test_a_campaign_refuses_to_start_without_its_models(tmp_path):
     specs = campaign.episodes(["in_distribution"], ["learner,model=no_such_model.pt"], 1)
     with pytest.raises(FileNotFoundError, match="no_such_model.pt"):
         campaign.run(specs, tmp_path / "r.jsonl", workers=1, progress=False)
+
+
+def test_a_campaign_runs_on_a_local_ray_instance(tmp_path):
+    ray = pytest.importorskip("ray")
+    ray.init(num_cpus=2, include_dashboard=False, log_to_driver=False)
+    try:
+        specs = campaign.episodes(["in_distribution"], ["straight"], 2)
+        out = tmp_path / "ray.jsonl"
+        summary = campaign.run(specs, out, ray_address="local", progress=False)
+        assert summary["episodes"] == 2
+        records = sorted((json.loads(line) for line in out.read_text().splitlines()),
+                         key=lambda r: r["seed"])  # fmt: skip
+        # The same episodes as in this process.
+        for record, spec in zip(records, specs, strict=True):
+            assert _without_wall(record) == _without_wall(run_episode(spec))
+    finally:
+        ray.shutdown()
