@@ -175,8 +175,12 @@ def navigator_params(spec: EpisodeSpec) -> dict:
     return params
 
 
-def run_episode(spec: EpisodeSpec, threads: int = 1) -> dict:
-    """Runs one episode to its end and returns its record (see `RECORD_FIELDS`)."""
+def run_episode(spec: EpisodeSpec, threads: int = 1, on_replan=None) -> dict:
+    """Runs one episode to its end and returns its record.
+
+    on_replan(context), if given, is called after every replan with a dict: sim,
+    navigator, library, costmap, pose (odom x, y, yaw) and map_from_odom (3x3); it may
+    return True to end the episode there (figures take their snapshots so)."""
     import torch
 
     torch.set_num_threads(threads)
@@ -251,6 +255,12 @@ def run_episode(spec: EpisodeSpec, threads: int = 1) -> dict:
             )
             if navigator.replanned and not navigator.status["learner_available"]:
                 learner_missing += 1
+            if navigator.replanned and on_replan is not None:
+                context = {"sim": sim, "navigator": navigator, "library": library,
+                           "costmap": costmap, "pose": (odom["x"], odom["y"], odom["yaw"]),
+                           "map_from_odom": map_odom}  # fmt: skip
+                if on_replan(context):
+                    break
             if not navigator.active:
                 break
         result = sim.step(*command)

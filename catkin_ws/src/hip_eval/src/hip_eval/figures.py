@@ -1,0 +1,163 @@
+"""The report's pictures: the paper's Fig. 4 (success by method), the phi sweep, and
+scenes with the library coloured by each cost term (the paper's Fig. 6).
+
+`python -m hip_eval.figures --results docs/results/campaign.jsonl --out docs/images`
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+from hip_eval import stats  # noqa: E402
+from hip_eval.episode import EpisodeSpec, run_episode  # noqa: E402
+
+METHODS = ["random", "straight", "bc", "costmap", "learner", "hip", "oracle"]
+LABELS = {"random": "Random", "straight": "Straight", "bc": "BC", "costmap": "Costmap",
+          "learner": "Learner", "hip": "HIP", "oracle": "Oracle"}  # fmt: skip
+WORLDS = {"in_distribution": "in distribution", "out_of_distribution": "out of distribution"}
+# Scenes for the cost-term figure: (world, layout, seed, replan), development layouts.
+SCENES = [("in_distribution", 50, 1, 6), ("out_of_distribution", 50, 2, 5),
+          ("in_distribution", 51, 3, 4)]  # fmt: skip
+
+
+def success_bars(summary: dict, out: Path) -> None:
+    """Success normalised by the oracle, per method, in and out of distribution (Fig. 4)."""
+    fig, ax = plt.subplots(figsize=(8, 3.6))
+    width = 0.38
+    for j, world in enumerate(WORLDS):
+        entries = summary.get(world, {})
+        rates, errors = [], [[], []]
+        for m in METHODS:
+            e = entries.get(m)
+            oracle = entries.get("oracle", {}).get("rate") or math.nan
+            rate = e["rate"] / oracle if e else math.nan
+            lo, hi = (e["ci95"][0] / oracle, e["ci95"][1] / oracle) if e else (math.nan,) * 2
+            rates.append(rate)
+            errors[0].append(rate - lo)
+            errors[1].append(hi - rate)
+        x = np.arange(len(METHODS)) + (j - 0.5) * width
+        ax.bar(x, rates, width, yerr=errors, capsize=3, label=WORLDS[world])
+    ax.set_xticks(np.arange(len(METHODS)), [LABELS[m] for m in METHODS])
+    ax.set_ylabel("success / oracle's success")
+    ax.axhline(1.0, color="grey", linewidth=0.8, linestyle=":")
+    ax.legend(fontsize=8)
+    ax.set_title("Success normalised by the oracle (95% Wilson intervals)", fontsize=9)
+    fig.tight_layout()
+    fig.savefig(out, dpi=120)
+    plt.close(fig)
+
+
+def phi_sweep(summary: dict, out: Path) -> None:
+    """Success (raw, with intervals) against phi: 0 = learner, 0.75 = hip, 1 = costmap."""
+    fig, ax = plt.subplots(figsize=(5.5, 3.6))
+    for world, label in WORLDS.items():
+        entries = summary.get(world, {})
+        points = []
+        for phi in (0.0, 0.25, 0.5, 0.75, 0.9, 1.0):
+            name = {0.0: "learner", 0.75: "hip", 1.0: "costmap"}.get(phi, f"hip,phi={phi:g}")
+            if name in entries:
+                points.append((phi, entries[name]["rate"], *entries[name]["ci95"]))
+        if points:
+            p = np.array(points)
+            ax.errorbar(p[:, 0], p[:, 1], yerr=[p[:, 1] - p[:, 2], p[:, 3] - p[:, 1]],
+                        marker="o", capsize=3, label=label)  # fmt: skip
+    ax.set_xlabel("φ (0: learner only, 1: costmap only)")
+    ax.set_ylabel("success rate")
+    ax.set_ylim(0, 1)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(out, dpi=120)
+    plt.close(fig)
+
+
+def _snapshot(world: str, layout: int, seed: int, replan: int) -> dict:
+    """Runs HIP to its `replan`-th replan and keeps what the figure draws."""
+    snap: dict = {}
+
+    def grab(ctx):
+        nav = ctx["navigator"]
+        if nav.status["replans"] < replan:
+            return False
+        costs, index = nav.last_costs()
+        x, y, yaw = ctx["pose"]
+        local = ctx["library"].positions()  # (K, H, 2) robot frame
+        c, s = math.cos(yaw), math.sin(yaw)
+        odom = np.stack([x + c * local[..., 0] - s * local[..., 1],
+                         y + s * local[..., 0] + c * local[..., 1]], -1)  # fmt: skip
+        odom = np.concatenate([np.broadcast_to([x, y], (len(odom), 1, 2)), odom], 1)
+        t = ctx["map_from_odom"]
+        snap.update(
+            costs=costs,
+            index=index,
+            paths=odom @ t[:2, :2].T + t[:2, 2],
+            robot=(t @ [x, y, 1.0])[:2],
+            info=ctx["sim"].world_info(),
+            camera=ctx["sim"].camera()[0],
+        )
+        return True
+
+    run_episode(EpisodeSpec(world, layout, seed, "hip"), on_replan=grab)
+    return snap
+
+
+def cost_scenes(out: Path, scenes=SCENES) -> None:
+    """Each scene: the camera frame, then the library coloured by the learned, costmap,
+    directive and total cost (blue cheap, yellow dear; the chosen one red)."""
+    from husky_sim.pictures import draw_world
+
+    # Navigator.last_costs() columns: directive, learned, costmap, total.
+    panels = [(1, "learned −log q"), (2, "costmap Σ C"), (0, "directive"), (3, "total (eq. 1)")]
+    fig, axes = plt.subplots(len(scenes), 5, figsize=(17, 3.5 * len(scenes)), squeeze=False)
+    for row, (world, layout, seed, replan) in zip(axes, scenes, strict=True):
+        snap = _snapshot(world, layout, seed, replan)
+        row[0].imshow(snap["camera"])
+        row[0].set_title(f"{WORLDS[world]}, layout {layout}, seed {seed}", fontsize=8)
+        row[0].axis("off")
+        for (col, title), ax in zip(panels, row[1:], strict=True):
+            draw_world(ax, snap["info"], legend=False)
+            values = snap["costs"][:, col]
+            finite = values[np.isfinite(values)]
+            lo, hi = (finite.min(), finite.max()) if len(finite) else (0.0, 1.0)
+            for k in np.argsort(-values):  # dearest first, cheapest on top
+                t = (values[k] - lo) / (hi - lo) if hi > lo else 0.0
+                ax.plot(*snap["paths"][k].T, color=plt.cm.viridis(t), linewidth=0.8)
+            ax.plot(*snap["paths"][snap["index"]].T, color="red", linewidth=2.2)
+            rx, ry = snap["robot"]
+            ax.plot(rx, ry, "o", color="white", markeredgecolor="black", markersize=6)
+            ax.set_xlim(rx - 3.5, rx + 3.5)
+            ax.set_ylim(ry - 3.5, ry + 3.5)
+            ax.set_title(f"{title} ({lo:.3g} … {hi:.3g})", fontsize=8)
+            ax.set_xticks([])
+            ax.set_yticks([])
+    fig.tight_layout()
+    fig.savefig(out, dpi=110)
+    plt.close(fig)
+
+
+def main(argv: list[str] | None = None) -> None:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--results", type=Path, nargs="*", default=[])
+    parser.add_argument("--out", type=Path, default=Path("docs/images"))
+    parser.add_argument("--scenes", action="store_true", help="also the cost-term scenes")
+    args = parser.parse_args(argv)
+    args.out.mkdir(parents=True, exist_ok=True)
+    records = [json.loads(x) for p in args.results for x in p.read_text().splitlines() if x]
+    if records:
+        summary = stats.summarise(records)
+        success_bars(summary, args.out / "results_success.png")
+        phi_sweep(summary, args.out / "results_phi.png")
+    if args.scenes:
+        cost_scenes(args.out / "results_cost_terms.png")
+
+
+if __name__ == "__main__":
+    main()
