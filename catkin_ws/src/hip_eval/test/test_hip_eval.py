@@ -116,3 +116,24 @@ def test_a_campaign_runs_on_a_local_ray_instance(tmp_path):
             assert _without_wall(record) == _without_wall(run_episode(spec))
     finally:
         ray.shutdown()
+
+
+def test_the_report_tables_hold_every_method_and_the_paper_numbers(tmp_path):
+    from hip_eval import report
+
+    records = [
+        {"world": "in_distribution", "method": m, "phi": 0.75, "model": "dim_rgbd.pt",
+         "success": s, "failure": "none" if s else "trapped"}
+        for m, s in [("oracle", True), ("hip", True), ("hip", False), ("learner", False)]
+    ]  # fmt: skip
+    text = report.tables(records)
+    assert "| HIP | 1/2 = 0.50" in text
+    assert "| RGB-D | 0/1 = 0.00" in text and "| 0.76 |" in text
+    doc = tmp_path / "R.md"
+    doc.write_text("intro\n<!-- tables -->\nold\n<!-- /tables -->\nprose\n")
+    results = tmp_path / "r.jsonl"
+    results.write_text("\n".join(json.dumps(r) for r in records))
+    report.main([str(results), "--doc", str(doc), "--images", str(tmp_path)])
+    new = doc.read_text()
+    assert new.startswith("intro\n") and new.endswith("prose\n") and "old" not in new
+    assert (tmp_path / "results_success.png").exists()

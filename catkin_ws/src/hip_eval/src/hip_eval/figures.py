@@ -42,8 +42,8 @@ def success_bars(summary: dict, out: Path) -> None:
             rate = e["rate"] / oracle if e else math.nan
             lo, hi = (e["ci95"][0] / oracle, e["ci95"][1] / oracle) if e else (math.nan,) * 2
             rates.append(rate)
-            errors[0].append(rate - lo)
-            errors[1].append(hi - rate)
+            errors[0].append(max(rate - lo, 0.0))  # Wilson's bound at k = n rounds below 1
+            errors[1].append(max(hi - rate, 0.0))
         x = np.arange(len(METHODS)) + (j - 0.5) * width
         ax.bar(x, rates, width, yerr=errors, capsize=3, label=WORLDS[world])
     ax.set_xticks(np.arange(len(METHODS)), [LABELS[m] for m in METHODS])
@@ -68,7 +68,8 @@ def phi_sweep(summary: dict, out: Path) -> None:
                 points.append((phi, entries[name]["rate"], *entries[name]["ci95"]))
         if points:
             p = np.array(points)
-            ax.errorbar(p[:, 0], p[:, 1], yerr=[p[:, 1] - p[:, 2], p[:, 3] - p[:, 1]],
+            yerr = np.maximum([p[:, 1] - p[:, 2], p[:, 3] - p[:, 1]], 0.0)
+            ax.errorbar(p[:, 0], p[:, 1], yerr=yerr,
                         marker="o", capsize=3, label=label)  # fmt: skip
     ax.set_xlabel("φ (0: learner only, 1: costmap only)")
     ax.set_ylabel("success rate")

@@ -1,0 +1,96 @@
+"""The tables of docs/RESULTS.md, from the raw per-episode records.
+
+`python -m hip_eval.report docs/results/campaign.jsonl --doc docs/RESULTS.md` rewrites
+the part of the document between `<!-- tables -->` and `<!-- /tables -->` (the prose
+around it is written by hand) and the figures beside it.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+from pathlib import Path
+
+from hip_eval import stats
+from hip_eval.figures import LABELS, METHODS, WORLDS, phi_sweep, success_bars
+
+# What the paper reports (normalised by its oracle, whose raw success was 0.72).
+PAPER_ABLATION = {"dim_rgbd.pt": 0.76, "dim_rgb.pt": 0.60, "dim_depth.pt": 0.65}
+FAILURES = ["stuck", "trapped", "capsized", "timeout", "unreachable", "error"]
+
+
+def _cell(e: dict | None) -> str:
+    if not e:
+        return "–"
+    lo, hi = e["ci95"]
+    return f"{e['successes']}/{e['n']} = {e['rate']:.2f} [{lo:.2f}, {hi:.2f}]"
+
+
+def _norm(e: dict | None) -> str:
+    return f"{e['normalised']:.2f}" if e and e.get("normalised") is not None else "–"
+
+
+def tables(records: list[dict]) -> str:
+    summary = stats.summarise(records)
+    out = [f"Episodes in the results: {len(records)}.", ""]
+    out += ["### Success by method", ""]
+    out += ["| method | " + " | ".join(f"{w} (success [95% CI])" for w in WORLDS.values())
+            + " | " + " | ".join(f"normalised, {w}" for w in WORLDS.values()) + " |"]  # fmt: skip
+    out += ["|---" * (1 + 2 * len(WORLDS)) + "|"]
+    for m in METHODS:
+        cells = [_cell(summary.get(w, {}).get(m)) for w in WORLDS]
+        norms = [_norm(summary.get(w, {}).get(m)) for w in WORLDS]
+        out += [f"| {LABELS[m]} | " + " | ".join(cells + norms) + " |"]
+    out += ["", "### The φ sweep (HIP; φ = 0 is the Learner, φ = 1 Costmap)", ""]
+    out += ["| φ | " + " | ".join(WORLDS.values()) + " |", "|---" * (1 + len(WORLDS)) + "|"]
+    for phi in (0.0, 0.25, 0.5, 0.75, 0.9, 1.0):
+        name = {0.0: "learner", 0.75: "hip", 1.0: "costmap"}.get(phi, f"hip,phi={phi:g}")
+        out += [f"| {phi:g} | " + " | ".join(_cell(summary.get(w, {}).get(name)) for w in WORLDS)
+                + " |"]  # fmt: skip
+    out += ["", "### The Learner's inputs (in distribution)", ""]
+    out += ["| input | success [95% CI] | normalised | paper (normalised) |", "|---|---|---|---|"]
+    entries = summary.get("in_distribution", {})
+    for model, label in (
+        ("dim_rgbd.pt", "RGB-D"),
+        ("dim_rgb.pt", "RGB"),
+        ("dim_depth.pt", "depth"),
+    ):
+        e = entries.get("learner" if model == "dim_rgbd.pt" else f"learner,model={model}")
+        out += [f"| {label} | {_cell(e)} | {_norm(e)} | {PAPER_ABLATION[model]:.2f} |"]
+    out += ["", "### How episodes failed (share of each method's episodes)", ""]
+    for world, wname in WORLDS.items():
+        out += [f"{wname}:", "", "| method | " + " | ".join(FAILURES) + " |",
+                "|---" * (1 + len(FAILURES)) + "|"]  # fmt: skip
+        for m in METHODS:
+            e = summary.get(world, {}).get(m)
+            if not e:
+                continue
+            out += [f"| {LABELS[m]} | "
+                    + " | ".join(f"{e['failures'].get(f, 0) / e['n']:.2f}" for f in FAILURES)
+                    + " |"]  # fmt: skip
+        out += [""]
+    return "\n".join(out)
+
+
+def main(argv: list[str] | None = None) -> None:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("results", type=Path, nargs="+")
+    parser.add_argument("--doc", type=Path, default=Path("docs/RESULTS.md"))
+    parser.add_argument("--images", type=Path, default=Path("docs/images"))
+    args = parser.parse_args(argv)
+    records = [json.loads(x) for p in args.results for x in p.read_text().splitlines() if x]
+    text = args.doc.read_text()
+    start, end = "<!-- tables -->", "<!-- /tables -->"
+    if start not in text or end not in text:
+        raise SystemExit(f"{args.doc} lacks the {start} ... {end} markers")
+    head, rest = text.split(start, 1)
+    _, tail = rest.split(end, 1)
+    args.doc.write_text(f"{head}{start}\n{tables(records)}\n{end}{tail}")
+    summary = stats.summarise(records)
+    success_bars(summary, args.images / "results_success.png")
+    phi_sweep(summary, args.images / "results_phi.png")
+    print(f"{args.doc}: {len(records)} episodes")
+
+
+if __name__ == "__main__":
+    main()
