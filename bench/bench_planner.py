@@ -25,9 +25,10 @@ import time
 from pathlib import Path
 
 import numpy as np
-import rospkg
 import rospy
 
+from hip_eval.episode import EpisodeSpec
+from hip_eval.ros_episode import sim_launch
 from hip_msgs.msg import EpisodeStatus
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -35,21 +36,11 @@ REPLANS = 30
 
 
 def main() -> None:
-    import roslaunch
-
-    bringup = Path(rospkg.RosPack().get_path("hip_bringup"))
-    uuid = roslaunch.rlutil.get_or_generate_uuid(None, False)
-    roslaunch.configure_logging(uuid)
-    # Seed 0 of layout 100 starts facing open ground; a goal 25 m ahead keeps it
-    # driving (and replanning) for the whole measurement.
-    launch_args = ["world:=in_distribution", "layout_seed:=100", "seed:=0", "goal_x:=25.0"]
-    launch = roslaunch.parent.ROSLaunchParent(
-        uuid, [(str(bringup / "launch" / "sim.launch"), launch_args)], is_core=True
-    )
-    launch.start()
+    # The demo's episode (in_distribution layout 100, seed 0: a goal 16.8 m away).
+    spec = EpisodeSpec("in_distribution", 100, 0, "hip")
     samples: dict[int, tuple[float, float]] = {}
     last = EpisodeStatus()
-    try:
+    with sim_launch(spec):
         rospy.init_node("hip_bench_planner", disable_signals=True)
 
         def on_status(msg: EpisodeStatus) -> None:
@@ -64,8 +55,6 @@ def main() -> None:
             if last.state in (EpisodeStatus.SUCCEEDED, EpisodeStatus.FAILED):
                 break
             time.sleep(0.2)
-    finally:
-        launch.shutdown()
     if len(samples) < 5:
         sys.exit(f"bench-planner: only {len(samples)} hybrid replans measured ({last.message})")
     plan, call = np.array(list(samples.values())).T
@@ -78,7 +67,8 @@ def main() -> None:
         "replans": len(samples),
         "target": {"plan_cycle_ms": "<= 1.2 * learner_call_ms + 2"},
         "meets_target": bool(plan_ms <= 1.2 * call_ms + 2.0),
-        "setup": "sim.launch lockstep, in_distribution layout 100 seed 0, K = 200, H = 10, "
+        "setup": "sim.launch lockstep, the demo's episode (in_distribution layout 100, seed 0), "
+        "K = 200, H = 10, "
         "scoring service with 1 torch thread",
         "command": "make bench-planner",
     }

@@ -22,21 +22,12 @@ import time
 from pathlib import Path
 
 import numpy as np
-import rospkg
 import rospy
 from nav_msgs.msg import OccupancyGrid, Odometry
 from visualization_msgs.msg import MarkerArray
 
-import husky_sim
-from hip_eval import episode
+from hip_eval import episode, ros_episode
 from hip_msgs.msg import EpisodeStatus
-
-
-def pick_goal(world: str, layout: int, seed: int, min_distance: float):
-    """The start the simulator will use for `seed` and the evaluation's goal for it."""
-    sim = husky_sim.Simulator(world, layout)
-    sim.reset(seed)
-    return sim, sim.state(), episode.pick_goal(sim, seed, min_distance)
 
 
 class Recorder:
@@ -173,38 +164,19 @@ def main() -> None:
     parser.add_argument("--out", type=Path, default=Path("docs/images/demo.png"))
     args = parser.parse_args()
 
-    import roslaunch
-
-    bringup = Path(rospkg.RosPack().get_path("hip_bringup"))
-    world = str(bringup / "worlds" / f"{args.world}.yaml")
-    sim, start, goal = pick_goal(world, args.layout, args.seed, args.min_distance)
-    # The odom frame starts at the robot's start pose: the goal in it.
-    c, s = math.cos(start["yaw"]), math.sin(start["yaw"])
-    dx, dy = goal[0] - start["x"], goal[1] - start["y"]
-    goal_odom = (c * dx + s * dy, -s * dx + c * dy)
-    map_odom = lambda x, y: (start["x"] + c * x - s * y, start["y"] + s * x + c * y)  # noqa: E731
-    print(
-        f"[demo] {args.world} layout {args.layout}, seed {args.seed}: start ({start['x']:.1f}, "
-        f"{start['y']:.1f}), goal ({goal[0]:.1f}, {goal[1]:.1f}), "
-        f"{math.hypot(dx, dy):.1f} m away; method {args.method}",
-        flush=True,
+    spec = episode.EpisodeSpec(
+        args.world, args.layout, args.seed, args.method, min_goal_distance=args.min_distance
     )
-
-    uuid = roslaunch.rlutil.get_or_generate_uuid(None, False)
-    roslaunch.configure_logging(uuid)
-    launch_args = [
-        f"world:={args.world}",
-        f"layout_seed:={args.layout}",
-        f"seed:={args.seed}",
-        f"method:={args.method}",
-        f"goal_x:={goal_odom[0]:.3f}",
-        f"goal_y:={goal_odom[1]:.3f}",
-    ]
-    launch = roslaunch.parent.ROSLaunchParent(
-        uuid, [(str(bringup / "launch" / "sim.launch"), launch_args)], is_core=True
-    )
-    launch.start()
-    try:
+    with ros_episode.sim_launch(spec) as (sim, start, goal, goal_odom):
+        # The odom frame starts at the robot's start pose.
+        c, s = math.cos(start["yaw"]), math.sin(start["yaw"])
+        map_odom = lambda x, y: (start["x"] + c * x - s * y, start["y"] + s * x + c * y)  # noqa: E731
+        print(
+            f"[demo] {args.world} layout {args.layout}, seed {args.seed}: start "
+            f"({start['x']:.1f}, {start['y']:.1f}), goal ({goal[0]:.1f}, {goal[1]:.1f}), "
+            f"{math.hypot(*goal_odom):.1f} m away; method {args.method}",
+            flush=True,
+        )
         rospy.init_node("hip_demo", disable_signals=True)
         recorder = Recorder()
         started = time.time()
@@ -230,8 +202,6 @@ def main() -> None:
             why = status.message or "no outcome before the timeout"
             print(f"[demo] FAILED ({why}) after {status.elapsed:.1f} s; picture: {args.out}")
             code = 1
-    finally:
-        launch.shutdown()
     sys.exit(code)
 
 

@@ -9,17 +9,16 @@ replans, grabs the screen. rviz draws with Mesa's software OpenGL here.
 from __future__ import annotations
 
 import argparse
-import math
 import os
 import subprocess
 import sys
 import time
 from pathlib import Path
 
-import rospkg
 import rospy
-from demo import pick_goal  # the demo's seeded start and goal
 
+from hip_eval.episode import EpisodeSpec
+from hip_eval.ros_episode import sim_launch
 from hip_msgs.msg import EpisodeStatus
 
 
@@ -32,7 +31,6 @@ def main() -> None:
     parser.add_argument("--out", type=Path, default=Path("docs/images/rviz.png"))
     args = parser.parse_args()
 
-    import roslaunch
     from PIL import ImageGrab
 
     xvfb = subprocess.Popen(
@@ -41,46 +39,29 @@ def main() -> None:
         stderr=subprocess.DEVNULL,
     )
     os.environ["DISPLAY"] = args.display
-    bringup = Path(rospkg.RosPack().get_path("hip_bringup"))
-    world = str(bringup / "worlds" / "in_distribution.yaml")
-    _, start, goal = pick_goal(world, args.layout, args.seed, 10.0)
-    c, s = math.cos(start["yaw"]), math.sin(start["yaw"])
-    dx, dy = goal[0] - start["x"], goal[1] - start["y"]
-    uuid = roslaunch.rlutil.get_or_generate_uuid(None, False)
-    roslaunch.configure_logging(uuid)
-    launch_args = [
-        f"layout_seed:={args.layout}",
-        f"seed:={args.seed}",
-        f"goal_x:={c * dx + s * dy:.3f}",
-        f"goal_y:={-s * dx + c * dy:.3f}",
-        "rviz:=true",
-    ]
-    launch = roslaunch.parent.ROSLaunchParent(
-        uuid, [(str(bringup / "launch" / "sim.launch"), launch_args)], is_core=True
-    )
+    spec = EpisodeSpec("in_distribution", args.layout, args.seed, "hip")
     code = 1
     try:
-        launch.start()
-        rospy.init_node("hip_rviz_screenshot", disable_signals=True)
-        last: list[EpisodeStatus] = []
-        rospy.Subscriber("/hip_planner/status", EpisodeStatus, lambda m: last.append(m))
-        deadline = time.time() + 240
-        while time.time() < deadline and not (last and last[-1].replans >= args.replans):
-            time.sleep(0.2)
-        if not last:
-            print("[rviz-screenshot] the planner never replanned", file=sys.stderr)
-        else:
-            # Pause the simulation so that rviz catches up with the last replan.
-            from std_srvs.srv import SetBool
+        with sim_launch(spec, extra=["rviz:=true"]):
+            rospy.init_node("hip_rviz_screenshot", disable_signals=True)
+            last: list[EpisodeStatus] = []
+            rospy.Subscriber("/hip_planner/status", EpisodeStatus, lambda m: last.append(m))
+            deadline = time.time() + 240
+            while time.time() < deadline and not (last and last[-1].replans >= args.replans):
+                time.sleep(0.2)
+            if not last:
+                print("[rviz-screenshot] the planner never replanned", file=sys.stderr)
+            else:
+                # Pause the simulation so that rviz catches up with the last replan.
+                from std_srvs.srv import SetBool
 
-            rospy.ServiceProxy("/husky_sim/pause", SetBool)(True)
-            time.sleep(3.0)
-            args.out.parent.mkdir(parents=True, exist_ok=True)
-            ImageGrab.grab(xdisplay=args.display).save(args.out)
-            print(f"[rviz-screenshot] {args.out} after {last[-1].replans} replans")
-            code = 0
+                rospy.ServiceProxy("/husky_sim/pause", SetBool)(True)
+                time.sleep(3.0)
+                args.out.parent.mkdir(parents=True, exist_ok=True)
+                ImageGrab.grab(xdisplay=args.display).save(args.out)
+                print(f"[rviz-screenshot] {args.out} after {last[-1].replans} replans")
+                code = 0
     finally:
-        launch.shutdown()
         xvfb.terminate()
     sys.exit(code)
 

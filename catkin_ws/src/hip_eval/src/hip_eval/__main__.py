@@ -50,9 +50,7 @@ def main(argv: list[str] | None = None) -> None:
         specs = campaign.from_config(args.config, args.episodes)
         print(json.dumps(campaign.run(specs, args.out, args.workers, args.ray_address)))
     else:
-        records = [
-            json.loads(line) for p in args.results for line in p.read_text().splitlines() if line
-        ]
+        records = campaign.read_records(*args.results)
         for world, conditions in stats.summarise(records).items():
             print(world)
             for name, e in sorted(conditions.items()):

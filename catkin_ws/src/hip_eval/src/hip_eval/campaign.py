@@ -90,16 +90,23 @@ def key_of(record: dict) -> tuple:
     return tuple(record.get(k) for k in SPEC_KEYS)
 
 
-def done_keys(path: Path) -> set[tuple]:
-    """The specs already in a results file (a torn last line from a kill is ignored)."""
-    keys: set[tuple] = set()
-    if path.exists():
-        for line in path.read_text().splitlines():
+def read_records(*paths: Path) -> list[dict]:
+    """The records of results files; a torn last line (a kill mid-write) is left out."""
+    records = []
+    for path in paths:
+        if not Path(path).exists():
+            continue
+        for line in Path(path).read_text().splitlines():
             try:
-                keys.add(key_of(json.loads(line)))
+                records.append(json.loads(line))
             except json.JSONDecodeError:
                 continue
-    return keys
+    return records
+
+
+def done_keys(path: Path) -> set[tuple]:
+    """The specs already in a results file."""
+    return {key_of(r) for r in read_records(path)}
 
 
 def _run(spec: EpisodeSpec) -> dict:

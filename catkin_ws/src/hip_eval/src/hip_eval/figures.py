@@ -7,7 +7,6 @@ scenes with the library coloured by each cost term (the paper's Fig. 6).
 from __future__ import annotations
 
 import argparse
-import json
 import math
 from pathlib import Path
 
@@ -151,7 +150,9 @@ def main(argv: list[str] | None = None) -> None:
     parser.add_argument("--scenes", action="store_true", help="also the cost-term scenes")
     args = parser.parse_args(argv)
     args.out.mkdir(parents=True, exist_ok=True)
-    records = [json.loads(x) for p in args.results for x in p.read_text().splitlines() if x]
+    from hip_eval.campaign import read_records
+
+    records = read_records(*args.results)
     if records:
         summary = stats.summarise(records)
         success_bars(summary, args.out / "results_success.png")

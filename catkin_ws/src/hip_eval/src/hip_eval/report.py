@@ -8,10 +8,10 @@ around it is written by hand) and the figures beside it.
 from __future__ import annotations
 
 import argparse
-import json
 from pathlib import Path
 
 from hip_eval import stats
+from hip_eval.campaign import read_records
 from hip_eval.figures import LABELS, METHODS, WORLDS, phi_sweep, success_bars
 
 # What the paper reports (normalised by its oracle, whose raw success was 0.72).
@@ -78,7 +78,7 @@ def main(argv: list[str] | None = None) -> None:
     parser.add_argument("--doc", type=Path, default=Path("docs/RESULTS.md"))
     parser.add_argument("--images", type=Path, default=Path("docs/images"))
     args = parser.parse_args(argv)
-    records = [json.loads(x) for p in args.results for x in p.read_text().splitlines() if x]
+    records = read_records(*args.results)
     text = args.doc.read_text()
     start, end = "<!-- tables -->", "<!-- /tables -->"
     if start not in text or end not in text:

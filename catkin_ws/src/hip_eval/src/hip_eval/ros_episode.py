@@ -36,10 +36,11 @@ def launch_args(spec: EpisodeSpec, goal_odom: tuple[float, float], extra=()) -> 
 
 @contextmanager
 def sim_launch(spec: EpisodeSpec, extra=()):
-    """Starts a roscore and sim.launch for the episode; yields (start, goal, goal_odom)."""
+    """Starts a roscore and sim.launch for the episode; yields start_and_goal(spec):
+    (simulator at the start, start state, goal in map, goal in odom)."""
     import roslaunch
 
-    _, start, goal, goal_odom = start_and_goal(spec)
+    sim, start, goal, goal_odom = start_and_goal(spec)
     uuid = roslaunch.rlutil.get_or_generate_uuid(None, False)
     roslaunch.configure_logging(uuid)
     launch = roslaunch.parent.ROSLaunchParent(
@@ -49,7 +50,7 @@ def sim_launch(spec: EpisodeSpec, extra=()):
     )
     launch.start()
     try:
-        yield start, goal, goal_odom
+        yield sim, start, goal, goal_odom
     finally:
         launch.shutdown()
 
@@ -61,7 +62,7 @@ def run_ros_episode(spec: EpisodeSpec, wall_timeout: float = 600.0) -> dict:
     from hip_msgs.msg import EpisodeStatus
 
     wall = time.time()
-    with sim_launch(spec) as (start, goal, _):
+    with sim_launch(spec):
         rospy.init_node("hip_ros_episode", disable_signals=True)
         last: list[EpisodeStatus] = []
         rospy.Subscriber("/hip_planner/status", EpisodeStatus, last.append)
