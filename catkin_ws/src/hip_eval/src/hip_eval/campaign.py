@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import json
 import multiprocessing
+import os
 import time
 from collections.abc import Iterable, Iterator
 from dataclasses import asdict, fields
@@ -117,10 +118,17 @@ def _run(spec: EpisodeSpec) -> dict:
                 "message": f"{type(error).__name__}: {error}"}  # fmt: skip
 
 
+# One episode per core: a BLAS thread pool in each worker only contends for the cores
+# (OpenBLAS's threads made a 4x4 inverse take milliseconds under a full campaign).
+SINGLE_THREADED = {"OPENBLAS_NUM_THREADS": "1", "OMP_NUM_THREADS": "1", "MKL_NUM_THREADS": "1"}
+
+
 def _local(specs: list[EpisodeSpec], workers: int) -> Iterator[dict]:
     if workers <= 1:
         yield from map(_run, specs)
         return
+    for name, value in SINGLE_THREADED.items():
+        os.environ.setdefault(name, value)  # inherited by the spawned workers
     with multiprocessing.get_context("spawn").Pool(workers) as pool:
         yield from pool.imap_unordered(_run, specs)
 
@@ -128,7 +136,7 @@ def _local(specs: list[EpisodeSpec], workers: int) -> Iterator[dict]:
 def _ray(specs: list[EpisodeSpec], address: str) -> Iterator[dict]:
     import ray
 
-    ray.init(address=address, ignore_reinit_error=True)
+    ray.init(address=address, ignore_reinit_error=True, runtime_env={"env_vars": SINGLE_THREADED})
     remote = ray.remote(num_cpus=1)(_run)
     pending = [remote.remote(s) for s in specs]
     while pending:
