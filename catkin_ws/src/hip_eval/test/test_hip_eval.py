@@ -73,6 +73,29 @@ def test_wilson_intervals_and_normalisation_by_the_oracle():
     assert summary["hip"]["failures"] == {"stuck": 2}
 
 
+def test_paired_comparison_counts_discordant_pairs_and_tests_them():
+    # Exact sign test: 8 wins to 0 on 8 discordant pairs is p = 2 / 2**8.
+    assert stats.sign_test(8, 0) == pytest.approx(2 / 256)
+    assert stats.sign_test(3, 3) == 1.0 and stats.sign_test(0, 0) == 1.0
+    rows = [
+        ("hip", 1, True),
+        ("hip", 2, True),
+        ("hip", 3, False),
+        ("hip", 4, True),
+        ("learner", 1, True),
+        ("learner", 2, False),
+        ("learner", 3, True),
+        ("learner", 5, True),
+    ]  # seed 4 and 5: run by one condition only
+    records = [{"world": "w", "layout": 100, "seed": seed, "method": m, "phi": 0.75,
+                "model": "dim_rgbd.pt", "success": ok, "time": 10.0 + seed, "path_length": 9.0}
+               for m, seed, ok in rows]  # fmt: skip
+    c = stats.paired(records, "w", "hip", "learner")
+    assert (c["pairs"], c["a_only"], c["b_only"]) == (3, 1, 1) and c["p"] == 1.0
+    t = stats.success_times(records, "w", "hip")
+    assert t["n"] == 3 and t["time"] == pytest.approx((11 + 12 + 14) / 3)
+
+
 def test_ros_mode_gives_the_in_process_outcomes():
     """sim.launch in lockstep and the in-process harness on the same episodes (development
     layout 50). Lockstep is not bit-exact under ROS: which frame's odometry the planner has
@@ -127,13 +150,15 @@ def test_the_report_tables_hold_every_method_and_the_paper_numbers(tmp_path):
     from hip_eval import report
 
     records = [
-        {"world": "in_distribution", "method": m, "phi": 0.75, "model": "dim_rgbd.pt",
-         "success": s, "failure": "none" if s else "trapped"}
-        for m, s in [("oracle", True), ("hip", True), ("hip", False), ("learner", False)]
+        {"world": "in_distribution", "layout": 100, "seed": seed, "method": m, "phi": 0.75,
+         "model": "dim_rgbd.pt", "success": s, "failure": "none" if s else "trapped"}
+        for m, s, seed in [("oracle", True, 0), ("hip", True, 0), ("hip", False, 1),
+                           ("learner", False, 0)]
     ]  # fmt: skip
     text = report.tables(records)
     assert "| HIP | 1/2 = 0.50" in text
     assert "| RGB-D | 0/1 = 0.00" in text and "| 0.76 |" in text
+    assert "| Learner (φ = 0) | 1 / 0 of 1, p = 1 |" in text  # HIP's pair against it
     doc = tmp_path / "R.md"
     doc.write_text("intro\n<!-- tables -->\nold\n<!-- /tables -->\nprose\n")
     results = tmp_path / "r.jsonl"

@@ -16,6 +16,18 @@ from hip_eval.figures import LABELS, METHODS, WORLDS, phi_sweep, success_bars
 
 # What the paper reports (normalised by its oracle, whose raw success was 0.72).
 PAPER_ABLATION = {"dim_rgbd.pt": 0.76, "dim_rgb.pt": 0.60, "dim_depth.pt": 0.65}
+# The conditions HIP is compared with pair by pair.
+COMPARED = {
+    "learner": "Learner (φ = 0)",
+    "hip,phi=0.25": "HIP φ = 0.25",
+    "hip,phi=0.5": "HIP φ = 0.5",
+    "hip,phi=0.9": "HIP φ = 0.9",
+    "costmap": "Costmap (φ = 1)",
+    "straight": "Straight",
+    "bc": "BC",
+    "random": "Random",
+    "oracle": "Oracle",
+}
 FAILURES = ["stuck", "trapped", "capsized", "timeout", "unreachable", "error"]
 
 
@@ -28,6 +40,10 @@ def _cell(e: dict | None) -> str:
 
 def _norm(e: dict | None) -> str:
     return f"{e['normalised']:.2f}" if e and e.get("normalised") is not None else "–"
+
+
+def _times(t: dict) -> str:
+    return f"{t['time']:.1f} s, {t['path_length']:.1f} m ({t['n']})" if t["n"] else "–"
 
 
 def tables(records: list[dict]) -> str:
@@ -47,16 +63,35 @@ def tables(records: list[dict]) -> str:
         name = {0.0: "learner", 0.75: "hip", 1.0: "costmap"}.get(phi, f"hip,phi={phi:g}")
         out += [f"| {phi:g} | " + " | ".join(_cell(summary.get(w, {}).get(name)) for w in WORLDS)
                 + " |"]  # fmt: skip
+    out += ["", "### HIP (φ = 0.75) against each condition on the same start/goal pairs", ""]
+    out += ["Pairs where only HIP reached the goal / only the other did, and the exact sign "
+            "test's two-sided p (small: the two differ beyond chance).", ""]  # fmt: skip
+    out += ["| against | " + " | ".join(WORLDS.values()) + " |", "|---" * (1 + len(WORLDS)) + "|"]
+    for name, label in COMPARED.items():
+        cells = []
+        for w in WORLDS:
+            c = stats.paired(records, w, "hip", name)
+            cells += [f"{c['a_only']} / {c['b_only']} of {c['pairs']}, p = {c['p']:.2g}"
+                      if c["pairs"] else "–"]  # fmt: skip
+        out += [f"| {label} | " + " | ".join(cells) + " |"]
+    out += ["", "### Time to goal (successful episodes: mean time, mean path length)", ""]
+    out += ["| method | " + " | ".join(WORLDS.values()) + " |", "|---" * (1 + len(WORLDS)) + "|"]
+    for m in METHODS:
+        cells = [_times(stats.success_times(records, w, m)) for w in WORLDS]
+        out += [f"| {LABELS[m]} | " + " | ".join(cells) + " |"]
     out += ["", "### The Learner's inputs (in distribution)", ""]
-    out += ["| input | success [95% CI] | normalised | paper (normalised) |", "|---|---|---|---|"]
+    out += ["| input | success [95% CI] | normalised | paper (normalised) | time to goal |",
+            "|---|---|---|---|---|"]  # fmt: skip
     entries = summary.get("in_distribution", {})
     for model, label in (
         ("dim_rgbd.pt", "RGB-D"),
         ("dim_rgb.pt", "RGB"),
         ("dim_depth.pt", "depth"),
     ):
-        e = entries.get("learner" if model == "dim_rgbd.pt" else f"learner,model={model}")
-        out += [f"| {label} | {_cell(e)} | {_norm(e)} | {PAPER_ABLATION[model]:.2f} |"]
+        name = "learner" if model == "dim_rgbd.pt" else f"learner,model={model}"
+        e = entries.get(name)
+        t = _times(stats.success_times(records, "in_distribution", name))
+        out += [f"| {label} | {_cell(e)} | {_norm(e)} | {PAPER_ABLATION[model]:.2f} | {t} |"]
     out += ["", "### How episodes failed (share of each method's episodes)", ""]
     for world, wname in WORLDS.items():
         out += [f"{wname}:", "", "| method | " + " | ".join(FAILURES) + " |",

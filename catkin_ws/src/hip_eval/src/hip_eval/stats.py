@@ -56,3 +56,37 @@ def summarise(records: list[dict]) -> dict:
             base = oracle["rate"] if oracle else 0.0
             entry["normalised"] = entry["rate"] / base if base > 0 else None
     return out
+
+
+def sign_test(wins: int, losses: int) -> float:
+    """Exact two-sided McNemar (sign) test of discordant pairs: the chance of a split at least
+    this uneven if either side were as likely to win each pair."""
+    n, k = wins + losses, min(wins, losses)
+    if n == 0:
+        return 1.0
+    tail = sum(math.comb(n, i) for i in range(k + 1)) / 2**n
+    return min(1.0, 2 * tail)
+
+
+def paired(records: list[dict], world: str, a: str, b: str) -> dict:
+    """Conditions a and b on the start/goal pairs both ran (same layout and seed): pairs,
+    a_only and b_only (one succeeded, the other did not) and the sign test's p."""
+    outcome: dict = defaultdict(dict)
+    for r in records:
+        if r["world"] == world:
+            outcome[condition_name(r)][(r.get("layout"), r.get("seed"))] = bool(r["success"])
+    shared = outcome[a].keys() & outcome[b].keys()
+    a_only = sum(outcome[a][k] and not outcome[b][k] for k in shared)
+    b_only = sum(outcome[b][k] and not outcome[a][k] for k in shared)
+    return {"pairs": len(shared), "a_only": a_only, "b_only": b_only,
+            "p": sign_test(a_only, b_only)}  # fmt: skip
+
+
+def success_times(records: list[dict], world: str, name: str) -> dict:
+    """Mean time to goal and path length over a condition's successful episodes."""
+    done = [r for r in records if r["world"] == world and condition_name(r) == name
+            and r["success"] and "time" in r]  # fmt: skip
+    if not done:
+        return {"n": 0, "time": None, "path_length": None}
+    return {"n": len(done), "time": sum(r["time"] for r in done) / len(done),
+            "path_length": sum(r["path_length"] for r in done) / len(done)}  # fmt: skip

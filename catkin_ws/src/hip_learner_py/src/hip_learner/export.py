@@ -35,16 +35,22 @@ class ModelLoadError(RuntimeError):
 
 
 def code_version() -> str:
+    """The commit, '-dirty' when the code or the models differ from it (results files and
+    documents appended to while a campaign runs do not count)."""
+    here = Path(__file__).parent
     try:
-        return subprocess.run(
-            ["git", "describe", "--always", "--dirty"],
-            capture_output=True,
-            text=True,
-            cwd=Path(__file__).parent,
-            check=True,
+        commit = subprocess.run(
+            ["git", "describe", "--always"], capture_output=True, text=True, cwd=here, check=True
         ).stdout.strip()
+        root = subprocess.run(
+            ["git", "rev-parse", "--show-toplevel"], capture_output=True, text=True, cwd=here
+        ).stdout.strip()
+        changed = subprocess.run(
+            ["git", "diff", "--quiet", "HEAD", "--", "catkin_ws", "models", "tools"], cwd=root
+        ).returncode
     except (OSError, subprocess.CalledProcessError):
         return "unknown"
+    return commit + ("-dirty" if changed else "")
 
 
 def save_model(module: torch.nn.Module, path: str | Path, metadata: dict) -> Path:
