@@ -57,6 +57,17 @@ def test_a_campaign_appends_and_resumes(tmp_path):
     assert seeds == [0, 1]
 
 
+def test_a_replay_reproduces_recorded_episodes_and_names_what_differs(tmp_path):
+    out = tmp_path / "results.jsonl"
+    campaign.run(campaign.episodes(["in_distribution"], ["straight"], 2), out, 1, progress=False)
+    records = campaign.read_records(out)
+    result = campaign.replay(records, sample=2, workers=1)
+    assert result == {"replayed": 2, "identical": 2, "differ": []}
+    records[0]["time"] += 1.0  # a record this code does not give
+    result = campaign.replay(records, sample=2, workers=1)
+    assert result["identical"] == 1 and list(result["differ"][0]["changed"]) == ["time"]
+
+
 def test_wilson_intervals_and_normalisation_by_the_oracle():
     lo, hi = stats.wilson(5, 10)
     assert lo == pytest.approx(0.2366, abs=1e-4) and hi == pytest.approx(0.7634, abs=1e-4)

@@ -1,4 +1,4 @@
-"""python -m hip_eval {run,summary} --help"""
+"""python -m hip_eval {run,campaign,replay,summary} --help"""
 
 from __future__ import annotations
 
@@ -11,7 +11,7 @@ from pathlib import Path
 from hip_eval import campaign, stats
 
 
-def main(argv: list[str] | None = None) -> None:
+def main(argv: list[str] | None = None) -> int | None:
     parser = argparse.ArgumentParser(prog="python -m hip_eval", description=__doc__)
     sub = parser.add_subparsers(dest="command", required=True)
     run = sub.add_parser("run", help="run seeded episodes (resumable), append to a JSONL file")
@@ -32,6 +32,11 @@ def main(argv: list[str] | None = None) -> None:
     camp.add_argument("--episodes", type=int, help="at most this many per world and condition")
     camp.add_argument("--workers", type=int, default=os.cpu_count() or 1)
     camp.add_argument("--ray-address", help="run the episodes on this Ray cluster instead")
+    rep = sub.add_parser("replay", help="rerun a seeded sample of recorded episodes, compare")
+    rep.add_argument("results", type=Path)
+    rep.add_argument("--sample", type=int, default=20)
+    rep.add_argument("--seed", type=int, default=0)
+    rep.add_argument("--workers", type=int, default=os.cpu_count() or 1)
     summary = sub.add_parser("summary", help="success rates, Wilson intervals, normalised")
     summary.add_argument("results", type=Path, nargs="+")
     args = parser.parse_args(argv)
@@ -49,6 +54,12 @@ def main(argv: list[str] | None = None) -> None:
     elif args.command == "campaign":
         specs = campaign.from_config(args.config, args.episodes)
         print(json.dumps(campaign.run(specs, args.out, args.workers, args.ray_address)))
+    elif args.command == "replay":
+        result = campaign.replay(
+            campaign.read_records(args.results), args.sample, args.seed, args.workers
+        )
+        print(json.dumps(result, indent=1))
+        return 0 if not result["differ"] else 1
     else:
         records = campaign.read_records(*args.results)
         for world, conditions in stats.summarise(records).items():

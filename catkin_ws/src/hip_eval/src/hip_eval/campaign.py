@@ -179,3 +179,25 @@ def run(
         "seconds": round(seconds, 1),
         "episodes_per_hour": round(3600 * len(todo) / seconds, 1) if todo else None,
     }
+
+
+# What a replay must reproduce exactly (wall time and the code version may differ).
+REPLAYED = ["success", "outcome", "failure", "time", "path_length", "distance_to_goal", "replans"]
+
+
+def replay(records: list[dict], sample: int, seed: int = 0, workers: int = 2) -> dict:
+    """Reruns `sample` recorded episodes drawn with `seed` and compares what they record:
+    the check that a results file is what this code gives."""
+    import random
+
+    drawn = random.Random(seed).sample(records, min(sample, len(records)))
+    specs = [EpisodeSpec(**{k: r[k] for k in SPEC_KEYS if k in r}) for r in drawn]
+    by_key = {key_of(r): r for r in drawn}
+    differ = []
+    for rerun in _local(specs, workers):
+        old = by_key[key_of(rerun)]
+        changed = {k: (old.get(k), rerun.get(k)) for k in REPLAYED if old.get(k) != rerun.get(k)}
+        if changed:
+            differ.append({"spec": {k: old.get(k) for k in SPEC_KEYS}, "changed": changed,
+                           "recorded_with": old.get("code_version")})  # fmt: skip
+    return {"replayed": len(specs), "identical": len(specs) - len(differ), "differ": differ}
