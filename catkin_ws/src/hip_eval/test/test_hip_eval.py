@@ -109,11 +109,11 @@ def test_paired_comparison_counts_discordant_pairs_and_tests_them():
 
 def test_ros_mode_gives_the_in_process_outcomes():
     """sim.launch in lockstep and the in-process harness on the same episodes (development
-    layout 50). Lockstep is not bit-exact under ROS: which frame's odometry the planner has
-    when its timer fires depends on scheduling, and a CI run under load flipped a borderline
-    Straight episode (trapped at 32.1 s in-process, arrived at 29.8 s under ROS). So the
-    methods without a learner must agree on all but one of their six episodes, and to within
-    2.5 s where they agree; HIP's pairs (asynchronous camera and cost grid) are reported."""
+    layout 50). The methods without a learner must end all six alike and to within 1 s (the
+    ROS clock counts 0.2 s more). This held only once the planner node waited, on simulated
+    time, for the odometry of its tick's frame: before, which frame's odometry it had when
+    its timer fired was up to the scheduler, and Straight on seed 3 went either way. HIP's
+    pairs (camera frames and cost grids reach the planner asynchronously) are reported."""
     from hip_eval.ros_episode import compare
 
     specs = [
@@ -124,13 +124,11 @@ def test_ros_mode_gives_the_in_process_outcomes():
     report = [
         (a["method"], a["seed"], a["outcome"], b["outcome"], a["time"], b["time"]) for a, b in pairs
     ]
-    agree = 0
     for a, b in pairs:
         assert b["outcome"] in ("succeeded", "failed"), b  # the ROS episode ended
-        if a["method"] != "hip" and (a["outcome"], a["failure"]) == (b["outcome"], b["failure"]):
-            agree += 1
-            assert abs(a["time"] - b["time"]) < 2.5, report
-    assert agree >= 5, report
+        if a["method"] != "hip":
+            assert (a["outcome"], a["failure"]) == (b["outcome"], b["failure"]), report
+            assert abs(a["time"] - b["time"]) < 1.0, report
     print(report)
 
 

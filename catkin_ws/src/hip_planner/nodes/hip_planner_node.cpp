@@ -36,6 +36,7 @@
 #include <future>
 #include <memory>
 #include <optional>
+#include <utility>
 
 #include "hip_costmap/cost_grid.hpp"
 #include "hip_planner/navigator.hpp"
@@ -174,7 +175,13 @@ class HipPlannerNode {
   void onOdom(const nav_msgs::Odometry& msg) {
     pose_ = Pose2D{msg.pose.pose.position.x, msg.pose.pose.position.y,
                    yawOf(msg.pose.pose.orientation)};
+    pose_stamp_ = msg.header.stamp;
     have_pose_ = true;
+    if (deferred_ && pose_stamp_ >= deferred_->first) {
+      const auto [stamp, dt] = *deferred_;
+      deferred_.reset();
+      tick(stamp, dt);
+    }
   }
 
   void onCost(const hip_msgs::CostGrid& msg) {
@@ -337,9 +344,26 @@ class HipPlannerNode {
   void control(const ros::TimerEvent& event) {
     last_tick_ = ros::WallTime::now();
     if (waiting_for_learner_) return;  // see the constructor
-    Command c;                         // zero unless driving
+    const ros::Time now = ros::Time::now();
+    const double dt =
+        event.last_real.isZero() ? 0.1 : (event.current_real - event.last_real).toSec();
+    // Simulated time: the simulator sends a frame's clock before its odometry, and which
+    // of the two reaches this node first is up to the scheduler. Waiting for the odometry
+    // of this tick's frame makes a lockstep run decide on the same pose every time (and
+    // as the in-process harness does). A simulator that stops sending odometry cannot
+    // hold the tick for long: in lockstep its time stands still, and the kick timer
+    // releases it after a wall second.
+    if (ros::Time::isSimTime() && have_pose_ && pose_stamp_ < now) {
+      deferred_ = std::make_pair(now, dt);
+      return;
+    }
+    tick(now, dt);
+  }
+
+  // One control step at `now`: the navigator's update and cmd_vel.
+  void tick(const ros::Time& now, double dt) {
+    Command c;  // zero unless driving
     if (have_pose_ && navigator_->active()) {
-      const ros::Time now = ros::Time::now();
       Perception perception;
       perception.costmap = [this](const std::vector<Eigen::Vector2d>& p, std::vector<float>& out) {
         if (cost_) {
@@ -351,8 +375,6 @@ class HipPlannerNode {
       perception.score = [this](const TrajectoryLibrary& l) { return score(l); };
       perception.control = [this](const Eigen::Vector2d& g) { return control(g); };
       if (method_ == Method::Oracle) perception.map_from_odom = mapFromOdom();
-      const double dt =
-          event.last_real.isZero() ? 0.1 : (event.current_real - event.last_real).toSec();
       c = navigator_->update(now.toSec(), pose_, dt > 0 ? dt : 0.1, perception);
       if (navigator_->replanned()) {
         if (method_ != Method::Random && method_ != Method::Bc) publishPlan(now);
@@ -467,6 +489,8 @@ class HipPlannerNode {
   ros::Timer control_timer_;
   ros::WallTimer wait_timer_, kick_timer_;
   ros::WallTime last_tick_;
+  ros::Time pose_stamp_;
+  std::optional<std::pair<ros::Time, double>> deferred_;  // a tick waiting for its odometry
   bool waiting_for_learner_ = false, have_pose_ = false;
   std::string odom_frame_, map_frame_;
   double learner_timeout_ = 0.5, marker_height_ = 1.2;
