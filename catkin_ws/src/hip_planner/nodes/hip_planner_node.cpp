@@ -151,8 +151,8 @@ class HipPlannerNode {
             cmd_pub_.publish(geometry_msgs::Twist());  // lets a lockstep simulator move again
           });
     }
-    control_timer_ = nh.createTimer(ros::Duration(1.0 / pnh.param("control_rate", 10.0)),
-                                    &HipPlannerNode::control, this);
+    control_period_ = 1.0 / pnh.param("control_rate", 10.0);
+    control_timer_ = nh.createTimer(ros::Duration(control_period_), &HipPlannerNode::control, this);
     // A lockstep simulator advances only on cmd_vel, and this node's control timer only
     // as simulated time advances: if the simulator ran its first frames before the timer
     // existed, its next tick lies beyond the time the simulator waits at. Whenever no
@@ -350,10 +350,12 @@ class HipPlannerNode {
     // Simulated time: the simulator sends a frame's clock before its odometry, and which
     // of the two reaches this node first is up to the scheduler. Waiting for the odometry
     // of this tick's frame makes a lockstep run decide on the same pose every time (and
-    // as the in-process harness does). A simulator that stops sending odometry cannot
-    // hold the tick for long: in lockstep its time stands still, and the kick timer
-    // releases it after a wall second.
-    if (ros::Time::isSimTime() && have_pose_ && pose_stamp_ < now) {
+    // as the in-process harness does). Only odometry less than a control period old is
+    // waited for: older (or unstamped) odometry is late for some other reason, and the
+    // tick goes on with it.
+    const ros::Duration lag = now - pose_stamp_;
+    if (ros::Time::isSimTime() && have_pose_ && lag > ros::Duration(0) &&
+        lag < ros::Duration(control_period_)) {
       deferred_ = std::make_pair(now, dt);
       return;
     }
@@ -493,7 +495,7 @@ class HipPlannerNode {
   std::optional<std::pair<ros::Time, double>> deferred_;  // a tick waiting for its odometry
   bool waiting_for_learner_ = false, have_pose_ = false;
   std::string odom_frame_, map_frame_;
-  double learner_timeout_ = 0.5, marker_height_ = 1.2;
+  double learner_timeout_ = 0.5, marker_height_ = 1.2, control_period_ = 0.1;
   Pose2D pose_;
 };
 
