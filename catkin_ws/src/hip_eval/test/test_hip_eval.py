@@ -99,12 +99,13 @@ def test_paired_comparison_counts_discordant_pairs_and_tests_them():
         ("learner", 5, True),
     ]  # seed 4 and 5: run by one condition only
     records = [{"world": "w", "layout": 100, "seed": seed, "method": m, "phi": 0.75,
-                "model": "dim_rgbd.pt", "success": ok, "time": 10.0 + seed, "path_length": 9.0}
+                "model": "dim_rgbd.pt", "success": ok, "failure": "none" if ok else "stuck",
+                "time": 10.0 + seed, "path_length": 9.0}
                for m, seed, ok in rows]  # fmt: skip
     c = stats.paired(records, "w", "hip", "learner")
     assert (c["pairs"], c["a_only"], c["b_only"]) == (3, 1, 1) and c["p"] == 1.0
-    t = stats.success_times(records, "w", "hip")
-    assert t["n"] == 3 and t["time"] == pytest.approx((11 + 12 + 14) / 3)
+    hip = stats.summarise(records)["w"]["hip"]  # time to goal: over its 3 successes
+    assert hip["time"] == pytest.approx((11 + 12 + 14) / 3) and hip["path_length"] == 9.0
 
 
 def test_ros_mode_gives_the_in_process_outcomes():

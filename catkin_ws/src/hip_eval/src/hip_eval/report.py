@@ -42,8 +42,10 @@ def _norm(e: dict | None) -> str:
     return f"{e['normalised']:.2f}" if e and e.get("normalised") is not None else "–"
 
 
-def _times(t: dict) -> str:
-    return f"{t['time']:.1f} s, {t['path_length']:.1f} m ({t['n']})" if t["n"] else "–"
+def _times(e: dict | None) -> str:
+    if not e or e["time"] is None:
+        return "–"
+    return f"{e['time']:.1f} s, {e['path_length']:.1f} m ({e['successes']})"
 
 
 def tables(records: list[dict]) -> str:
@@ -77,7 +79,7 @@ def tables(records: list[dict]) -> str:
     out += ["", "### Time to goal (successful episodes: mean time, mean path length)", ""]
     out += ["| method | " + " | ".join(WORLDS.values()) + " |", "|---" * (1 + len(WORLDS)) + "|"]
     for m in METHODS:
-        cells = [_times(stats.success_times(records, w, m)) for w in WORLDS]
+        cells = [_times(summary.get(w, {}).get(m)) for w in WORLDS]
         out += [f"| {LABELS[m]} | " + " | ".join(cells) + " |"]
     out += ["", "### The Learner's inputs (in distribution)", ""]
     out += ["| input | success [95% CI] | normalised | paper (normalised) | time to goal |",
@@ -90,8 +92,9 @@ def tables(records: list[dict]) -> str:
     ):
         name = "learner" if model == "dim_rgbd.pt" else f"learner,model={model}"
         e = entries.get(name)
-        t = _times(stats.success_times(records, "in_distribution", name))
-        out += [f"| {label} | {_cell(e)} | {_norm(e)} | {PAPER_ABLATION[model]:.2f} | {t} |"]
+        out += [
+            f"| {label} | {_cell(e)} | {_norm(e)} | {PAPER_ABLATION[model]:.2f} | {_times(e)} |"
+        ]
     out += ["", "### How episodes failed (share of each method's episodes)", ""]
     for world, wname in WORLDS.items():
         out += [f"{wname}:", "", "| method | " + " | ".join(FAILURES) + " |",

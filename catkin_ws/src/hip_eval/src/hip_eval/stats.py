@@ -34,8 +34,9 @@ def condition_name(record: dict) -> str:
 
 
 def summarise(records: list[dict]) -> dict:
-    """{world: {condition: {n, successes, rate, ci, normalised, failures}}}; `normalised` is
-    rate / oracle's rate on the same world (None without oracle episodes)."""
+    """{world: {condition: {n, successes, rate, ci, normalised, failures, time, path_length}}};
+    `normalised` is rate / oracle's rate on the same world (None without oracle episodes);
+    `time` and `path_length` are the means over the successful episodes (None without)."""
     groups: dict = defaultdict(lambda: defaultdict(list))
     for r in records:
         groups[r["world"]][condition_name(r)].append(r)
@@ -44,12 +45,15 @@ def summarise(records: list[dict]) -> dict:
         out[world] = {}
         for name, rs in conditions.items():
             n, k = len(rs), sum(bool(r["success"]) for r in rs)
+            done = [r for r in rs if r["success"] and "time" in r]
             out[world][name] = {
                 "n": n,
                 "successes": k,
                 "rate": k / n if n else 0.0,
                 "ci95": wilson(k, n),
                 "failures": dict(Counter(r["failure"] for r in rs if not r["success"])),
+                "time": sum(r["time"] for r in done) / len(done) if done else None,
+                "path_length": sum(r["path_length"] for r in done) / len(done) if done else None,
             }
         oracle = out[world].get("oracle")
         for entry in out[world].values():
@@ -80,13 +84,3 @@ def paired(records: list[dict], world: str, a: str, b: str) -> dict:
     b_only = sum(outcome[b][k] and not outcome[a][k] for k in shared)
     return {"pairs": len(shared), "a_only": a_only, "b_only": b_only,
             "p": sign_test(a_only, b_only)}  # fmt: skip
-
-
-def success_times(records: list[dict], world: str, name: str) -> dict:
-    """Mean time to goal and path length over a condition's successful episodes."""
-    done = [r for r in records if r["world"] == world and condition_name(r) == name
-            and r["success"] and "time" in r]  # fmt: skip
-    if not done:
-        return {"n": 0, "time": None, "path_length": None}
-    return {"n": len(done), "time": sum(r["time"] for r in done) / len(done),
-            "path_length": sum(r["path_length"] for r in done) / len(done)}  # fmt: skip
