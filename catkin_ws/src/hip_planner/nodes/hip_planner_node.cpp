@@ -344,6 +344,11 @@ class HipPlannerNode {
   void control(const ros::TimerEvent& event) {
     last_tick_ = ros::WallTime::now();
     if (waiting_for_learner_) return;  // see the constructor
+    // No cmd_vel before the first odometry: in lockstep each one would run the simulated
+    // clock on while the robot stands, by as much as this node's connection took (a
+    // start-up offset that shifted borderline episodes under load). The kick timer
+    // releases a simulator that waits.
+    if (!have_pose_) return;
     const ros::Time now = ros::Time::now();
     const double dt =
         event.last_real.isZero() ? 0.1 : (event.current_real - event.last_real).toSec();
