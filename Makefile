@@ -1,6 +1,6 @@
 # HIP: the two commands of the README, and the pieces they are made of.
 # Every target sets up what it needs first (tools/setup.sh is idempotent).
-.PHONY: setup build test lint format demo install clean bench-sim bench-costmap bench-learner bench-planner bench-eval costmap-sweep pictures rviz-screenshot eval collect train library export
+.PHONY: setup build test lint format demo install clean bench-sim bench-costmap bench-learner bench-planner bench-eval costmap-sweep pictures rviz-screenshot eval calibrate world-stats collect train library export
 
 setup:
 	tools/setup.sh
@@ -38,17 +38,23 @@ bench-costmap: setup
 costmap-sweep: setup
 	tools/run.sh python bench/costmap_band_sweep.py
 
-# Top-down map and camera frames of the shipped worlds, and costmaps -> docs/images/
+# Top-down map and camera frames of the shipped worlds, costmaps, and Straight's and the
+# Oracle's paths on one development start/goal pair of each benchmark world -> docs/images/
+W := catkin_ws/src/hip_bringup/worlds
 pictures: setup
-	tools/run.sh python -m husky_sim.pictures catkin_ws/src/hip_bringup/worlds/in_distribution.yaml \
+	tools/run.sh python -m husky_sim.pictures $(W)/in_distribution.yaml --layout-seed 0 --seed 1 --out docs/images
+	tools/run.sh python -m husky_sim.pictures $(W)/out_of_distribution.yaml --layout-seed 0 --seed 2 --out docs/images
+	tools/run.sh python -m husky_sim.pictures $(W)/in_distribution_sparse.yaml \
 	  --layout-seed 0 --x 4.5 --y 3.0 --yaw 0.6 --out docs/images
-	tools/run.sh python -m husky_sim.pictures catkin_ws/src/hip_bringup/worlds/out_of_distribution.yaml \
+	tools/run.sh python -m husky_sim.pictures $(W)/out_of_distribution_sparse.yaml \
 	  --layout-seed 0 --x -3.0 --y -1.5 --yaw 0.5 --out docs/images
 	for v in "" grass_lethal; do \
-	  tools/run.sh python -m hip_costmap.picture catkin_ws/src/hip_bringup/worlds/in_distribution.yaml \
+	  tools/run.sh python -m hip_costmap.picture $(W)/in_distribution_sparse.yaml \
 	    --config catkin_ws/src/hip_bringup/config/hip_costmap.yaml \
 	    $${v:+--variant catkin_ws/src/hip_bringup/config/hip_costmap_$$v.yaml} \
 	    --seed 1 --seconds 20 --out docs/images/costmap_in_distribution$${v:+_$$v}.png; done
+	tools/run.sh python -m hip_eval.figures --compare in_distribution $(COMPARE_IN)
+	tools/run.sh python -m hip_eval.figures --compare out_of_distribution $(COMPARE_OUT)
 
 # rviz showing the running stack, on a virtual screen (Xvfb) -> docs/images/rviz.png
 rviz-screenshot: setup
@@ -91,3 +97,14 @@ WORKERS ?= $(shell nproc)
 eval: setup
 	tools/run.sh python -m hip_eval campaign catkin_ws/src/hip_eval/config/campaign.yaml \
 	  --out docs/results/campaign.jsonl --workers $(WORKERS) $(if $(EPISODES),--episodes $(EPISODES))
+
+# The benchmark worlds' crossing statistics on development layouts 50-59 (issue 12)
+# -> bench/results/world_stats.json
+world-stats: setup
+	tools/run.sh python -m hip_eval.world_stats --out bench/results/world_stats.json
+
+# Baseline episodes (Random, Straight, Oracle) on development layouts 50-59 that the
+# dense worlds were calibrated with (resumable) -> docs/results/calibration.jsonl
+calibrate: setup
+	tools/run.sh python -m hip_eval campaign catkin_ws/src/hip_eval/config/calibration.yaml \
+	  --out docs/results/calibration.jsonl --workers $(WORKERS)

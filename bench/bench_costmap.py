@@ -27,7 +27,7 @@ import numpy as np
 import hip_costmap
 
 ROOT = Path(__file__).resolve().parents[1]
-WORLD = ROOT / "catkin_ws" / "src" / "hip_bringup" / "worlds" / "in_distribution.yaml"
+WORLD = ROOT / "catkin_ws" / "src" / "hip_bringup" / "worlds" / "in_distribution_sparse.yaml"
 
 
 def main() -> None:

@@ -159,7 +159,7 @@ def realtime_factor(sim: husky_sim.Simulator, seconds: float) -> float:
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    parser.add_argument("--world", default=str(WORLDS / "in_distribution.yaml"))
+    parser.add_argument("--world", default=str(WORLDS / "in_distribution_sparse.yaml"))
     parser.add_argument("--repeats", type=int, default=30)
     parser.add_argument("--sim-seconds", type=float, default=60.0)
     parser.add_argument("--out", type=Path, default=ROOT / "bench" / "results" / "sim.json")

@@ -33,7 +33,9 @@ def measure(variant: str) -> dict:
         return False
 
     for seed in range(6):
-        spec = EpisodeSpec("in_distribution", 50 + seed // 2, seed, "hip", costmap_variant=variant)
+        spec = EpisodeSpec(
+            "in_distribution_sparse", 50 + seed // 2, seed, "hip", costmap_variant=variant
+        )
         run_episode(spec, on_replan=grab)
     r = np.array(rows, dtype=float)
     return {

@@ -1,11 +1,17 @@
-# The in-distribution world: the classes the learner is trained among.
-# Layouts come from a layout seed (data collection and evaluation keep their
-# seeds apart), so this one file describes every training and test layout.
+# The in-distribution world, dense: the benchmark's world and the classes the
+# learner is trained among. Layouts come from a layout seed (data collection,
+# development and evaluation keep their seeds apart), so this one file describes
+# every training and test layout. Calibrated on baselines only (Random, Straight,
+# Oracle on development layouts 50-59, docs/SIMULATOR.md) and then frozen.
 #
-# The dilemma of the paper is built in: tall grass (0.55-0.95 m, passable) is
-# as tall as bushes (0.5-0.85 m) and taller than rocks (0.35-0.6 m), which are
-# rigid; any LiDAR height band that passes grass passes bushes and rocks too.
-# The camera tells them apart by colour and texture.
+# As the paper's simulator: an enclosed geofence where dense rigid trees, bushes
+# and rocks and traversable tall grass are scattered throughout, with dead ends
+# among small rigid obstacles (rock piles and thickets that close a passage) and
+# grass patches a straight line must cross. The dilemma is built in: tall grass
+# (0.55-0.95 m, passable) is as tall as bushes (0.5-0.85 m) and taller than rocks
+# (0.35-0.6 m), which are rigid; any LiDAR height band that passes grass passes
+# bushes and rocks too. The camera tells them apart by colour and texture.
+# in_distribution_sparse.yaml is the first, sparse benchmark.
 name: in_distribution
 
 terrain:
@@ -30,7 +36,7 @@ classes:
   - name: tree
     label: rigid obstacle
     rigid: true
-    placement: {type: uniform, density: 0.008, min_spacing: 3.0}
+    placement: {type: uniform, density: 0.025, min_spacing: 2.0}
     parts:
       - shape: cylinder   # trunk
         radius: [0.15, 0.3]
@@ -50,8 +56,8 @@ classes:
   - name: bush
     label: rigid obstacle
     rigid: true
-    placement: {type: uniform, density: 0.012, min_spacing: 1.0}
-    parts:
+    placement: {type: uniform, density: 0.04, min_spacing: 1.0}
+    parts: &bush_parts
       - shape: sphere
         radius: [0.35, 0.6]
         height: [0.5, 0.85]
@@ -60,11 +66,17 @@ classes:
         texture_scale: 0.08
         texture_contrast: 0.5
 
+  - name: thicket         # bushes in clumps: passages that close, dead ends
+    label: rigid obstacle
+    rigid: true
+    placement: {type: patches, patches: 10, patch_radius: [2.0, 3.5], density: 0.45, min_spacing: 0.9}
+    parts: *bush_parts
+
   - name: rock
     label: rigid obstacle
     rigid: true
-    placement: {type: uniform, density: 0.008, min_spacing: 1.0}
-    parts:
+    placement: {type: uniform, density: 0.03, min_spacing: 1.0}
+    parts: &rock_parts
       - shape: sphere
         radius: [0.3, 0.6]
         height: [0.35, 0.6]
@@ -74,12 +86,18 @@ classes:
         texture_scale: 0.15
         texture_contrast: 0.25
 
+  - name: rock_pile       # rocks in clumps: passages that close, dead ends
+    label: rigid obstacle
+    rigid: true
+    placement: {type: patches, patches: 10, patch_radius: [1.5, 3.0], density: 0.6, min_spacing: 0.8}
+    parts: *rock_parts
+
   - name: tall_grass
     label: traversable vegetation
     rigid: false
     speed_factor: 0.7     # the robot pushes through at up to 70% of its speed
     random_yaw: false
-    placement: {type: patches, patches: 14, patch_radius: [2.5, 5.0], density: 4.0}
+    placement: {type: patches, patches: 30, patch_radius: [2.5, 5.5], density: 4.0}
     parts:
       - shape: cone       # one tuft
         radius: [0.08, 0.15]

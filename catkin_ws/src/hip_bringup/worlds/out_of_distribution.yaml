@@ -1,5 +1,8 @@
-# The out-of-distribution world: the in-distribution world plus obstacle classes
-# never seen in training (painted walls, blue crates). Never collect data here.
+# The out-of-distribution world, dense: the dense in-distribution world (the same
+# classes at the same densities) plus obstacle classes never seen in training
+# (painted walls, blue crates) at densities that block routes. Never collect data
+# here. Calibrated on baselines only and then frozen (docs/SIMULATOR.md);
+# out_of_distribution_sparse.yaml is the first, sparse benchmark.
 name: out_of_distribution
 
 terrain:
@@ -24,7 +27,7 @@ classes:
   - name: tree
     label: rigid obstacle
     rigid: true
-    placement: {type: uniform, density: 0.008, min_spacing: 3.0}
+    placement: {type: uniform, density: 0.025, min_spacing: 2.0}
     parts:
       - shape: cylinder   # trunk
         radius: [0.15, 0.3]
@@ -44,8 +47,8 @@ classes:
   - name: bush
     label: rigid obstacle
     rigid: true
-    placement: {type: uniform, density: 0.012, min_spacing: 1.0}
-    parts:
+    placement: {type: uniform, density: 0.04, min_spacing: 1.0}
+    parts: &bush_parts
       - shape: sphere
         radius: [0.35, 0.6]
         height: [0.5, 0.85]
@@ -54,11 +57,17 @@ classes:
         texture_scale: 0.08
         texture_contrast: 0.5
 
+  - name: thicket         # bushes in clumps: passages that close, dead ends
+    label: rigid obstacle
+    rigid: true
+    placement: {type: patches, patches: 10, patch_radius: [2.0, 3.5], density: 0.45, min_spacing: 0.9}
+    parts: *bush_parts
+
   - name: rock
     label: rigid obstacle
     rigid: true
-    placement: {type: uniform, density: 0.008, min_spacing: 1.0}
-    parts:
+    placement: {type: uniform, density: 0.03, min_spacing: 1.0}
+    parts: &rock_parts
       - shape: sphere
         radius: [0.3, 0.6]
         height: [0.35, 0.6]
@@ -68,12 +77,18 @@ classes:
         texture_scale: 0.15
         texture_contrast: 0.25
 
+  - name: rock_pile       # rocks in clumps: passages that close, dead ends
+    label: rigid obstacle
+    rigid: true
+    placement: {type: patches, patches: 10, patch_radius: [1.5, 3.0], density: 0.6, min_spacing: 0.8}
+    parts: *rock_parts
+
   - name: tall_grass
     label: traversable vegetation
     rigid: false
     speed_factor: 0.7     # the robot pushes through at up to 70% of its speed
     random_yaw: false
-    placement: {type: patches, patches: 14, patch_radius: [2.5, 5.0], density: 4.0}
+    placement: {type: patches, patches: 30, patch_radius: [2.5, 5.5], density: 4.0}
     parts:
       - shape: cone       # one tuft
         radius: [0.08, 0.15]
@@ -87,7 +102,7 @@ classes:
   - name: painted_wall
     label: novel rigid obstacle
     rigid: true
-    placement: {type: uniform, density: 0.004, min_spacing: 4.0}
+    placement: {type: uniform, density: 0.008, min_spacing: 4.0}
     parts:
       - shape: box
         length: [3.0, 6.0]
@@ -102,7 +117,7 @@ classes:
   - name: blue_crate
     label: novel rigid obstacle
     rigid: true
-    placement: {type: uniform, density: 0.003, min_spacing: 2.0}
+    placement: {type: uniform, density: 0.008, min_spacing: 2.0}
     parts:
       - shape: box
         length: [0.7, 1.0]

@@ -1,7 +1,10 @@
-# The paper's experiments (issue 7): every method in and out of distribution, the
-# phi sweep, the Learner's modality ablation. `make eval` runs it (resumable).
+# The paper's experiments on the dense benchmark worlds: every method in and out of
+# distribution, the phi sweep, the Learner's modality ablation. `make eval` runs it
+# (resumable) into docs/results/campaign.jsonl. Run it once, with frozen code and
+# models; campaign_sparse.yaml is the same on the sparse worlds.
 # Episode k of a world: seed first_seed + k, layout first_layout + k // per_layout
-# (held out from training, layouts 0-9), the same for every condition.
+# (apart from training layouts 0-9 and development layouts 50-59), the same for
+# every condition.
 episodes: 300
 first_seed: 0
 first_layout: 100

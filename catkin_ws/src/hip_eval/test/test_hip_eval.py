@@ -7,6 +7,10 @@ import pytest
 from hip_eval import campaign, stats
 from hip_eval.episode import EpisodeSpec, run_episode
 
+# These tests check the harness, not the benchmark: they run on the sparse world, whose
+# episodes take a third of the dense benchmark worlds' time.
+SPARSE = "in_distribution_sparse"
+
 
 def _without_wall(record: dict) -> dict:
     return {k: v for k, v in record.items() if k != "wall_s"}
@@ -29,7 +33,7 @@ def test_every_condition_meets_the_same_seeds_and_layouts():
 
 
 def test_an_episode_replays_identically_and_the_oracle_reaches_its_goal():
-    spec = EpisodeSpec(world="in_distribution", layout=100, seed=0, method="oracle")
+    spec = EpisodeSpec(world=SPARSE, layout=100, seed=0, method="oracle")
     first, second = run_episode(spec), run_episode(spec)
     assert _without_wall(first) == _without_wall(second)
     assert first["success"] and first["distance_to_goal"] < 1.0
@@ -38,7 +42,7 @@ def test_an_episode_replays_identically_and_the_oracle_reaches_its_goal():
 
 
 def test_hip_runs_with_the_shipped_models_in_process():
-    record = run_episode(EpisodeSpec(world="in_distribution", layout=100, seed=0, method="hip"))
+    record = run_episode(EpisodeSpec(world=SPARSE, layout=100, seed=0, method="hip"))
     assert record["outcome"] in ("succeeded", "failed")
     assert record["replans"] >= 5
     # Only the first replan comes before the first camera frame.
@@ -47,7 +51,7 @@ def test_hip_runs_with_the_shipped_models_in_process():
 
 def test_a_campaign_appends_and_resumes(tmp_path):
     out = tmp_path / "results.jsonl"
-    specs = campaign.episodes(["in_distribution"], ["straight"], 3)
+    specs = campaign.episodes([SPARSE], ["straight"], 3)
     campaign.run(specs[:2], out, workers=1, progress=False)
     assert len(out.read_text().splitlines()) == 2
     out.write_text(out.read_text() + '{"torn line')  # a kill mid-write
@@ -59,7 +63,7 @@ def test_a_campaign_appends_and_resumes(tmp_path):
 
 def test_a_replay_reproduces_recorded_episodes_and_names_what_differs(tmp_path):
     out = tmp_path / "results.jsonl"
-    campaign.run(campaign.episodes(["in_distribution"], ["straight"], 2), out, 1, progress=False)
+    campaign.run(campaign.episodes([SPARSE], ["straight"], 2), out, 1, progress=False)
     records = campaign.read_records(out)
     result = campaign.replay(records, sample=2, workers=1)
     assert result == {"replayed": 2, "identical": 2, "differ": []}
@@ -117,10 +121,8 @@ def test_ros_mode_gives_the_in_process_outcomes():
     pairs (camera frames and cost grids reach the planner asynchronously) are reported."""
     from hip_eval.ros_episode import compare
 
-    specs = [
-        EpisodeSpec("in_distribution", 50, s, m) for s in (0, 1, 3) for m in ("straight", "oracle")
-    ]
-    specs += [EpisodeSpec("in_distribution", 50, s, "hip") for s in (0, 1)]
+    specs = [EpisodeSpec(SPARSE, 50, s, m) for s in (0, 1, 3) for m in ("straight", "oracle")]
+    specs += [EpisodeSpec(SPARSE, 50, s, "hip") for s in (0, 1)]
     pairs = compare(specs)
     report = [
         (a["method"], a["seed"], a["outcome"], b["outcome"], a["time"], b["time"]) for a, b in pairs
@@ -134,7 +136,7 @@ def test_ros_mode_gives_the_in_process_outcomes():
 
 
 def test_a_campaign_refuses_to_start_without_its_models(tmp_path):
-    specs = campaign.episodes(["in_distribution"], ["learner,model=no_such_model.pt"], 1)
+    specs = campaign.episodes([SPARSE], ["learner,model=no_such_model.pt"], 1)
     with pytest.raises(FileNotFoundError, match="no_such_model.pt"):
         campaign.run(specs, tmp_path / "r.jsonl", workers=1, progress=False)
 
@@ -143,7 +145,7 @@ def test_a_campaign_runs_on_a_local_ray_instance(tmp_path):
     ray = pytest.importorskip("ray")
     ray.init(num_cpus=2, include_dashboard=False, log_to_driver=False)
     try:
-        specs = campaign.episodes(["in_distribution"], ["straight"], 2)
+        specs = campaign.episodes([SPARSE], ["straight"], 2)
         out = tmp_path / "ray.jsonl"
         summary = campaign.run(specs, out, ray_address="local", progress=False)
         assert summary["episodes"] == 2

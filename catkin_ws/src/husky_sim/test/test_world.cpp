@@ -87,6 +87,20 @@ TEST(World, LayoutsAreSeeded) {
   for (std::size_t k = 0; k < count.size(); ++k) EXPECT_GT(count[k], 0) << spec.classes[k].name;
 }
 
+TEST(World, OutOfDistributionLayoutsAddToTheInDistributionOnes) {
+  // Same layout seed: the same terrain and in-distribution objects, novel ones on top,
+  // so that in and out of distribution differ only by what the learner never saw.
+  for (const std::string suffix : {"", "_sparse"}) {
+    const auto dir = std::string(HIP_WORLDS_DIR);
+    const World in(loadWorldSpec(dir + "/in_distribution" + suffix + ".yaml"), 51);
+    const World out(loadWorldSpec(dir + "/out_of_distribution" + suffix + ".yaml"), 51);
+    ASSERT_GT(out.primitives().size(), in.primitives().size());
+    for (std::size_t k = 0; k < in.primitives().size(); ++k) {
+      ASSERT_EQ(in.primitives()[k].base, out.primitives()[k].base) << suffix << " " << k;
+    }
+  }
+}
+
 TEST(World, FreePositionsAreFree) {
   const World world(loadWorldSpec(std::string(HIP_WORLDS_DIR) + "/in_distribution.yaml"), 3);
   Rng rng(5);

@@ -110,19 +110,28 @@ TEST(WorldSpec, BrokenYamlAndMissingFilesAreReported) {
 }
 
 TEST(WorldSpec, ShippedWorldsLoad) {
-  for (const char* name : {"in_distribution", "out_of_distribution", "tiny"}) {
+  for (const char* name : {"in_distribution", "out_of_distribution", "in_distribution_sparse",
+                           "out_of_distribution_sparse", "tiny"}) {
     const WorldSpec w = loadWorldSpec(std::string(HIP_WORLDS_DIR) + "/" + name + ".yaml");
     EXPECT_EQ(w.name, name);
     EXPECT_FALSE(w.classes.empty());
   }
-  // The out-of-distribution world holds every in-distribution class and more.
-  const WorldSpec in = loadWorldSpec(std::string(HIP_WORLDS_DIR) + "/in_distribution.yaml");
-  const WorldSpec out = loadWorldSpec(std::string(HIP_WORLDS_DIR) + "/out_of_distribution.yaml");
-  for (const auto& c : in.classes) EXPECT_NE(out.findClass(c.name), nullptr) << c.name;
-  EXPECT_GT(out.classes.size(), in.classes.size());
-  for (const auto& c : out.classes) {
-    if (!in.findClass(c.name)) {
-      EXPECT_TRUE(c.rigid) << c.name << ": the novel classes are obstacles";
+  // Each out-of-distribution world holds its in-distribution world's classes, in the
+  // same order and with the same parts (so a layout seed places them alike), and more.
+  for (const std::string suffix : {"", "_sparse"}) {
+    const auto dir = std::string(HIP_WORLDS_DIR);
+    const WorldSpec in = loadWorldSpec(dir + "/in_distribution" + suffix + ".yaml");
+    const WorldSpec out = loadWorldSpec(dir + "/out_of_distribution" + suffix + ".yaml");
+    ASSERT_GT(out.classes.size(), in.classes.size());
+    for (std::size_t k = 0; k < in.classes.size(); ++k) {
+      EXPECT_EQ(out.classes[k].name, in.classes[k].name);
+      EXPECT_EQ(out.classes[k].parts.size(), in.classes[k].parts.size());
+      EXPECT_EQ(out.classes[k].placement.density, in.classes[k].placement.density);
+    }
+    for (std::size_t k = in.classes.size(); k < out.classes.size(); ++k) {
+      EXPECT_TRUE(out.classes[k].rigid)
+          << out.classes[k].name << ": the novel classes are obstacles";
+      EXPECT_EQ(in.findClass(out.classes[k].name), nullptr) << out.classes[k].name;
     }
   }
 }

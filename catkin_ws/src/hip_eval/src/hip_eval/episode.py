@@ -67,6 +67,18 @@ def models_dir() -> Path:
     return Path(os.environ["HIP_MODELS_DIR"])
 
 
+def world_file(world: str) -> Path:
+    return bringup() / "worlds" / f"{world}.yaml"
+
+
+@lru_cache(maxsize=16)
+def world_sha256(world: str) -> str:
+    """sha256 of a world file: records and docs name the world version by it."""
+    import hashlib
+
+    return hashlib.sha256(world_file(world).read_bytes()).hexdigest()
+
+
 def _yaml(name: str) -> dict:
     return yaml.safe_load((bringup() / "config" / name).read_text()) or {}
 
@@ -87,12 +99,13 @@ def pick_goal(sim: husky_sim.Simulator, seed: int, min_distance: float) -> tuple
     raise ValueError(f"no goal {min_distance} m from the start for seed {seed}")
 
 
-def start_and_goal(spec: EpisodeSpec):
+def start_and_goal(spec: EpisodeSpec, sim: husky_sim.Simulator | None = None):
     """(simulator reset to the episode's start, start state, goal in the map frame, goal in
     the odom frame). The odom frame starts at the start pose (husky_sim.yaml has no
-    odometry noise), x ahead: what sim.launch's goal_x/goal_y take."""
-    world_file = str(bringup() / "worlds" / f"{spec.world}.yaml")
-    sim = husky_sim.Simulator(world_file, spec.layout)
+    odometry noise), x ahead: what sim.launch's goal_x/goal_y take. `sim`, if given, is a
+    simulator of the spec's world and layout to reuse (a reset rebuilds its state)."""
+    if sim is None:
+        sim = husky_sim.Simulator(str(world_file(spec.world)), spec.layout)
     sim.reset(spec.seed)
     start = sim.state()
     goal = pick_goal(sim, spec.seed, spec.min_goal_distance)
@@ -175,12 +188,13 @@ def navigator_params(spec: EpisodeSpec) -> dict:
     return params
 
 
-def run_episode(spec: EpisodeSpec, threads: int = 1, on_replan=None) -> dict:
+def run_episode(spec: EpisodeSpec, threads: int = 1, on_replan=None, trace: bool = False) -> dict:
     """Runs one episode to its end and returns its record.
 
     on_replan(context), if given, is called after every replan with a dict: sim,
     navigator, library, costmap, pose (odom x, y, yaw) and map_from_odom (3x3); it may
-    return True to end the episode there (figures take their snapshots so)."""
+    return True to end the episode there (figures take their snapshots so). With
+    `trace`, the record gains "trace": the true map-frame (x, y) at every control step."""
     import torch
 
     torch.set_num_threads(threads)
@@ -232,8 +246,11 @@ def run_episode(spec: EpisodeSpec, threads: int = 1, on_replan=None) -> dict:
     have_grid = False
     min_clearance = math.inf
     learner_missing = 0
+    path = []
     while navigator.active:
         state, odom = sim.state(), sim.odometry()
+        if trace and frame % FRAMES_PER_CONTROL == 0:
+            path.append([round(state["x"], 3), round(state["y"], 3)])
         history.add(sim.time, odom["x"], odom["y"], odom["yaw"])
         min_clearance = min(min_clearance, sim.rigid_clearance(state["x"], state["y"]))
         if frame % FRAMES_PER_CONTROL == 0:
@@ -282,6 +299,7 @@ def run_episode(spec: EpisodeSpec, threads: int = 1, on_replan=None) -> dict:
             if event["type"] in FAILURE_CODES:
                 navigator.fail(FAILURE_CODES[event["type"]], "collision heuristic fired")
     status = navigator.status
+    extra = {"trace": path} if trace else {}
     return {
         **asdict(spec),
         "success": status["state"] == "succeeded",
@@ -299,4 +317,6 @@ def run_episode(spec: EpisodeSpec, threads: int = 1, on_replan=None) -> dict:
         "goal": [round(goal[0], 3), round(goal[1], 3)],
         "wall_s": round(time.time() - wall, 2),
         "code_version": _code_version(),
+        "world_sha256": world_sha256(spec.world)[:12],
+        **extra,
     }

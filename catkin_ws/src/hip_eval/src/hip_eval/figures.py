@@ -22,17 +22,29 @@ from hip_eval.episode import EpisodeSpec, run_episode  # noqa: E402
 METHODS = ["random", "straight", "bc", "costmap", "learner", "hip", "oracle"]
 LABELS = {"random": "Random", "straight": "Straight", "bc": "BC", "costmap": "Costmap",
           "learner": "Learner", "hip": "HIP", "oracle": "Oracle"}  # fmt: skip
-WORLDS = {"in_distribution": "in distribution", "out_of_distribution": "out of distribution"}
-# Scenes for the cost-term figure: (world, layout, seed, replan), development layouts.
-SCENES = [("in_distribution", 50, 1, 6), ("out_of_distribution", 50, 2, 5),
-          ("in_distribution", 51, 3, 4)]  # fmt: skip
+# Scenes for the cost-term figure: (world, layout, seed, replan), development layouts
+# of the sparse benchmark (docs/RESULTS.md's campaign).
+SCENES = [("in_distribution_sparse", 50, 1, 6), ("out_of_distribution_sparse", 50, 2, 5),
+          ("in_distribution_sparse", 51, 3, 4)]  # fmt: skip
 
 
-def success_bars(summary: dict, out: Path) -> None:
+def world_label(world: str) -> str:
+    """'out_of_distribution' -> 'out of distribution'; '..._sparse' -> '... (sparse)'."""
+    base = world.removesuffix("_sparse").replace("_", " ")
+    return base + " (sparse)" if world.endswith("_sparse") else base
+
+
+def benchmark_worlds(records: list[dict]) -> dict[str, str]:
+    """The worlds of a results file with their labels, in distribution first."""
+    names = sorted({r["world"] for r in records}, key=lambda w: (not w.startswith("in_"), w))
+    return {w: world_label(w) for w in names}
+
+
+def success_bars(summary: dict, out: Path, worlds: dict[str, str]) -> None:
     """Success normalised by the oracle, per method, in and out of distribution (Fig. 4)."""
     fig, ax = plt.subplots(figsize=(8, 3.6))
     width = 0.38
-    for j, world in enumerate(WORLDS):
+    for j, world in enumerate(worlds):
         entries = summary.get(world, {})
         rates, errors = [], [[], []]
         for m in METHODS:
@@ -44,7 +56,7 @@ def success_bars(summary: dict, out: Path) -> None:
             errors[0].append(max(rate - lo, 0.0))  # Wilson's bound at k = n rounds below 1
             errors[1].append(max(hi - rate, 0.0))
         x = np.arange(len(METHODS)) + (j - 0.5) * width
-        ax.bar(x, rates, width, yerr=errors, capsize=3, label=WORLDS[world])
+        ax.bar(x, rates, width, yerr=errors, capsize=3, label=worlds[world])
     ax.set_xticks(np.arange(len(METHODS)), [LABELS[m] for m in METHODS])
     ax.set_ylabel("success / oracle's success")
     ax.axhline(1.0, color="grey", linewidth=0.8, linestyle=":")
@@ -55,10 +67,10 @@ def success_bars(summary: dict, out: Path) -> None:
     plt.close(fig)
 
 
-def phi_sweep(summary: dict, out: Path) -> None:
+def phi_sweep(summary: dict, out: Path, worlds: dict[str, str]) -> None:
     """Success (raw, with intervals) against phi: 0 = learner, 0.75 = hip, 1 = costmap."""
     fig, ax = plt.subplots(figsize=(5.5, 3.6))
-    for world, label in WORLDS.items():
+    for world, label in worlds.items():
         entries = summary.get(world, {})
         points = []
         for phi in (0.0, 0.25, 0.5, 0.75, 0.9, 1.0):
@@ -120,7 +132,7 @@ def cost_scenes(out: Path, scenes=SCENES) -> None:
     for row, (world, layout, seed, replan) in zip(axes, scenes, strict=True):
         snap = _snapshot(world, layout, seed, replan)
         row[0].imshow(snap["camera"])
-        row[0].set_title(f"{WORLDS[world]}, layout {layout}, seed {seed}", fontsize=8)
+        row[0].set_title(f"{world_label(world)}, layout {layout}, seed {seed}", fontsize=8)
         row[0].axis("off")
         for (col, title), ax in zip(panels, row[1:], strict=True):
             draw_world(ax, snap["info"], legend=False)
@@ -143,11 +155,50 @@ def cost_scenes(out: Path, scenes=SCENES) -> None:
     plt.close(fig)
 
 
+def compare_paths(world: str, layout: int, seed: int, methods: list[str], out: Path) -> dict:
+    """One start/goal pair: the world from above and the path each method drove there
+    (the benchmark's picture of what a method meets). Returns the records."""
+    from hip_eval.episode import start_and_goal
+    from husky_sim.pictures import draw_world
+
+    records = {m: run_episode(EpisodeSpec(world, layout, seed, m), trace=True) for m in methods}
+    sim, start, goal, _ = start_and_goal(EpisodeSpec(world, layout, seed, methods[0]))
+    fig, ax = plt.subplots(figsize=(7.5, 7.5), dpi=120)
+    draw_world(ax, sim.world_info())
+    colours = ["red", "cyan", "orange", "magenta"]
+    for m, colour in zip(methods, colours, strict=False):
+        r = records[m]
+        path = np.array(r["trace"])
+        verdict = "reached the goal" if r["success"] else r["failure"]
+        ax.plot(path[:, 0], path[:, 1], color=colour, linewidth=2.2,
+                label=f"{LABELS.get(m, m)}: {verdict}, {r['time']:.0f} s")  # fmt: skip
+        ax.plot(*path[-1], marker="x", color=colour, markersize=9, markeredgewidth=2.5)
+    ax.plot(start["x"], start["y"], marker="o", color="white", markeredgecolor="black",
+            markersize=9, linestyle="none", label="start")  # fmt: skip
+    ax.plot(*goal, marker="*", color="yellow", markeredgecolor="black", markersize=16,
+            linestyle="none", label="goal")  # fmt: skip
+    pad = 6.0
+    ax.set_xlim(min(start["x"], goal[0]) - pad, max(start["x"], goal[0]) + pad)
+    ax.set_ylim(min(start["y"], goal[1]) - pad, max(start["y"], goal[1]) + pad)
+    ax.legend(loc="lower left", fontsize=8, framealpha=0.85)
+    ax.set_title(f"{world_label(world)}, development layout {layout}, seed {seed}", fontsize=9)
+    fig.tight_layout()
+    fig.savefig(out)
+    plt.close(fig)
+    return records
+
+
 def main(argv: list[str] | None = None) -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--results", type=Path, nargs="*", default=[])
     parser.add_argument("--out", type=Path, default=Path("docs/images"))
     parser.add_argument("--scenes", action="store_true", help="also the cost-term scenes")
+    parser.add_argument(
+        "--compare",
+        nargs=3,
+        metavar=("WORLD", "LAYOUT", "SEED"),
+        help="draw Straight's and the Oracle's paths for one start/goal pair",
+    )
     args = parser.parse_args(argv)
     args.out.mkdir(parents=True, exist_ok=True)
     from hip_eval.campaign import read_records
@@ -155,10 +206,15 @@ def main(argv: list[str] | None = None) -> None:
     records = read_records(*args.results)
     if records:
         summary = stats.summarise(records)
-        success_bars(summary, args.out / "results_success.png")
-        phi_sweep(summary, args.out / "results_phi.png")
+        worlds = benchmark_worlds(records)
+        success_bars(summary, args.out / "results_success.png", worlds)
+        phi_sweep(summary, args.out / "results_phi.png", worlds)
     if args.scenes:
         cost_scenes(args.out / "results_cost_terms.png")
+    if args.compare:
+        world, layout, seed = args.compare[0], int(args.compare[1]), int(args.compare[2])
+        compare_paths(world, layout, seed, ["straight", "oracle"],
+                      args.out / f"{world}_straight_vs_oracle.png")  # fmt: skip
 
 
 if __name__ == "__main__":

@@ -12,7 +12,7 @@ from pathlib import Path
 
 from hip_eval import stats
 from hip_eval.campaign import read_records
-from hip_eval.figures import LABELS, METHODS, WORLDS, phi_sweep, success_bars
+from hip_eval.figures import LABELS, METHODS, benchmark_worlds, phi_sweep, success_bars
 
 # What the paper reports (normalised by its oracle, whose raw success was 0.72).
 PAPER_ABLATION = {"dim_rgbd.pt": 0.76, "dim_rgb.pt": 0.60, "dim_depth.pt": 0.65}
@@ -50,41 +50,42 @@ def _times(e: dict | None) -> str:
 
 def tables(records: list[dict]) -> str:
     summary = stats.summarise(records)
+    worlds = benchmark_worlds(records)
     out = [f"Episodes in the results: {len(records)}.", ""]
     out += ["### Success by method", ""]
-    out += ["| method | " + " | ".join(f"{w} (success [95% CI])" for w in WORLDS.values())
-            + " | " + " | ".join(f"normalised, {w}" for w in WORLDS.values()) + " |"]  # fmt: skip
-    out += ["|---" * (1 + 2 * len(WORLDS)) + "|"]
+    out += ["| method | " + " | ".join(f"{w} (success [95% CI])" for w in worlds.values())
+            + " | " + " | ".join(f"normalised, {w}" for w in worlds.values()) + " |"]  # fmt: skip
+    out += ["|---" * (1 + 2 * len(worlds)) + "|"]
     for m in METHODS:
-        cells = [_cell(summary.get(w, {}).get(m)) for w in WORLDS]
-        norms = [_norm(summary.get(w, {}).get(m)) for w in WORLDS]
+        cells = [_cell(summary.get(w, {}).get(m)) for w in worlds]
+        norms = [_norm(summary.get(w, {}).get(m)) for w in worlds]
         out += [f"| {LABELS[m]} | " + " | ".join(cells + norms) + " |"]
     out += ["", "### The φ sweep (HIP; φ = 0 is the Learner, φ = 1 Costmap)", ""]
-    out += ["| φ | " + " | ".join(WORLDS.values()) + " |", "|---" * (1 + len(WORLDS)) + "|"]
+    out += ["| φ | " + " | ".join(worlds.values()) + " |", "|---" * (1 + len(worlds)) + "|"]
     for phi in (0.0, 0.25, 0.5, 0.75, 0.9, 1.0):
         name = {0.0: "learner", 0.75: "hip", 1.0: "costmap"}.get(phi, f"hip,phi={phi:g}")
-        out += [f"| {phi:g} | " + " | ".join(_cell(summary.get(w, {}).get(name)) for w in WORLDS)
+        out += [f"| {phi:g} | " + " | ".join(_cell(summary.get(w, {}).get(name)) for w in worlds)
                 + " |"]  # fmt: skip
     out += ["", "### HIP (φ = 0.75) against each condition on the same start/goal pairs", ""]
     out += ["Pairs where only HIP reached the goal / only the other did, and the exact sign "
             "test's two-sided p (small: the two differ beyond chance).", ""]  # fmt: skip
-    out += ["| against | " + " | ".join(WORLDS.values()) + " |", "|---" * (1 + len(WORLDS)) + "|"]
+    out += ["| against | " + " | ".join(worlds.values()) + " |", "|---" * (1 + len(worlds)) + "|"]
     for name, label in COMPARED.items():
         cells = []
-        for w in WORLDS:
+        for w in worlds:
             c = stats.paired(records, w, "hip", name)
             cells += [f"{c['a_only']} / {c['b_only']} of {c['pairs']}, p = {c['p']:.2g}"
                       if c["pairs"] else "–"]  # fmt: skip
         out += [f"| {label} | " + " | ".join(cells) + " |"]
     out += ["", "### Time to goal (successful episodes: mean time, mean path length)", ""]
-    out += ["| method | " + " | ".join(WORLDS.values()) + " |", "|---" * (1 + len(WORLDS)) + "|"]
+    out += ["| method | " + " | ".join(worlds.values()) + " |", "|---" * (1 + len(worlds)) + "|"]
     for m in METHODS:
-        cells = [_times(summary.get(w, {}).get(m)) for w in WORLDS]
+        cells = [_times(summary.get(w, {}).get(m)) for w in worlds]
         out += [f"| {LABELS[m]} | " + " | ".join(cells) + " |"]
-    out += ["", "### The Learner's inputs (in distribution)", ""]
+    out += ["", f"### The Learner's inputs ({next(iter(worlds.values()), '')})", ""]
     out += ["| input | success [95% CI] | normalised | paper (normalised) | time to goal |",
             "|---|---|---|---|---|"]  # fmt: skip
-    entries = summary.get("in_distribution", {})
+    entries = summary.get(next(iter(worlds), ""), {})
     for model, label in (
         ("dim_rgbd.pt", "RGB-D"),
         ("dim_rgb.pt", "RGB"),
@@ -96,7 +97,7 @@ def tables(records: list[dict]) -> str:
             f"| {label} | {_cell(e)} | {_norm(e)} | {PAPER_ABLATION[model]:.2f} | {_times(e)} |"
         ]
     out += ["", "### How episodes failed (share of each method's episodes)", ""]
-    for world, wname in WORLDS.items():
+    for world, wname in worlds.items():
         out += [f"{wname}:", "", "| method | " + " | ".join(FAILURES) + " |",
                 "|---" * (1 + len(FAILURES)) + "|"]  # fmt: skip
         for m in METHODS:
@@ -125,8 +126,9 @@ def main(argv: list[str] | None = None) -> None:
     _, tail = rest.split(end, 1)
     args.doc.write_text(f"{head}{start}\n{tables(records)}\n{end}{tail}")
     summary = stats.summarise(records)
-    success_bars(summary, args.images / "results_success.png")
-    phi_sweep(summary, args.images / "results_phi.png")
+    worlds = benchmark_worlds(records)
+    success_bars(summary, args.images / "results_success.png", worlds)
+    phi_sweep(summary, args.images / "results_phi.png", worlds)
     print(f"{args.doc}: {len(records)} episodes")
 
 

@@ -1,0 +1,56 @@
+"""hip_eval.world_stats: which obstacles a straight start -> goal line crosses."""
+
+import json
+
+import numpy as np
+import pytest
+
+import husky_sim
+from hip_eval import world_stats
+from hip_eval.episode import bringup
+
+
+@pytest.fixture(scope="module")
+def tiny():
+    """tiny.yaml: a bush at (4, 0), a tree at (5, 3), a novel wall along y = 6 from x = -2
+    to 2, tall grass around (-3.4, 0)."""
+    return husky_sim.Simulator(str(bringup() / "worlds" / "tiny.yaml"), 0).world_info()
+
+
+@pytest.mark.parametrize(
+    "start, goal, crossed",
+    [
+        ((0.0, 0.0), (8.0, 0.0), {"rigid", "any_rigid"}),  # through the bush
+        ((-6.0, 0.0), (-1.0, 0.0), {"grass"}),  # through the grass
+        ((-3.0, 5.0), (3.0, 7.0), {"novel", "any_rigid"}),  # through the wall
+        ((-3.0, 6.5), (3.0, 6.5), set()),  # 0.4 m beside the wall: clear
+        ((5.0, 1.5), (5.0, 8.0), {"any_rigid"}),  # the tree: rigid, but no grass look-alike
+        ((0.0, -1.0), (8.0, -1.0), set()),  # 1 m beside the bush: clear
+        ((0.0, -0.8), (8.0, -0.8), {"rigid", "any_rigid"}),  # 0.3 m: the Husky's side hits it
+    ],
+)
+def test_a_line_crosses_what_its_swept_width_touches(tiny, start, goal, crossed):
+    result = world_stats.crossings(tiny, start, goal)
+    assert {group for group, hit in result.items() if hit} == crossed
+
+
+def test_box_footprints_match_the_simulators():
+    info = {"primitives": [{"shape": "box", "base": [1.0, 2.0, 0.0], "yaw": np.pi / 2,
+                            "radius": 0.0, "length": 4.0, "width": 0.2}]}  # fmt: skip
+    d = world_stats.footprint_distance(np.array([[1.0, 2.0], [1.0, 5.0], [2.0, 2.0]]),
+                                       info["primitives"])  # fmt: skip
+    np.testing.assert_allclose(d[0], [-0.1, 1.0, 0.9], atol=1e-9)
+
+
+def test_the_statistics_cover_the_requested_pairs_and_name_the_world_file(tmp_path):
+    out = tmp_path / "stats.json"
+    world_stats.main(["--worlds", "tiny", "--episodes", "4", "--first-layout", "50",
+                      "--per-layout", "2", "--out", str(out)])  # fmt: skip
+    stats = json.loads(out.read_text())["tiny"]
+    assert stats["episodes"] == 4 and stats["layouts"] == [50, 51]
+    assert len(stats["world_file_sha256"]) == 64
+    for key in ("grass", "rigid", "novel", "any_rigid"):
+        assert 0.0 <= stats[f"{key}_crossing_fraction"] <= 1.0
+    # tiny's fixed objects: one wall, one bush, one tree, 16 grass tufts in 400 m^2.
+    assert stats["objects_per_100m2"]["grass"] == pytest.approx(4.0)
+    assert stats["objects_per_100m2"]["novel"] == pytest.approx(0.25)
