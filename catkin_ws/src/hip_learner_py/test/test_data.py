@@ -9,11 +9,16 @@ import husky_sim
 from hip_learner import dataset
 from hip_learner.data import (
     H_PAST,
+    STEP_S,
     ActionSpace,
     CollectorConfig,
     H,
+    action_weights,
     collect,
     episode_examples,
+    facing_objects,
+    facing_start,
+    future_contacts,
     run_episode,
     to_robot_frame,
 )
@@ -43,7 +48,12 @@ def test_the_drive_into_a_bush_is_dropped(tmp_path):
     forward = tmp_path / "forward.yaml"
     forward.write_text("speeds: [1.0]\nyaw_rates: [0.0]\nhold_frames: [30, 30]\n")
     config = CollectorConfig(
-        world=TINY, action_space=str(forward), out=str(tmp_path), yaw_weights=(1.0,)
+        world=TINY,
+        action_space=str(forward),
+        out=str(tmp_path),
+        yaw_weights=(1.0,),
+        speed_weights=None,
+        labels="heuristics",
     )
     sim = husky_sim.Simulator(TINY)
     samples, keep, end = run_episode(
@@ -65,6 +75,70 @@ def test_the_drive_into_a_bush_is_dropped(tmp_path):
     assert last_x + 0.49 < 3.5 - 1.0
 
 
+def test_with_ground_truth_the_contact_ends_it_and_no_kept_future_touches(tmp_path):
+    # The same drive with the simulator's contacts: the episode ends at the touch, and
+    # exactly the examples whose future + 1 s margin holds no contact are kept.
+    forward = tmp_path / "forward.yaml"
+    forward.write_text("speeds: [1.0]\nyaw_rates: [0.0]\nhold_frames: [30, 30]\n")
+    config = CollectorConfig(
+        world=TINY,
+        action_space=str(forward),
+        out=str(tmp_path),
+        yaw_weights=(1.0,),
+        speed_weights=None,
+    )
+    assert config.labels == "ground_truth"
+    sim = husky_sim.Simulator(TINY)
+    samples, keep, end = run_episode(
+        sim, np.random.default_rng(0), ActionSpace.load(forward), config, start=(-6.0, 0.0, 0.0)
+    )
+    assert end == "contact"
+    touched = [k for k, s in enumerate(samples) if s["contact"]]
+    assert touched == [len(samples) - 1]  # the episode ends on its first touch
+    margin_steps = round(config.contact_margin / STEP_S)
+    assert keep == touched[0] - margin_steps + 1
+    flags = future_contacts(samples, config.contact_margin)
+    examples = episode_examples(samples, keep)
+    assert not flags[H_PAST : H_PAST + len(examples)].any()  # none kept touches
+    assert flags[H_PAST + len(examples)]  # the next one would have
+    # The robot's front (0.49 m) is still a margin's 1 m/s short of the bush at x = 3.5.
+    last_x = -6.0 + samples[keep - 1]["pose"][0]
+    assert last_x + 0.49 < 3.5 - 0.9
+
+
+def test_facing_starts_face_an_object_from_one_to_four_metres(tmp_path):
+    sim = husky_sim.Simulator(TINY)
+    objects = facing_objects(sim)
+    config = CollectorConfig(world=TINY, action_space="", out=str(tmp_path))
+    rng = np.random.default_rng(3)
+    for _ in range(20):
+        x, y, yaw = facing_start(sim, objects, rng, config)
+        ahead = np.array([np.cos(yaw), np.sin(yaw)])
+        rel = objects[:, :2] - [x, y]
+        gap = np.linalg.norm(rel, axis=1) - objects[:, 2]
+        along = rel @ ahead
+        # Some object lies 1-4 m away within the 0.3 rad the heading may deviate by.
+        assert np.any((gap >= 1.0 - 1e-9) & (gap <= 4.0 + 1e-9)
+                      & (along >= np.cos(0.3) * np.linalg.norm(rel, axis=1) - 1e-9))  # fmt: skip
+        assert sim.rigid_clearance(x, y) >= 0.7
+
+
+def test_speed_and_yaw_weights_multiply():
+    space = ActionSpace((0.5, 1.0), (-1.0, 0.0, 1.0), (15, 30))
+    config = CollectorConfig(world="", action_space="", out="", yaw_weights=(0.25, 0.5, 0.25),
+                             speed_weights=(1.0, 3.0))  # fmt: skip
+    weights = action_weights(space, config)
+    np.testing.assert_allclose(weights, [1 / 16, 1 / 8, 1 / 16, 3 / 16, 3 / 8, 3 / 16])
+    assert np.isclose(weights.sum(), 1.0)
+    with pytest.raises(ValueError, match="speed_weights has 1 entries for 2 speeds"):
+        action_weights(
+            space,
+            CollectorConfig(
+                world="", action_space="", out="", yaw_weights=(1, 1, 1), speed_weights=(1.0,)
+            ),
+        )
+
+
 def test_collect_is_chunked_and_resumable(tmp_path):
     config = CollectorConfig(
         world=TINY,
@@ -77,6 +151,8 @@ def test_collect_is_chunked_and_resumable(tmp_path):
     )
     first = collect(config)
     assert first["collected"] == 80 and first["total"] == 80
+    assert first["kept_touching_fraction"] == 0.0  # ground truth: no kept future touches
+    assert sum(first["ends"].values()) == first["episodes"] > 0
     again = collect(config)  # nothing left to do
     assert again["collected"] == 0 and again["total"] == 80
     batches = list(dataset.batches(config.out, 16, seed=0))

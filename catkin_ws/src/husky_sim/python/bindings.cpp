@@ -81,12 +81,14 @@ PYBIND11_MODULE(_core, m) {
             const FrameResult r = s.step(v, w);
             py::dict d;
             d["events"] = eventList(r);
+            d["rigid_contacts"] = r.rigid_contacts;
             d["camera_due"] = r.camera_due;
             d["lidar_due"] = r.lidar_due;
             return d;
           },
           py::arg("v"), py::arg("w"),
-          "One frame under (v m/s, w rad/s): {'events': [...], 'camera_due', 'lidar_due'}.")
+          "One frame under (v m/s, w rad/s): {'events': [...], 'rigid_contacts' (parts touched "
+          "this frame, ground truth), 'camera_due', 'lidar_due'}.")
       .def_property_readonly("time", &Simulator::time)
       .def_property_readonly("frame", &Simulator::frame)
       .def_property_readonly("frame_dt", &Simulator::frameDt)

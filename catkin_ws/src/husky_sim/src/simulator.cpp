@@ -98,6 +98,7 @@ FrameResult Simulator::step(double v, double w) {
     const Primitive& prim = world_->primitives()[p];
     result.contact_labels.push_back(world_->spec().classes[prim.class_index].label);
   }
+  result.rigid_contacts = static_cast<int>(touched.size());
   touched_ = std::move(touched);
 
   const SimSpec& sim = world_->spec().sim;

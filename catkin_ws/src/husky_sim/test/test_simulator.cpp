@@ -61,6 +61,24 @@ TEST(Simulator, ABushInTheWayMakesItStuckAfterAboutFourSeconds) {
   EXPECT_NEAR(sim.state().pose.translation().x(), 4.0 - 0.5 - 0.49, 0.1);
 }
 
+TEST(Simulator, RigidContactsCountEveryFrameOfATouchNotOnlyItsStart) {
+  Simulator sim(tiny(), 0);
+  sim.reset(Eigen::Vector2d(1.5, 0.0), 0.0);  // bush at (4, 0)
+  int events = 0, touching = 0, before = -1;
+  for (int k = 0; k < 120; ++k) {  // 4 s: reach the bush, then press against it
+    const FrameResult r = sim.step(1.0, 0.0);
+    for (const Event& e : r.events) events += e.type == EventType::Contact;
+    touching += r.rigid_contacts > 0;
+    if (before < 0 && r.rigid_contacts > 0) before = k;
+  }
+  EXPECT_EQ(events, 1);
+  ASSERT_GT(before, 0);
+  EXPECT_GT(touching, 120 - before - 10);  // pressed against it from then on
+  // Free driving touches nothing.
+  sim.reset(Eigen::Vector2d(-8.0, -8.0), 0.0);
+  for (int k = 0; k < 60; ++k) EXPECT_EQ(sim.step(1.0, 0.0).rigid_contacts, 0);
+}
+
 TEST(Simulator, ASteepSlopeCapsizes) {
   Simulator sim(tiny(), 0);
   sim.reset(Eigen::Vector2d(3.0, -7.0), 0.0);  // heading up the knoll at (7, -7)

@@ -34,6 +34,9 @@ def _collect(args: argparse.Namespace) -> None:
         chunks_per_layout=args.chunks_per_layout,
         examples_per_chunk=args.examples_per_chunk,
         workers=args.workers,
+        labels=args.labels,
+        facing_share=args.facing_share,
+        **({"speed_weights": tuple(args.speed_weights)} if args.speed_weights else {}),
     )
     print(json.dumps(collect(config)))
 
@@ -187,6 +190,25 @@ def main(argv: list[str] | None = None) -> None:
     p.add_argument("--chunks-per-layout", type=int, default=50)
     p.add_argument("--examples-per-chunk", type=int, default=500)
     p.add_argument("--workers", type=int, default=2)
+    p.add_argument(
+        "--labels",
+        choices=["ground_truth", "heuristics"],
+        default="ground_truth",
+        help="what removes colliding futures: the simulator's contacts, or the paper's "
+        "stuck/trapped/capsized heuristics (what a real robot has)",
+    )
+    p.add_argument(
+        "--facing-share",
+        type=float,
+        default=0.5,
+        help="share of episodes starting 1-4 m from an obstacle or grass, facing it",
+    )
+    p.add_argument(
+        "--speed-weights",
+        type=float,
+        nargs="+",
+        help="how often each speed of the action space is drawn (default: data.py's)",
+    )
     p.set_defaults(handler=_collect)
 
     p = sub.add_parser("train", help="train the imitative model (dim) or BC; resumable")

@@ -1,11 +1,25 @@
 """Self-supervised data collection (paper section IV, "Data collection and model learning").
 
-The Husky drives with sticky random actions from random starts in the geofence;
-a stuck / trapped / capsized event ends the episode, the samples of the seconds
-before it (the sequence that led into it, `drop_before_*`) are removed, and the
-robot respawns. Every 0.2 s (5 Hz) the collector keeps the odometry pose and one
-RGB-D frame; an example at time t is the 10 past and 10 future positions in the
-robot frame at t, the frame at t and the action held at t.
+The Husky drives with sticky random actions from random starts in the geofence
+(a share of them facing an obstacle or tall grass 1-4 m ahead, so that the data
+holds the moments a planner decides in). What counts as a collision, and what is
+removed before it, is `labels`:
+
+- "ground_truth" (the simulator's default): the simulator's contact with a rigid
+  part ends the episode, and every example whose future, or the `contact_margin`
+  seconds after it, holds a contact is removed: the kept futures touch nothing.
+  A "trapped" event (a random-walk loop, < 3 m in 10 s) ends the episode and
+  removes nothing; stuck and capsized (a stall or a tip on a slope, no contact)
+  remove `drop_before_*` seconds as below.
+- "heuristics" (the paper's, what a real robot has): a stuck / trapped / capsized
+  event ends the episode and the samples of the `drop_before_*` seconds before it
+  (the sequence that led into it) are removed.
+
+Then the robot respawns. Every 0.2 s (5 Hz) the collector keeps the odometry pose
+and one RGB-D frame; an example at time t is the 10 past and 10 future positions
+in the robot frame at t, the frame at t and the action held at t. Each chunk also
+counts how many of its kept futures (+ margin) touch a rigid part by the
+simulator's ground truth, whichever labels removed them.
 
 Examples are written in chunks (`<layout>-<chunk>.npz`, compressed), each chunk
 drawn from its own seed, so a run that stops resumes by skipping the chunks on
@@ -26,6 +40,7 @@ import yaml
 H = 10  # future positions (2 s at 5 Hz)
 H_PAST = 10  # past positions
 FRAMES_PER_STEP = 6  # 30 Hz simulator frames per 5 Hz example step
+STEP_S = FRAMES_PER_STEP / 30.0  # s between samples
 
 
 @dataclass(frozen=True)
@@ -61,6 +76,21 @@ class CollectorConfig:
     chunks_per_layout: int = 10
     examples_per_chunk: int = 500
     max_episode_s: float = 60.0
+    labels: str = "ground_truth"  # or "heuristics" (see the module doc)
+    # s after a future that must hold no contact either: the robot's 1 m/s covers its
+    # 0.5 m front overhang and a bush's radius in it, and a future that ends 1 s before a
+    # touch is one whose next second a planner would also have to price as a collision.
+    contact_margin: float = 1.0
+    # Share of episodes that start facing an object (rigid part or tall grass) this far
+    # (m, to its footprint) ahead; the others start at a random free pose.
+    facing_share: float = 0.5
+    facing_distance: tuple[float, float] = (1.0, 4.0)
+    # How often each speed of the action space (0.25, 0.5, 0.75, 1 m/s) is drawn (None:
+    # uniform). The directive region takes futures that end 1.5-4.5 m ahead, 0.75-1 m/s
+    # over 2 s; turns, grass (70% speed) and acceleration make driven futures slower than
+    # their commands: uniform speeds gave 6.5% of futures at 0.75-1.0 m/s (median 0.52),
+    # these weights 26% (median 0.66), on 1,000 examples each of layouts 0-1.
+    speed_weights: tuple[float, ...] | None = (0.1, 0.15, 0.25, 0.5)
     # How often each yaw rate of the action space is drawn (uniform over speeds).
     # Uniform turning makes a random walk that the trapped heuristic (3 m in 10 s)
     # ends within seconds; favouring straighter driving keeps more of the data.
@@ -118,13 +148,7 @@ def run_episode(
     removal of the sequence that led into an event, and why the episode ended.
     """
     actions = space.actions()
-    weights = np.tile(np.asarray(config.yaw_weights, dtype=float), len(space.speeds))
-    if len(config.yaw_weights) != len(space.yaw_rates):
-        raise ValueError(
-            f"yaw_weights has {len(config.yaw_weights)} entries for "
-            f"{len(space.yaw_rates)} yaw rates"
-        )
-    weights /= weights.sum()
+    weights = action_weights(space, config)
     episode_seed = int(rng.integers(1 << 62))
     if start is None:
         sim.reset(episode_seed)
@@ -133,6 +157,7 @@ def run_episode(
     samples: list[dict] = []
     hold, index, frame = 0, 0, 0
     end, drop_after = None, None
+    ground_truth = config.labels == "ground_truth"
     while end is None:
         if hold == 0:
             index = int(rng.choice(len(actions), p=weights))
@@ -148,15 +173,24 @@ def run_episode(
                     "action": actions[index],
                     "action_index": index,
                     "time": sim.time,
+                    "contact": False,  # a rigid part touched before the next sample
                 }
             )
         result = sim.step(float(actions[index, 0]), float(actions[index, 1]))
         hold -= 1
         frame += 1
+        if result["rigid_contacts"] > 0:
+            samples[-1]["contact"] = True
+            if ground_truth:
+                end = "contact"
+                # Keep the samples up to `margin` before this one: the last example they
+                # make (its future within them) then ends a margin before the touch.
+                drop_after = samples[-1]["time"] - config.contact_margin + 1e-6
         for event in result["events"]:
-            if event["type"] in ("stuck", "trapped", "capsized"):
+            if end is None and event["type"] in ("stuck", "trapped", "capsized"):
                 end = event["type"]
-                drop_after = event["time"] - getattr(config, f"drop_before_{end}")
+                if not (ground_truth and end == "trapped"):
+                    drop_after = event["time"] - getattr(config, f"drop_before_{end}")
         state = sim.state()
         if end is None and not sim.inside_geofence(state["x"], state["y"]):
             end = "geofence"
@@ -166,26 +200,93 @@ def run_episode(
     return samples, keep, end
 
 
+def action_weights(space: ActionSpace, config: CollectorConfig) -> np.ndarray:
+    """Probabilities of space.actions() (speed-major): speed weight x yaw-rate weight."""
+    if len(config.yaw_weights) != len(space.yaw_rates):
+        raise ValueError(
+            f"yaw_weights has {len(config.yaw_weights)} entries for "
+            f"{len(space.yaw_rates)} yaw rates"
+        )
+    speed = config.speed_weights or (1.0,) * len(space.speeds)
+    if len(speed) != len(space.speeds):
+        raise ValueError(f"speed_weights has {len(speed)} entries for {len(space.speeds)} speeds")
+    weights = np.outer(speed, config.yaw_weights).ravel().astype(float)
+    return weights / weights.sum()
+
+
+def future_contacts(samples: list[dict], margin: float) -> np.ndarray:
+    """Per sample k: whether a rigid part is touched within its future (the H steps after
+    it) or `margin` seconds beyond: the ground truth of a collision-free future."""
+    contact = np.array([s["contact"] for s in samples], dtype=bool)
+    reach = H + int(round(margin / STEP_S))
+    # contact[j] covers (t_j, t_j+1]: sample k's future and margin are contact[k : k + reach].
+    padded = np.concatenate([contact, np.zeros(reach, dtype=bool)])
+    return np.array([padded[k : k + reach].any() for k in range(len(samples))], dtype=bool)
+
+
+def facing_start(sim, objects: np.ndarray, rng: np.random.Generator,
+                 config: CollectorConfig, tries: int = 50):  # fmt: skip
+    """A start pose (x, y, yaw) facing one of `objects` (rows x, y, footprint radius) from
+    config.facing_distance away, free and inside the geofence; None if none is found."""
+    for _ in range(tries):
+        x, y, r = objects[rng.integers(len(objects))]
+        bearing = rng.uniform(-np.pi, np.pi)
+        d = r + rng.uniform(*config.facing_distance)
+        sx, sy = x - d * np.cos(bearing), y - d * np.sin(bearing)
+        if not sim.inside_geofence(sx, sy) or sim.rigid_clearance(sx, sy) < 0.7:
+            continue
+        return float(sx), float(sy), float(bearing + rng.uniform(-0.3, 0.3))
+    return None
+
+
+def facing_objects(sim) -> np.ndarray:
+    """(N, 3) x, y, footprint radius of every rigid part and grass tuft near the ground."""
+    info = sim.world_info()
+    classes = info["classes"]
+    rows = []
+    for p in info["primitives"]:
+        if p["rigid"] or not classes[p["class_index"]]["rigid"]:  # not a canopy
+            radius = p["radius"] if p["shape"] != "box" else 0.5 * min(p["length"], p["width"])
+            rows.append((p["base"][0], p["base"][1], radius))
+    return np.array(rows, dtype=float).reshape(-1, 3)
+
+
 def collect_chunk(config: CollectorConfig, layout: int, chunk: int) -> int:
     """Collects one chunk (deterministic in layout and chunk) and writes it; returns its size."""
     import husky_sim  # the compiled core: imported in the worker process
 
     rng = np.random.default_rng(layout * 1_000_003 + chunk)
     space = ActionSpace.load(config.action_space)
+    wall = time.time()
     sim = husky_sim.Simulator(config.world, layout)
+    objects = facing_objects(sim)
     examples: list[dict] = []
-    events = {"stuck": 0, "trapped": 0, "capsized": 0, "geofence": 0, "timeout": 0}
+    events = {k: 0 for k in ("contact", "stuck", "trapped", "capsized", "geofence", "timeout")}
+    stats = {"candidates": 0, "kept_touching": 0, "sim_s": 0.0, "facing_starts": 0}
     while len(examples) < config.examples_per_chunk:
-        samples, keep, end = run_episode(sim, rng, space, config)
+        start = None
+        if len(objects) and rng.uniform() < config.facing_share:
+            start = facing_start(sim, objects, rng, config)
+            stats["facing_starts"] += start is not None
+        samples, keep, end = run_episode(sim, rng, space, config, start=start)
         events[end] += 1
-        examples.extend(episode_examples(samples, keep))
+        stats["sim_s"] += sim.time
+        stats["candidates"] += max(0, len(samples) - H_PAST - H)
+        new = episode_examples(samples, keep)
+        touching = future_contacts(samples, config.contact_margin)
+        for k, example in enumerate(new):
+            example["future_contact"] = bool(touching[H_PAST + k])
+        examples.extend(new)
     examples = examples[: config.examples_per_chunk]
+    stats["kept_touching"] = sum(e["future_contact"] for e in examples)
     arrays = {k: np.stack([e[k] for e in examples]) for k in examples[0]}
     arrays["layout"] = np.full(len(examples), layout, dtype=np.int32)
     path = chunk_path(Path(config.out), layout, chunk)
     tmp = path.with_suffix(".tmp.npz")
+    stats.update(kept=len(examples), wall_s=round(time.time() - wall, 2))
+    stats["sim_s"] = round(stats["sim_s"], 1)
     np.savez_compressed(
-        tmp, **arrays, events=json.dumps({**events, "episodes": sum(events.values())})
+        tmp, **arrays, events=json.dumps({**events, "episodes": sum(events.values()), **stats})
     )
     os.replace(tmp, path)  # a chunk on disk is always complete
     return len(examples)
@@ -247,4 +348,31 @@ def collect(config: CollectorConfig) -> dict:
         "seconds": elapsed,
         "examples_per_s": collected / elapsed if elapsed > 0 else 0.0,
         "total": done + collected,
+        **dataset_stats(out),
+    }
+
+
+def dataset_stats(folder: str | Path) -> dict:
+    """What a dataset's chunks say of themselves: episode ends, the share of kept futures
+    that touch a rigid part (ground truth), how many candidate examples survive, and the
+    kept examples per hour of one worker's collection."""
+    totals: dict[str, float] = {}
+    for path in sorted(Path(folder).glob("layout*-chunk*.npz")):
+        if path.name.endswith(".tmp.npz"):
+            continue
+        with np.load(path) as data:
+            for key, value in json.loads(str(data["events"])).items():
+                totals[key] = totals.get(key, 0) + value
+    kept = totals.get("kept", 0)
+    if not kept:  # chunks from before these counts were kept
+        return {"ends": {k: v for k, v in totals.items() if k != "episodes"}}
+    ends = ("contact", "stuck", "trapped", "capsized", "geofence", "timeout")
+    return {
+        "ends": {k: int(totals.get(k, 0)) for k in ends},
+        "episodes": int(totals["episodes"]),
+        "facing_starts": int(totals["facing_starts"]),
+        "kept_touching_fraction": round(totals["kept_touching"] / kept, 4),
+        "kept_of_candidates": round(kept / max(1, totals["candidates"]), 3),
+        "kept_per_worker_hour": round(3600 * kept / max(1e-9, totals["wall_s"])),
+        "kept_per_sim_hour": round(3600 * kept / max(1e-9, totals["sim_s"])),
     }

@@ -28,6 +28,9 @@ struct SimulatorOptions {
 struct FrameResult {
   std::vector<Event> events;  // heuristics and ground-truth contact (Contact: value 0)
   std::vector<std::string> contact_labels;  // label per Contact event
+  // Rigid parts the robot touched during this frame (ground truth; a Contact event
+  // fires only when a touch begins, this counts every frame it lasts).
+  int rigid_contacts = 0;
   bool camera_due = false;  // a camera frame falls on this frame (by the camera rate)
   bool lidar_due = false;   // a LiDAR scan falls on this frame
 };
