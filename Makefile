@@ -1,6 +1,6 @@
 # HIP: the two commands of the README, and the pieces they are made of.
 # Every target sets up what it needs first (tools/setup.sh is idempotent).
-.PHONY: setup build test lint format demo install clean bench-sim bench-costmap bench-learner bench-planner bench-eval costmap-sweep pictures rviz-screenshot eval calibrate world-stats collect train library export
+.PHONY: setup build test lint format demo install clean bench-sim bench-costmap bench-learner bench-planner bench-eval bench-train costmap-sweep pictures rviz-screenshot eval calibrate world-stats collect train library export
 
 setup:
 	tools/setup.sh
@@ -41,6 +41,9 @@ costmap-sweep: setup
 # Top-down map and camera frames of the shipped worlds, costmaps, and Straight's and the
 # Oracle's paths on one development start/goal pair of each benchmark world -> docs/images/
 W := catkin_ws/src/hip_bringup/worlds
+# layout seed: the first calibration pair under 25 m where Straight fails and the Oracle succeeds
+COMPARE_IN := 50 9
+COMPARE_OUT := 50 6
 pictures: setup
 	tools/run.sh python -m husky_sim.pictures $(W)/in_distribution.yaml --layout-seed 0 --seed 1 --out docs/images
 	tools/run.sh python -m husky_sim.pictures $(W)/out_of_distribution.yaml --layout-seed 0 --seed 2 --out docs/images
@@ -81,6 +84,11 @@ export: setup
 # Scoring K=200 trajectories, batched vs one at a time -> bench/results/learner.json
 bench-learner: setup
 	tools/run.sh python bench/bench_learner.py
+
+# Training steps per second: fp32, channels_last, bf16 autocast, narrower encoders
+# -> bench/results/train.json (real batches when data/train exists)
+bench-train: setup
+	tools/run.sh python bench/bench_train.py
 
 # hip_planner_node: one replanning step against its scoring-service call -> bench/results/planner.json
 bench-planner: setup

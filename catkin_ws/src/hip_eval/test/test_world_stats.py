@@ -1,5 +1,6 @@
 """hip_eval.world_stats: which obstacles a straight start -> goal line crosses."""
 
+import hashlib
 import json
 
 import numpy as np
@@ -54,3 +55,35 @@ def test_the_statistics_cover_the_requested_pairs_and_name_the_world_file(tmp_pa
     # tiny's fixed objects: one wall, one bush, one tree, 16 grass tufts in 400 m^2.
     assert stats["objects_per_100m2"]["grass"] == pytest.approx(4.0)
     assert stats["objects_per_100m2"]["novel"] == pytest.approx(0.25)
+
+
+# The benchmark's world files are frozen after calibration (docs/SIMULATOR.md): a change
+# is a new benchmark, to be calibrated again under a new name, not an edit of these.
+FROZEN = {
+    "in_distribution": "286b3700818439abfeae5ae38e00edfe54a849e7a232f916b129325581b29fe6",
+    "out_of_distribution": "45449eea3d18a8c1e12c05691bd4d0880ad16c7d7aaa70752b6b204778dea873",
+}
+# The sparse worlds are the first campaign's files (docs/results/campaign_sparse.jsonl
+# ran on them as in_distribution / out_of_distribution): sha256 of everything from
+# `terrain:` on, i.e. all but their name and header comment.
+SPARSE_BODIES = {
+    "in_distribution_sparse": "1626d45ab828c87bdc8d98143568a8e4e81fea9bfb5ab9e1932de38274bdd3d8",
+    "out_of_distribution_sparse": (
+        "cc8d8330a5e609da2517a86dc917e2250fbf10b362cbc8fa7290bc4edbf9ab59"
+    ),
+}
+
+
+@pytest.mark.parametrize("world", sorted(FROZEN))
+def test_the_benchmark_world_files_are_the_calibrated_ones(world):
+    assert world_stats.world_sha256(world) == FROZEN[world], (
+        f"{world}.yaml changed after calibration: the benchmark's worlds are frozen"
+    )
+
+
+@pytest.mark.parametrize("world", sorted(SPARSE_BODIES))
+def test_the_sparse_worlds_are_the_first_campaigns_worlds_renamed(world):
+    text = (bringup() / "worlds" / f"{world}.yaml").read_text()
+    assert f"\nname: {world}\n" in text
+    body = text[text.index("\nterrain:") :].encode()
+    assert hashlib.sha256(body).hexdigest() == SPARSE_BODIES[world]

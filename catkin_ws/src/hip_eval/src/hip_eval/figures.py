@@ -163,8 +163,12 @@ def compare_paths(world: str, layout: int, seed: int, methods: list[str], out: P
 
     records = {m: run_episode(EpisodeSpec(world, layout, seed, m), trace=True) for m in methods}
     sim, start, goal, _ = start_and_goal(EpisodeSpec(world, layout, seed, methods[0]))
-    fig, ax = plt.subplots(figsize=(7.5, 7.5), dpi=120)
+    pad = 6.0
+    width = abs(goal[0] - start["x"]) + 2 * pad
+    height = abs(goal[1] - start["y"]) + 2 * pad
+    fig, ax = plt.subplots(figsize=(8.0, max(4.0, 8.0 * height / width)), dpi=120)
     draw_world(ax, sim.world_info())
+    classes = ax.get_legend()  # the world's, kept beside the paths'
     colours = ["red", "cyan", "orange", "magenta"]
     for m, colour in zip(methods, colours, strict=False):
         r = records[m]
@@ -177,10 +181,11 @@ def compare_paths(world: str, layout: int, seed: int, methods: list[str], out: P
             markersize=9, linestyle="none", label="start")  # fmt: skip
     ax.plot(*goal, marker="*", color="yellow", markeredgecolor="black", markersize=16,
             linestyle="none", label="goal")  # fmt: skip
-    pad = 6.0
     ax.set_xlim(min(start["x"], goal[0]) - pad, max(start["x"], goal[0]) + pad)
     ax.set_ylim(min(start["y"], goal[1]) - pad, max(start["y"], goal[1]) + pad)
     ax.legend(loc="lower left", fontsize=8, framealpha=0.85)
+    if classes is not None:
+        ax.add_artist(classes)
     ax.set_title(f"{world_label(world)}, development layout {layout}, seed {seed}", fontsize=9)
     fig.tight_layout()
     fig.savefig(out)

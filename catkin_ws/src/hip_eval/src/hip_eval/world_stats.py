@@ -29,7 +29,12 @@ from hip_eval.episode import EpisodeSpec, start_and_goal, world_sha256
 
 HALF_WIDTH = 0.335  # m: half the Husky A200's overall width (0.67 m)
 STEP = 0.05  # m between samples of the segment
-WORLDS = ["in_distribution", "out_of_distribution"]
+WORLDS = [
+    "in_distribution",
+    "out_of_distribution",
+    "in_distribution_sparse",
+    "out_of_distribution_sparse",
+]
 
 
 def footprint_distance(points: np.ndarray, prims: list[dict]) -> np.ndarray:

@@ -36,6 +36,7 @@ class ModelConfig:
     hidden: int = 64  # GRU size
     min_scale: float = 1e-3  # m, floor of sigma_h
     depth_max: float = 30.0  # m: depth enters as depth / depth_max, clamped to [0, 1]
+    encoder_width: float = 1.0  # MobileNetV2's width multiplier (1.0: the paper's network)
 
     def __post_init__(self) -> None:
         if self.modality not in MODALITY_CHANNELS:
@@ -69,9 +70,9 @@ def image_tensor(rgb: torch.Tensor, depth: torch.Tensor, config: ModelConfig) ->
 class ImageEncoder(nn.Module):
     """torchvision MobileNetV2 (random init: no downloads) with a C-channel first convolution."""
 
-    def __init__(self, channels: int, feature: int):
+    def __init__(self, channels: int, feature: int, width: float = 1.0):
         super().__init__()
-        net = torchvision.models.mobilenet_v2(weights=None)
+        net = torchvision.models.mobilenet_v2(weights=None, width_mult=width)
         first = net.features[0][0]
         net.features[0][0] = nn.Conv2d(
             channels, first.out_channels, first.kernel_size, first.stride, first.padding, bias=False
@@ -90,7 +91,7 @@ class ImitativeModel(nn.Module):
         self.horizon = config.horizon
         self.past = config.past
         self.min_scale = config.min_scale
-        self.encoder = ImageEncoder(config.channels, config.feature)
+        self.encoder = ImageEncoder(config.channels, config.feature, config.encoder_width)
         self.past_net = nn.Sequential(nn.Linear(2 * config.past, 64), nn.ReLU(), nn.Linear(64, 64))
         context = config.feature + 64
         self.init_hidden = nn.Linear(context, config.hidden)
@@ -177,7 +178,7 @@ class BehaviourCloning(nn.Module):
 
     def __init__(self, config: ModelConfig, actions: int):
         super().__init__()
-        self.encoder = ImageEncoder(config.channels, config.feature)
+        self.encoder = ImageEncoder(config.channels, config.feature, config.encoder_width)
         self.past_net = nn.Sequential(nn.Linear(2 * config.past, 64), nn.ReLU(), nn.Linear(64, 64))
         self.head = nn.Sequential(
             nn.Linear(config.feature + 64 + 2, 128), nn.ReLU(), nn.Linear(128, actions)
