@@ -8,7 +8,7 @@ the chosen plan's cost terms), then the outcome, and writes a top-down PNG of
 the episode: the world, the driven path, the last costmap and the library at
 one replan coloured by total cost.
 
-    python demo.py [--world in_distribution] [--layout 100] [--seed 0] [--method hip] [--out PNG]
+    python demo.py [--world in_distribution_sparse] [--layout 100] [--seed 0] [--method hip] [--out PNG]
 """
 
 from __future__ import annotations
@@ -155,7 +155,9 @@ def draw(out: Path, sim, start, goal, recorder: Recorder, status: EpisodeStatus,
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    parser.add_argument("--world", default="in_distribution")
+    # The sparse world, where the shipped models were trained and the sparse campaign
+    # ran: layout 100 of the dense benchmark worlds is an evaluation layout, run once.
+    parser.add_argument("--world", default="in_distribution_sparse")
     parser.add_argument("--layout", type=int, default=100)
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--method", default="hip")

@@ -39,7 +39,7 @@ def main() -> None:
         stderr=subprocess.DEVNULL,
     )
     os.environ["DISPLAY"] = args.display
-    spec = EpisodeSpec("in_distribution", args.layout, args.seed, "hip")
+    spec = EpisodeSpec("in_distribution_sparse", args.layout, args.seed, "hip")  # as the demo
     code = 1
     try:
         with sim_launch(spec, extra=["rviz:=true"]):
