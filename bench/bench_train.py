@@ -10,7 +10,8 @@ initialised RGB-D model (seed 0) on the same batches of 32 (two threads, as
 - bf16: the forward pass under CPU bfloat16 autocast (the flow's log-likelihood
   stays float32);
 - channels_last_bf16: both;
-- encoder widths: MobileNetV2 with width_mult 0.5 and 0.35 (fp32).
+- encoder widths: MobileNetV2 with width_mult 0.5 and 0.35 (fp32), alone and
+  with channels_last.
 
 With `--data FOLDER` (default data/train when it exists) the batches are real
 examples and each configuration also reports the mean training NLL of its last
@@ -39,6 +40,8 @@ CONFIGS = {
     "channels_last_bf16": {"channels_last": True, "bf16": True},
     "width_0.5": {"width": 0.5},
     "width_0.35": {"width": 0.35},
+    "channels_last_width_0.5": {"channels_last": True, "width": 0.5},
+    "channels_last_width_0.35": {"channels_last": True, "width": 0.35},
 }
 
 
