@@ -44,6 +44,40 @@ def test_action_space_file_is_strict(tmp_path):
 
 def _drive_into_the_bush(tmp_path, **settings):
     """Straight ahead at 1 m/s into tiny.yaml's bush at (4, 0) from (-6, 0)."""
+    forward = tmp_path / "forward.yaml"
+    forward.write_text("speeds: [1.0]\nyaw_rates: [0.0]\nhold_frames: [30, 30]\n")
+    config = CollectorConfig(world=TINY, action_space=str(forward), out=str(tmp_path),
+                             yaw_weights=(1.0,), speed_weights=None, **settings)  # fmt: skip
+    sim = husky_sim.Simulator(TINY)
+    samples, keep, end = run_episode(
+        sim, np.random.default_rng(0), ActionSpace.load(forward), config, start=(-6.0, 0.0, 0.0)
+    )
+    return config, sim, samples, keep, end
+
+
+def test_the_drive_into_a_bush_is_dropped(tmp_path):
+    # With the paper's heuristics: contact after ~9 s, stuck 4 s later; the 8 s before the
+    # stuck event are removed.
+    _, sim, samples, keep, end = _drive_into_the_bush(tmp_path, labels="heuristics")
+    assert end == "stuck"
+    stuck_time = sim.time
+    assert samples[keep - 1]["time"] <= stuck_time - 8.0 < samples[keep]["time"]
+    examples = episode_examples(samples, keep)
+    assert len(examples) == keep - H_PAST - H
+    # Every kept future is free driving straight ahead (0.7-1 m/s: the grass slows it).
+    for e in examples:
+        assert e["future"].shape == (H, 2) and e["past"].shape == (H_PAST, 2)
+        np.testing.assert_allclose(e["future"][:, 1], 0.0, atol=0.02)
+        assert e["future"][-1, 0] > 1.3
+    # ... and none of them comes near the bush: its surface at x = 3.5, the robot's front
+    # 0.49 m ahead of base_link; odometry starts at the start, x = -6.
+    last_x = -6.0 + samples[keep - 1 + H]["pose"][0]
+    assert last_x + 0.49 < 3.5 - 1.0
+
+
+def test_with_ground_truth_the_contact_ends_it_and_no_kept_future_touches(tmp_path):
+    # The same drive with the simulator's contacts: the episode ends at the touch, and
+    # exactly the examples whose future + 1 s margin holds no contact are kept.
     config, sim, samples, keep, end = _drive_into_the_bush(tmp_path)
     assert config.labels == "ground_truth"
     assert end == "contact"
