@@ -67,7 +67,8 @@ def main() -> None:
         "replans": len(samples),
         "target": {"plan_cycle_ms": "<= 1.2 * learner_call_ms + 2"},
         "meets_target": bool(plan_ms <= 1.2 * call_ms + 2.0),
-        "setup": "sim.launch lockstep, the demo's episode (in_distribution_sparse layout 100, seed 0), "
+        "setup": "sim.launch lockstep, the demo's episode "
+        "(in_distribution_sparse layout 100, seed 0), "
         "K = 200, H = 10, "
         "scoring service with 1 torch thread",
         "command": "make bench-planner",

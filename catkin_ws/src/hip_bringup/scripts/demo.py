@@ -8,7 +8,8 @@ the chosen plan's cost terms), then the outcome, and writes a top-down PNG of
 the episode: the world, the driven path, the last costmap and the library at
 one replan coloured by total cost.
 
-    python demo.py [--world in_distribution_sparse] [--layout 100] [--seed 0] [--method hip] [--out PNG]
+    python demo.py [--world in_distribution_sparse] [--layout 100] [--seed 0] [--method hip]
+                   [--out PNG]
 """
 
 from __future__ import annotations

@@ -2,7 +2,8 @@
 
 `python -m hip_eval run --help`. A condition is a method with optional settings,
 written `method[,key=value...]` (keys of EpisodeSpec: phi, model, bc_model,
-costmap_variant, time_limit), e.g. `hip`, `hip,phi=0.5`, `learner,model=dim_rgb.pt`.
+costmap_variant, time_limit, privileged), e.g. `hip`, `hip,phi=0.5`,
+`learner,model=dim_rgb.pt`, `learner,privileged=1` (a diagnostic).
 Episode k of a world uses seed `first_seed + k` and layout `first_layout + k // per_layout`,
 the same for every condition, so all methods meet the same start/goal pairs.
 
@@ -18,18 +19,20 @@ import multiprocessing
 import os
 import time
 from collections.abc import Iterable, Iterator
-from dataclasses import asdict, fields
+from dataclasses import MISSING, asdict, fields
 from pathlib import Path
 
 from hip_eval.episode import EpisodeSpec, model_path, run_episode
 
 SPEC_KEYS = [f.name for f in fields(EpisodeSpec)]
+SPEC_DEFAULTS = {f.name: f.default for f in fields(EpisodeSpec) if f.default is not MISSING}
 SETTINGS = {
     "phi": float,
     "model": str,
     "bc_model": str,
     "costmap_variant": str,
     "time_limit": float,
+    "privileged": lambda v: bool(int(v)),  # a diagnostic: hip_eval.privileged
 }
 
 
@@ -88,7 +91,9 @@ def from_config(path: Path, episodes_cap: int | None = None) -> list[EpisodeSpec
 
 
 def key_of(record: dict) -> tuple:
-    return tuple(record.get(k) for k in SPEC_KEYS)
+    """The spec a record was run with; fields added to EpisodeSpec after the record was
+    written take their defaults (so older results files still resume)."""
+    return tuple(record.get(k, SPEC_DEFAULTS.get(k)) for k in SPEC_KEYS)
 
 
 def read_records(*paths: Path) -> list[dict]:

@@ -52,6 +52,9 @@ class EpisodeSpec:
     costmap_variant: str = ""  # '' | grass_lethal | grass_passable
     time_limit: float | None = None  # s; None: hip_planner.yaml's
     min_goal_distance: float = 10.0  # m
+    # A diagnostic, never a method (hip_eval.privileged): hip or learner whose learned
+    # term also knows every rigid part from the simulator.
+    privileged: bool = False
 
 
 def bringup() -> Path:
@@ -224,12 +227,25 @@ def run_episode(spec: EpisodeSpec, threads: int = 1, on_replan=None, trace: bool
             raise ScoringError("no camera image yet")
         return frame_rgbd[0], frame_rgbd[1], history.past(model.config.past)
 
+    clearance = None
+    if spec.privileged:
+        if spec.method not in ("hip", "learner"):
+            raise ValueError(f"privileged is a diagnostic of hip and learner, not {spec.method}")
+        from hip_eval.privileged import ClearanceMap, privileged_scores
+
+        clearance = ClearanceMap(sim)
+
     def score(lib):
         try:
             rgb, depth, past = observation()
-            return model.score(rgb, depth, past, lib.positions(), eta)
+            scores = model.score(rgb, depth, past, lib.positions(), eta)
         except ScoringError as error:
             return f"scoring service refused: {error}"
+        if clearance is None:
+            return scores
+        # The library is placed at the robot's pose now (true pose: no odometry noise).
+        s = sim.state()
+        return privileged_scores(scores, clearance, lib.positions(), (s["x"], s["y"], s["yaw"]))
 
     def control(gx, gy):
         try:

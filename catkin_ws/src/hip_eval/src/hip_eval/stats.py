@@ -30,6 +30,8 @@ def condition_name(record: dict) -> str:
         name += f",model={record['model']}"
     if record.get("costmap_variant"):
         name += f",costmap_variant={record['costmap_variant']}"
+    if record.get("privileged"):
+        name += ",privileged=1"  # a diagnostic, not a method
     return name
 
 
