@@ -1,6 +1,6 @@
 # HIP: the two commands of the README, and the pieces they are made of.
 # Every target sets up what it needs first (tools/setup.sh is idempotent).
-.PHONY: setup build test lint format demo install clean bench-sim bench-costmap bench-learner bench-planner bench-eval bench-train costmap-sweep pictures rviz-screenshot eval calibrate world-stats collect train library export
+.PHONY: setup build test lint format demo install clean bench-sim bench-costmap bench-learner bench-planner bench-eval bench-train bench-learner-quality costmap-sweep pictures rviz-screenshot eval calibrate world-stats collect train library export
 
 setup:
 	tools/setup.sh
@@ -89,6 +89,11 @@ bench-learner: setup
 # -> bench/results/train.json (real batches when data/train exists)
 bench-train: setup
 	tools/run.sh python bench/bench_train.py
+
+# Does the imitative model see? image NLL gain, collision AUC, chosen vs random collision
+# rate (the gates a model must pass to ship) -> bench/results/learner_quality.json
+bench-learner-quality: setup
+	tools/run.sh python bench/bench_learner_quality.py $(ARGS)
 
 # hip_planner_node: one replanning step against its scoring-service call -> bench/results/planner.json
 bench-planner: setup
