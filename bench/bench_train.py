@@ -11,7 +11,7 @@ initialised RGB-D model (seed 0) on the same batches of 32 (two threads, as
   stays float32);
 - channels_last_bf16: both;
 - encoder widths: MobileNetV2 with width_mult 0.5 and 0.35 (fp32), alone and
-  with channels_last.
+  with channels_last, and the narrowest in batches of 64 (the same examples).
 
 With `--data FOLDER` (default data/train when it exists) the batches are real
 examples and each configuration also reports the mean training NLL of its last
@@ -42,6 +42,7 @@ CONFIGS = {
     "width_0.35": {"width": 0.35},
     "channels_last_width_0.5": {"channels_last": True, "width": 0.5},
     "channels_last_width_0.35": {"channels_last": True, "width": 0.35},
+    "channels_last_width_0.35_batch64": {"channels_last": True, "width": 0.35, "batch": 64},
 }
 
 
@@ -56,7 +57,12 @@ def random_batches(n: int, batch: int):
         }
 
 
-def run(name: str, batches: list[dict], channels_last=False, bf16=False, width=1.0) -> dict:
+def run(name: str, batches: list[dict], channels_last=False, bf16=False, width=1.0,
+        batch=32) -> dict:  # fmt: skip
+    if batch != 32:  # the same examples in batches of `batch` (a multiple of 32)
+        group = batch // 32
+        batches = [{k: torch.cat([b[k] for b in batches[i : i + group]]) for k in batches[0]}
+                   for i in range(0, len(batches) - group + 1, group)]  # fmt: skip
     torch.manual_seed(0)
     config = ModelConfig(encoder_width=width)
     model = ImitativeModel(config)
