@@ -77,16 +77,18 @@ def primitive_groups(info: dict) -> dict[str, list[dict]]:
     }
 
 
-def crossings(info: dict, start: tuple, goal: tuple, half_width: float = HALF_WIDTH) -> dict:
-    """{group: whether the straight segment start -> goal, swept by the robot, touches it}."""
+def crossings(info: dict, start: tuple, goal: tuple, half_width: float = HALF_WIDTH,
+              groups: dict | None = None) -> dict:  # fmt: skip
+    """{group: whether the straight segment start -> goal, swept by the robot, touches it}.
+    `groups`: primitive_groups(info), when the caller has it already."""
     a, b = np.asarray(start[:2], float), np.asarray(goal[:2], float)
     n = max(2, int(np.ceil(np.linalg.norm(b - a) / STEP)) + 1)
     points = a + np.linspace(0.0, 1.0, n)[:, None] * (b - a)
+    # Only the primitives near the segment's bounding box need the full distance.
+    reach = half_width + 4.0
+    lo, hi = np.minimum(a, b) - reach, np.maximum(a, b) + reach
     out = {}
-    for group, prims in primitive_groups(info).items():
-        # Only the primitives near the segment's bounding box need the full distance.
-        reach = half_width + 4.0
-        lo, hi = np.minimum(a, b) - reach, np.maximum(a, b) + reach
+    for group, prims in (groups or primitive_groups(info)).items():
         bases = np.array([p["base"][:2] for p in prims]).reshape(-1, 2)
         mask = np.all((bases >= lo) & (bases <= hi), axis=1)
         near = [p for p, m in zip(prims, mask, strict=True) if m]
@@ -100,21 +102,23 @@ def world_stats(world: str, episodes: int = 100, first_layout: int = 50,
     counts = {"grass": 0, "rigid": 0, "novel": 0, "any_rigid": 0}
     lengths = []
     infos: dict[int, dict] = {}
+    groups: dict[int, dict] = {}
     sims: dict[int, husky_sim.Simulator] = {}
     for k in range(episodes):
         layout = first_layout + k // per_layout
         spec = EpisodeSpec(world, layout, k, "straight")
         sim, start, goal, _ = start_and_goal(spec, sims.get(layout))
-        if layout not in infos:
+        if layout not in infos:  # one world_info and grouping per layout, not per pair
             sims[layout], infos[layout] = sim, sim.world_info()
-        crossed = crossings(infos[layout], (start["x"], start["y"]), goal)
+            groups[layout] = primitive_groups(infos[layout])
+        crossed = crossings(infos[layout], (start["x"], start["y"]), goal, groups=groups[layout])
         for group, hit in crossed.items():
             counts[group] += hit
         lengths.append(float(np.hypot(goal[0] - start["x"], goal[1] - start["y"])))
     density: dict[str, list[float]] = {}  # objects per 100 m^2 inside the geofence, per layout
-    for info in infos.values():
+    for layout, info in infos.items():
         x0, x1, y0, y1 = info["geofence"]
-        for group, prims in primitive_groups(info).items():
+        for group, prims in groups[layout].items():
             inside = {p["object_index"] for p in prims
                       if x0 <= p["base"][0] <= x1 and y0 <= p["base"][1] <= y1}  # fmt: skip
             density.setdefault(group, []).append(100 * len(inside) / ((x1 - x0) * (y1 - y0)))
