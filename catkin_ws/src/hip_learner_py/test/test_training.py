@@ -6,21 +6,31 @@ import numpy as np
 import pytest
 import torch
 
+from hip_learner import dataset
 from hip_learner.library import fit_library, forward_futures, load_library, save_library
-from hip_learner.train import TrainConfig, train
+from hip_learner.train import (
+    TrainConfig,
+    build,
+    image_statistics,
+    learning_rate,
+    loss_of,
+    plateaued,
+    train,
+    validate,
+)
 
 
-def write_chunks(folder: Path, n: int, seed: int) -> None:
+def write_chunks(folder: Path, n: int, seed: int, name="layout0000-chunk0000.npz") -> None:
     """Synthetic examples: straight futures whose speed shows in the image's brightness."""
     rng = np.random.default_rng(seed)
-    folder.mkdir(parents=True)
+    folder.mkdir(parents=True, exist_ok=True)
     speed = rng.uniform(0.2, 1.0, n).astype(np.float32)
     steps = 0.2 * np.arange(1, 11, dtype=np.float32)
     future = np.stack([speed[:, None] * steps, np.zeros((n, 10), np.float32)], axis=-1)
     past = -future[:, ::-1]
     rgb = np.repeat((255 * speed)[:, None, None, None], 3, axis=-1) * np.ones((n, 100, 100, 3))
     np.savez_compressed(
-        folder / "layout0000-chunk0000.npz",
+        folder / name,
         rgb=rgb.astype(np.uint8),
         depth=np.full((n, 100, 100), 10.0, np.float16),
         past=past,
@@ -53,6 +63,91 @@ def test_a_few_steps_lower_the_validation_loss(tmp_path, kind):
     assert after["steps"] == 12
     assert after["val_loss"] < before
     assert (tmp_path / "run" / "checkpoint.pt").exists()
+
+
+def test_validation_prices_the_image_by_giving_each_example_another_ones(tmp_path):
+    write_chunks(tmp_path / "train", 64, seed=0)
+    write_chunks(tmp_path / "val", 100, seed=1)  # brightness differs between examples
+    config = TrainConfig(
+        train=str(tmp_path / "train"),
+        val=str(tmp_path / "val"),
+        out=str(tmp_path / "run"),
+        modality="rgb",
+        encoder_width=0.35,
+        threads=1,
+        val_examples=100,
+        max_steps=0,
+    )
+    model = build(config)
+    model.encoder.set_statistics(*image_statistics(config.train, config))
+    model.train()
+    with torch.no_grad():  # batch-norm statistics of real images (at init they null the image)
+        for b in dataset.batches(config.train, 32, seed=0):
+            loss_of(model, b, config, perturb=False)
+    model.eval()
+    batch = next(dataset.batches(config.val, 100, seed=0, drop_last=False))
+    neighbours = {**batch, "rgb": batch["rgb"].roll(1, 0), "depth": batch["depth"].roll(1, 0)}
+    with torch.no_grad():
+        shuffled = loss_of(model, batch, config, perturb=False, shuffle_images=True)
+        assert shuffled.item() == loss_of(model, neighbours, config, perturb=False).item()
+    same = tmp_path / "same"  # every image alike: another example's image is the same image
+    write_chunks(same, 100, seed=1)
+    with np.load(same / "layout0000-chunk0000.npz") as f:
+        arrays = dict(f)
+    arrays["rgb"][:] = 128
+    np.savez_compressed(same / "layout0000-chunk0000.npz", **arrays)
+    real, shuffled = validate(model, TrainConfig(**{**config.__dict__, "val": str(same)}), None)
+    assert shuffled == pytest.approx(real, abs=1e-5)
+
+
+def test_image_statistics_are_the_models_own_buffers_saved_with_it(tmp_path):
+    write_chunks(tmp_path / "train", 64, seed=0)
+    write_chunks(tmp_path / "val", 32, seed=1)
+    config = TrainConfig(
+        train=str(tmp_path / "train"),
+        val=str(tmp_path / "val"),
+        out=str(tmp_path / "run"),
+        modality="rgb",
+        encoder_width=0.35,
+        batch_size=16,
+        epochs=1,
+        threads=1,
+        val_examples=32,
+    )
+    train(config)
+    weights = torch.load(tmp_path / "run" / "best.pt")  # one whole epoch: a best epoch
+    mean, std = image_statistics(config.train, config)
+    torch.testing.assert_close(weights["encoder.mean"].flatten(), torch.tensor(mean))
+    assert 0.2 < mean[0] < 0.8 and std[0] > 0.05  # brightness 255 * U(0.2, 1)
+
+
+def test_resuming_inside_an_epoch_gives_the_batches_it_would_have_given(tmp_path):
+    for k in range(5):
+        write_chunks(tmp_path, 100, seed=k, name=f"layout0000-chunk{k:04d}.npz")
+    whole = [b["future"] for b in dataset.batches(tmp_path, 16, seed=7, chunks_at_once=2)]
+    resumed = [
+        b["future"] for b in dataset.batches(tmp_path, 16, seed=7, chunks_at_once=2, skip=15)
+    ]
+    assert len(resumed) == len(whole) - 15
+    for a, b in zip(whole[15:], resumed, strict=True):
+        torch.testing.assert_close(a, b)
+    assert dataset.count_examples(tmp_path) == 500
+
+
+def test_the_learning_rate_decays_along_a_cosine_to_its_final_fraction():
+    config = TrainConfig(train="", val="", out="", lr=1e-3, lr_final=0.02)
+    assert learning_rate(config, 0, 100) == pytest.approx(1e-3)
+    assert learning_rate(config, 50, 100) == pytest.approx(0.5 * (1e-3 + 2e-5))
+    assert learning_rate(config, 100, 100) == pytest.approx(2e-5)
+    assert learning_rate(config, 150, 100) == pytest.approx(2e-5)
+
+
+def test_training_stops_when_validation_has_plateaued():
+    config = TrainConfig(train="", val="", out="", patience=2, min_improvement=0.05)
+    assert not plateaued([-10.0, -11.0], config)  # too few epochs to tell
+    assert not plateaued([-10.0, -11.0, -11.2], config)  # still improving
+    assert plateaued([-10.0, -11.0, -11.02, -10.99], config)  # < 0.05 nats in 2 epochs
+    assert not plateaued([-10.0, -11.0, -11.02, -11.1], config)
 
 
 def test_library_is_kmeans_of_futures_and_round_trips(tmp_path):

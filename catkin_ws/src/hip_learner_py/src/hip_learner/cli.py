@@ -53,9 +53,15 @@ def _train(args: argparse.Namespace) -> None:
         epochs=args.epochs,
         batch_size=args.batch_size,
         lr=args.lr,
+        lr_final=args.lr_final,
+        grad_clip=args.grad_clip,
         sigma=args.sigma,
         seed=args.seed,
         threads=args.threads,
+        encoder_width=args.encoder_width,
+        channels_last=not args.no_channels_last,
+        patience=args.patience,
+        log_every=args.log_every,
         max_steps=args.max_steps,
     )
     print(json.dumps(train(config)))
@@ -88,16 +94,17 @@ def _export(args: argparse.Namespace) -> None:
     from hip_learner import dataset
     from hip_learner.data import ActionSpace
     from hip_learner.export import ETA, code_version, save_model
-    from hip_learner.model import ModelConfig
     from hip_learner.train import TrainConfig, build
 
     run = Path(args.run)
     config = TrainConfig(**json.loads((run / "config.json").read_text()))
     saved = torch.load(run / "checkpoint.pt", weights_only=False)
     model = build(config)
-    model.load_state_dict(saved["model"])
+    best = run / "best.pt"  # the best epoch's weights; the last ones for a run cut short
+    model.load_state_dict(torch.load(best) if best.exists() else saved["model"])
     rows = list(csv.DictReader(open(run / "log.csv")))
-    mc = ModelConfig(modality=config.modality)
+    epoch_val = saved["state"].get("epoch_val", [])
+    mc = config.model_config()
     meta = {
         "kind": config.kind,
         "modality": config.modality,
@@ -107,6 +114,10 @@ def _export(args: argparse.Namespace) -> None:
             "rgb": "uint8 / 255",
             "depth": "m / depth_max, clamped to [0, 1]; non-finite -> 1",
             "size": [100, 100],
+            "standardised_inside": {  # by the model itself, from these [0, 1] values
+                "mean": model.encoder.mean.flatten().tolist(),
+                "std": model.encoder.std.flatten().tolist(),
+            },
         },
         "depth_max": mc.depth_max,
         "sigma": config.sigma,
@@ -116,7 +127,11 @@ def _export(args: argparse.Namespace) -> None:
         "epochs": saved["state"]["epoch"],
         "steps": saved["state"]["step"],
         "train_seconds": saved["state"]["seconds"],
-        "val_loss": float(rows[-1]["val_loss"]) if rows else None,
+        "val_loss": min(epoch_val)
+        if epoch_val
+        else (float(rows[-1]["val_loss"]) if rows else None),
+        "weights": "best epoch" if best.exists() else "last step",
+        "stopped": saved["state"].get("stopped"),
         "model_config": mc.to_dict(),
         "code_version": (
             (run / "code_version.txt").read_text().strip()
@@ -152,9 +167,16 @@ def model_card(path: Path, meta: dict, rows: list[dict], config) -> str:
         f"- kind: {meta['kind']} ({what}), modality {meta['modality']}",
         f"- data: {meta['dataset_size']} training examples in `{config.train}`, "
         f"validation `{config.val}`",
+        f"- encoder: MobileNetV2, width {config.encoder_width}"
+        f"{', channels-last' if config.channels_last else ''}",
         f"- training: {meta['steps']} steps of batch {config.batch_size} ({epochs:.2f} epochs), "
-        f"Adam lr {config.lr}, sigma {config.sigma}, seed {config.seed}",
-        f"- final {loss}: train {last.get('train_loss', 'n/a')}, validation {meta['val_loss']}",
+        f"Adam lr {config.lr} with cosine decay to {config.lr * config.lr_final:.2g}, "
+        f"gradient norm clipped to {config.grad_clip}, sigma {config.sigma}, seed {config.seed}; "
+        f"stopped: {meta.get('stopped') or 'at the planned end or cut short'}; "
+        f"shipped weights: {meta.get('weights', 'last step')}",
+        f"- {loss}: last train {last.get('train_loss', 'n/a')}, validation {meta['val_loss']}",
+        f"- validation loss with another example's image at the last log point: "
+        f"{last.get('val_shuffled_loss', 'n/a')} (its own image: {last.get('val_loss', 'n/a')})",
         f"- training time: {meta['train_seconds'] / 3600:.2f} h on {machine}, "
         f"{config.threads} torch threads",
         f"- code version: {meta['code_version']}",
@@ -164,7 +186,8 @@ def model_card(path: Path, meta: dict, rows: list[dict], config) -> str:
         "```sh",
         "make collect",
         f"python -m hip_learner train --train {config.train} --val {config.val} --out <run> "
-        f"--kind {config.kind} --modality {config.modality} --max-steps {meta['steps']}",
+        f"--kind {config.kind} --modality {config.modality} --epochs {config.epochs} "
+        f"--encoder-width {config.encoder_width} --max-steps {meta['steps']}",
         f"python -m hip_learner export --run <run> --out models/{path.name}",
         "```",
         "",
@@ -217,14 +240,24 @@ def main(argv: list[str] | None = None) -> None:
     p.add_argument("--out", type=Path, required=True, help="run folder (checkpoint, log.csv)")
     p.add_argument("--kind", choices=["dim", "bc"], default="dim")
     p.add_argument("--modality", choices=["rgbd", "rgb", "depth"], default="rgbd")
-    p.add_argument("--epochs", type=int, default=4)
+    p.add_argument("--epochs", type=int, default=10, help="planned epochs (the lr schedule's)")
     p.add_argument("--batch-size", type=int, default=32)
     p.add_argument("--lr", type=float, default=1e-3)
+    p.add_argument("--lr-final", type=float, default=0.02, help="last lr as a fraction of --lr")
+    p.add_argument("--grad-clip", type=float, default=5.0, help="max gradient norm")
     p.add_argument(
         "--sigma", type=float, default=0.01, help="training perturbation of the futures (m)"
     )
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--threads", type=int, default=2)
+    p.add_argument(
+        "--encoder-width", type=float, default=1.0, help="MobileNetV2 width (1.0: the paper's)"
+    )
+    p.add_argument("--no-channels-last", action="store_true", help="NCHW images (slower)")
+    p.add_argument(
+        "--patience", type=int, default=2, help="stop after this many epochs without gain"
+    )
+    p.add_argument("--log-every", type=int, default=1000, help="steps between log points")
     p.add_argument("--max-steps", type=int, default=None)
     p.set_defaults(handler=_train)
 

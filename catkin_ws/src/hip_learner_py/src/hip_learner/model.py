@@ -68,10 +68,18 @@ def image_tensor(rgb: torch.Tensor, depth: torch.Tensor, config: ModelConfig) ->
 
 
 class ImageEncoder(nn.Module):
-    """torchvision MobileNetV2 (random init: no downloads) with a C-channel first convolution."""
+    """torchvision MobileNetV2 (random init: no downloads) with a C-channel first convolution.
+
+    The [0, 1] image is standardised per channel, (x - mean) / std, with the
+    training data's statistics (train.image_statistics) kept as buffers: they
+    travel in the state dict and the TorchScript file, so callers keep passing
+    image_tensor's [0, 1] values. Until set they are 0 and 1 (no change).
+    """
 
     def __init__(self, channels: int, feature: int, width: float = 1.0):
         super().__init__()
+        self.register_buffer("mean", torch.zeros(1, channels, 1, 1))
+        self.register_buffer("std", torch.ones(1, channels, 1, 1))
         net = torchvision.models.mobilenet_v2(weights=None, width_mult=width)
         first = net.features[0][0]
         net.features[0][0] = nn.Conv2d(
@@ -80,8 +88,12 @@ class ImageEncoder(nn.Module):
         self.features = net.features
         self.project = nn.Linear(net.last_channel, feature)
 
+    def set_statistics(self, mean: list[float], std: list[float]) -> None:
+        self.mean.copy_(torch.tensor(mean).view_as(self.mean))
+        self.std.copy_(torch.tensor(std).view_as(self.std))
+
     def forward(self, image: torch.Tensor) -> torch.Tensor:
-        x = self.features(image)
+        x = self.features((image - self.mean) / self.std)
         return self.project(x.mean(dim=(2, 3)))
 
 

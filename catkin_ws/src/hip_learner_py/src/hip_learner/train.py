@@ -1,10 +1,20 @@
 """Maximum-likelihood training of the imitative model and training of the BC baseline.
 
 `python -m hip_learner train --help`. A run folder holds `config.json`,
-`log.csv` (step, epoch, train loss, validation loss, seconds) and
-`checkpoint.pt` (model, optimiser, progress); a run that stops resumes from
+`log.csv` (step, epoch, learning rate, train loss, validation loss, validation
+loss with shuffled images, seconds), `checkpoint.pt` (model, optimiser,
+progress; written at every log point) and `best.pt` (the weights of the best
+epoch by validation loss, what `export` ships); a run that stops resumes from
 its checkpoint. Futures are perturbed by N(0, sigma^2) (paper Table I), which
 bounds log q from above by about eta = 64.
+
+The schedule: Adam with a cosine decay of the learning rate from `lr` to
+`lr * lr_final` over the planned epochs, gradients clipped to a norm of
+`grad_clip`, images standardised with the training data's per-channel
+statistics, batches drawn from `mix_chunks` chunks at once (of several
+layouts). Training stops after `epochs`, or earlier when the validation loss
+on the whole validation set has improved by less than `min_improvement` nats
+for `patience` epochs in a row (a plateau).
 """
 
 from __future__ import annotations
@@ -31,20 +41,30 @@ class TrainConfig:
     out: str  # run folder
     kind: str = "dim"  # dim | bc
     modality: str = "rgbd"
-    epochs: int = 4
+    epochs: int = 10
     batch_size: int = 32
     lr: float = 1e-3
+    lr_final: float = 0.02  # the learning rate at the last planned step, a fraction of lr
+    grad_clip: float = 5.0  # max gradient norm
     sigma: float = 0.01  # training perturbation of the futures
     seed: int = 0
     threads: int = 2
+    encoder_width: float = 1.0  # MobileNetV2 width multiplier (see bench/results/train.json)
+    channels_last: bool = True  # 1.35x faster on this CPU, same numbers
+    mix_chunks: int = 16  # chunks shuffled together into batches
     val_examples: int = 2000  # validation subset evaluated at each log point
-    log_every: int = 500  # steps
+    log_every: int = 1000  # steps
+    patience: int = 2  # epochs without improvement before stopping
+    min_improvement: float = 0.02  # nats
     max_steps: int | None = None  # stop early (tests, smoke runs)
     actions: int = 20  # BC: size of the discretised action space
 
+    def model_config(self) -> ModelConfig:
+        return ModelConfig(modality=self.modality, encoder_width=self.encoder_width)
+
 
 def build(config: TrainConfig) -> nn.Module:
-    model_config = ModelConfig(modality=config.modality)
+    model_config = config.model_config()
     if config.kind == "dim":
         return ImitativeModel(model_config)
     if config.kind == "bc":
@@ -52,9 +72,43 @@ def build(config: TrainConfig) -> nn.Module:
     raise ValueError(f"kind must be dim or bc, got {config.kind!r}")
 
 
-def loss_of(model: nn.Module, batch: dict, config: TrainConfig, perturb: bool) -> torch.Tensor:
-    mc = ModelConfig(modality=config.modality)
-    image = image_tensor(batch["rgb"], batch["depth"], mc)
+def image_statistics(folder: str, config: TrainConfig, chunks: int = 8) -> tuple[list, list]:
+    """Per-channel mean and std of image_tensor's values over a few training chunks."""
+    mc = config.model_config()
+    files = dataset.chunk_files(folder)
+    step = max(1, len(files) // chunks)
+    total = torch.zeros(mc.channels, dtype=torch.float64)
+    square = torch.zeros(mc.channels, dtype=torch.float64)
+    count = 0
+    for f in files[::step][:chunks]:
+        c = dataset.load_chunk(f)
+        image = image_tensor(torch.from_numpy(c["rgb"]), torch.from_numpy(c["depth"]), mc)
+        image = image.double()
+        total += image.sum(dim=(0, 2, 3))
+        square += (image * image).sum(dim=(0, 2, 3))
+        count += image[:, 0].numel()
+    mean = total / count
+    std = (square / count - mean * mean).clamp_min(1e-8).sqrt().clamp_min(1e-3)
+    return mean.tolist(), std.tolist()
+
+
+def learning_rate(config: TrainConfig, step: int, total_steps: int) -> float:
+    """Cosine decay from lr to lr * lr_final over the planned steps."""
+    progress = min(1.0, step / max(total_steps, 1))
+    final = config.lr * config.lr_final
+    return final + 0.5 * (config.lr - final) * (1.0 + math.cos(math.pi * progress))
+
+
+def loss_of(
+    model: nn.Module, batch: dict, config: TrainConfig, perturb: bool, shuffle_images=False
+) -> torch.Tensor:
+    """Mean NLL (dim) or cross-entropy (bc) of a batch; with shuffle_images each example is
+    given its neighbour's image (the image's worth: that loss minus the real one)."""
+    image = image_tensor(batch["rgb"], batch["depth"], config.model_config())
+    if shuffle_images:
+        image = image.roll(1, dims=0)
+    if config.channels_last:
+        image = image.contiguous(memory_format=torch.channels_last)
     past = batch["past"].float()
     future = batch["future"].float()
     if config.kind == "dim":
@@ -66,19 +120,25 @@ def loss_of(model: nn.Module, batch: dict, config: TrainConfig, perturb: bool) -
 
 
 @torch.no_grad()
-def validate(model: nn.Module, config: TrainConfig) -> float:
+def validate(model: nn.Module, config: TrainConfig, limit: int | None) -> tuple[float, float]:
+    """(loss, loss with shuffled images) on the first `limit` validation examples (all: None)
+    in a fixed order and with fixed perturbations, so that log points compare."""
     model.eval()
-    total, count = 0.0, 0
-    for b in dataset.batches(
-        config.val, 100, seed=12345, limit=config.val_examples, drop_last=False
-    ):
+    rng = torch.get_rng_state()
+    torch.manual_seed(12345)
+    total, shuffled, count = 0.0, 0.0, 0
+    for b in dataset.batches(config.val, 100, seed=12345, limit=limit, drop_last=False):
         n = len(b["past"])
-        total += n * loss_of(model, b, config, perturb=True).item()
+        if config.kind == "dim":  # one perturbation for both, so only the image differs
+            b["future"] = b["future"].float() + config.sigma * torch.randn_like(b["future"].float())
+        total += n * loss_of(model, b, config, perturb=False).item()
+        shuffled += n * loss_of(model, b, config, perturb=False, shuffle_images=True).item()
         count += n
+    torch.set_rng_state(rng)
     model.train()
     if count == 0:
         raise ValueError(f"no validation examples in {config.val}")
-    return total / count
+    return total / count, shuffled / count
 
 
 def save_checkpoint(path: Path, model: nn.Module, optimiser, state: dict) -> None:
@@ -107,22 +167,26 @@ def train(config: TrainConfig) -> dict:
         version.write_text(code_version() + "\n")
     torch.manual_seed(config.seed)
     model = build(config)
+    model.encoder.set_statistics(*image_statistics(config.train, config))
+    if config.channels_last:
+        model.encoder.to(memory_format=torch.channels_last)
     optimiser = torch.optim.Adam(model.parameters(), lr=config.lr)
-    state = {"epoch": 0, "step": 0, "seconds": 0.0}
+    state = {"epoch": 0, "step": 0, "seconds": 0.0, "epoch_val": [], "stopped": None}
     checkpoint = out / "checkpoint.pt"
     if checkpoint.exists():
         saved = torch.load(checkpoint, weights_only=False)
         model.load_state_dict(saved["model"])
         optimiser.load_state_dict(saved["optimiser"])
-        state = saved["state"]
+        state = {**state, **saved["state"]}
         torch.set_rng_state(saved["torch_rng"])
         print(f"resuming {out} at epoch {state['epoch']}, step {state['step']}")
     log_path = out / "log.csv"
     new_log = not log_path.exists()
     examples = dataset.count_examples(config.train)
     steps_per_epoch = examples // config.batch_size
+    total_steps = config.epochs * steps_per_epoch
     bar = tqdm(
-        total=config.epochs * steps_per_epoch,
+        total=total_steps,
         initial=state["step"],
         unit="step",
         desc=f"train {config.kind} {config.modality}",
@@ -130,57 +194,90 @@ def train(config: TrainConfig) -> dict:
     with open(log_path, "a", newline="") as f:
         log = csv.writer(f)
         if new_log:
-            log.writerow(["step", "epoch", "train_loss", "val_loss", "seconds"])
+            log.writerow(
+                ["step", "epoch", "lr", "train_loss", "val_loss", "val_shuffled_loss", "seconds"]
+            )
         running = []
         start = time.time() - state["seconds"]
-        done = False
+
+        def log_point(val_limit: int | None) -> tuple[float, float]:
+            val, val_shuffled = validate(model, config, val_limit)
+            state["seconds"] = time.time() - start
+            log.writerow(
+                [
+                    state["step"],
+                    state["epoch"],
+                    f"{optimiser.param_groups[0]['lr']:.3g}",
+                    f"{np.mean(running):.4f}" if running else "",
+                    f"{val:.4f}",
+                    f"{val_shuffled:.4f}",
+                    f"{state['seconds']:.1f}",
+                ]
+            )
+            f.flush()
+            bar.set_postfix(val=f"{val:.2f}", image=f"{val_shuffled - val:.2f}")
+            running.clear()
+            return val, val_shuffled
+
+        done = state["stopped"] is not None
         while state["epoch"] < config.epochs and not done:
             skip = state["step"] - state["epoch"] * steps_per_epoch  # resume inside an epoch
-            for k, batch in enumerate(
-                dataset.batches(
-                    config.train, config.batch_size, seed=config.seed * 1000 + state["epoch"]
-                )
-            ):
-                if k < skip:
-                    continue
+            batches = dataset.batches(
+                config.train,
+                config.batch_size,
+                seed=config.seed * 1000 + state["epoch"],
+                chunks_at_once=config.mix_chunks,
+                skip=skip,
+            )
+            for batch in batches:
+                for group in optimiser.param_groups:
+                    group["lr"] = learning_rate(config, state["step"], total_steps)
                 loss = loss_of(model, batch, config, perturb=True)
                 if not math.isfinite(loss.item()):
                     raise FloatingPointError(f"loss is {loss.item()} at step {state['step']}")
                 optimiser.zero_grad()
                 loss.backward()
+                nn.utils.clip_grad_norm_(model.parameters(), config.grad_clip)
                 optimiser.step()
                 running.append(loss.item())
                 state["step"] += 1
                 bar.update(1)
                 if state["step"] % config.log_every == 0:
-                    val = validate(model, config)
-                    state["seconds"] = time.time() - start
-                    log.writerow(
-                        [
-                            state["step"],
-                            state["epoch"],
-                            f"{np.mean(running):.4f}",
-                            f"{val:.4f}",
-                            f"{state['seconds']:.1f}",
-                        ]
-                    )
-                    f.flush()
-                    bar.set_postfix(train=f"{np.mean(running):.2f}", val=f"{val:.2f}")
-                    running = []
+                    log_point(config.val_examples)
                     save_checkpoint(checkpoint, model, optimiser, state)
                 if config.max_steps is not None and state["step"] >= config.max_steps:
                     done = True
                     break
             else:
                 state["epoch"] += 1
+                val, _ = log_point(None)  # the whole validation set, for the plateau rule
+                history = state["epoch_val"]
+                if not history or val < min(history):
+                    torch.save(model.state_dict(), out / "best.pt")
+                history.append(val)
+                if plateaued(history, config):
+                    state["stopped"] = f"plateau after epoch {state['epoch']}"
+                    done = True
+                save_checkpoint(checkpoint, model, optimiser, state)
     bar.close()
-    val = validate(model, config)
+    val, val_shuffled = validate(model, config, config.val_examples)
     state["seconds"] = time.time() - start
     save_checkpoint(checkpoint, model, optimiser, state)
     return {
         "steps": state["step"],
         "epochs": state["epoch"],
         "val_loss": val,
+        "val_shuffled_loss": val_shuffled,
+        "stopped": state["stopped"],
         "train_examples": examples,
         "seconds": state["seconds"],
     }
+
+
+def plateaued(epoch_val: list[float], config: TrainConfig) -> bool:
+    """True when none of the last `patience` epochs beat the best before them by
+    `min_improvement` nats."""
+    if len(epoch_val) <= config.patience:
+        return False
+    before = min(epoch_val[: -config.patience])
+    return min(epoch_val[-config.patience :]) > before - config.min_improvement
