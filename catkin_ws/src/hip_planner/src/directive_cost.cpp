@@ -21,10 +21,14 @@ void DirectiveCostParams::validate() const {
   if (!(delta >= 0.0) || !std::isfinite(delta)) {
     throw std::invalid_argument("directive cost: delta must be >= 0, got " + std::to_string(delta));
   }
-  if (!(distance_weight >= 0.0) || !std::isfinite(distance_weight)) {
-    throw std::invalid_argument("directive cost: distance_weight must be >= 0, got " +
-                                std::to_string(distance_weight));
-  }
+  auto non_negative = [](double value, const char* name) {
+    if (!(value >= 0.0) || !std::isfinite(value)) {
+      throw std::invalid_argument(std::string("directive cost: ") + name + " must be >= 0, got " +
+                                  std::to_string(value));
+    }
+  };
+  non_negative(distance_weight, "distance_weight");
+  non_negative(progress_weight, "progress_weight");
 }
 
 DirectiveCost::DirectiveCost(const DirectiveCostParams& params) : params_(params) {
@@ -34,6 +38,7 @@ DirectiveCost::DirectiveCost(const DirectiveCostParams& params) : params_(params
 void DirectiveCost::setGoal(const Eigen::Vector2d& robot, const Eigen::Vector2d& goal) {
   const Eigen::Vector2d to_goal = goal - robot;
   const double distance = to_goal.norm();
+  goal_ = goal;
   // At the goal itself any direction will do: keep the previous axis.
   if (distance > 1e-9) axis_ = to_goal / distance;
   near_goal_ = distance < params_.offset;

@@ -28,6 +28,11 @@ struct DirectiveCostParams {
   // delta then leaves the choice to the other terms, which steered our robot to a
   // standstill 2.8 m short of the goal (trapped). Inside-before-outside is unchanged.
   double distance_weight = 16.0;
+  // Cost per metre from a trajectory's end to the goal, for every trajectory (ours;
+  // 0 is the paper's). Inside the region the paper's cost is flat, and -log q
+  // prefers slow futures (a slow future is a denser one): this term pays for
+  // progress, so the faster of two equally likely futures wins (issue 13 item 5).
+  double progress_weight = 0.0;
 
   // Throws std::invalid_argument naming the field when a value is impossible.
   void validate() const;
@@ -45,10 +50,12 @@ class DirectiveCost {
   bool inRegion(const Eigen::Vector2d& end) const;
   // Metres from `end` to the region (0 inside).
   double distanceToRegion(const Eigen::Vector2d& end) const;
-  // 0 inside the region, delta + distance_weight * distance outside.
+  // 0 inside the region, delta + distance_weight * distance outside; plus
+  // progress_weight * the end's distance to the goal.
   double operator()(const Eigen::Vector2d& end) const {
     const double d = distanceToRegion(end);
-    return d <= 0.0 ? 0.0 : params_.delta + params_.distance_weight * d;
+    const double progress = params_.progress_weight * (end - goal_).norm();
+    return progress + (d <= 0.0 ? 0.0 : params_.delta + params_.distance_weight * d);
   }
 
   const Eigen::Vector2d& centre() const { return centre_; }
@@ -58,6 +65,7 @@ class DirectiveCost {
  private:
   DirectiveCostParams params_;
   Eigen::Vector2d centre_ = Eigen::Vector2d::Zero();
+  Eigen::Vector2d goal_ = Eigen::Vector2d::Zero();
   Eigen::Vector2d axis_ = Eigen::Vector2d::UnitX();  // unit vector robot -> goal
   bool near_goal_ = false;                           // the region is the goal disc
 };
