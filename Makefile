@@ -67,13 +67,16 @@ rviz-screenshot: setup
 KIND ?= dim
 MODALITY ?= rgbd
 RUN ?= runs/$(KIND)_$(MODALITY)
+# The shipped configuration (docs/LEARNER.md "Training"): a 0.35-wide MobileNetV2 on the
+# image area-resized to 64 px, batches of 64, 10 epochs: about 3.5 h on 2 cores.
+TRAIN_ARGS ?= --encoder-width 0.35 --encoder-input 64 --batch-size 64 --epochs 10
 collect: setup
 	tools/run.sh python -m hip_learner collect --out data/train --layouts 0 1 2 3 4 5 6 7 --chunks-per-layout 50
 	tools/run.sh python -m hip_learner collect --out data/val --layouts 8 9 --chunks-per-layout 10
 
 train: setup
 	tools/run.sh python -m hip_learner train --train data/train --val data/val --out $(RUN) \
-	  --kind $(KIND) --modality $(MODALITY)
+	  --kind $(KIND) --modality $(MODALITY) $(TRAIN_ARGS)
 
 library: setup
 	tools/run.sh python -m hip_learner library --data data/train --out models/trajectory_library.csv

@@ -5,13 +5,17 @@ Writes bench/results/train.json. Every configuration trains the same freshly
 initialised RGB-D model (seed 0) on the same batches of 32 (two threads, as
 `make train`), measured in one run so that the ratios hold on a noisy machine:
 
-- fp32: the shipped configuration so far (NCHW, float32);
+- fp32: the paper's network as first trained here (width 1, 100 px, NCHW, float32);
 - channels_last: the image and the encoder in channels-last memory format;
 - bf16: the forward pass under CPU bfloat16 autocast (the flow's log-likelihood
   stays float32);
 - channels_last_bf16: both;
 - encoder widths: MobileNetV2 with width_mult 0.5 and 0.35 (fp32), alone and
-  with channels_last, and the narrowest in batches of 64 (the same examples).
+  with channels_last, and the narrowest in batches of 64 (the same examples);
+- the narrowest channels-last encoder under torch.compile (inductor; the
+  first steps, which compile, are left out as every configuration's are);
+- the narrowest channels-last encoder on the image area-resized to 64 px, and
+  `shipped`: that in batches of 64 (what `make train` runs).
 
 With `--data FOLDER` (default data/train when it exists) the batches are real
 examples and each configuration also reports the mean training NLL of its last
@@ -43,6 +47,9 @@ CONFIGS = {
     "channels_last_width_0.5": {"channels_last": True, "width": 0.5},
     "channels_last_width_0.35": {"channels_last": True, "width": 0.35},
     "channels_last_width_0.35_batch64": {"channels_last": True, "width": 0.35, "batch": 64},
+    "channels_last_width_0.35_compiled": {"channels_last": True, "width": 0.35, "compiled": True},
+    "channels_last_width_0.35_input_64": {"channels_last": True, "width": 0.35, "input": 64},
+    "shipped": {"channels_last": True, "width": 0.35, "input": 64, "batch": 64},
 }
 
 
@@ -58,16 +65,18 @@ def random_batches(n: int, batch: int):
 
 
 def run(name: str, batches: list[dict], channels_last=False, bf16=False, width=1.0,
-        batch=32) -> dict:  # fmt: skip
+        batch=32, compiled=False, input=100) -> dict:  # fmt: skip
     if batch != 32:  # the same examples in batches of `batch` (a multiple of 32)
         group = batch // 32
         batches = [{k: torch.cat([b[k] for b in batches[i : i + group]]) for k in batches[0]}
                    for i in range(0, len(batches) - group + 1, group)]  # fmt: skip
     torch.manual_seed(0)
-    config = ModelConfig(encoder_width=width)
+    config = ModelConfig(encoder_width=width, encoder_input=input)
     model = ImitativeModel(config)
     if channels_last:
         model.encoder = model.encoder.to(memory_format=torch.channels_last)
+    if compiled:  # torch.compile (inductor) of the encoder; its compile time is left out below
+        model.encoder = torch.compile(model.encoder)
     optimiser = torch.optim.Adam(model.parameters(), lr=1e-3)
     losses, times = [], []
     for k, batch in enumerate(batches):
@@ -118,6 +127,8 @@ def main() -> None:
     result = {
         "examples_per_s_fp32": base,
         "examples_per_s_bf16": results["bf16"]["examples_per_s"],
+        "speedup": results["shipped"]["speedup"],  # of what make train runs, over fp32
+        "shipped": CONFIGS["shipped"],
         "configurations": results,
         "batches": source,
         "threads": args.threads,

@@ -59,6 +59,7 @@ def _train(args: argparse.Namespace) -> None:
         seed=args.seed,
         threads=args.threads,
         encoder_width=args.encoder_width,
+        encoder_input=args.encoder_input,
         channels_last=not args.no_channels_last,
         patience=args.patience,
         log_every=args.log_every,
@@ -167,7 +168,8 @@ def model_card(path: Path, meta: dict, rows: list[dict], config) -> str:
         f"- kind: {meta['kind']} ({what}), modality {meta['modality']}",
         f"- data: {meta['dataset_size']} training examples in `{config.train}`, "
         f"validation `{config.val}`",
-        f"- encoder: MobileNetV2, width {config.encoder_width}"
+        f"- encoder: MobileNetV2, width {config.encoder_width}, "
+        f"input {config.encoder_input} x {config.encoder_input} px"
         f"{', channels-last' if config.channels_last else ''}",
         f"- training: {meta['steps']} steps of batch {config.batch_size} ({epochs:.2f} epochs), "
         f"Adam lr {config.lr} with cosine decay to {config.lr * config.lr_final:.2g}, "
@@ -187,7 +189,9 @@ def model_card(path: Path, meta: dict, rows: list[dict], config) -> str:
         "make collect",
         f"python -m hip_learner train --train {config.train} --val {config.val} --out <run> "
         f"--kind {config.kind} --modality {config.modality} --epochs {config.epochs} "
-        f"--encoder-width {config.encoder_width} --max-steps {meta['steps']}",
+        f"--encoder-width {config.encoder_width} --encoder-input {config.encoder_input} "
+        f"--batch-size {config.batch_size} "
+        f"--max-steps {meta['steps']}",
         f"python -m hip_learner export --run <run> --out models/{path.name}",
         "```",
         "",
@@ -252,6 +256,9 @@ def main(argv: list[str] | None = None) -> None:
     p.add_argument("--threads", type=int, default=2)
     p.add_argument(
         "--encoder-width", type=float, default=1.0, help="MobileNetV2 width (1.0: the paper's)"
+    )
+    p.add_argument(
+        "--encoder-input", type=int, default=100, help="px the encoder sees (100: no resize)"
     )
     p.add_argument("--no-channels-last", action="store_true", help="NCHW images (slower)")
     p.add_argument(

@@ -37,6 +37,7 @@ class ModelConfig:
     min_scale: float = 1e-3  # m, floor of sigma_h
     depth_max: float = 30.0  # m: depth enters as depth / depth_max, clamped to [0, 1]
     encoder_width: float = 1.0  # MobileNetV2's width multiplier (1.0: the paper's network)
+    encoder_input: int = 100  # px: the encoder sees the 100 x 100 image area-resized to this
 
     def __post_init__(self) -> None:
         if self.modality not in MODALITY_CHANNELS:
@@ -76,8 +77,9 @@ class ImageEncoder(nn.Module):
     image_tensor's [0, 1] values. Until set they are 0 and 1 (no change).
     """
 
-    def __init__(self, channels: int, feature: int, width: float = 1.0):
+    def __init__(self, channels: int, feature: int, width: float = 1.0, size: int = 100):
         super().__init__()
+        self.size = size
         self.register_buffer("mean", torch.zeros(1, channels, 1, 1))
         self.register_buffer("std", torch.ones(1, channels, 1, 1))
         net = torchvision.models.mobilenet_v2(weights=None, width_mult=width)
@@ -93,7 +95,10 @@ class ImageEncoder(nn.Module):
         self.std.copy_(torch.tensor(std).view_as(self.std))
 
     def forward(self, image: torch.Tensor) -> torch.Tensor:
-        x = self.features((image - self.mean) / self.std)
+        x = (image - self.mean) / self.std
+        if x.shape[-1] != self.size or x.shape[-2] != self.size:  # area resize: an average
+            x = nn.functional.adaptive_avg_pool2d(x, [self.size, self.size])
+        x = self.features(x)
         return self.project(x.mean(dim=(2, 3)))
 
 
@@ -103,7 +108,9 @@ class ImitativeModel(nn.Module):
         self.horizon = config.horizon
         self.past = config.past
         self.min_scale = config.min_scale
-        self.encoder = ImageEncoder(config.channels, config.feature, config.encoder_width)
+        self.encoder = ImageEncoder(
+            config.channels, config.feature, config.encoder_width, config.encoder_input
+        )
         self.past_net = nn.Sequential(nn.Linear(2 * config.past, 64), nn.ReLU(), nn.Linear(64, 64))
         context = config.feature + 64
         self.init_hidden = nn.Linear(context, config.hidden)
@@ -190,7 +197,9 @@ class BehaviourCloning(nn.Module):
 
     def __init__(self, config: ModelConfig, actions: int):
         super().__init__()
-        self.encoder = ImageEncoder(config.channels, config.feature, config.encoder_width)
+        self.encoder = ImageEncoder(
+            config.channels, config.feature, config.encoder_width, config.encoder_input
+        )
         self.past_net = nn.Sequential(nn.Linear(2 * config.past, 64), nn.ReLU(), nn.Linear(64, 64))
         self.head = nn.Sequential(
             nn.Linear(config.feature + 64 + 2, 128), nn.ReLU(), nn.Linear(128, actions)

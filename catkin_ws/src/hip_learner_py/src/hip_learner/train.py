@@ -50,6 +50,7 @@ class TrainConfig:
     seed: int = 0
     threads: int = 2
     encoder_width: float = 1.0  # MobileNetV2 width multiplier (see bench/results/train.json)
+    encoder_input: int = 100  # px the encoder sees (the image is area-resized to it)
     channels_last: bool = True  # 1.35x faster on this CPU, same numbers
     mix_chunks: int = 16  # chunks shuffled together into batches
     val_examples: int = 2000  # validation subset evaluated at each log point
@@ -60,7 +61,11 @@ class TrainConfig:
     actions: int = 20  # BC: size of the discretised action space
 
     def model_config(self) -> ModelConfig:
-        return ModelConfig(modality=self.modality, encoder_width=self.encoder_width)
+        return ModelConfig(
+            modality=self.modality,
+            encoder_width=self.encoder_width,
+            encoder_input=self.encoder_input,
+        )
 
 
 def build(config: TrainConfig) -> nn.Module:
