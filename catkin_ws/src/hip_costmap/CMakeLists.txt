@@ -30,10 +30,17 @@ target_include_directories(${PROJECT_NAME}_core PUBLIC include ${EIGEN3_INCLUDE_
 target_link_libraries(${PROJECT_NAME}_core PUBLIC ${OCTOMAP_LIBRARIES})
 target_compile_options(${PROJECT_NAME}_core PRIVATE -Wall -Wextra)
 
-# The ROS node: message conversion and timing over the core.
+# Message <-> core conversions (message types only: testable without a master).
+add_library(${PROJECT_NAME}_conversions src/conversions.cpp)
+target_include_directories(${PROJECT_NAME}_conversions PUBLIC include ${catkin_INCLUDE_DIRS})
+target_link_libraries(${PROJECT_NAME}_conversions PUBLIC ${PROJECT_NAME}_core)
+target_compile_options(${PROJECT_NAME}_conversions PRIVATE -Wall -Wextra)
+add_dependencies(${PROJECT_NAME}_conversions ${catkin_EXPORTED_TARGETS})
+
+# The ROS node: wiring and timing over the core.
 add_executable(hip_costmap_node nodes/hip_costmap_node.cpp)
 target_include_directories(hip_costmap_node PRIVATE ${catkin_INCLUDE_DIRS})
-target_link_libraries(hip_costmap_node ${PROJECT_NAME}_core ${catkin_LIBRARIES})
+target_link_libraries(hip_costmap_node ${PROJECT_NAME}_conversions ${catkin_LIBRARIES})
 add_dependencies(hip_costmap_node ${catkin_EXPORTED_TARGETS})
 install(TARGETS hip_costmap_node RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
@@ -47,7 +54,7 @@ set_target_properties(${PROJECT_NAME}_py PROPERTIES OUTPUT_NAME _core
   LIBRARY_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_PYTHON_DESTINATION})
 install(TARGETS ${PROJECT_NAME}_py LIBRARY DESTINATION ${CATKIN_PACKAGE_PYTHON_DESTINATION})
 
-install(TARGETS ${PROJECT_NAME}_core
+install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_conversions
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
@@ -59,4 +66,6 @@ if(CATKIN_ENABLE_TESTING)
     catkin_add_gtest(test_${name} test/test_${name}.cpp)
     target_link_libraries(test_${name} ${PROJECT_NAME}_core GTest::gtest_main)
   endforeach()
+  catkin_add_gtest(test_conversions test/test_conversions.cpp)
+  target_link_libraries(test_conversions ${PROJECT_NAME}_conversions GTest::gtest_main)
 endif()

@@ -17,6 +17,7 @@ directive_distance_weight: 16.0  # per m outside the region, on top of delta (ou
 directive_progress_weight: 0.0   # per m from a trajectory's end to the goal (ours; 0: the paper's)
 goal_radius: 1.0         # m: within it the goal is reached
 time_limit: 120.0        # s from the goal to a TIMEOUT failure
+max_goal_distance: 100.0 # m: a farther (or non-finite) goal fails at once as UNREACHABLE
 learner_timeout: 0.5     # s to wait for the scoring service before planning costmap-only
 learner_wait: 60.0       # s (wall) to wait for the learner's service at start (HIP, Learner, BC)
 scoring_service: /hip_scoring/score_trajectories

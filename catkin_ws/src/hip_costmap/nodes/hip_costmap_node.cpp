@@ -11,7 +11,6 @@
 #include <nav_msgs/OccupancyGrid.h>
 #include <ros/ros.h>
 #include <sensor_msgs/PointCloud2.h>
-#include <sensor_msgs/point_cloud2_iterator.h>
 #include <tf2_ros/buffer.h>
 #include <tf2_ros/transform_listener.h>
 #include <visualization_msgs/MarkerArray.h>
@@ -19,6 +18,7 @@
 #include <chrono>
 #include <set>
 
+#include "hip_costmap/conversions.hpp"
 #include "hip_costmap/traversability_map.hpp"
 
 namespace {
@@ -26,22 +26,10 @@ namespace {
 using hip_costmap::CostmapParams;
 using hip_costmap::TraversabilityMap;
 
-Eigen::Isometry3d toEigen(const geometry_msgs::Transform& t) {
-  Eigen::Isometry3d e = Eigen::Isometry3d::Identity();
-  e.linear() = Eigen::Quaterniond(t.rotation.w, t.rotation.x, t.rotation.y, t.rotation.z)
-                   .normalized()
-                   .toRotationMatrix();
-  e.translation() = Eigen::Vector3d(t.translation.x, t.translation.y, t.translation.z);
-  return e;
-}
-
-// C' (0..254, 255 unknown) as an OccupancyGrid value: 0..100, -1 unknown.
-std::int8_t occupancyOf(std::uint8_t c) {
-  if (c == hip_costmap::kUnknownCost) return -1;
-  if (c == hip_costmap::kLethalCost) return 100;
-  if (c == hip_costmap::kInscribedCost) return 99;
-  return static_cast<std::int8_t>(c * 98 / 252);
-}
+using hip_costmap::cloudPoints;
+using hip_costmap::MalformedCloud;
+using hip_costmap::occupancyOf;
+using hip_costmap::toEigen;
 
 class HipCostmapNode {
  public:
@@ -49,7 +37,8 @@ class HipCostmapNode {
   HipCostmapNode(ros::NodeHandle& nh, ros::NodeHandle& pnh)
       : tf_listener_(tf_, nh, true, ros::TransportHints().tcpNoDelay()) {
     CostmapParams params;
-    std::set<std::string> known{"odom_frame", "base_frame", "publish_rate", "marker_rate"};
+    std::set<std::string> known{"odom_frame", "base_frame", "publish_rate", "marker_rate",
+                                "tf_timeout"};
     for (const std::string& name : hip_costmap::paramNames()) {
       known.insert(name);
       double value;
@@ -105,13 +94,9 @@ class HipCostmapNode {
     }
     const Eigen::Isometry3d to_odom = toEigen(sensor.transform);
     std::vector<Eigen::Vector3f> points;
-    points.reserve(cloud.width * cloud.height);
     try {
-      sensor_msgs::PointCloud2ConstIterator<float> x(cloud, "x"), y(cloud, "y"), z(cloud, "z");
-      for (; x != x.end(); ++x, ++y, ++z) {
-        points.push_back((to_odom * Eigen::Vector3d(*x, *y, *z)).cast<float>());
-      }
-    } catch (const std::runtime_error& e) {
+      points = cloudPoints(cloud, to_odom);
+    } catch (const MalformedCloud& e) {
       ROS_WARN_THROTTLE(5.0, "hip_costmap: cloud skipped: %s", e.what());
       return;
     }

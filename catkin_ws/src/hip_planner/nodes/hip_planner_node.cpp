@@ -82,6 +82,7 @@ NavigatorParams navigatorParams(ros::NodeHandle& pnh) {
   p.pid.kp_yaw = pnh.param("pid_kp_yaw", p.pid.kp_yaw);
   p.pid.kd_yaw = pnh.param("pid_kd_yaw", p.pid.kd_yaw);
   p.goal_radius = pnh.param("goal_radius", p.goal_radius);
+  p.max_goal_distance = pnh.param("max_goal_distance", p.max_goal_distance);
   p.time_limit = pnh.param("time_limit", p.time_limit);
   p.replan_period = 1.0 / pnh.param("replan_rate", 1.0 / p.replan_period);
   p.bc_period = 1.0 / pnh.param("bc_rate", 1.0 / p.bc_period);

@@ -32,6 +32,7 @@ void NavigatorParams::validate() const {
   };
   positive(goal_radius, "goal_radius");
   positive(time_limit, "time_limit");
+  positive(max_goal_distance, "max_goal_distance");
   positive(replan_period, "replan_period");
   positive(bc_period, "bc_period");
   positive(straight_speed, "straight_speed");
@@ -64,6 +65,11 @@ void Navigator::setGoal(const Eigen::Vector2d& goal, double time) {
   if (last_pose_)
     status_.distance_to_goal = (goal_ - Eigen::Vector2d(last_pose_->x, last_pose_->y)).norm();
   last_plan_ = Plan();
+  if (!goal.allFinite()) {
+    finish(
+        EpisodeState::Failed, Failure::Unreachable,
+        "goal (" + std::to_string(goal.x()) + ", " + std::to_string(goal.y()) + ") is not finite");
+  }
 }
 
 void Navigator::setGlobalMap(const OccupancyGrid& map) {
@@ -104,6 +110,13 @@ Command Navigator::update(double time, const Pose2D& pose, double dt,
   }
   if (status_.elapsed > params_.time_limit) {
     finish(EpisodeState::Failed, Failure::Timeout, "time limit");
+    return {};
+  }
+  if (status_.distance_to_goal > params_.max_goal_distance) {
+    finish(EpisodeState::Failed, Failure::Unreachable,
+           "goal " + std::to_string(status_.distance_to_goal) +
+               " m away, beyond max_goal_distance " + std::to_string(params_.max_goal_distance) +
+               " m");
     return {};
   }
   const double period = params_.method == Method::Bc ? params_.bc_period : params_.replan_period;

@@ -188,17 +188,34 @@ TEST(Navigator, TimeLimitAndOutsideFailuresEndTheEpisode) {
   NavigatorParams params = with(Method::Random);
   params.time_limit = 3.0;
   Navigator nav(params, arcs());
-  nav.setGoal({100, 0}, 0.0);
+  nav.setGoal({50, 0}, 0.0);
   Unicycle robot;
   robot.run(nav, {}, 10);
   EXPECT_EQ(nav.status().state, EpisodeState::Failed);
   EXPECT_EQ(nav.status().failure, Failure::Timeout);
   EXPECT_EQ(robot.step(nav, {}).v, 0.0);  // stopped
-  nav.setGoal({100, 0}, robot.time);
+  nav.setGoal({50, 0}, robot.time);
   EXPECT_TRUE(nav.active());
   nav.fail(Failure::Trapped, "collision heuristic fired");
   EXPECT_EQ(nav.status().failure, Failure::Trapped);
   EXPECT_EQ(nav.status().message, "collision heuristic fired");
+}
+
+TEST(Navigator, NonFiniteAndFarGoalsFailAtOnceAsUnreachable) {
+  Navigator nav(with(Method::Straight), arcs());
+  Unicycle robot;
+  nav.setGoal({NAN, NAN}, 0.0);  // was driven blind out of the geofence
+  EXPECT_EQ(nav.status().state, EpisodeState::Failed);
+  EXPECT_EQ(nav.status().failure, Failure::Unreachable);
+  EXPECT_NE(nav.status().message.find("not finite"), std::string::npos);
+  EXPECT_EQ(robot.step(nav, {}).v, 0.0);
+  nav.setGoal({1000, 0}, robot.time);  // 1 km: beyond max_goal_distance (100 m)
+  EXPECT_EQ(robot.step(nav, {}).v, 0.0);
+  EXPECT_EQ(nav.status().failure, Failure::Unreachable);
+  EXPECT_NE(nav.status().message.find("max_goal_distance"), std::string::npos);
+  nav.setGoal({6, 0}, robot.time);  // a reachable goal afterwards is driven to
+  robot.run(nav, {}, 20);
+  EXPECT_EQ(nav.status().state, EpisodeState::Succeeded);
 }
 
 TEST(Navigator, RandomIsSeeded) {

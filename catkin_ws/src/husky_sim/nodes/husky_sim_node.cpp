@@ -160,8 +160,12 @@ class HuskySimNode {
 
  private:
   void onCmdVel(const geometry_msgs::Twist& msg) {
-    v_ = msg.linear.x;
-    w_ = msg.angular.z;
+    if (!std::isfinite(msg.linear.x) || !std::isfinite(msg.angular.z)) {
+      ROS_WARN_THROTTLE(5.0, "husky_sim: cmd_vel (%f, %f) is not finite: treated as a stop",
+                        msg.linear.x, msg.angular.z);
+    }
+    v_ = std::isfinite(msg.linear.x) ? msg.linear.x : 0.0;
+    w_ = std::isfinite(msg.angular.z) ? msg.angular.z : 0.0;
     last_cmd_ = clock_;
     if (lockstep_) credits_ = lockstep_frames_;
   }

@@ -194,6 +194,10 @@ void Physics::step(double v_cmd, double w_cmd) {
   const Eigen::Vector3d position = eig(tf.getOrigin()) - husky_.com_height * R.col(2);  // base_link
   const Eigen::Vector3d x = R.col(0), y = R.col(1), z = R.col(2);
 
+  // A non-finite command is no command: NaN would pass std::clamp and poison the body
+  // (then every ray cast from it). The node warns about it; here it stops the robot.
+  if (!std::isfinite(v_cmd)) v_cmd = 0.0;
+  if (!std::isfinite(w_cmd)) w_cmd = 0.0;
   // Command limits: speed (scaled down inside slowing vegetation), then acceleration.
   const double speed_limit =
       husky_.max_speed * world_.speedFactor(position.head<2>(), 0.5 * husky_.width);

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <limits>
 
 #include "husky_sim/simulator.hpp"
 
@@ -47,6 +48,24 @@ TEST(Simulator, TurnsInPlaceAtTheCommandedRate) {
   for (int k = 0; k < 30; ++k) sim.step(0.0, 1.0);
   EXPECT_NEAR(sim.state().yaw_rate, 1.0, 0.02);
   EXPECT_LT((sim.state().pose.translation().head<2>() - Eigen::Vector2d(-8.0, 8.0)).norm(), 0.05);
+}
+
+TEST(Simulator, ANonFiniteCommandStopsTheRobotAndPoisonsNothing) {
+  Simulator sim(tiny(), 0);
+  sim.reset(Eigen::Vector2d(-8.0, -8.0), 0.0);
+  for (int k = 0; k < 30; ++k) sim.step(1.0, 0.0);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double inf = std::numeric_limits<double>::infinity();
+  for (int k = 0; k < 30; ++k) {
+    sim.step(k % 2 ? nan : inf, k % 3 ? -inf : nan);  // was an abort in the ray casts
+    ASSERT_TRUE(std::isfinite(sim.odometry().x) && std::isfinite(sim.odometry().w));
+  }
+  const RobotState s = sim.state();
+  EXPECT_TRUE(s.pose.matrix().allFinite());
+  EXPECT_NEAR(s.forward_speed, 0.0, 0.01);  // braked to a stop within 1 s at 3 m/s^2
+  // Driving on afterwards works: a finite command is obeyed again.
+  for (int k = 0; k < 30; ++k) sim.step(1.0, 0.0);
+  EXPECT_GT(sim.state().forward_speed, 0.9);
 }
 
 TEST(Simulator, ABushInTheWayMakesItStuckAfterAboutFourSeconds) {

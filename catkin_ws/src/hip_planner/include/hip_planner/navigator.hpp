@@ -24,8 +24,11 @@ struct NavigatorParams {
   Method method = Method::Hip;
   HybridPlannerParams planner;
   PidParams pid;
-  double goal_radius = 1.0;       // m: within it the goal is reached
-  double time_limit = 120.0;      // s from the goal to a Timeout failure
+  double goal_radius = 1.0;   // m: within it the goal is reached
+  double time_limit = 120.0;  // s from the goal to a Timeout failure
+  // m: a goal farther from the robot is refused as Unreachable (a local planner with a
+  // 2-s horizon and a 40 m costmap cannot be asked to drive a kilometre blind).
+  double max_goal_distance = 100.0;
   double replan_period = 1.0;     // s between replans (paper f_L = 1 Hz)
   double bc_period = 0.2;         // s between BC's controls (its data's 5 Hz)
   double straight_speed = 1.0;    // m/s along Straight's line
@@ -88,7 +91,9 @@ class Navigator {
  public:
   Navigator(const NavigatorParams& params, TrajectoryLibrary library);
 
-  // A new goal in the odom frame at `time`: the episode restarts.
+  // A new goal in the odom frame at `time`: the episode restarts. A goal that is not
+  // finite, or (at the next update) lies beyond max_goal_distance, fails at once
+  // with Unreachable, the message saying why.
   void setGoal(const Eigen::Vector2d& goal, double time);
   // The Oracle's global obstacle grid, in the map frame (grown by oracle_inflation).
   void setGlobalMap(const OccupancyGrid& map);
