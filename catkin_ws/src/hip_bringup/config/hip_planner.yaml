@@ -18,7 +18,9 @@ directive_progress_weight: 0.0   # per m from a trajectory's end to the goal (ou
 goal_radius: 1.0         # m: within it the goal is reached
 time_limit: 120.0        # s from the goal to a TIMEOUT failure
 max_goal_distance: 100.0 # m: a farther (or non-finite) goal fails at once as UNREACHABLE
-learner_timeout: 0.5     # s to wait for the scoring service before planning costmap-only
+learner_timeout: 0.5     # s (ROS clock) to wait for the scoring service before planning costmap-only
+learner_wall_timeout: 3.0  # s of wall time at most: in lockstep the ROS clock stands still while
+                           # the planner waits, so only this ends the wait for a hung learner
 learner_wait: 60.0       # s (wall) to wait for the learner's service at start (HIP, Learner, BC)
 scoring_service: /hip_scoring/score_trajectories
 bc_service: /hip_control/predict_control   # BC: hip_learner_py control_service_node

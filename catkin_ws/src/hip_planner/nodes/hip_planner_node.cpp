@@ -110,6 +110,7 @@ class HipPlannerNode {
     odom_frame_ = pnh.param<std::string>("odom_frame", "odom");
     map_frame_ = pnh.param<std::string>("map_frame", "map");
     learner_timeout_ = pnh.param("learner_timeout", 0.5);
+    learner_wall_timeout_ = pnh.param("learner_wall_timeout", 3.0);
     marker_height_ = pnh.param("marker_height", 1.2);
     scoring_ = nh.serviceClient<hip_msgs::ScoreTrajectories>(
         pnh.param<std::string>("scoring_service", "/hip_scoring/score_trajectories"), true);
@@ -263,13 +264,34 @@ class HipPlannerNode {
       client = ros::NodeHandle().serviceClient<Srv>(client.getService(), true);
       return std::string(what) + " " + client.getService() + " is not available";
     }
+    // A call that timed out may still hang (a suspended node): never start another
+    // beside it, and never replace its future before it is ready, since a std::async
+    // future's destructor waits for the call (that froze cmd_vel for seconds).
+    if (pending_.valid()) {
+      if (pending_.wait_for(std::chrono::seconds(0)) != std::future_status::ready) {
+        return std::string(what) + " has not answered a call of " +
+               std::to_string(msSince(pending_since_) / 1000.0) + " s ago";
+      }
+      pending_ = std::future<bool>();  // ready: dropping it does not wait
+    }
     ros::ServiceClient copy = client;
     auto answer =
         std::async(std::launch::async, [copy, call]() mutable { return copy.call(*call); });
-    if (answer.wait_for(std::chrono::duration<double>(learner_timeout_)) !=
-        std::future_status::ready) {
-      pending_ = std::move(answer);  // let it finish in the background
-      return std::string(what) + " took longer than " + std::to_string(learner_timeout_) + " s";
+    // learner_timeout is on the ROS clock: in lockstep simulated time stands still while
+    // the planner waits (the learner's time is free, as the paper's planner assumes), so
+    // only learner_wall_timeout ends the wait there, for a learner that hangs.
+    const ros::Time ros_start = ros::Time::now();
+    const Clock::time_point wall_start = Clock::now();
+    while (answer.wait_for(std::chrono::milliseconds(2)) != std::future_status::ready) {
+      const bool late = (ros::Time::now() - ros_start).toSec() >= learner_timeout_;
+      const bool hung = msSince(wall_start) >= 1000.0 * learner_wall_timeout_;
+      if (late || hung) {
+        pending_ = std::move(answer);  // let it finish in the background
+        pending_since_ = Clock::now();
+        return std::string(what) + " took longer than " +
+               std::to_string(late ? learner_timeout_ : learner_wall_timeout_) +
+               (late ? " s" : " s of wall time");
+      }
     }
     if (!answer.get()) return std::string(what) + " call failed";
     if (!call->response.success) return std::string(what) + " refused: " + call->response.message;
@@ -492,7 +514,8 @@ class HipPlannerNode {
   std::unique_ptr<Navigator> navigator_;
   std::optional<hip_costmap::CostGrid> cost_;
   ros::ServiceClient scoring_, bc_;
-  std::future<bool> pending_;
+  std::future<bool> pending_;  // a call that timed out, until it ends
+  Clock::time_point pending_since_;
   ros::Publisher cmd_pub_, path_pub_, library_pub_, status_pub_;
   ros::Subscriber odom_sub_, cost_sub_, goal_sub_, events_sub_, map_sub_;
   ros::Timer control_timer_;
@@ -502,7 +525,7 @@ class HipPlannerNode {
   std::optional<std::pair<ros::Time, double>> deferred_;  // a tick waiting for its odometry
   bool waiting_for_learner_ = false, have_pose_ = false;
   std::string odom_frame_, map_frame_;
-  double learner_timeout_ = 0.5, marker_height_ = 1.2, control_period_ = 0.1;
+  double learner_timeout_ = 0.5, learner_wall_timeout_ = 3.0, marker_height_ = 1.2, control_period_ = 0.1;
   Pose2D pose_;
 };
 
