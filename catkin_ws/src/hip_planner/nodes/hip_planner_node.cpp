@@ -149,6 +149,9 @@ class HipPlannerNode {
             const bool up = serviceRegistered(service);
             if (!up && ros::WallTime::now() < until) return;
             if (!up) ROS_WARN("hip_planner: %s is not up: starting without it", service.c_str());
+            // A persistent client made before its service existed stays invalid: make
+            // it now, so that the first replan already asks the learner.
+            if (up) reconnectLearner();
             waiting_for_learner_ = false;
             wait_timer_.stop();
             cmd_pub_.publish(geometry_msgs::Twist());  // lets a lockstep simulator move again
@@ -254,6 +257,12 @@ class HipPlannerNode {
              s.state == EpisodeState::Succeeded ? "goal reached" : "failed", s.message.c_str(),
              s.elapsed, s.replans, s.path_length);
     publishStatus();
+  }
+
+  void reconnectLearner() {
+    ros::NodeHandle nh;
+    scoring_ = nh.serviceClient<hip_msgs::ScoreTrajectories>(scoring_.getService(), true);
+    bc_ = nh.serviceClient<hip_msgs::PredictControl>(bc_.getService(), true);
   }
 
   // A service call within learner_timeout on a thread of its own, or nothing and why.

@@ -45,6 +45,12 @@ class HipStackCheck(unittest.TestCase):
             lambda s: s.state == EpisodeStatus.ACTIVE and s.replans >= 3 and s.learner_available,
             "three hybrid replans",
         )
+        # Every replan asked the learner and had its answer in time, the first one too
+        # (it used to be costmap-only: a client made before the service existed), and
+        # the next ones (the model's warm-up used to run past the timeout).
+        early = [s for s in statuses if s.state == EpisodeStatus.ACTIVE and s.replans >= 1]
+        missed = [(s.replans, s.message) for s in early if not s.learner_available]
+        self.assertFalse(missed, "replans without the learner")
         self.assertEqual(active.method, "hip")
         self.assertAlmostEqual(active.phi, 0.75, places=5)
         self.assertLess(abs(active.goal.x - 11.0), 0.1)  # in odom, which starts at the start

@@ -37,6 +37,20 @@ class LoadedModel:
         )
         self.id = model_id(path, self.meta)
 
+    def warm_up(self, calls: int = 3, trajectories: int = 200) -> None:
+        """A few calls on a blank observation: TorchScript optimises a module during its
+        first calls (hundreds of ms each), which a service would otherwise spend on its
+        first requests, past the planner's timeout."""
+        rgb = np.zeros((100, 100, 3), np.uint8)
+        depth = np.full((100, 100), 10.0, np.float32)
+        past = np.zeros((self.config.past, 2), np.float32)
+        for _ in range(calls):
+            if self.kind == "dim":
+                futures = np.zeros((trajectories, self.config.horizon, 2), np.float32)
+                self.score(rgb, depth, past, futures)
+            else:
+                self.control(rgb, depth, past, (2.0, 0.0), 2.0)
+
     def image(self, rgb: np.ndarray, depth: np.ndarray) -> torch.Tensor:
         """(100, 100, 3) uint8 and (100, 100) metres -> the model's (1, C, 100, 100) input."""
         return image_tensor(

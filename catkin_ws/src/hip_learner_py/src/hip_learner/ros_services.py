@@ -60,6 +60,7 @@ class LearnerNode:
     def _load_model(self) -> None:
         try:
             self.model = LoadedModel(self.model_path, self.kind)
+            self.model.warm_up()  # before the first request, not during it
             self.meta, self.id = self.model.meta, self.model.id
             rospy.loginfo("%s model: %s", self.kind, self.id)
         except ModelLoadError as error:
