@@ -18,6 +18,7 @@ directive_progress_weight: 0.0   # per m from a trajectory's end to the goal (ou
 goal_radius: 1.0         # m: within it the goal is reached
 time_limit: 120.0        # s from the goal to a TIMEOUT failure
 max_goal_distance: 100.0 # m: a farther (or non-finite) goal fails at once as UNREACHABLE
+costmap_timeout: 3.0     # s: an older cost grid is still used, and the status says it is stale
 learner_timeout: 0.5     # s (ROS clock) to wait for the scoring service before planning costmap-only
 learner_wall_timeout: 3.0  # s of wall time at most: in lockstep the ROS clock stands still while
                            # the planner waits, so only this ends the wait for a hung learner

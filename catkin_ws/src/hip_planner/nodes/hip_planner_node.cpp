@@ -83,6 +83,7 @@ NavigatorParams navigatorParams(ros::NodeHandle& pnh) {
   p.pid.kd_yaw = pnh.param("pid_kd_yaw", p.pid.kd_yaw);
   p.goal_radius = pnh.param("goal_radius", p.goal_radius);
   p.max_goal_distance = pnh.param("max_goal_distance", p.max_goal_distance);
+  p.costmap_timeout = pnh.param("costmap_timeout", p.costmap_timeout);
   p.time_limit = pnh.param("time_limit", p.time_limit);
   p.replan_period = 1.0 / pnh.param("replan_rate", 1.0 / p.replan_period);
   p.bc_period = 1.0 / pnh.param("bc_rate", 1.0 / p.bc_period);
@@ -204,6 +205,7 @@ class HipPlannerNode {
     grid.max_cost = msg.max_cost;
     grid.outside_cost = msg.unknown_cost;
     cost_ = std::move(grid);
+    cost_received_ = ros::Time::now();
   }
 
   void onGlobalMap(const nav_msgs::OccupancyGrid& msg) {
@@ -412,6 +414,11 @@ class HipPlannerNode {
           out.assign(p.size(), 0.f);  // no cost grid yet: nothing known
         }
       };
+      perception.costmap_age = cost_ ? (now - cost_received_).toSec() : INFINITY;
+      if (!(perception.costmap_age <= navigator_->params().costmap_timeout) &&
+          method_ != Method::Learner && scoresLibrary(method_)) {
+        ROS_WARN_THROTTLE(5.0, "hip_planner: %s", cost_ ? "cost grid stale" : "no cost grid yet");
+      }
       perception.score = [this](const TrajectoryLibrary& l) { return score(l); };
       perception.control = [this](const Eigen::Vector2d& g) { return control(g); };
       if (method_ == Method::Oracle) perception.map_from_odom = mapFromOdom();
@@ -522,6 +529,7 @@ class HipPlannerNode {
   Method method_ = Method::Hip;
   std::unique_ptr<Navigator> navigator_;
   std::optional<hip_costmap::CostGrid> cost_;
+  ros::Time cost_received_;  // ROS clock: in lockstep a stalled simulation ages nothing
   ros::ServiceClient scoring_, bc_;
   std::future<bool> pending_;  // a call that timed out, until it ends
   Clock::time_point pending_since_;
@@ -534,7 +542,8 @@ class HipPlannerNode {
   std::optional<std::pair<ros::Time, double>> deferred_;  // a tick waiting for its odometry
   bool waiting_for_learner_ = false, have_pose_ = false;
   std::string odom_frame_, map_frame_;
-  double learner_timeout_ = 0.5, learner_wall_timeout_ = 3.0, marker_height_ = 1.2, control_period_ = 0.1;
+  double learner_timeout_ = 0.5, learner_wall_timeout_ = 3.0, marker_height_ = 1.2,
+         control_period_ = 0.1;
   Pose2D pose_;
 };
 

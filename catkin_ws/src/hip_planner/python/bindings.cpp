@@ -54,6 +54,8 @@ NavigatorParams paramsFrom(const py::dict& d) {
       p.time_limit = v.cast<double>();
     } else if (k == "max_goal_distance") {
       p.max_goal_distance = v.cast<double>();
+    } else if (k == "costmap_timeout") {
+      p.costmap_timeout = v.cast<double>();
     } else if (k == "replan_rate") {
       p.replan_period = 1.0 / v.cast<double>();
     } else if (k == "bc_rate") {

@@ -33,6 +33,7 @@ void NavigatorParams::validate() const {
   positive(goal_radius, "goal_radius");
   positive(time_limit, "time_limit");
   positive(max_goal_distance, "max_goal_distance");
+  positive(costmap_timeout, "costmap_timeout");
   positive(replan_period, "replan_period");
   positive(bc_period, "bc_period");
   positive(straight_speed, "straight_speed");
@@ -183,6 +184,14 @@ void Navigator::replan(double time, const Pose2D& pose, const Perception& percep
     }
     status_.learner_available = !needsLearner(method) || scores.has_value();
     status_.message = status_.learner_available ? "" : "costmap only: " + why;
+    if (method != Method::Learner && !(perception.costmap_age <= params_.costmap_timeout)) {
+      if (!status_.message.empty()) status_.message += "; ";
+      status_.message += std::isfinite(perception.costmap_age)
+                             ? "cost grid stale: " + std::to_string(perception.costmap_age) +
+                                   " s old (costmap_timeout " +
+                                   std::to_string(params_.costmap_timeout) + " s)"
+                             : std::string("no cost grid yet");
+    }
     const CostmapLookup nothing_known = [](const std::vector<Eigen::Vector2d>& p,
                                            std::vector<float>& out) { out.assign(p.size(), 0.f); };
     last_plan_ = planner_.plan(library_, pose, goal_,

@@ -218,6 +218,30 @@ TEST(Navigator, NonFiniteAndFarGoalsFailAtOnceAsUnreachable) {
   EXPECT_EQ(nav.status().state, EpisodeState::Succeeded);
 }
 
+TEST(Navigator, AStaleOrMissingCostGridIsSaidInTheStatus) {
+  Navigator nav(with(Method::Costmap), arcs());
+  nav.setGoal({20, 0}, 0.0);
+  Unicycle robot;
+  Perception fresh;
+  fresh.costmap = [](const std::vector<Eigen::Vector2d>& p, std::vector<float>& out) {
+    out.assign(p.size(), 0.f);
+  };
+  fresh.costmap_age = 0.5;
+  robot.step(nav, fresh);
+  EXPECT_EQ(nav.status().message, "");
+  Perception stale = fresh;
+  stale.costmap_age = 12.0;  // a dead costmap node: was never noticed
+  robot.run(nav, stale, 1.05);
+  EXPECT_NE(nav.status().message.find("cost grid stale: 12"), std::string::npos)
+      << nav.status().message;
+  EXPECT_TRUE(nav.active());  // the last grid is still used: the robot drives on
+  stale.costmap_age = INFINITY;
+  robot.run(nav, stale, 1.05);
+  EXPECT_EQ(nav.status().message, "no cost grid yet");
+  robot.run(nav, fresh, 1.05);
+  EXPECT_EQ(nav.status().message, "");
+}
+
 TEST(Navigator, RandomIsSeeded) {
   NavigatorParams params = with(Method::Random);
   params.seed = 3;

@@ -35,8 +35,8 @@ NAVIGATOR_KEYS = {
     "phi", "directive_width", "directive_offset", "directive_length", "directive_delta",
     "directive_near_goal_radius", "directive_distance_weight", "directive_progress_weight",
     "pid_lookahead", "pid_kp_speed", "pid_kp_yaw", "pid_kd_yaw", "goal_radius", "time_limit",
-    "max_goal_distance", "replan_rate", "bc_rate", "oracle_inflation", "oracle_speed", "speeds",
-    "yaw_rates", "hold_frames",
+    "max_goal_distance", "costmap_timeout", "replan_rate", "bc_rate", "oracle_inflation",
+    "oracle_speed", "speeds", "yaw_rates", "hold_frames",
 }  # fmt: skip
 FAILURE_CODES = {"stuck": 1, "trapped": 2, "capsized": 3}
 

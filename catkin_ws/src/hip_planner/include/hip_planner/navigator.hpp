@@ -29,6 +29,9 @@ struct NavigatorParams {
   // m: a goal farther from the robot is refused as Unreachable (a local planner with a
   // 2-s horizon and a 40 m costmap cannot be asked to drive a kilometre blind).
   double max_goal_distance = 100.0;
+  // s: a cost grid older than this is still used, and the status says it is stale
+  // (a dead or lagging costmap node must not go unnoticed).
+  double costmap_timeout = 3.0;
   double replan_period = 1.0;     // s between replans (paper f_L = 1 Hz)
   double bc_period = 0.2;         // s between BC's controls (its data's 5 Hz)
   double straight_speed = 1.0;    // m/s along Straight's line
@@ -68,6 +71,8 @@ struct LearnerControl {
 // What the robot perceives at one update; a method uses only its part.
 struct Perception {
   CostmapLookup costmap;  // empty: no cost grid yet (every position costs 0)
+  // s since the cost grid behind `costmap` was made (infinite: none has come yet).
+  double costmap_age = 0.0;
   // Hip, Learner: scores of the library in the robot frame.
   std::function<LearnerScores(const TrajectoryLibrary&)> score;
   // Bc: the control for a goal given in the robot frame.
