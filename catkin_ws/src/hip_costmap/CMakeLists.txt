@@ -7,7 +7,7 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 
-set(_ros_deps roscpp sensor_msgs nav_msgs visualization_msgs geometry_msgs tf2_ros hip_msgs)
+set(_ros_deps roscpp sensor_msgs nav_msgs visualization_msgs geometry_msgs std_msgs std_srvs tf2_ros hip_msgs)
 find_package(catkin REQUIRED COMPONENTS ${_ros_deps})
 catkin_python_setup()
 find_package(Eigen3 REQUIRED)

@@ -7,7 +7,7 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 
-set(_ros_deps roscpp rosgraph_msgs geometry_msgs nav_msgs sensor_msgs std_srvs
+set(_ros_deps roscpp rosgraph_msgs geometry_msgs nav_msgs sensor_msgs std_msgs std_srvs
   visualization_msgs tf2_ros hip_msgs)
 find_package(catkin REQUIRED COMPONENTS ${_ros_deps})
 catkin_python_setup()

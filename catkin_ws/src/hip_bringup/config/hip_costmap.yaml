@@ -19,6 +19,7 @@ footprint_z_max: 1.0
 # Robot-centred grid
 size: 40.0               # m
 recenter_distance: 2.0   # m
+window_margin: 5.0       # m: the octree forgets voxels farther than size/2 + this from the grid centre
 # Obstacles: occupied voxels this high above the local ground (lowest voxel within
 # ground_window). The band that grass falls in is the paper's dilemma: see
 # hip_costmap_grass_lethal.yaml and hip_costmap_grass_passable.yaml. This default
@@ -45,5 +46,7 @@ unknown_value: 0         # C' of unknown cells: 0 = free
 odom_frame: odom
 base_frame: base_link
 tf_timeout: 0.5          # s to wait for the tf of a cloud that came first (it is skipped after)
+reset_jump_speed: 5.0    # m/s: a faster jump of the robot in odom is a reset, and the map is cleared
+reset_topic: /husky_sim/episode_start  # std_msgs/Header: each message clears the map ("" for none)
 publish_rate: 2.0        # Hz, grid updates and publications
 marker_rate: 0.5         # Hz, occupied voxel markers

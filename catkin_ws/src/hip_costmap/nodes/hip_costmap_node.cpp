@@ -4,13 +4,19 @@
 // Subscribes lidar/points (sensor_msgs/PointCloud2, any frame tf knows).
 // Publishes ~grid (nav_msgs/OccupancyGrid: C' scaled to 0..100, -1 unknown, for
 // rviz), ~cost (hip_msgs/CostGrid: the normalised C the planner reads) and
-// ~occupied_voxels (visualization_msgs/MarkerArray). Parameters: the core's, by
-// name (hip_bringup/config/hip_costmap.yaml), plus the node's own below.
+// ~occupied_voxels (visualization_msgs/MarkerArray). Service ~reset
+// (std_srvs/Empty) forgets the map; so do a message on ~reset_topic (std_msgs/Header;
+// default /husky_sim/episode_start, "" for none) and a jump of the robot in the odom frame
+// faster than ~reset_jump_speed (a simulator reset or a restarted odometry: the old
+// voxels would stand in the wrong place). Parameters: the core's, by name
+// (hip_bringup/config/hip_costmap.yaml), plus the node's own below.
 #include <geometry_msgs/TransformStamped.h>
 #include <hip_msgs/CostGrid.h>
 #include <nav_msgs/OccupancyGrid.h>
 #include <ros/ros.h>
 #include <sensor_msgs/PointCloud2.h>
+#include <std_msgs/Header.h>
+#include <std_srvs/Empty.h>
 #include <tf2_ros/buffer.h>
 #include <tf2_ros/transform_listener.h>
 #include <visualization_msgs/MarkerArray.h>
@@ -37,8 +43,8 @@ class HipCostmapNode {
   HipCostmapNode(ros::NodeHandle& nh, ros::NodeHandle& pnh)
       : tf_listener_(tf_, nh, true, ros::TransportHints().tcpNoDelay()) {
     CostmapParams params;
-    std::set<std::string> known{"odom_frame", "base_frame", "publish_rate", "marker_rate",
-                                "tf_timeout"};
+    std::set<std::string> known{"odom_frame", "base_frame",       "publish_rate", "marker_rate",
+                                "tf_timeout", "reset_jump_speed", "reset_topic"};
     for (const std::string& name : hip_costmap::paramNames()) {
       known.insert(name);
       double value;
@@ -63,6 +69,13 @@ class HipCostmapNode {
     odom_frame_ = pnh.param<std::string>("odom_frame", "odom");
     base_frame_ = pnh.param<std::string>("base_frame", "base_link");
     tf_timeout_ = pnh.param("tf_timeout", 0.5);
+    reset_jump_speed_ = pnh.param("reset_jump_speed", 5.0);
+    reset_srv_ = pnh.advertiseService("reset", &HipCostmapNode::onReset, this);
+    const std::string reset_topic =
+        pnh.param<std::string>("reset_topic", "/husky_sim/episode_start");
+    if (!reset_topic.empty()) {
+      reset_sub_ = nh.subscribe(reset_topic, 1, &HipCostmapNode::onEpisodeStart, this);
+    }
     grid_pub_ = pnh.advertise<nav_msgs::OccupancyGrid>("grid", 1);
     cost_pub_ = pnh.advertise<hip_msgs::CostGrid>("cost", 1);
     voxels_pub_ = pnh.advertise<visualization_msgs::MarkerArray>("occupied_voxels", 1);
@@ -80,6 +93,7 @@ class HipCostmapNode {
 
  private:
   void onCloud(const sensor_msgs::PointCloud2& cloud) {
+    if (cloud.header.stamp < episode_start_) return;
     geometry_msgs::TransformStamped sensor, base;
     try {
       // The cloud can arrive before the tf of its own frame (another connection):
@@ -100,9 +114,16 @@ class HipCostmapNode {
       ROS_WARN_THROTTLE(5.0, "hip_costmap: cloud skipped: %s", e.what());
       return;
     }
+    const Eigen::Isometry3d robot = toEigen(base.transform);
+    if (jumped(robot.translation(), cloud.header.stamp)) {
+      map_->clear();
+      ROS_INFO("hip_costmap: the robot jumped %.1f m in the odom frame: map cleared (a reset)",
+               (robot.translation() - last_robot_).norm());
+    }
+    last_robot_ = robot.translation();
+    last_robot_stamp_ = cloud.header.stamp;
     const auto start = std::chrono::steady_clock::now();
-    const hip_costmap::ScanStats stats =
-        map_->insertScan(points, to_odom.translation(), toEigen(base.transform));
+    const hip_costmap::ScanStats stats = map_->insertScan(points, to_odom.translation(), robot);
     insert_ms_ +=
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     ++scans_;
@@ -112,6 +133,31 @@ class HipCostmapNode {
     }
     stamp_ = cloud.header.stamp;
     dirty_ = true;
+  }
+
+  // Faster than any robot drives (and more than 1 m): the odom frame restarted.
+  bool jumped(const Eigen::Vector3d& robot, const ros::Time& stamp) const {
+    if (last_robot_stamp_.isZero()) return false;
+    const double distance = (robot - last_robot_).norm();
+    const double dt = std::max(std::abs((stamp - last_robot_stamp_).toSec()), 0.1);
+    return distance > 1.0 && distance / dt > reset_jump_speed_;
+  }
+
+  bool onReset(std_srvs::Empty::Request&, std_srvs::Empty::Response&) {
+    clear("~reset called");
+    return true;
+  }
+
+  void onEpisodeStart(const std_msgs::Header& msg) {
+    clear("a new episode started");
+    episode_start_ = msg.stamp;  // clouds taken before it belong to the old odom frame
+  }
+
+  void clear(const char* why) {
+    map_->clear();
+    last_robot_stamp_ = ros::Time();
+    dirty_ = false;
+    ROS_INFO("hip_costmap: map cleared: %s", why);
   }
 
   void publishGrid(const ros::TimerEvent&) {
@@ -182,8 +228,10 @@ class HipCostmapNode {
       ROS_WARN("hip_costmap: no clouds on lidar/points in the last 10 s");
       return;
     }
-    ROS_INFO("hip_costmap: %.1f scans/s (insert %.1f ms), %.1f grids/s (update %.1f ms)",
-             scans_ / 10.0, insert_ms_ / scans_, grids_ / 10.0, grids_ ? grid_ms_ / grids_ : 0.0);
+    ROS_INFO(
+        "hip_costmap: %.1f scans/s (insert %.1f ms), %.1f grids/s (update %.1f ms), %zu voxels",
+        scans_ / 10.0, insert_ms_ / scans_, grids_ / 10.0, grids_ ? grid_ms_ / grids_ : 0.0,
+        map_->voxels());
     scans_ = grids_ = 0;
     insert_ms_ = grid_ms_ = 0.0;
   }
@@ -193,6 +241,12 @@ class HipCostmapNode {
   std::unique_ptr<TraversabilityMap> map_;
   std::string odom_frame_, base_frame_;
   double tf_timeout_ = 0.5;
+  double reset_jump_speed_ = 5.0;  // m/s
+  Eigen::Vector3d last_robot_ = Eigen::Vector3d::Zero();
+  ros::Time last_robot_stamp_;  // of the last cloud inserted; zero: none since a reset
+  ros::ServiceServer reset_srv_;
+  ros::Subscriber reset_sub_;
+  ros::Time episode_start_;
   ros::Publisher grid_pub_, cost_pub_, voxels_pub_;
   ros::Subscriber cloud_sub_;
   ros::Timer publish_timer_, marker_timer_;

@@ -111,6 +111,8 @@ void CostmapParams::validate() const {
   require(size >= 4 * resolution && size / resolution <= 4000, "size must span 4..4000 cells");
   require(recenter_distance >= 0 && recenter_distance < size / 4,
           "recenter_distance must be in [0, size/4)");
+  require(window_margin >= recenter_distance && std::isfinite(window_margin),
+          "window_margin must be finite and at least recenter_distance");
   require(band_min >= 0 && band_min < band_max, "need 0 <= band_min < band_max");
   require(band_max < 0.5 * 128 * resolution, "band_max must be below 64 voxels");
   require(ground_window >= 0 && ground_window < size / 4, "ground_window must be in [0, size/4)");
@@ -140,6 +142,7 @@ std::vector<std::pair<std::string, double CostmapParams::*>> plainFields() {
           {"footprint_z_max", &CostmapParams::footprint_z_max},
           {"size", &CostmapParams::size},
           {"recenter_distance", &CostmapParams::recenter_distance},
+          {"window_margin", &CostmapParams::window_margin},
           {"band_min", &CostmapParams::band_min},
           {"band_max", &CostmapParams::band_max},
           {"ground_window", &CostmapParams::ground_window},
@@ -198,14 +201,9 @@ double getParam(const CostmapParams& params, const std::string& name) {
   return *f;
 }
 
-TraversabilityMap::TraversabilityMap(const CostmapParams& params)
-    : params_(params), tree_(std::make_unique<octomap::OcTree>(params.resolution)) {
+TraversabilityMap::TraversabilityMap(const CostmapParams& params) : params_(params) {
   params_.validate();
-  tree_->setProbHit(params_.prob_hit);
-  tree_->setProbMiss(params_.prob_miss);
-  tree_->setClampingThresMin(params_.clamp_min);
-  tree_->setClampingThresMax(params_.clamp_max);
-  tree_->setOccupancyThres(params_.occupancy_threshold);
+  tree_ = makeTree();
   n_ = static_cast<int>(std::lround(params_.size / params_.resolution));
   tiles_ = (n_ + 7) / 8;
 }
@@ -292,12 +290,77 @@ void TraversabilityMap::recenter(const Eigen::Vector3d& robot) {
   centre_ = robot;
   placed_ = true;
   known_ = std::move(known);
+  cropToWindow();
   fillColumns(t, columns_);
   top_.assign(static_cast<std::size_t>(n_) * n_, kEmptyColumn);
   bottom_.assign(static_cast<std::size_t>(n_) * n_, kEmptyColumn);
   for (int j = 0; j < n_; ++j) {
     for (int i = 0; i < n_; ++i) markColumn(i, j);
   }
+}
+
+void TraversabilityMap::cropToWindow() {
+  // Rebuilt, not pruned in place: octomap's deleteNode() frees a node without its
+  // child array (an assertion in its destructor, a leak without). Rebuilding only
+  // when the tree has doubled since the last crop keeps the cost amortised.
+  const std::size_t nodes = tree_->size();
+  if (nodes <= std::max<std::size_t>(kMinCropNodes, 2 * kept_nodes_)) return;
+  const double reach = 0.5 * params_.size + params_.window_margin;
+  auto kept = makeTree();
+  const double res = params_.resolution;
+  for (auto it = tree_->begin_leafs(), end = tree_->end_leafs(); it != end; ++it) {
+    const double half = 0.5 * it.getSize();
+    if (std::abs(it.getX() - centre_.x()) - half > reach ||
+        std::abs(it.getY() - centre_.y()) - half > reach) {
+      continue;
+    }
+    const float log_odds = it->getLogOdds();
+    if (it.getDepth() == tree_->getTreeDepth()) {
+      kept->setNodeValue(it.getKey(), log_odds, /*lazy_eval=*/true);
+      continue;
+    }
+    // A pruned leaf stands for a cube of voxels.
+    const octomap::point3d c = it.getCoordinate();
+    const double inner = half - 0.5 * res;
+    const octomap::OcTreeKey k0 = tree_->coordToKey(c - octomap::point3d(inner, inner, inner));
+    const octomap::OcTreeKey k1 = tree_->coordToKey(c + octomap::point3d(inner, inner, inner));
+    for (int kx = k0[0]; kx <= k1[0]; ++kx) {
+      for (int ky = k0[1]; ky <= k1[1]; ++ky) {
+        for (int kz = k0[2]; kz <= k1[2]; ++kz) {
+          kept->setNodeValue(octomap::OcTreeKey(static_cast<octomap::key_type>(kx),
+                                                static_cast<octomap::key_type>(ky),
+                                                static_cast<octomap::key_type>(kz)),
+                             log_odds, /*lazy_eval=*/true);
+        }
+      }
+    }
+  }
+  tree_ = std::move(kept);
+  kept_nodes_ = tree_->size();
+}
+
+std::unique_ptr<octomap::OcTree> TraversabilityMap::makeTree() const {
+  auto tree = std::make_unique<octomap::OcTree>(params_.resolution);
+  tree->setProbHit(params_.prob_hit);
+  tree->setProbMiss(params_.prob_miss);
+  tree->setClampingThresMin(params_.clamp_min);
+  tree->setClampingThresMax(params_.clamp_max);
+  tree->setOccupancyThres(params_.occupancy_threshold);
+  return tree;
+}
+
+void TraversabilityMap::clear() {
+  tree_ = makeTree();
+  kept_nodes_ = 0;
+  placed_ = false;
+  centre_.setZero();
+  columns_.clear();
+  top_.clear();
+  bottom_.clear();
+  known_.clear();
+  obstacles_.clear();
+  raw_.clear();
+  cost_ = CostGrid{};
 }
 
 ScanStats TraversabilityMap::insertScan(const std::vector<Eigen::Vector3f>& points,

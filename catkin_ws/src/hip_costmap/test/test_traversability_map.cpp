@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -191,6 +192,58 @@ TEST(TraversabilityMap, TheGridFollowsTheRobot) {
   map.updateGrid();
   EXPECT_NEAR(map.origin().x() - before.x(), 5.0, 0.11);
   EXPECT_EQ(map.obstacles()[cellOf(map, 3.05, 0.0)], 1);
+}
+
+TEST(TraversabilityMap, ClearForgetsEverythingObserved) {
+  TraversabilityMap map(smallParams());
+  std::vector<Eigen::Vector3f> pts;
+  addWall(pts, 3.05, -1.0, 1.0, 1.0);
+  addGround(pts, 6.0);
+  map.insertScan(pts, kSensor, robotAt(0, 0));
+  map.updateGrid();
+  ASSERT_EQ(map.obstacles()[cellOf(map, 3.05, 0.0)], 1);
+  map.clear();
+  EXPECT_EQ(map.voxels(), 0u);
+  map.updateGrid();
+  int obstacles = 0, unknown = 0;
+  for (std::uint8_t o : map.obstacles()) obstacles += o;
+  for (std::uint8_t r : map.raw()) unknown += r == kUnknownCost;
+  EXPECT_EQ(obstacles, 0);
+  EXPECT_EQ(unknown, map.cells() * map.cells());
+  // A new episode elsewhere builds its own map.
+  std::vector<Eigen::Vector3f> ground;
+  addGround(ground, 6.0);
+  for (auto& p : ground) p += Eigen::Vector3f(10.f, 0.f, 0.f);
+  map.insertScan(ground, kSensor + Eigen::Vector3d(10, 0, 0), robotAt(10, 0));
+  map.updateGrid();
+  EXPECT_EQ(map.raw()[cellOf(map, 13.0, 0.0)], kFreeCost);
+}
+
+TEST(TraversabilityMap, TheOctreeKeepsOnlyARollingWindow) {
+  // size 20 m, window_margin 5 m: voxels farther than 15 m from the grid centre go.
+  TraversabilityMap map(smallParams());
+  std::vector<Eigen::Vector3f> wall;
+  addWall(wall, 3.05, -1.0, 1.0, 1.0);
+  map.insertScan(wall, kSensor, robotAt(0, 0));
+  auto driveTo = [&](double x) {
+    std::vector<Eigen::Vector3f> ground;
+    addGround(ground, 6.0);
+    for (auto& p : ground) p += Eigen::Vector3f(static_cast<float>(x), 0.f, 0.f);
+    map.insertScan(ground, kSensor + Eigen::Vector3d(x, 0, 0), robotAt(x, 0));
+  };
+  // Unbounded, the trail of ground would grow ~700 voxels per metre (220,000 at 300 m).
+  std::size_t at60 = 0, peak = 0;
+  for (double x = 1.0; x <= 300.0; x += 1.0) {
+    driveTo(x);
+    if (x == 60.0) at60 = map.voxels();
+    peak = std::max(peak, map.voxels());
+  }
+  EXPECT_GT(at60, 0u);
+  EXPECT_LE(peak, 2 * at60);
+  // Back at the start, the wall seen 300 m ago has been forgotten, not kept.
+  map.insertScan({}, kSensor, robotAt(0, 0));
+  map.updateGrid();
+  EXPECT_EQ(map.obstacles()[cellOf(map, 3.05, 0.0)], 0);
 }
 
 TEST(CostmapParams, NamedAccessAndValidation) {

@@ -243,12 +243,15 @@ class HipPlannerNode {
   }
 
   void setGoal(const Eigen::Vector2d& goal) {
-    navigator_->setGoal(goal, ros::Time::now().toSec());
+    goal_time_ = ros::Time::now();
+    navigator_->setGoal(goal, goal_time_.toSec());
     ROS_INFO("hip_planner: goal (%.2f, %.2f) in %s", goal.x(), goal.y(), odom_frame_.c_str());
   }
 
   void onEvent(const hip_msgs::CollisionEvent& msg) {
     if (!navigator_->active() || msg.type == hip_msgs::CollisionEvent::CONTACT) return;
+    // An event about the robot before this goal (still queued) is not this goal's failure.
+    if (msg.header.stamp < goal_time_) return;
     navigator_->fail(static_cast<Failure>(msg.type), "collision heuristic fired");
     reportEnd();
   }
@@ -530,6 +533,7 @@ class HipPlannerNode {
   std::unique_ptr<Navigator> navigator_;
   std::optional<hip_costmap::CostGrid> cost_;
   ros::Time cost_received_;  // ROS clock: in lockstep a stalled simulation ages nothing
+  ros::Time goal_time_;      // when the current goal came: older collision events are not its
   ros::ServiceClient scoring_, bc_;
   std::future<bool> pending_;  // a call that timed out, until it ends
   Clock::time_point pending_since_;

@@ -6,12 +6,17 @@
 // lidar/points, tf (map -> odom -> base_link, static sensor frames),
 // ~world_markers and ~global_map (latched; the Oracle's map: nav_msgs/OccupancyGrid in
 // the map frame, 100 where a rigid part blocks the robot or outside the geofence) and
-// ~collision_events. Subscribes cmd_vel.
-// Services ~reset (hip_msgs/ResetEpisode) and ~pause (std_srvs/SetBool).
+// ~collision_events. Subscribes cmd_vel and ~goal_topic (/move_base_simple/goal;
+// "" for none): each goal restarts the collision heuristics' windows, so a goal
+// sent after a long drive is not judged stuck or trapped on what came before it.
+// Services ~reset (hip_msgs/ResetEpisode) and ~pause (std_srvs/SetBool); each
+// reset is announced on ~episode_start (std_msgs/Header, the odom frame restarted:
+// the costmap forgets its map).
 //
 // Lockstep mode (~lockstep true): each cmd_vel message allows ~lockstep_frames
 // more frames, so simulated time only advances when the stack has answered and
 // a seeded episode replays identically, however slow the stack is.
+#include <geometry_msgs/PoseStamped.h>
 #include <geometry_msgs/TransformStamped.h>
 #include <geometry_msgs/Twist.h>
 #include <hip_msgs/CollisionEvent.h>
@@ -24,6 +29,7 @@
 #include <sensor_msgs/Image.h>
 #include <sensor_msgs/Imu.h>
 #include <sensor_msgs/PointCloud2.h>
+#include <std_msgs/Header.h>
 #include <std_srvs/SetBool.h>
 #include <tf2_ros/static_transform_broadcaster.h>
 #include <tf2_ros/transform_broadcaster.h>
@@ -101,9 +107,14 @@ class HuskySimNode {
     markers_pub_ = pnh.advertise<visualization_msgs::MarkerArray>("world_markers", 1, true);
     events_pub_ = pnh.advertise<hip_msgs::CollisionEvent>("collision_events", 10);
     global_map_pub_ = pnh.advertise<nav_msgs::OccupancyGrid>("global_map", 1, true);
+    episode_pub_ = pnh.advertise<std_msgs::Header>("episode_start", 1);
     // TCP_NODELAY: lockstep waits on every cmd_vel; Nagle's algorithm would batch them.
     cmd_sub_ = nh.subscribe("cmd_vel", 10, &HuskySimNode::onCmdVel, this,
                             ros::TransportHints().tcpNoDelay());
+    const std::string goal_topic = pnh.param<std::string>("goal_topic", "/move_base_simple/goal");
+    if (!goal_topic.empty()) {
+      goal_sub_ = nh.subscribe(goal_topic, 1, &HuskySimNode::onGoal, this);
+    }
     reset_srv_ = pnh.advertiseService("reset", &HuskySimNode::onReset, this);
     pause_srv_ = pnh.advertiseService("pause", &HuskySimNode::onPause, this);
 
@@ -170,6 +181,11 @@ class HuskySimNode {
     if (lockstep_) credits_ = lockstep_frames_;
   }
 
+  void onGoal(const geometry_msgs::PoseStamped&) {
+    sim_->restartHeuristics();
+    ROS_INFO("husky_sim: new goal: collision heuristics restarted at t=%.2f s", clock_);
+  }
+
   bool onReset(hip_msgs::ResetEpisode::Request& req, hip_msgs::ResetEpisode::Response& res) {
     try {
       if (req.use_pose) {
@@ -194,6 +210,10 @@ class HuskySimNode {
     res.x = s.pose.translation().x();
     res.y = s.pose.translation().y();
     res.yaw = s.yaw;
+    std_msgs::Header episode;
+    episode.stamp = stamp_;
+    episode.frame_id = odom_frame_;
+    episode_pub_.publish(episode);
     ROS_INFO("husky_sim: reset (seed %lu) at (%.2f, %.2f, %.2f)",
              static_cast<unsigned long>(req.seed), res.x, res.y, res.yaw);
     return true;
@@ -491,10 +511,10 @@ class HuskySimNode {
   double v_ = 0.0, w_ = 0.0;
   ros::Time stamp_;
   std::string map_frame_, odom_frame_, base_frame_, camera_frame_, lidar_frame_;
-  ros::Publisher global_map_pub_;
+  ros::Publisher global_map_pub_, episode_pub_;
   ros::Publisher clock_pub_, odom_pub_, truth_pub_, imu_pub_, rgb_pub_, rgb_info_pub_, depth_pub_,
       depth_info_pub_, cloud_pub_, markers_pub_, events_pub_;
-  ros::Subscriber cmd_sub_;
+  ros::Subscriber cmd_sub_, goal_sub_;
   ros::ServiceServer reset_srv_, pause_srv_;
   tf2_ros::TransformBroadcaster tf_;
   tf2_ros::StaticTransformBroadcaster static_tf_;

@@ -46,6 +46,10 @@ void Simulator::reset(const Eigen::Vector2d& position, double yaw, std::uint64_t
   heuristics_.reset(0.0, s.pose.translation().head<2>());
 }
 
+void Simulator::restartHeuristics() {
+  heuristics_.reset(time(), physics_->state().pose.translation().head<2>());
+}
+
 bool Simulator::due(double rate_hz) const {
   // A sensor at rate r fires on the frames where floor(t * r) advances.
   const double r = rate_hz * frame_dt_;

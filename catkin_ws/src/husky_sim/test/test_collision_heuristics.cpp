@@ -78,20 +78,65 @@ TEST(CollisionHeuristics, TiltBeyondThresholdCapsizes) {
   EXPECT_NEAR(events[0].time, kDt, 1e-12);
 }
 
-TEST(CollisionHeuristics, EachEventFiresOncePerEpisode) {
+namespace {
+
+// Feeds (t, path(t), tilt(t)) from t0 (exclusive) to t1 and returns every event.
+template <typename Path, typename Tilt>
+std::vector<Event> feed(CollisionHeuristics& heuristics, double t0, double t1, Path path,
+                        Tilt tilt) {
+  std::vector<Event> all;
+  for (int i = 1; t0 + i * kDt <= t1 + 1e-9; ++i) {
+    const double t = t0 + i * kDt;
+    for (const Event& e : heuristics.update(t, path(t), tilt(t), 0.0)) all.push_back(e);
+  }
+  return all;
+}
+
+int count(const std::vector<Event>& events, EventType type) {
+  int n = 0;
+  for (const Event& e : events) n += e.type == type;
+  return n;
+}
+
+}  // namespace
+
+TEST(CollisionHeuristics, DetectorsReArmAfterFiringButDoNotRepeatEveryFrame) {
+  // 21 s standing still: stuck every 4 s of new evidence, trapped every 10 s.
   CollisionHeuristics heuristics;
   heuristics.reset(0.0, Eigen::Vector2d::Zero());
-  int stuck = 0;
-  for (int i = 1; i < 600; ++i) {
-    for (const Event& e : heuristics.update(i * kDt, Eigen::Vector2d::Zero(), 0, 0)) {
-      stuck += e.type == EventType::Stuck;
-    }
-  }
-  EXPECT_EQ(stuck, 1);
-  heuristics.reset(100.0, Eigen::Vector2d::Zero());
-  auto events = heuristics.update(104.5, Eigen::Vector2d::Zero(), 0, 0);
+  const auto still = [](double) { return Eigen::Vector2d::Zero(); };
+  const auto upright = [](double) { return 0.0; };
+  const auto events = feed(heuristics, 0.0, 21.0, still, upright);
+  EXPECT_EQ(count(events, EventType::Stuck), 5);
+  EXPECT_EQ(count(events, EventType::Trapped), 2);
+  // Capsized: once on the way over, again only after being upright in between.
+  const auto moving = [](double t) { return Eigen::Vector2d(t, 0.0); };
+  const auto tilt = [](double t) { return (t < 3.0 || t > 6.0) ? 1.0 : 0.0; };
+  heuristics.reset(0.0, moving(0.0));
+  EXPECT_EQ(count(feed(heuristics, 0.0, 9.0, moving, tilt), EventType::Capsized), 2);
+}
+
+TEST(CollisionHeuristics, ResetRestartsEveryWindow) {
+  // A new goal after 9 s of creeping: no "trapped" on evidence from the old goal.
+  CollisionHeuristics heuristics;
+  const auto creeping = [](double t) { return Eigen::Vector2d(0.2 * t, 0.0); };
+  const auto upright = [](double) { return 0.0; };
+  heuristics.reset(0.0, creeping(0.0));
+  EXPECT_TRUE(feed(heuristics, 0.0, 9.0, creeping, upright).empty());
+  heuristics.reset(9.0, creeping(9.0));
+  const auto events = feed(heuristics, 9.0, 25.0, creeping, upright);
   ASSERT_EQ(events.size(), 1u);
-  EXPECT_EQ(events[0].type, EventType::Stuck);
+  EXPECT_EQ(events[0].type, EventType::Trapped);
+  EXPECT_NEAR(events[0].time, 19.0, 2 * kDt);
+  // The same after standing still: stuck counts from the reset, not from before it.
+  const auto still = [](double) { return Eigen::Vector2d(1.0, 1.0); };
+  heuristics.reset(100.0, still(0.0));
+  EXPECT_TRUE(feed(heuristics, 100.0, 103.0, still, upright).empty());
+  heuristics.reset(103.0, still(0.0));
+  const auto later = feed(heuristics, 103.0, 107.5, still, upright);
+  ASSERT_EQ(later.size(), 1u);
+  EXPECT_EQ(later[0].type, EventType::Stuck);
+  EXPECT_NEAR(later[0].time, 107.0, 2 * kDt);
 }
 
 TEST(CollisionHeuristics, ImpossibleParametersAreRejectedByName) {

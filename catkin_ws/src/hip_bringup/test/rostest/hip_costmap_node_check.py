@@ -1,5 +1,6 @@
 #!/usr/bin/env python3
-"""rostest: hip_costmap_node publishes a grid that marks a known tree, and a finite cost."""
+"""rostest: hip_costmap_node publishes a grid that marks a known tree, and a finite cost;
+after a simulator reset (the odom frame restarts elsewhere) it forgets the old map."""
 
 import math
 import unittest
@@ -9,6 +10,7 @@ import rostest
 from nav_msgs.msg import OccupancyGrid
 
 from hip_msgs.msg import CostGrid
+from hip_msgs.srv import ResetEpisode
 
 TREE = (5.0, 3.0)  # tiny.yaml: trunk radius 0.25 m; the robot starts at the origin
 
@@ -46,6 +48,27 @@ class CostmapNodeCheck(unittest.TestCase):
         self.assertAlmostEqual(cost.max_cost, 6.4, places=5)
         self.assertEqual(len(cost.data), cost.info.width * cost.info.height)
         self.assertTrue(all(math.isfinite(c) and 0.0 <= c <= cost.max_cost for c in cost.data))
+
+    def test_reset_forgets_the_old_map(self):
+        grid = rospy.wait_for_message("/hip_costmap/grid", OccupancyGrid, timeout=30.0)
+        self.assertIn(100, cell_values(grid, *TREE, radius=0.3))
+        # Restart at map (-8, 0) facing +x: odom (5, 3) is now map (-3, 3), open ground.
+        # A costmap that kept its voxels would still mark the tree there.
+        rospy.wait_for_service("/husky_sim/reset", timeout=10.0)
+        reply = rospy.ServiceProxy("/husky_sim/reset", ResetEpisode)(
+            seed=1, use_pose=True, x=-8.0, y=0.0, yaw=0.0
+        )
+        self.assertTrue(reply.success, reply.message)
+        after = rospy.Time.now() + rospy.Duration(1.0)
+        deadline = rospy.Time.now() + rospy.Duration(30.0)
+        while rospy.Time.now() < deadline:
+            grid = rospy.wait_for_message("/hip_costmap/grid", OccupancyGrid, timeout=30.0)
+            if grid.header.stamp > after:
+                break
+        self.assertGreater(grid.header.stamp, after, "no grid after the reset")
+        self.assertNotIn(100, cell_values(grid, *TREE, radius=0.5))
+        # ... and the new map is being built: the ground around the robot is seen.
+        self.assertIn(0, cell_values(grid, 3.0, 0.0, radius=0.5))
 
 
 if __name__ == "__main__":

@@ -6,11 +6,12 @@ import unittest
 
 import rospy
 import rostest
-from geometry_msgs.msg import Twist
+from geometry_msgs.msg import PoseStamped, Twist
 from nav_msgs.msg import OccupancyGrid, Odometry
 from sensor_msgs.msg import CameraInfo, Image, PointCloud2
 from visualization_msgs.msg import MarkerArray
 
+from hip_msgs.msg import CollisionEvent
 from hip_msgs.srv import ResetEpisode, ResetEpisodeRequest
 
 
@@ -37,6 +38,44 @@ class HuskySimNodeCheck(unittest.TestCase):
         odom = rospy.wait_for_message("/odom", Odometry, timeout=5.0)
         self.assertEqual(odom.header.frame_id, "odom")
         self.assertEqual(odom.child_frame_id, "base_link")
+
+    def test_each_goal_restarts_the_collision_heuristics(self):
+        # Standing still: "stuck" every 4 s of stillness. A goal 2 s after one restarts
+        # the windows, so the next comes 4 s after the goal, not 4 s after the last one.
+        events = []
+        sub = rospy.Subscriber("/husky_sim/collision_events", CollisionEvent, events.append)
+        goals = rospy.Publisher("/move_base_simple/goal", PoseStamped, queue_size=1, latch=False)
+        self.assertTrue(
+            self.reset(ResetEpisodeRequest(seed=5, use_pose=True, x=-6.0, y=-6.0)).success
+        )
+        deadline = rospy.get_time() + 20.0
+        while not any(e.type == CollisionEvent.STUCK for e in events):
+            self.assertLess(rospy.get_time(), deadline, "no stuck event while standing still")
+            rospy.sleep(0.05)
+        last = max(e.header.stamp.to_sec() for e in events if e.type == CollisionEvent.STUCK)
+        while goals.get_num_connections() == 0:
+            rospy.sleep(0.05)
+        while (
+            rospy.wait_for_message("/odom", Odometry, timeout=5.0).header.stamp.to_sec() < last + 2
+        ):
+            pass
+        goal_time = rospy.wait_for_message("/odom", Odometry, timeout=5.0).header.stamp.to_sec()
+        goal = PoseStamped()
+        goal.header.frame_id = "odom"
+        goal.pose.position.x = 5.0
+        goals.publish(goal)
+        while not [e for e in events if e.header.stamp.to_sec() > goal_time]:
+            self.assertLess(rospy.get_time(), deadline + 20.0, "no event after the goal")
+            rospy.sleep(0.05)
+        sub.unregister()
+        first = min(
+            (e for e in events if e.header.stamp.to_sec() > goal_time),
+            key=lambda e: e.header.stamp.to_sec(),
+        )
+        self.assertEqual(first.type, CollisionEvent.STUCK)
+        # (at 30 Hz the goal reaches the node within a few frames of goal_time)
+        self.assertGreater(first.header.stamp.to_sec(), goal_time + 3.9)
+        self.assertLess(first.header.stamp.to_sec(), goal_time + 4.6)
 
     def test_reset_to_a_pose_and_refusals(self):
         response = self.reset(ResetEpisodeRequest(seed=3, use_pose=True, x=-6.0, y=6.0, yaw=1.0))

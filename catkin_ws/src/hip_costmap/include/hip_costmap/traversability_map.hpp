@@ -39,6 +39,11 @@ struct CostmapParams {
   // 2D grid, centred on the robot, world-aligned in the map's frame.
   double size = 40.0;              // m, side of the square grid
   double recenter_distance = 2.0;  // m the robot may move before the grid follows
+  // Rolling window: at a recentring, once the octree holds twice the nodes it
+  // kept at its last crop, it forgets voxels farther than size/2 + window_margin
+  // from the grid centre (either axis), so memory and insert time stay bounded
+  // on a long run; ground the robot comes back to is observed anew.
+  double window_margin = 5.0;  // m
   // Obstacles: occupied voxels whose height above the local ground lies in the band.
   double band_min = 0.25, band_max = 1.2;  // m
   double ground_window = 0.3;  // m, radius of the neighbourhood the ground is taken from
@@ -78,6 +83,10 @@ class TraversabilityMap {
                        const Eigen::Vector3d& sensor_origin, const Eigen::Isometry3d& robot_pose);
   // Recomputes the 2D layers around the robot: obstacles, C' with inflation, C.
   void updateGrid();
+  // Forgets everything observed (a new episode: the odom frame has restarted).
+  void clear();
+  // Leaf voxels the octree holds now (the rolling window bounds it).
+  std::size_t voxels() const { return tree_->getNumLeafNodes(); }
 
   // The grid of the last updateGrid(): origin of cell (0, 0), size in cells.
   Eigen::Vector2d origin() const;
@@ -100,6 +109,8 @@ class TraversabilityMap {
   static constexpr int kLevels = 128;
 
   void recenter(const Eigen::Vector3d& robot);
+  void cropToWindow();
+  std::unique_ptr<octomap::OcTree> makeTree() const;
   void fillColumns(const octomap::OcTree& tree, std::vector<Bits>& columns) const;
   // `lowest` and `top`: per cell (row-major) the lowest and highest occupied level.
   std::vector<std::uint8_t> obstaclesFrom(const std::vector<Bits>& columns,
@@ -116,8 +127,10 @@ class TraversabilityMap {
 
   CostmapParams params_;
   std::unique_ptr<octomap::OcTree> tree_;
-  int n_ = 0;      // grid side in cells
-  int tiles_ = 0;  // grid side in 8x8 tiles
+  static constexpr std::size_t kMinCropNodes = 100000;  // below this a crop is not worth it
+  std::size_t kept_nodes_ = 0;                          // tree size after the last crop
+  int n_ = 0;                                           // grid side in cells
+  int tiles_ = 0;                                       // grid side in 8x8 tiles
   bool placed_ = false;
   std::array<int, 2> origin_key_{0, 0};  // octree key of cell (0, 0) along x, y
   int zbase_key_ = 0;                    // octree key of level 0

@@ -33,12 +33,14 @@ struct CollisionHeuristicsParams {
   void validate() const;
 };
 
-// Feed it the robot state at every simulator frame; it reports each event type
-// at most once per episode (until reset), as the episode ends on the first one.
+// Feed it the robot state at every simulator frame. An episode ends on the first
+// event; a robot that drives on (the next goal) is watched again: each detector
+// re-arms after it fires, and reset() (a new episode or goal) restarts all windows.
 class CollisionHeuristics {
  public:
   explicit CollisionHeuristics(const CollisionHeuristicsParams& params = {});
 
+  // Restarts every window at (time, position): nothing fires on evidence from before.
   void reset(double time, const Eigen::Vector2d& position);
   // Returns the events that fired at this update (usually none).
   std::vector<Event> update(double time, const Eigen::Vector2d& position, double roll,
@@ -56,7 +58,7 @@ class CollisionHeuristics {
   double start_time_ = 0.0;
   Sample anchor_{0.0, Eigen::Vector2d::Zero()};  // last place the robot was seen to move from
   std::deque<Sample> window_;                    // history covering the trapped window
-  bool fired_[3] = {false, false, false};        // stuck, trapped, capsized
+  bool tilted_ = false;                          // capsized fires on the way over, once
 };
 
 }  // namespace husky_sim

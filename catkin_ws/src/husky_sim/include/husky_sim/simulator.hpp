@@ -57,6 +57,10 @@ class Simulator {
   // A start at a given position and heading (odometry noise seeded by `episode_seed`).
   void reset(const Eigen::Vector2d& position, double yaw, std::uint64_t episode_seed = 0);
 
+  // Restarts the collision heuristics' windows here and now (a new goal): what the
+  // robot did before cannot make it stuck or trapped afterwards.
+  void restartHeuristics();
+
   // Advances one frame (1/frame_rate_hz s) under the command (v m/s, w rad/s).
   FrameResult step(double v, double w);
 
