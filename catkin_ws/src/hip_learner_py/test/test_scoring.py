@@ -52,11 +52,24 @@ def test_non_finite_positions_name_the_trajectory(bad):
         trajectories_from_request(values, 5, 10)
 
 
+def test_far_positions_are_refused_not_scored_minus_inf():
+    values = [0.0] * (3 * 10 * 2)
+    values[2 * 20 + 5] = 1e30
+    with pytest.raises(
+        ScoringError, match="farther than 1000 m .* 1 trajectories \\(first: index 2\\)"
+    ):
+        trajectories_from_request(values, 3, 10)
+    values[2 * 20 + 5] = 999.0  # far, but a position: scored
+    assert trajectories_from_request(values, 3, 10).shape == (3, 10, 2)
+
+
 def test_clamp_at_eta_and_refuse_nan():
     out = clamp_log_likelihoods(np.array([-10.0, 63.9, 64.0, 300.0]), 64.0)
     np.testing.assert_array_equal(out, np.array([-10.0, 63.9, 64.0, 64.0], dtype=np.float32))
     with pytest.raises(ScoringError, match="NaN"):
         clamp_log_likelihoods(np.array([1.0, math.nan]), 64.0)
+    with pytest.raises(ScoringError, match="-inf"):
+        clamp_log_likelihoods(np.array([1.0, -math.inf]), 64.0)
 
 
 def test_pose_history_gives_past_positions_in_the_robot_frame():
@@ -142,6 +155,16 @@ def test_unusable_images_are_named():
         image_arrays(_image("mono8", colour), _image("32FC1", depth))
     with pytest.raises(ScoringError, match="depth image encoding is 8UC1"):
         image_arrays(_image("rgb8", colour), _image("8UC1", depth))
+
+    def empty(encoding):
+        return SimpleNamespace(
+            encoding=encoding, width=0, height=0, step=0, is_bigendian=0, data=b""
+        )
+
+    with pytest.raises(ScoringError, match="colour image is 0x0: no pixels"):
+        image_arrays(empty("rgb8"), _image("32FC1", depth))
+    with pytest.raises(ScoringError, match="depth image is 0x0"):
+        image_arrays(_image("rgb8", colour), empty("32FC1"))
     short = _image("rgb8", colour)
     short.data = short.data[:-300]
     with pytest.raises(ScoringError, match="too few"):

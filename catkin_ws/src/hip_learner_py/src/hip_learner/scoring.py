@@ -16,6 +16,11 @@ class ScoringError(ValueError):
     """A request that cannot be scored; the message says why."""
 
 
+# m from the robot: no 2-s trajectory reaches this far; farther positions are a bad
+# request, and the flow would give them -inf, not the real score the service promises.
+MAX_COORDINATE = 1000.0
+
+
 def trajectories_from_request(
     positions: Sequence[float],
     num_trajectories: int,
@@ -42,17 +47,26 @@ def trajectories_from_request(
         raise ScoringError(
             f"positions contain NaN or inf in {bad.size} trajectories (first: index {bad[0]})"
         )
+    near = (np.abs(trajectories) <= MAX_COORDINATE).all(axis=(1, 2))
+    if not near.all():
+        bad = np.flatnonzero(~near)
+        raise ScoringError(
+            f"positions farther than {MAX_COORDINATE:.0f} m from the robot in {bad.size} "
+            f"trajectories (first: index {bad[0]})"
+        )
     return trajectories
 
 
 def clamp_log_likelihoods(log_likelihoods: np.ndarray, eta: float) -> np.ndarray:
     """Clamps log q from above at eta, the sigma-induced bound (paper Table I).
 
-    A NaN from the model is an error, not a score.
+    A NaN or -inf from the model is an error, not a score.
     """
     values = np.asarray(log_likelihoods, dtype=np.float32)
     if np.isnan(values).any():
         raise ScoringError("the model produced NaN log-likelihoods")
+    if np.isneginf(values).any():
+        raise ScoringError("the model produced -inf log-likelihoods")
     return np.minimum(values, np.float32(eta))
 
 
@@ -103,6 +117,9 @@ def image_arrays(rgb_msg, depth_msg, width: int = 100, height: int = 100):
     simulated one in field of view: the model saw 100 degrees).
     """
     channels = {"rgb8": 3, "bgr8": 3, "rgba8": 4, "bgra8": 4}
+    for name, msg in (("colour", rgb_msg), ("depth", depth_msg)):
+        if msg.width == 0 or msg.height == 0:
+            raise ScoringError(f"{name} image is {msg.width}x{msg.height}: no pixels")
     if rgb_msg.encoding not in channels:
         raise ScoringError(
             f"colour image encoding is {rgb_msg.encoding}, expected one of {', '.join(channels)}"
