@@ -18,6 +18,12 @@ catkin_add_env_hooks(50.hip_venv SHELLS sh DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
 
 catkin_package(CATKIN_DEPENDS rospy hip_msgs std_msgs)
 
+# The shipped models and library travel with the install space (a robot computer
+# gets install/ alone); the env hook points HIP_MODELS_DIR at this copy there.
+install(DIRECTORY ${HIP_MODELS_DIR}/
+  DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/models
+  FILES_MATCHING PATTERN "*.pt" PATTERN "*.csv" PATTERN "*.md")
+
 catkin_install_python(PROGRAMS
   nodes/scoring_service_node
   nodes/control_service_node

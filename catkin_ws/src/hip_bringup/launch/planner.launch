@@ -6,10 +6,14 @@
   <arg name="seed" default="0"/>
   <arg name="goal_x" default="" doc="a first goal in the odom frame; none: wait for one"/>
   <arg name="goal_y" default="0.0"/>
+  <!-- An unknown method stops roslaunch before anything starts (exit code 1): the
+       error names unknown_method_expected_one_of_hip_costmap_learner_straight_random_bc_oracle. -->
+  <arg name="known_methods" value="hip costmap learner straight random bc oracle"/>
+  <arg name="checked_method" value="$(eval method if method in known_methods.split() else unknown_method_expected_one_of_hip_costmap_learner_straight_random_bc_oracle)"/>
   <node pkg="hip_planner" type="hip_planner_node" name="hip_planner" output="screen" required="true">
     <rosparam command="load" file="$(find hip_bringup)/config/hip_planner.yaml"/>
     <rosparam command="load" file="$(find hip_bringup)/config/action_space.yaml"/>
-    <param name="method" value="$(arg method)"/>
+    <param name="method" value="$(arg checked_method)"/>
     <param name="phi" value="$(arg phi)"/>
     <param name="library_file" value="$(arg library)"/>
     <param name="seed" value="$(arg seed)"/>
