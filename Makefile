@@ -1,6 +1,6 @@
 # HIP: the two commands of the README, and the pieces they are made of.
 # Every target sets up what it needs first (tools/setup.sh is idempotent).
-.PHONY: setup build test lint format demo install clean bench-sim bench-costmap bench-learner bench-planner bench-eval bench-train bench-learner-quality costmap-sweep pictures rviz-screenshot eval calibrate world-stats collect train library export
+.PHONY: setup build test lint format demo install clean bench-sim bench-costmap bench-learner bench-planner bench-eval bench-train bench-learner-quality fuzz costmap-sweep pictures rviz-screenshot eval calibrate world-stats collect train library export
 
 setup:
 	tools/setup.sh
@@ -99,6 +99,11 @@ bench-learner-quality: setup
 	tools/run.sh python bench/bench_learner_quality.py $(ARGS)
 
 # hip_planner_node: one replanning step against its scoring-service call -> bench/results/planner.json
+# Randomly malformed messages and service requests against the running stack (seeded)
+# -> bench/results/fuzz.json (node_deaths, target 0)
+fuzz: setup
+	tools/run.sh python bench/bench_fuzz.py $(ARGS)
+
 bench-planner: setup
 	tools/run.sh /usr/bin/python3 bench/bench_planner.py
 

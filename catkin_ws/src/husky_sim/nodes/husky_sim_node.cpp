@@ -190,6 +190,8 @@ class HuskySimNode {
     try {
       if (req.use_pose) {
         const Eigen::Vector2d p(req.x, req.y);
+        if (!p.allFinite() || !std::isfinite(req.yaw))
+          throw std::runtime_error("start pose is not finite");
         if (!sim_->world().insideGeofence(p))
           throw std::runtime_error("start is outside the geofence");
         if (sim_->world().rigidClearance(p) < 0.5)

@@ -33,6 +33,11 @@ void Simulator::reset(std::uint64_t episode_seed) {
 }
 
 void Simulator::reset(const Eigen::Vector2d& position, double yaw, std::uint64_t episode_seed) {
+  if (!position.allFinite() || !std::isfinite(yaw)) {
+    throw std::invalid_argument("start pose (" + std::to_string(position.x()) + ", " +
+                                std::to_string(position.y()) + ", " + std::to_string(yaw) +
+                                ") is not finite");
+  }
   physics_->reset(position, yaw);
   frame_ = 0;
   noise_rng_.seed(episode_seed ^ 0x9e3779b97f4a7c15ull);

@@ -68,6 +68,23 @@ TEST(Simulator, ANonFiniteCommandStopsTheRobotAndPoisonsNothing) {
   EXPECT_GT(sim.state().forward_speed, 0.9);
 }
 
+TEST(Simulator, ANonFiniteStartPoseIsRefusedAndTheOldEpisodeGoesOn) {
+  Simulator sim(tiny(), 0);
+  sim.reset(Eigen::Vector2d(-8.0, -8.0), 0.0);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double inf = std::numeric_limits<double>::infinity();
+  EXPECT_THROW(sim.reset(Eigen::Vector2d(nan, 0.0), 0.0), std::invalid_argument);
+  EXPECT_THROW(sim.reset(Eigen::Vector2d(0.0, -8.0), inf), std::invalid_argument);
+  try {
+    sim.reset(Eigen::Vector2d(1.0, nan), 0.0);
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("not finite"), std::string::npos);
+  }
+  EXPECT_NEAR(sim.state().pose.translation().x(), -8.0, 1e-6);  // was an abort in the ray casts
+  for (int k = 0; k < 30; ++k) sim.step(1.0, 0.0);
+  EXPECT_TRUE(sim.state().pose.matrix().allFinite());
+}
+
 TEST(Simulator, ABushInTheWayMakesItStuckAfterAboutFourSeconds) {
   Simulator sim(tiny(), 0);
   sim.reset(Eigen::Vector2d(1.5, 0.0), 0.0);  // bush at (4, 0), radius 0.5

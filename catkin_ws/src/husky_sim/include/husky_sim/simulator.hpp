@@ -55,6 +55,7 @@ class Simulator {
   // Throws std::runtime_error when the geofence has no free position.
   void reset(std::uint64_t episode_seed);
   // A start at a given position and heading (odometry noise seeded by `episode_seed`).
+  // Throws std::invalid_argument when the pose is not finite.
   void reset(const Eigen::Vector2d& position, double yaw, std::uint64_t episode_seed = 0);
 
   // Restarts the collision heuristics' windows here and now (a new goal): what the
