@@ -1,6 +1,6 @@
 # HIP: the two commands of the README, and the pieces they are made of.
 # Every target sets up what it needs first (tools/setup.sh is idempotent).
-.PHONY: setup build test lint format demo install clean bench-sim bench-costmap bench-learner bench-planner bench-eval bench-train bench-learner-quality fuzz costmap-sweep pictures rviz-screenshot eval calibrate world-stats collect train library export
+.PHONY: setup build test lint format demo install clean bench-sim bench-costmap bench-learner bench-planner bench-eval bench-train bench-learner-quality fuzz soak costmap-sweep pictures rviz-screenshot eval calibrate world-stats collect train library export
 
 setup:
 	tools/setup.sh
@@ -103,6 +103,11 @@ bench-learner-quality: setup
 # -> bench/results/fuzz.json (node_deaths, target 0)
 fuzz: setup
 	tools/run.sh python bench/bench_fuzz.py $(ARGS)
+
+# The real-time stack for 30 minutes with seeded goals and resets: memory, costmap
+# insert time, restarts, error lines -> bench/results/soak.json
+soak: setup
+	tools/run.sh python bench/bench_soak.py $(ARGS)
 
 bench-planner: setup
 	tools/run.sh /usr/bin/python3 bench/bench_planner.py
