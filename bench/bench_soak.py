@@ -6,8 +6,8 @@ Starts sim.launch free running (HIP, the in-distribution world, development layo
 (map frame, 8-25 m from the robot, inside the geofence, clear of rigid parts), the
 next one when the planner's status says the last ended, and every `--reset-every`
 goals (and after a capsize) a simulator reset to a seeded start. It samples every
-node's resident memory (/proc) each 10 s and reads the costmap's 10-s reports (insert ms, voxels) and every
-ERROR/FATAL line from /rosout.
+node's resident memory (/proc) each 10 s and reads the costmap's 10-s reports
+(insert ms, voxels) and every ERROR/FATAL line from /rosout.
 
 Writes bench/results/soak.json: goals sent / reached / failed by reason, per-node
 RSS at the start, after 5 minutes and at the end, costmap insert_ms at the start
