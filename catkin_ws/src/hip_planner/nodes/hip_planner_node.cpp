@@ -393,12 +393,15 @@ class HipPlannerNode {
     // Simulated time: the simulator sends a frame's clock before its odometry, and which
     // of the two reaches this node first is up to the scheduler. Waiting for the odometry
     // of this tick's frame makes a lockstep run decide on the same pose every time (and
-    // as the in-process harness does). Only odometry less than a control period old is
-    // waited for: older (or unstamped) odometry is late for some other reason, and the
-    // tick goes on with it.
+    // as the in-process harness does). Odometry up to 1.5 control periods old is waited
+    // for: a lockstep step runs 3 frames, and the clock of its last can come before the
+    // odometry of its first, the latest odometry then being exactly one period old (a
+    // strict "< one period" let such ticks go on with that stale pose, a race that
+    // changed borderline episodes). Older (or unstamped) odometry is late for some other
+    // reason, and the tick goes on with it.
     const ros::Duration lag = now - pose_stamp_;
     if (ros::Time::isSimTime() && have_pose_ && lag > ros::Duration(0) &&
-        lag < ros::Duration(control_period_)) {
+        lag <= ros::Duration(1.5 * control_period_)) {
       deferred_ = std::make_pair(now, dt);
       return;
     }

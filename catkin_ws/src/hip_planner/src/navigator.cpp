@@ -56,7 +56,8 @@ Navigator::Navigator(const NavigatorParams& params, TrajectoryLibrary library)
 
 void Navigator::setGoal(const Eigen::Vector2d& goal, double time) {
   goal_ = goal;
-  goal_time_ = time;
+  // Before the first pose the episode clock waits for it (see update()).
+  goal_time_ = last_pose_ ? time : NAN;
   last_replan_ = -1;
   const bool available = status_.learner_available;
   status_ = NavigatorStatus();
@@ -103,6 +104,7 @@ Command Navigator::update(double time, const Pose2D& pose, double dt,
   }
   last_pose_ = pose;
   if (!active()) return {};
+  if (std::isnan(goal_time_)) goal_time_ = time;
   status_.elapsed = time - goal_time_;
   status_.distance_to_goal = (goal_ - here).norm();
   if (status_.distance_to_goal < params_.goal_radius) {
@@ -162,6 +164,18 @@ void Navigator::replan(double time, const Pose2D& pose, const Perception& percep
   if (method == Method::Straight) {
     plan_ = straightPlan(pose, goal_, params_.straight_speed, horizon, dt);
   } else if (method == Method::Oracle) {
+    if (!global_map_ || !perception.map_from_odom) {
+      // Stand still and replan on the next tick: the map (latched) or its transform
+      // may come any moment, and waiting a whole replan period for them made the
+      // ROS episode's timing depend on which message won the race.
+      status_.message = !global_map_ ? "oracle waits: no global map yet"
+                                     : "oracle waits: no transform map -> odom";
+      plan_ = polylinePlan(pose, {}, 0.0, horizon, dt);
+      tracker_.setPlan(plan_, pose, time);
+      last_replan_ = -1;
+      --status_.replans;  // a wait, not a plan
+      return;
+    }
     const std::optional<Trajectory> plan = oraclePlan(pose, perception);
     if (!plan) {
       finish(EpisodeState::Failed, Failure::Unreachable, "no path to the goal on the global map");
@@ -206,12 +220,6 @@ void Navigator::replan(double time, const Pose2D& pose, const Perception& percep
 std::optional<Trajectory> Navigator::oraclePlan(const Pose2D& pose, const Perception& perception) {
   const int horizon = library_.horizon();
   const double dt = library_[0].dt;
-  const Trajectory stay = polylinePlan(pose, {}, 0.0, horizon, dt);
-  if (!global_map_ || !perception.map_from_odom) {
-    status_.message =
-        !global_map_ ? "oracle waits: no global map yet" : "oracle waits: no transform map -> odom";
-    return stay;
-  }
   status_.message.clear();
   const Eigen::Isometry2d& map_from_odom = *perception.map_from_odom;
   const Eigen::Vector2d start = map_from_odom * Eigen::Vector2d(pose.x, pose.y);

@@ -122,6 +122,10 @@ TEST(Navigator, OracleWaitsForItsMapThenGoesAroundTheWall) {
   EXPECT_EQ(waiting.v, 0.0);
   EXPECT_EQ(nav.status().message, "oracle waits: no global map yet");
   nav.setGlobalMap(g);
+  // The first tick after the map replans: waiting did not use up the replan slot.
+  robot.step(nav, p);
+  EXPECT_TRUE(nav.replanned());
+  EXPECT_EQ(nav.status().message, "");
   double top = 0;
   for (int k = 0; k < 900 && nav.active(); ++k) {
     robot.step(nav, p);
@@ -131,6 +135,24 @@ TEST(Navigator, OracleWaitsForItsMapThenGoesAroundTheWall) {
   }
   EXPECT_EQ(nav.status().state, EpisodeState::Succeeded) << nav.status().message;
   EXPECT_GT(top, 15.0);  // over the wall's end
+}
+
+TEST(Navigator, TheEpisodeClockStartsAtTheFirstPoseAfterTheGoal) {
+  // A goal from a launch parameter comes before any odometry (and, in lockstep,
+  // before the simulated clock runs): its time counts from the first pose.
+  Navigator nav(with(Method::Straight), arcs());
+  nav.setGoal({8, 0}, 0.0);
+  Unicycle robot;
+  robot.time = 0.3;
+  robot.step(nav, {});
+  EXPECT_NEAR(nav.status().elapsed, 0.0, 1e-9);
+  robot.step(nav, {});
+  EXPECT_NEAR(nav.status().elapsed, 0.1, 1e-9);
+  // A goal once the robot is known counts from when it came.
+  nav.setGoal({0, 8}, 1.0);
+  robot.time = 1.5;
+  robot.step(nav, {});
+  EXPECT_NEAR(nav.status().elapsed, 0.5, 1e-9);
 }
 
 TEST(Navigator, OracleWithoutAPathFailsUnreachable) {
