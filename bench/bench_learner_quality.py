@@ -17,6 +17,11 @@ Writes bench/results/learner_quality.json for one model (default models/dim_rgbd
   collides (the directive region with the goal straight ahead: ends 1.5-4.5 m
   ahead, within 1 m of the heading line); random_collision_rate: a random
   in-region pick's (gate: chosen <= random / 2).
+- the speed prior (issue 13 item 5), among the in-region trajectories that do not
+  collide: logq_per_metre_free, the mean over poses of the least-squares slope of
+  log q against the trajectory's length (nats per metre; negative: the model
+  prefers slow futures among equally safe ones), and chosen_speed / region_speed
+  (m/s, the model's pick against the median in-region trajectory).
 - privileged_fraction: with `--records` (development-layout episodes of
   `learner` and `learner,privileged=1`), the Learner's closed-loop success over
   the privileged diagnostic's; null without.
@@ -101,7 +106,10 @@ def collision_figures(model, library: np.ndarray, poses: list[dict]) -> dict:
 
     maps: dict[int, ClearanceMap] = {}
     scores, shuffled, labels, per_pose, chosen, random_rate = [], [], [], [], [], []
+    slopes, chosen_speed = [], []
     end = library[:, -1]
+    steps = np.diff(np.concatenate([np.zeros_like(library[:, :1]), library], axis=1), axis=1)
+    length = np.linalg.norm(steps, axis=2).sum(axis=1)  # m in the 2-s horizon
     region = (end[:, 0] >= REGION["x"][0]) & (end[:, 0] <= REGION["x"][1])
     region &= np.abs(end[:, 1]) <= REGION["y"]
     for k, p in enumerate(poses):
@@ -120,6 +128,10 @@ def collision_figures(model, library: np.ndarray, poses: list[dict]) -> dict:
             best = np.flatnonzero(region)[np.argmax(log_q[region])]
             chosen.append(hit[best])
             random_rate.append(hit[region].mean())
+            chosen_speed.append(length[best] / 2.0)
+            free = region & ~hit
+            if free.sum() >= 3 and np.ptp(length[free]) > 0:
+                slopes.append(np.polyfit(length[free], log_q[free], 1)[0])
     y = np.concatenate(labels)
     return {
         "poses": len(poses),
@@ -130,6 +142,9 @@ def collision_figures(model, library: np.ndarray, poses: list[dict]) -> dict:
         "chosen_collision_rate": round(float(np.mean(chosen)), 3),
         "random_collision_rate": round(float(np.mean(random_rate)), 3),
         "in_region_trajectories": int(region.sum()),
+        "logq_per_metre_free": round(float(np.mean(slopes)), 3) if slopes else None,
+        "chosen_speed": round(float(np.mean(chosen_speed)), 3),
+        "region_speed": round(float(np.median(length[region]) / 2.0), 3),
     }
 
 
