@@ -122,9 +122,10 @@ def test_paired_comparison_counts_discordant_pairs_and_tests_them():
 def test_ros_mode_gives_the_in_process_outcomes():
     """sim.launch in lockstep and the in-process harness on the same episodes (development
     layout 50). The methods without a learner must end all six alike and to within 1 s (both
-    clocks start at the first pose after the goal; they agree to the 0.1 s tick). This held only once the planner node waited, on simulated
-    time, for the odometry of its tick's frame: before, which frame's odometry it had when
-    its timer fired was up to the scheduler, and Straight on seed 3 went either way. HIP's
+    clocks start at the first pose after the goal and agree to the 0.1 s tick). This held
+    only once the planner node waited, on simulated time, for the odometry of its tick's
+    frame (up to 1.5 control periods old): before, which frame's odometry it had when its
+    timer fired was up to the scheduler, and Straight on seed 3 went either way. HIP's
     pairs (camera frames and cost grids reach the planner asynchronously) are reported."""
     from hip_eval.ros_episode import compare
 
