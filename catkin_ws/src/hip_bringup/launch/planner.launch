@@ -6,6 +6,8 @@
   <arg name="seed" default="0"/>
   <arg name="goal_x" default="" doc="a first goal in the odom frame; none: wait for one"/>
   <arg name="goal_y" default="0.0"/>
+  <arg name="geofence_param" default="geofence"
+       doc="names a [x_min, x_max, y_min, y_max] list (map frame): goals outside fail UNREACHABLE"/>
   <!-- An unknown method stops roslaunch before anything starts (exit code 1): the
        error names unknown_method_expected_one_of_hip_costmap_learner_straight_random_bc_oracle. -->
   <arg name="known_methods" value="hip costmap learner straight random bc oracle"/>
@@ -17,6 +19,7 @@
     <param name="phi" value="$(arg phi)"/>
     <param name="library_file" value="$(arg library)"/>
     <param name="seed" value="$(arg seed)"/>
+    <param name="geofence_param" value="$(arg geofence_param)"/>
     <param if="$(eval goal_x != '')" name="goal_x" value="$(arg goal_x)"/>
     <param if="$(eval goal_x != '')" name="goal_y" value="$(arg goal_y)"/>
   </node>

@@ -39,6 +39,7 @@
     <arg name="library" value="$(arg library)"/>
     <arg name="goal_x" value="$(arg goal_x)"/>
     <arg name="goal_y" value="$(arg goal_y)"/>
+    <arg name="geofence_param" value="/husky_sim/geofence"/>
   </include>
   <node if="$(eval rviz or not headless)" pkg="rviz" type="rviz" name="rviz"
         args="-d $(find hip_bringup)/rviz/hip.rviz"/>

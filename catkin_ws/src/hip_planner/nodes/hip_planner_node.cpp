@@ -158,6 +158,8 @@ class HipPlannerNode {
             cmd_pub_.publish(geometry_msgs::Twist());  // lets a lockstep simulator move again
           });
     }
+    const std::string fence = pnh.param<std::string>("geofence_param", "geofence");
+    geofence_param_ = fence.empty() ? "" : pnh.resolveName(fence);
     control_period_ = 1.0 / pnh.param("control_rate", 10.0);
     control_timer_ = nh.createTimer(ros::Duration(control_period_), &HipPlannerNode::control, this);
     // A lockstep simulator advances only on cmd_vel, and this node's control timer only
@@ -242,7 +244,33 @@ class HipPlannerNode {
     setGoal(Eigen::Vector2d(goal.pose.position.x, goal.pose.position.y));
   }
 
+  // [x_min, x_max, y_min, y_max] in the map frame from the parameter `geofence_param_`
+  // names (read at each goal: the simulator sets its own when it starts).
+  std::optional<hip_planner::Geofence> readGeofence() const {
+    XmlRpc::XmlRpcValue v;
+    if (geofence_param_.empty() || !ros::param::get(geofence_param_, v)) return std::nullopt;
+    bool ok = v.getType() == XmlRpc::XmlRpcValue::TypeArray && v.size() == 4;
+    double b[4] = {0, 0, 0, 0};
+    for (int i = 0; ok && i < 4; ++i) {
+      if (v[i].getType() == XmlRpc::XmlRpcValue::TypeDouble) {
+        b[i] = static_cast<double>(v[i]);
+      } else if (v[i].getType() == XmlRpc::XmlRpcValue::TypeInt) {
+        b[i] = static_cast<int>(v[i]);
+      } else {
+        ok = false;
+      }
+    }
+    if (!ok || !(b[0] < b[1] && b[2] < b[3])) {
+      ROS_WARN_THROTTLE(10.0,
+                        "hip_planner: %s is not [x_min, x_max, y_min, y_max]: no geofence check",
+                        geofence_param_.c_str());
+      return std::nullopt;
+    }
+    return hip_planner::Geofence{b[0], b[1], b[2], b[3]};
+  }
+
   void setGoal(const Eigen::Vector2d& goal) {
+    navigator_->setGeofence(readGeofence());
     goal_time_ = ros::Time::now();
     navigator_->setGoal(goal, goal_time_.toSec());
     ROS_INFO("hip_planner: goal (%.2f, %.2f) in %s", goal.x(), goal.y(), odom_frame_.c_str());
@@ -427,7 +455,7 @@ class HipPlannerNode {
       }
       perception.score = [this](const TrajectoryLibrary& l) { return score(l); };
       perception.control = [this](const Eigen::Vector2d& g) { return control(g); };
-      if (method_ == Method::Oracle) perception.map_from_odom = mapFromOdom();
+      if (navigator_->needsMapFromOdom()) perception.map_from_odom = mapFromOdom();
       c = navigator_->update(now.toSec(), pose_, dt > 0 ? dt : 0.1, perception);
       if (navigator_->replanned()) {
         if (method_ != Method::Random && method_ != Method::Bc) publishPlan(now);
@@ -535,8 +563,9 @@ class HipPlannerNode {
   Method method_ = Method::Hip;
   std::unique_ptr<Navigator> navigator_;
   std::optional<hip_costmap::CostGrid> cost_;
-  ros::Time cost_received_;  // ROS clock: in lockstep a stalled simulation ages nothing
-  ros::Time goal_time_;      // when the current goal came: older collision events are not its
+  ros::Time cost_received_;     // ROS clock: in lockstep a stalled simulation ages nothing
+  ros::Time goal_time_;         // when the current goal came: older collision events are not its
+  std::string geofence_param_;  // names the geofence list (see readGeofence)
   ros::ServiceClient scoring_, bc_;
   std::future<bool> pending_;  // a call that timed out, until it ends
   Clock::time_point pending_since_;

@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 #include <string>
 
@@ -58,6 +59,7 @@ void Navigator::setGoal(const Eigen::Vector2d& goal, double time) {
   goal_ = goal;
   // Before the first pose the episode clock waits for it (see update()).
   goal_time_ = last_pose_ ? time : NAN;
+  goal_checked_ = false;
   last_replan_ = -1;
   const bool available = status_.learner_available;
   status_ = NavigatorStatus();
@@ -121,6 +123,20 @@ Command Navigator::update(double time, const Pose2D& pose, double dt,
                " m away, beyond max_goal_distance " + std::to_string(params_.max_goal_distance) +
                " m");
     return {};
+  }
+  if (geofence_ && !goal_checked_ && perception.map_from_odom) {
+    goal_checked_ = true;
+    const Eigen::Vector2d in_map = *perception.map_from_odom * goal_;
+    if (!geofence_->contains(in_map)) {
+      const Geofence& g = *geofence_;
+      char why[200];
+      std::snprintf(why, sizeof why,
+                    "goal (%.2f, %.2f) in the map frame is outside the geofence "
+                    "[%.2f, %.2f] x [%.2f, %.2f]",
+                    in_map.x(), in_map.y(), g.x_min, g.x_max, g.y_min, g.y_max);
+      finish(EpisodeState::Failed, Failure::Unreachable, why);
+      return {};
+    }
   }
   const double period = params_.method == Method::Bc ? params_.bc_period : params_.replan_period;
   if (last_replan_ < 0 || time - last_replan_ >= period - 1e-6) replan(time, pose, perception);

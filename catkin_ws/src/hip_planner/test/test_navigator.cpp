@@ -240,6 +240,29 @@ TEST(Navigator, NonFiniteAndFarGoalsFailAtOnceAsUnreachable) {
   EXPECT_EQ(nav.status().state, EpisodeState::Succeeded);
 }
 
+TEST(Navigator, AGoalOutsideTheGeofenceFailsUnreachableOnceTheMapFrameIsKnown) {
+  Navigator nav(with(Method::Straight), arcs());
+  nav.setGeofence(Geofence{-10, 10, -10, 10});
+  Eigen::Isometry2d map_from_odom = Eigen::Isometry2d::Identity();
+  map_from_odom.translation() << 5, 0;  // the robot started at (5, 0) of the map
+  Unicycle robot;
+  Perception p;
+  nav.setGoal({4, 0}, 0.0);  // map (9, 0): inside
+  EXPECT_TRUE(nav.needsMapFromOdom());
+  robot.step(nav, p);  // no transform yet: not judged
+  EXPECT_TRUE(nav.active());
+  p.map_from_odom = map_from_odom;
+  robot.step(nav, p);
+  EXPECT_TRUE(nav.active());
+  EXPECT_FALSE(nav.needsMapFromOdom());  // judged once per goal
+  nav.setGoal({6, 0}, robot.time);       // map (11, 0): outside
+  robot.step(nav, p);
+  EXPECT_EQ(nav.status().state, EpisodeState::Failed);
+  EXPECT_EQ(nav.status().failure, Failure::Unreachable);
+  EXPECT_NE(nav.status().message.find("outside the geofence [-10.00, 10.00]"), std::string::npos)
+      << nav.status().message;
+}
+
 TEST(Navigator, AStaleOrMissingCostGridIsSaidInTheStatus) {
   Navigator nav(with(Method::Costmap), arcs());
   nav.setGoal({20, 0}, 0.0);

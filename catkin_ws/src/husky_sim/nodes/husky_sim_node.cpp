@@ -118,6 +118,9 @@ class HuskySimNode {
     reset_srv_ = pnh.advertiseService("reset", &HuskySimNode::onReset, this);
     pause_srv_ = pnh.advertiseService("pause", &HuskySimNode::onPause, this);
 
+    // The geofence, for the planner to refuse goals outside it (hip_planner geofence_param).
+    const auto& fence = sim_->world().spec().geofence;
+    pnh.setParam("geofence", std::vector<double>(fence.begin(), fence.end()));
     const int episode_seed = pnh.param("episode_seed", 0);
     if (pnh.hasParam("start_x")) {
       sim_->reset(Eigen::Vector2d(pnh.param("start_x", 0.0), pnh.param("start_y", 0.0)),

@@ -1,5 +1,6 @@
 #!/usr/bin/env python3
-"""rostest: the full stack accepts a goal, replans at 1 Hz, survives losing the learner."""
+"""rostest: the full stack refuses a goal outside the geofence, accepts one inside,
+replans at 1 Hz, survives losing the learner."""
 
 import time
 import unittest
@@ -33,13 +34,21 @@ class HipStackCheck(unittest.TestCase):
                 f"timed out waiting for {what}; last status: {statuses[-1] if statuses else None}"
             )
 
-        # rviz's 2D Nav Goal: a PoseStamped in the map frame. 11 m ahead of the start.
+        # rviz's 2D Nav Goal: a PoseStamped in the map frame. First one outside the tiny
+        # world's geofence (x, y in [-10, 10]): refused at once.
         rospy.sleep(1.0)
         goal = PoseStamped()
         goal.header.frame_id = "map"
         goal.header.stamp = rospy.Time(0)
-        goal.pose.position.x, goal.pose.position.y = 3.0, -8.0
+        goal.pose.position.x, goal.pose.position.y = 12.0, -8.0
         goal.pose.orientation.w = 1.0
+        goal_pub.publish(goal)
+        refused = wait_for(lambda s: s.state == EpisodeStatus.FAILED, "the refusal", 60.0)
+        self.assertEqual(refused.failure, EpisodeStatus.UNREACHABLE)
+        self.assertIn("outside the geofence", refused.message)
+        # Then one 11 m ahead of the start.
+        statuses.clear()
+        goal.pose.position.x = 3.0
         goal_pub.publish(goal)
         active = wait_for(
             lambda s: s.state == EpisodeStatus.ACTIVE and s.replans >= 3 and s.learner_available,

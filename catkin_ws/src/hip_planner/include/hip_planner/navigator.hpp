@@ -69,6 +69,15 @@ struct LearnerControl {
 };
 
 // What the robot perceives at one update; a method uses only its part.
+// An axis-aligned area in the map frame the robot must stay in (the simulator's or
+// a field's geofence): goals outside it are refused.
+struct Geofence {
+  double x_min = 0, x_max = 0, y_min = 0, y_max = 0;  // m, map frame
+  bool contains(const Eigen::Vector2d& p) const {
+    return p.x() >= x_min && p.x() <= x_max && p.y() >= y_min && p.y() <= y_max;
+  }
+};
+
 struct Perception {
   CostmapLookup costmap;  // empty: no cost grid yet (every position costs 0)
   // s since the cost grid behind `costmap` was made (infinite: none has come yet).
@@ -77,7 +86,8 @@ struct Perception {
   std::function<LearnerScores(const TrajectoryLibrary&)> score;
   // Bc: the control for a goal given in the robot frame.
   std::function<LearnerControl(const Eigen::Vector2d&)> control;
-  // Oracle: the map frame's pose of the odom frame (tf map -> odom); absent: not known yet.
+  // The map frame's pose of the odom frame (tf map -> odom): the Oracle plans with it
+  // and a geofence is checked with it (needsMapFromOdom()); absent: not known yet.
   std::optional<Eigen::Isometry2d> map_from_odom;
 };
 
@@ -102,6 +112,13 @@ class Navigator {
   void setGoal(const Eigen::Vector2d& goal, double time);
   // The Oracle's global obstacle grid, in the map frame (grown by oracle_inflation).
   void setGlobalMap(const OccupancyGrid& map);
+  // Goals outside it fail with Unreachable (checked at the first update whose
+  // Perception has map_from_odom); none: no such check.
+  void setGeofence(const std::optional<Geofence>& geofence) { geofence_ = geofence; }
+  // Whether the next update needs Perception::map_from_odom.
+  bool needsMapFromOdom() const {
+    return params_.method == Method::Oracle || (geofence_ && active() && !goal_checked_);
+  }
   // One control step at `time` for the robot at `pose` (odom frame), `dt` after
   // the last: replans first when due, then the command (zero unless driving).
   Command update(double time, const Pose2D& pose, double dt, const Perception& perception);
@@ -128,6 +145,8 @@ class Navigator {
   PidTracker tracker_;
   RandomDriver random_;
   std::optional<OccupancyGrid> global_map_;
+  std::optional<Geofence> geofence_;
+  bool goal_checked_ = false;  // against the geofence
   NavigatorStatus status_;
   Eigen::Vector2d goal_ = Eigen::Vector2d::Zero();
   double goal_time_ = 0, last_replan_ = -1;
