@@ -164,6 +164,29 @@ def privileged_fraction(records_file: Path | None) -> float | None:
     return round(float(np.mean(learner) / np.mean(privileged)), 3)
 
 
+GATES_HEADING = "## Quality gates"
+
+
+def write_gates(card: Path, result: dict, out: Path) -> None:
+    """Puts (or replaces) the gate figures in the model's card."""
+    text = card.read_text()
+    text = text.split("\n" + GATES_HEADING)[0].rstrip("\n") + "\n"
+    keys = (
+        "image_nll_gain val_nll val_nll_shuffled_image collision_auc collision_auc_shuffled "
+        "collision_auc_per_pose chosen_collision_rate random_collision_rate "
+        "logq_per_metre_free chosen_speed region_speed"
+    ).split()
+    shown = out.relative_to(ROOT) if out.is_relative_to(ROOT) else out
+    lines = ["", GATES_HEADING, "", f"`make bench-learner-quality` ({shown}; "
+             f"{result['poses']} poses of development layouts 50-59, "
+             f"{result.get('val_examples', 0)} validation examples):", ""]  # fmt: skip
+    lines += [f"- {k}: {result[k]}" for k in keys if result.get(k) is not None]
+    lines += [
+        f"- gate {name}: {'passed' if ok else 'FAILED'}" for name, ok in result["gates"].items()
+    ]
+    card.write_text(text + "\n".join(lines) + "\n")
+
+
 def main() -> None:
     from hip_learner.inference import LoadedModel
     from hip_planner import TrajectoryLibrary
@@ -196,6 +219,9 @@ def main() -> None:
     result["command"] = "make bench-learner-quality"
     args.out.parent.mkdir(parents=True, exist_ok=True)
     args.out.write_text(json.dumps(result, indent=2) + "\n")
+    card = args.model.with_suffix(".md")
+    if card.exists():
+        write_gates(card, result, args.out)
     print(json.dumps(result, indent=1))
 
 
