@@ -14,7 +14,7 @@ directive_delta: 64.0    # cost outside, on eta's scale
 directive_near_goal_radius: 1.0  # m: nearer than the offset, ends must lie this near the goal
 directive_distance_weight: 16.0  # per m outside the region, on top of delta (ours: orders the
                                  # trajectories that all miss it; 0 gives the paper's flat delta)
-directive_progress_weight: 0.0   # per m from a trajectory's end to the goal (ours; 0: the paper's)
+learned_length_weight: 0.0   # nats per m of trajectory length added to log q (ours; 0: the paper's)
 goal_radius: 1.0         # m: within it the goal is reached
 time_limit: 120.0        # s from the goal to a TIMEOUT failure
 max_goal_distance: 100.0 # m: a farther (or non-finite) goal fails at once as UNREACHABLE

@@ -76,7 +76,7 @@ NavigatorParams navigatorParams(ros::NodeHandle& pnh) {
   d.delta = pnh.param("directive_delta", d.delta);
   d.near_goal_radius = pnh.param("directive_near_goal_radius", d.near_goal_radius);
   d.distance_weight = pnh.param("directive_distance_weight", d.distance_weight);
-  d.progress_weight = pnh.param("directive_progress_weight", d.progress_weight);
+  p.planner.length_weight = pnh.param("learned_length_weight", p.planner.length_weight);
   p.pid.lookahead = pnh.param("pid_lookahead", p.pid.lookahead);
   p.pid.kp_speed = pnh.param("pid_kp_speed", p.pid.kp_speed);
   p.pid.kp_yaw = pnh.param("pid_kp_yaw", p.pid.kp_yaw);

@@ -38,8 +38,8 @@ NavigatorParams paramsFrom(const py::dict& d) {
       dir.near_goal_radius = v.cast<double>();
     } else if (k == "directive_distance_weight") {
       dir.distance_weight = v.cast<double>();
-    } else if (k == "directive_progress_weight") {
-      dir.progress_weight = v.cast<double>();
+    } else if (k == "learned_length_weight") {
+      p.planner.length_weight = v.cast<double>();
     } else if (k == "pid_lookahead") {
       p.pid.lookahead = v.cast<double>();
     } else if (k == "pid_kp_speed") {

@@ -28,7 +28,6 @@ void DirectiveCostParams::validate() const {
     }
   };
   non_negative(distance_weight, "distance_weight");
-  non_negative(progress_weight, "progress_weight");
 }
 
 DirectiveCost::DirectiveCost(const DirectiveCostParams& params) : params_(params) {

@@ -11,6 +11,10 @@ void HybridPlannerParams::validate() const {
     throw std::invalid_argument("hybrid planner: phi must be in [0, 1], got " +
                                 std::to_string(phi));
   }
+  if (!(length_weight >= 0.0) || !std::isfinite(length_weight)) {
+    throw std::invalid_argument("hybrid planner: length_weight must be >= 0, got " +
+                                std::to_string(length_weight));
+  }
   directive.validate();
 }
 
@@ -52,7 +56,13 @@ Plan HybridPlanner::plan(const TrajectoryLibrary& library, const Pose2D& robot,
     TrajectoryCost& c = plan.costs[i];
     c.directive = directive(placed[i].positions.back());
     for (std::size_t j = 0; j < h; ++j) c.costmap += per_position[i * h + j];
-    c.learned = plan.learner_used ? -(*log_likelihoods)[i] : NAN;
+    double length = 0;  // of the path from the robot through its positions
+    Eigen::Vector2d previous(robot.x, robot.y);
+    for (const Eigen::Vector2d& p : placed[i].positions) {
+      length += (p - previous).norm();
+      previous = p;
+    }
+    c.learned = plan.learner_used ? -(*log_likelihoods)[i] - params_.length_weight * length : NAN;
     c.total =
         c.directive + plan.phi * c.costmap + (plan.learner_used ? (1 - plan.phi) * c.learned : 0);
   }

@@ -34,20 +34,6 @@ TEST(DirectiveCost, WithoutTheDistanceWeightItIsThePapersFlatDelta) {
   EXPECT_EQ(cost(Vector2d(3.0, 0.0)), 0.0);
 }
 
-TEST(DirectiveCost, TheProgressWeightPaysForEachMetreLeftToTheGoal) {
-  DirectiveCostParams params;
-  params.progress_weight = 4.0;
-  DirectiveCost cost(params);
-  cost.setGoal(Vector2d(0, 0), Vector2d(20, 0));
-  // Inside the region the faster plan (ending 2 m ahead) beats the slower (1.6 m) by 1.6.
-  EXPECT_NEAR(cost(Vector2d(2.0, 0.0)), 4.0 * 18.0, 1e-9);
-  EXPECT_NEAR(cost(Vector2d(1.6, 0.0)) - cost(Vector2d(2.0, 0.0)), 4.0 * 0.4, 1e-9);
-  // Outside it adds to delta and the distance to the region.
-  EXPECT_NEAR(cost(Vector2d(-2.0, 0.0)), 64.0 + 16 * 3.5 + 4.0 * 22.0, 1e-9);  // 1.5 m ahead
-  params.progress_weight = -1.0;
-  EXPECT_THROW(DirectiveCost{params}, std::invalid_argument);
-}
-
 TEST(DirectiveCost, RotatesAndTranslatesWithRobotAndGoal) {
   DirectiveCostParams params;
   params.length = 4.0;

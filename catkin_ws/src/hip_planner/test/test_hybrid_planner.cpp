@@ -98,6 +98,36 @@ TEST(HybridPlanner, PlacesTheLibraryAtTheRobot) {
   EXPECT_NEAR(plan.trajectory.positions.back().y(), 7.0, 1e-12);
 }
 
+TEST(HybridPlanner, TheLengthWeightUndoesTheLearnersPreferenceForSlowFutures) {
+  // Two straight trajectories ahead: 1 m and 2 m long (0.5 and 1 m/s). The learner
+  // likes the slow one by 3 nats; the costmap sees nothing.
+  std::vector<Trajectory> ts(2);
+  for (int h = 1; h <= 10; ++h) {
+    ts[0].positions.emplace_back(0.1 * h, 0.0);
+    ts[1].positions.emplace_back(0.2 * h, 0.0);
+  }
+  const TrajectoryLibrary library(ts);
+  const std::vector<double> log_q{3.0, 0.0};
+  HybridPlannerParams params;
+  params.directive.width = 10.0;
+  params.directive.length = 10.0;  // both end inside the region
+  params.phi = 0.0;
+  EXPECT_EQ(HybridPlanner(params).plan(library, {0, 0, 0}, {20, 0}, nothingThere, log_q).index, 0u);
+  params.length_weight = 4.0;  // 4 nats per metre: the 1 m longer one wins by 1
+  const Plan fast = HybridPlanner(params).plan(library, {0, 0, 0}, {20, 0}, nothingThere, log_q);
+  EXPECT_EQ(fast.index, 1u);
+  EXPECT_NEAR(fast.costs[0].learned, -3.0 - 4.0 * 1.0, 1e-9);
+  EXPECT_NEAR(fast.costs[1].learned, 0.0 - 4.0 * 2.0, 1e-9);
+  // It is part of the learned term: scaled by 1 - phi, and gone without the learner.
+  params.phi = 0.75;
+  const Plan hip = HybridPlanner(params).plan(library, {0, 0, 0}, {20, 0}, nothingThere, log_q);
+  EXPECT_NEAR(hip.costs[1].total - hip.costs[0].total, 0.25 * (-8.0 + 7.0), 1e-9);
+  const Plan alone = HybridPlanner(params).plan(library, {0, 0, 0}, {20, 0}, nothingThere, {});
+  EXPECT_TRUE(std::isnan(alone.costs[1].learned));
+  params.length_weight = -1.0;
+  EXPECT_THROW(HybridPlanner{params}, std::invalid_argument);
+}
+
 TEST(HybridPlanner, RejectsBadInput) {
   HybridPlannerParams params;
   params.phi = 1.5;

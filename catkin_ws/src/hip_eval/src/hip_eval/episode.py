@@ -33,7 +33,7 @@ FRAMES_PER_CONTROL = 3  # 30 Hz frames per 10 Hz control step (husky_sim.yaml lo
 GLOBAL_MAP_RESOLUTION = 0.25  # m, husky_sim_node's global_map_resolution
 NAVIGATOR_KEYS = {
     "phi", "directive_width", "directive_offset", "directive_length", "directive_delta",
-    "directive_near_goal_radius", "directive_distance_weight", "directive_progress_weight",
+    "directive_near_goal_radius", "directive_distance_weight", "learned_length_weight",
     "pid_lookahead", "pid_kp_speed", "pid_kp_yaw", "pid_kd_yaw", "goal_radius", "time_limit",
     "max_goal_distance", "costmap_timeout", "replan_rate", "bc_rate", "oracle_inflation",
     "oracle_speed", "speeds", "yaw_rates", "hold_frames",

@@ -28,11 +28,6 @@ struct DirectiveCostParams {
   // delta then leaves the choice to the other terms, which steered our robot to a
   // standstill 2.8 m short of the goal (trapped). Inside-before-outside is unchanged.
   double distance_weight = 16.0;
-  // Cost per metre from a trajectory's end to the goal, for every trajectory (ours;
-  // 0 is the paper's). Inside the region the paper's cost is flat, and -log q
-  // prefers slow futures (a slow future is a denser one): this term pays for
-  // progress, so the faster of two equally likely futures wins (issue 13 item 5).
-  double progress_weight = 0.0;
 
   // Throws std::invalid_argument naming the field when a value is impossible.
   void validate() const;
@@ -50,12 +45,10 @@ class DirectiveCost {
   bool inRegion(const Eigen::Vector2d& end) const;
   // Metres from `end` to the region (0 inside).
   double distanceToRegion(const Eigen::Vector2d& end) const;
-  // 0 inside the region, delta + distance_weight * distance outside; plus
-  // progress_weight * the end's distance to the goal.
+  // 0 inside the region, delta + distance_weight * distance outside.
   double operator()(const Eigen::Vector2d& end) const {
     const double d = distanceToRegion(end);
-    const double progress = params_.progress_weight * (end - goal_).norm();
-    return progress + (d <= 0.0 ? 0.0 : params_.delta + params_.distance_weight * d);
+    return d <= 0.0 ? 0.0 : params_.delta + params_.distance_weight * d;
   }
 
   const Eigen::Vector2d& centre() const { return centre_; }

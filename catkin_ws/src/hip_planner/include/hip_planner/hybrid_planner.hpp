@@ -1,6 +1,8 @@
 // The hybrid imitative planner's criterion (paper eq. 1) over the library:
-//   L(tau) = C_directive(tau) + (1 - phi) * (-log q(tau | o)) + phi * sum_i C_costmap(tau_i)
-// and its argmin. Costmap-only is phi = 1, Learner-only phi = 0.
+//   L(tau) = C_directive(tau) + (1 - phi) * (-log q(tau | o) - w |tau|) + phi * sum_i
+//   C_costmap(tau_i)
+// and its argmin. Costmap-only is phi = 1, Learner-only phi = 0. |tau| is the
+// trajectory's length and w = length_weight (ours; 0 is the paper's eq. 1).
 #pragma once
 
 #include <functional>
@@ -14,12 +16,19 @@ namespace hip_planner {
 
 struct HybridPlannerParams {
   double phi = 0.75;  // paper's phi*
+  // nats per metre of trajectory length added to log q (ours; 0: the paper's). The
+  // density prefers slow futures among equally safe ones (a slow future is a
+  // denser one; bench-learner-quality's logq_per_metre_free measures by how much):
+  // this undoes that preference for the Learner and HIP alike, inside the learned
+  // term, so it keeps that term's weight (1 - phi). Issue 13 item 5, docs/PLANNER.md.
+  double length_weight = 0.0;
   DirectiveCostParams directive;
   void validate() const;  // throws std::invalid_argument naming the field
 };
 
 // Every term of one trajectory (kept for logging and visualisation).
 struct TrajectoryCost {
+  // learned: -log q - length_weight * length, as it enters the total
   double directive = 0, learned = 0, costmap = 0, total = 0;
 };
 
