@@ -21,7 +21,10 @@ Writes bench/results/learner_quality.json for one model (default models/dim_rgbd
   collide: logq_per_metre_free, the mean over poses of the least-squares slope of
   log q against the trajectory's length (nats per metre; negative: the model
   prefers slow futures among equally safe ones), and chosen_speed / region_speed
-  (m/s, the model's pick against the median in-region trajectory).
+  (m/s, the model's pick against the median in-region trajectory); with the
+  length weight that undoes the slope (length_weight = -logq_per_metre_free, the
+  planner's learned_length_weight), chosen_speed_weighted and
+  chosen_collision_rate_weighted.
 - privileged_fraction: with `--records` (development-layout episodes of
   `learner` and `learner,privileged=1`), the Learner's closed-loop success over
   the privileged diagnostic's; null without.
@@ -106,7 +109,7 @@ def collision_figures(model, library: np.ndarray, poses: list[dict]) -> dict:
 
     maps: dict[int, ClearanceMap] = {}
     scores, shuffled, labels, per_pose, chosen, random_rate = [], [], [], [], [], []
-    slopes, chosen_speed = [], []
+    slopes, chosen_speed, picks = [], [], []
     end = library[:, -1]
     steps = np.diff(np.concatenate([np.zeros_like(library[:, :1]), library], axis=1), axis=1)
     length = np.linalg.norm(steps, axis=2).sum(axis=1)  # m in the 2-s horizon
@@ -129,10 +132,15 @@ def collision_figures(model, library: np.ndarray, poses: list[dict]) -> dict:
             chosen.append(hit[best])
             random_rate.append(hit[region].mean())
             chosen_speed.append(length[best] / 2.0)
+            picks.append((log_q, hit))
             free = region & ~hit
             if free.sum() >= 3 and np.ptp(length[free]) > 0:
                 slopes.append(np.polyfit(length[free], log_q[free], 1)[0])
     y = np.concatenate(labels)
+    # The pick with the length weight that undoes the measured slope (planner
+    # learned_length_weight): is it faster, and as safe?
+    weight = max(0.0, -float(np.mean(slopes))) if slopes else 0.0
+    tilted = [np.flatnonzero(region)[np.argmax((lq + weight * length)[region])] for lq, _ in picks]
     return {
         "poses": len(poses),
         "colliding_share": round(float(y.mean()), 3),
@@ -145,6 +153,11 @@ def collision_figures(model, library: np.ndarray, poses: list[dict]) -> dict:
         "logq_per_metre_free": round(float(np.mean(slopes)), 3) if slopes else None,
         "chosen_speed": round(float(np.mean(chosen_speed)), 3),
         "region_speed": round(float(np.median(length[region]) / 2.0), 3),
+        "length_weight": round(weight, 3),
+        "chosen_speed_weighted": round(float(np.mean([length[b] / 2.0 for b in tilted])), 3),
+        "chosen_collision_rate_weighted": round(
+            float(np.mean([hit[b] for b, (_, hit) in zip(tilted, picks, strict=True)])), 3
+        ),
     }
 
 
@@ -174,7 +187,8 @@ def write_gates(card: Path, result: dict, out: Path) -> None:
     keys = (
         "image_nll_gain val_nll val_nll_shuffled_image collision_auc collision_auc_shuffled "
         "collision_auc_per_pose chosen_collision_rate random_collision_rate "
-        "logq_per_metre_free chosen_speed region_speed"
+        "logq_per_metre_free chosen_speed region_speed length_weight chosen_speed_weighted "
+        "chosen_collision_rate_weighted"
     ).split()
     shown = out.relative_to(ROOT) if out.is_relative_to(ROOT) else out
     lines = ["", GATES_HEADING, "", f"`make bench-learner-quality` ({shown}; "
