@@ -20,10 +20,16 @@ def main(argv: list[str] | None = None) -> None:
     fig, ax = plt.subplots(figsize=(6.5, 4), dpi=120)
     for run in args.runs:
         rows = list(csv.DictReader(open(run / "log.csv")))
-        steps = [int(r["step"]) for r in rows]
-        ax.plot(steps, [float(r["train_loss"]) for r in rows], label=f"{run.name} train")
-        ax.plot(steps, [float(r["val_loss"]) for r in rows], "--", label=f"{run.name} validation")
-    ax.set_xlabel("step (batch 32)")
+        for column, style, what in [
+            ("train_loss", "-", "train"),
+            ("val_loss", "--", "validation"),
+            ("val_shuffled_loss", ":", "validation, another example's image"),
+        ]:
+            # (a log point may lack a column: an epoch's end has no train loss)
+            points = [(int(r["step"]), float(r[column])) for r in rows if r.get(column)]
+            if points:
+                ax.plot(*zip(*points, strict=True), style, label=f"{run.name} {what}")
+    ax.set_xlabel("step")
     ax.set_ylabel("loss (nats)")
     ax.grid(alpha=0.3)
     ax.legend(fontsize=8)
