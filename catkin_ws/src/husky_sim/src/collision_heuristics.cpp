@@ -48,17 +48,16 @@ void CollisionHeuristics::reset(double time, const Eigen::Vector2d& position) {
   anchor_ = {time, position};
   window_.clear();
   window_.push_back({time, position});
-  tilted_ = false;
+  for (bool& fired : fired_) fired = false;
 }
 
 std::vector<Event> CollisionHeuristics::update(double time, const Eigen::Vector2d& position,
                                                double roll, double pitch) {
   std::vector<Event> events;
-  // Each detector re-arms after it fires: it reports again only after a whole new
-  // window of the same evidence (stuck, trapped) or once the robot was upright again
-  // (capsized), so a robot that keeps driving after an event (a goal from rviz after
-  // a failed one) is still watched, and an event is not repeated every frame.
   auto fire = [&](EventType type, double value) {
+    bool& fired = fired_[static_cast<int>(type) - 1];
+    if (fired) return;
+    fired = true;
     events.push_back({type, time, position, value});
   };
 
@@ -67,11 +66,10 @@ std::vector<Event> CollisionHeuristics::update(double time, const Eigen::Vector2
     anchor_ = {time, position};
   } else if (time - anchor_.time > params_.stuck_time) {
     fire(EventType::Stuck, time - anchor_.time);
-    anchor_ = {time, position};
   }
 
   // Trapped: net displacement over the last trapped_window below trapped_distance.
-  // Only judged once a whole window has elapsed since the reset (or the last firing).
+  // Only judged once a whole window has elapsed since the reset.
   window_.push_back({time, position});
   while (window_.size() > 1 && time - window_[1].time >= params_.trapped_window) {
     window_.pop_front();
@@ -79,19 +77,12 @@ std::vector<Event> CollisionHeuristics::update(double time, const Eigen::Vector2
   if (time - start_time_ >= params_.trapped_window &&
       time - window_.front().time >= params_.trapped_window) {
     const double moved = (position - window_.front().position).norm();
-    if (moved < params_.trapped_distance) {
-      fire(EventType::Trapped, moved);
-      start_time_ = time;
-      window_.clear();
-      window_.push_back({time, position});
-    }
+    if (moved < params_.trapped_distance) fire(EventType::Trapped, moved);
   }
 
-  // Capsized: tilted beyond the threshold about either axis (reported on the way over).
+  // Capsized: tilted beyond the threshold about either axis.
   const double tilt = std::max(std::abs(roll), std::abs(pitch));
-  const bool tilted = tilt > params_.capsize_angle;
-  if (tilted && !tilted_) fire(EventType::Capsized, tilt);
-  tilted_ = tilted;
+  if (tilt > params_.capsize_angle) fire(EventType::Capsized, tilt);
 
   return events;
 }

@@ -100,20 +100,18 @@ int count(const std::vector<Event>& events, EventType type) {
 
 }  // namespace
 
-TEST(CollisionHeuristics, DetectorsReArmAfterFiringButDoNotRepeatEveryFrame) {
-  // 21 s standing still: stuck every 4 s of new evidence, trapped every 10 s.
+TEST(CollisionHeuristics, EachEventFiresOnceUntilReset) {
+  // 21 s standing still: stuck once and trapped once, not every window.
   CollisionHeuristics heuristics;
   heuristics.reset(0.0, Eigen::Vector2d::Zero());
   const auto still = [](double) { return Eigen::Vector2d::Zero(); };
   const auto upright = [](double) { return 0.0; };
   const auto events = feed(heuristics, 0.0, 21.0, still, upright);
-  EXPECT_EQ(count(events, EventType::Stuck), 5);
-  EXPECT_EQ(count(events, EventType::Trapped), 2);
-  // Capsized: once on the way over, again only after being upright in between.
-  const auto moving = [](double t) { return Eigen::Vector2d(t, 0.0); };
-  const auto tilt = [](double t) { return (t < 3.0 || t > 6.0) ? 1.0 : 0.0; };
-  heuristics.reset(0.0, moving(0.0));
-  EXPECT_EQ(count(feed(heuristics, 0.0, 9.0, moving, tilt), EventType::Capsized), 2);
+  EXPECT_EQ(count(events, EventType::Stuck), 1);
+  EXPECT_EQ(count(events, EventType::Trapped), 1);
+  // After a reset both can fire again.
+  heuristics.reset(21.0, Eigen::Vector2d::Zero());
+  EXPECT_EQ(count(feed(heuristics, 21.0, 26.0, still, upright), EventType::Stuck), 1);
 }
 
 TEST(CollisionHeuristics, ResetRestartsEveryWindow) {

@@ -33,9 +33,11 @@ struct CollisionHeuristicsParams {
   void validate() const;
 };
 
-// Feed it the robot state at every simulator frame. An episode ends on the first
-// event; a robot that drives on (the next goal) is watched again: each detector
-// re-arms after it fires, and reset() (a new episode or goal) restarts all windows.
+// Feed it the robot state at every simulator frame; it reports each event type at
+// most once until reset(), as an episode ends on the first one. The simulator
+// resets it at every episode start and every new goal, so each goal is judged on
+// what the robot does for it alone (and a robot standing idle is not reported
+// stuck every few seconds).
 class CollisionHeuristics {
  public:
   explicit CollisionHeuristics(const CollisionHeuristicsParams& params = {});
@@ -58,7 +60,7 @@ class CollisionHeuristics {
   double start_time_ = 0.0;
   Sample anchor_{0.0, Eigen::Vector2d::Zero()};  // last place the robot was seen to move from
   std::deque<Sample> window_;                    // history covering the trapped window
-  bool tilted_ = false;                          // capsized fires on the way over, once
+  bool fired_[3] = {false, false, false};        // stuck, trapped, capsized
 };
 
 }  // namespace husky_sim
