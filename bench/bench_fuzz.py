@@ -8,7 +8,8 @@ absurd sizes, NaN/inf/huge points, unknown frames), Image on the camera topics
 (unknown encodings, 0x0, short data, huge claimed sizes), PoseStamped goals (NaN,
 inf, far, unknown frames, zero quaternions), Twist on cmd_vel (NaN, inf, huge),
 and requests to the scoring service, the simulator's reset and the costmap's
-reset. Then it checks every node is still alive and still working: the costmap
+reset. Then it checks every node still runs the process it ran before (the costmap node
+respawns when it dies: a new pid counts as a death) and still works: the costmap
 publishes a grid, the scoring service answers, the planner publishes its status.
 
 Writes bench/results/fuzz.json: messages_sent (per kind), node_deaths (target 0),
@@ -25,6 +26,7 @@ import time
 from pathlib import Path
 
 import numpy as np
+from ros_nodes import node_pids
 
 ROOT = Path(__file__).resolve().parents[1]
 NODES = ["/husky_sim", "/hip_costmap", "/hip_scoring", "/hip_planner"]
@@ -130,18 +132,6 @@ def fuzz_reset_request(rng):
     )
 
 
-def alive(nodes: list[str]) -> dict[str, bool]:
-    """Whether each node's process answers on its XML-RPC API (rosnode ping)."""
-    import rosnode
-
-    try:
-        return {
-            name: bool(rosnode.rosnode_ping(name, max_count=1, verbose=False)) for name in nodes
-        }
-    except rosnode.ROSNodeIOException:  # the master itself is gone
-        return {name: False for name in nodes}
-
-
 def after_checks() -> dict:
     """The stack still works: a grid, a scoring answer, a planner status."""
     import rospy
@@ -208,7 +198,7 @@ def main() -> None:
             "/hip_costmap/reset",
         ):
             rospy.wait_for_service(service, timeout=60.0)
-        before = alive(NODES)
+        before = node_pids(NODES, "/hip_fuzz")
         pubs = {
             "cloud": rospy.Publisher("/lidar/points", PointCloud2, queue_size=50),
             "rgb": rospy.Publisher("/camera/rgb/image_raw", Image, queue_size=50),
@@ -254,18 +244,19 @@ def main() -> None:
             if i % 1000 == 0:
                 print(f"fuzz: {i}/{args.messages} sent", file=sys.stderr, flush=True)
         time.sleep(3.0)
-        after = alive(NODES)
+        after = node_pids(NODES, "/hip_fuzz")
         checks = after_checks()
     finally:
         launch.shutdown()
-    deaths = sum(1 for name in NODES if before.get(name) and not after.get(name))
+    # A node that died counts even if roslaunch respawned it (the costmap's): another pid.
+    deaths = sum(1 for n in NODES if before.get(n) is not None and after.get(n) != before[n])
     result = {
         "messages_sent": sum(sent.values()),
         "by_kind": sent,
         "refused_by_client_or_transport": refused,
         "node_deaths": deaths,
-        "alive_before": before,
-        "alive_after": after,
+        "pids_before": before,
+        "pids_after": after,
         "after_checks": checks,
         "seed": args.seed,
         "seconds": round(time.time() - started, 1),

@@ -28,29 +28,12 @@ import time
 from pathlib import Path
 
 import numpy as np
+from ros_nodes import node_pids
 
 ROOT = Path(__file__).resolve().parents[1]
 NODES = ["/husky_sim", "/hip_costmap", "/hip_scoring", "/hip_planner"]
 FAILURES = {1: "stuck", 2: "trapped", 3: "capsized", 4: "contact", 5: "timeout", 6: "unreachable"}
 REPORT = re.compile(r"insert ([0-9.]+) ms\).*?(\d+) voxels")
-
-
-def node_pids(nodes: list[str]) -> dict[str, int | None]:
-    import xmlrpc.client
-
-    import rosgraph
-    import rosnode
-
-    master = rosgraph.Master("/hip_soak")
-    pids = {}
-    for name in nodes:
-        try:
-            api = rosnode.get_api_uri(master, name, skip_cache=True)
-            code, _, pid = xmlrpc.client.ServerProxy(api).getPid("/hip_soak")
-            pids[name] = int(pid) if code == 1 else None
-        except Exception:  # a node that is gone: no pid
-            pids[name] = None
-    return pids
 
 
 def rss_mb(pid: int | None) -> float | None:
@@ -142,7 +125,7 @@ def main() -> None:
             time.sleep(0.1)
         start = time.time()
         reports.clear()
-        pids = node_pids(NODES)
+        pids = node_pids(NODES, "/hip_soak")
         first_pids = dict(pids)
         restarts = 0
         next_sample = 0.0
@@ -151,7 +134,7 @@ def main() -> None:
         while time.time() - start < 60.0 * args.minutes:
             now = time.time() - start
             if now >= next_sample:
-                current = node_pids(NODES)
+                current = node_pids(NODES, "/hip_soak")
                 restarts += sum(1 for n in NODES if current[n] != pids[n])
                 pids = current
                 samples.append((now, {n: rss_mb(pids[n]) for n in NODES}))

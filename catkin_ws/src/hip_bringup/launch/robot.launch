@@ -15,6 +15,7 @@
   <arg name="goal_x" default="" doc="a first goal in the odom frame; none: wait for rviz"/>
   <arg name="goal_y" default="0.0"/>
   <arg name="costmap_variant" default=""/>
+  <arg name="costmap_respawn_delay" default="5.0" doc="s before a dead costmap node restarts"/>
   <arg name="cmd_vel" default="/husky_velocity_controller/cmd_vel"/>
   <arg name="odom" default="/odometry/filtered"/>
   <arg name="cloud" default="/velodyne_points"/>
@@ -26,6 +27,7 @@
     <remap from="lidar/points" to="$(arg cloud)"/>
     <include file="$(find hip_bringup)/launch/costmap.launch">
       <arg name="variant" value="$(arg costmap_variant)"/>
+      <arg name="respawn_delay" value="$(arg costmap_respawn_delay)"/>
     </include>
   </group>
   <group>

@@ -13,6 +13,7 @@
   <arg name="goal_x" default="" doc="goal in the odom frame (the start is its origin, x ahead)"/>
   <arg name="goal_y" default="0.0"/>
   <arg name="costmap_variant" default=""/>
+  <arg name="costmap_respawn_delay" default="5.0" doc="s before a dead costmap node restarts"/>
   <arg name="lockstep" default="true"/>
   <arg name="rviz" default="false"/>
   <arg name="headless" default="true" doc="false: rviz unless rviz is set otherwise"/>
@@ -26,6 +27,7 @@
   </include>
   <include file="$(find hip_bringup)/launch/costmap.launch">
     <arg name="variant" value="$(arg costmap_variant)"/>
+    <arg name="respawn_delay" value="$(arg costmap_respawn_delay)"/>
   </include>
   <include file="$(find hip_bringup)/launch/learner.launch">
     <arg name="method" value="$(arg method)"/>

@@ -8,8 +8,8 @@ import unittest
 import rosnode
 import rospy
 import rostest
-from geometry_msgs.msg import PoseStamped
 from nav_msgs.msg import Path
+from stack_watch import StackWatch
 from std_srvs.srv import SetBool
 
 from hip_msgs.msg import EpisodeStatus
@@ -18,38 +18,21 @@ from hip_msgs.msg import EpisodeStatus
 class HipStackCheck(unittest.TestCase):
     def test_goal_learner_loss_and_arrival(self):
         rospy.init_node("hip_stack_check")
-        statuses = []
-        rospy.Subscriber("/hip_planner/status", EpisodeStatus, statuses.append)
+        watch = StackWatch(self, "/hip_stack_check")
+        statuses, wait_for = watch.statuses, watch.wait_for
         plans = []
         rospy.Subscriber("/hip_planner/plan", Path, lambda m: plans.append(m.header.stamp.to_sec()))
-        goal_pub = rospy.Publisher("/move_base_simple/goal", PoseStamped, queue_size=1, latch=True)
 
-        def wait_for(predicate, what, wall=120.0):
-            deadline = time.time() + wall
-            while time.time() < deadline and not rospy.is_shutdown():
-                if statuses and predicate(statuses[-1]):
-                    return statuses[-1]
-                time.sleep(0.1)
-            self.fail(
-                f"timed out waiting for {what}; last status: {statuses[-1] if statuses else None}"
-            )
-
-        # rviz's 2D Nav Goal: a PoseStamped in the map frame. First one outside the tiny
-        # world's geofence (x, y in [-10, 10]): refused at once.
+        # rviz's 2D Nav Goal, first one outside the tiny world's geofence (x, y in
+        # [-10, 10]): refused at once.
         rospy.sleep(1.0)
-        goal = PoseStamped()
-        goal.header.frame_id = "map"
-        goal.header.stamp = rospy.Time(0)
-        goal.pose.position.x, goal.pose.position.y = 12.0, -8.0
-        goal.pose.orientation.w = 1.0
-        goal_pub.publish(goal)
+        watch.send_goal(12.0, -8.0)
         refused = wait_for(lambda s: s.state == EpisodeStatus.FAILED, "the refusal", 60.0)
         self.assertEqual(refused.failure, EpisodeStatus.UNREACHABLE)
         self.assertIn("outside the geofence", refused.message)
         # Then one 11 m ahead of the start.
         statuses.clear()
-        goal.pose.position.x = 3.0
-        goal_pub.publish(goal)
+        watch.send_goal(3.0, -8.0)
         active = wait_for(
             lambda s: s.state == EpisodeStatus.ACTIVE and s.replans >= 3 and s.learner_available,
             "three hybrid replans",

@@ -1,0 +1,55 @@
+"""What the stack rostests share: the planner's status and cmd_vel as they come, goals
+as rviz sends them, and waiting for a status with a wall-clock limit."""
+
+import time
+import xmlrpc.client
+
+import rosgraph
+import rosnode
+import rospy
+from geometry_msgs.msg import PoseStamped, Twist
+
+from hip_msgs.msg import EpisodeStatus
+
+
+class StackWatch:
+    def __init__(self, test, caller: str):
+        self.test = test  # the unittest.TestCase whose fail() a timeout calls
+        self.caller = caller
+        self.statuses: list[EpisodeStatus] = []
+        self.commands: list[float] = []  # wall time of each cmd_vel
+        rospy.Subscriber("/hip_planner/status", EpisodeStatus, self.statuses.append)
+        rospy.Subscriber("/cmd_vel", Twist, lambda m: self.commands.append(time.time()))
+        self._goal = rospy.Publisher(
+            "/move_base_simple/goal", PoseStamped, queue_size=1, latch=True
+        )
+
+    def send_goal(self, x: float, y: float) -> None:
+        """rviz's 2D Nav Goal: a PoseStamped in the map frame."""
+        goal = PoseStamped()
+        goal.header.frame_id = "map"
+        goal.header.stamp = rospy.Time(0)
+        goal.pose.position.x, goal.pose.position.y = x, y
+        goal.pose.orientation.w = 1.0
+        self._goal.publish(goal)
+
+    def wait_for(self, predicate, what: str, wall: float = 120.0) -> EpisodeStatus:
+        """The first latest status that satisfies `predicate` within `wall` seconds."""
+        deadline = time.time() + wall
+        while time.time() < deadline and not rospy.is_shutdown():
+            if self.statuses and predicate(self.statuses[-1]):
+                return self.statuses[-1]
+            time.sleep(0.05)
+        last = self.statuses[-1] if self.statuses else None
+        self.test.fail(f"timed out waiting for {what}; last status: {last}")
+
+    def pid_of(self, node: str) -> int | None:
+        """The node's process id from its XML-RPC API; None while it is not registered."""
+        try:
+            uri = rosnode.get_api_uri(rosgraph.Master(self.caller), node, skip_cache=True)
+            if uri is None:
+                return None
+            code, _, pid = xmlrpc.client.ServerProxy(uri).getPid(self.caller)
+        except (OSError, xmlrpc.client.Error):
+            return None
+        return pid if code == 1 else None
