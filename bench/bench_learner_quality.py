@@ -9,7 +9,7 @@ Writes bench/results/learner_quality.json for one model (default models/dim_rgbd
 - collision_auc: at `--poses` simulator poses of development layouts 50-59 of the
   in-distribution world (sticky random driving, the collector's, one pose every
   2 s), the library placed at the robot; a trajectory "collides" when it passes
-  within 0.45 m of a rigid part (ground truth, hip_eval.privileged). The AUC of
+  within 0.45 m of a rigid part (ground truth, husky_sim.clearance). The AUC of
   -log q at telling colliding from free trajectories, pooled over the poses (gate
   >= 0.75); collision_auc_shuffled the same with another pose's image;
   collision_auc_per_pose the mean of each pose's own AUC.
@@ -105,7 +105,7 @@ def development_poses(world: str, count: int, seed: int = 0) -> list[dict]:
 
 
 def collision_figures(model, library: np.ndarray, poses: list[dict]) -> dict:
-    from hip_eval.privileged import ClearanceMap, colliding
+    from husky_sim.clearance import ClearanceMap, colliding
 
     maps: dict[int, ClearanceMap] = {}
     scores, shuffled, labels, per_pose, chosen, random_rate = [], [], [], [], [], []

@@ -8,7 +8,8 @@ import pytest
 import husky_sim
 from hip_eval import campaign, stats
 from hip_eval.episode import EpisodeSpec, bringup, run_episode
-from hip_eval.privileged import PENALTY, RADIUS, ClearanceMap, colliding, privileged_scores
+from hip_eval.privileged import PENALTY, privileged_scores
+from husky_sim.clearance import RADIUS, ClearanceMap, colliding
 
 
 @pytest.fixture(scope="module")

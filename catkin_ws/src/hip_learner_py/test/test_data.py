@@ -92,6 +92,10 @@ def test_with_ground_truth_the_contact_ends_it_and_no_kept_future_touches(tmp_pa
     # The robot's front (0.49 m) is still a margin's 1 m/s short of the bush at x = 3.5.
     last_x = -6.0 + samples[keep - 1]["pose"][0]
     assert last_x + 0.49 < 3.5 - 0.9
+    # Each example carries the simulator's true map pose (odometry starts at the start).
+    for k, e in enumerate(examples):
+        x, y, yaw = samples[H_PAST + k]["pose"]
+        np.testing.assert_allclose(e["map_pose"], (-6.0 + x, y, yaw), atol=0.05)
 
 
 def test_facing_starts_face_an_object_from_one_to_four_metres(tmp_path):

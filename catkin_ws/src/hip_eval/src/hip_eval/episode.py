@@ -232,7 +232,8 @@ def run_episode(spec: EpisodeSpec, threads: int = 1, on_replan=None, trace: bool
     if spec.privileged:
         if spec.method not in ("hip", "learner"):
             raise ValueError(f"privileged is a diagnostic of hip and learner, not {spec.method}")
-        from hip_eval.privileged import ClearanceMap, privileged_scores
+        from hip_eval.privileged import privileged_scores
+        from husky_sim.clearance import ClearanceMap
 
         clearance = ClearanceMap(sim)
 

@@ -2,63 +2,17 @@
 
 `learner,privileged=1` and `hip,privileged=1` score the library with the model's
 log q minus PENALTY for each trajectory that passes within RADIUS of a rigid part
-(the simulator's ground truth): what the Learner and HIP would do if the model had
-learned obstacles perfectly, an upper bound for the learned term to aim at.
+(the simulator's ground truth, husky_sim.clearance): what the Learner and HIP would
+do if the model had learned obstacles perfectly, an upper bound for the learned term.
 """
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
-from scipy import ndimage
 
-RADIUS = 0.45  # m from a trajectory's positions to a rigid part's footprint: colliding
+from husky_sim.clearance import ClearanceMap, colliding
+
 PENALTY = 1000.0  # nats off log q: below every trajectory that collides with nothing
-RESOLUTION = 0.05  # m, of the ground-truth clearance grid
-
-
-class ClearanceMap:
-    """Distance from any point to the nearest rigid part (ground truth, to within about a
-    cell's half-diagonal, 3.5 cm): the distance to the centre of the nearest blocked cell
-    of the simulator's obstacle map, found by a distance transform."""
-
-    def __init__(self, sim, resolution: float = RESOLUTION):
-        grid, origin, res = sim.obstacle_map(resolution)
-        # A cell is blocked when a footprint comes within its half-diagonal of its centre,
-        # and every footprint point lies in a blocked cell: so the distance to the nearest
-        # blocked centre is the clearance to within that half-diagonal either way.
-        self.origin = np.asarray(origin, dtype=float)
-        self.resolution = float(res)
-        self.blocked = bool(grid.any())
-        _, (rows, cols) = ndimage.distance_transform_edt(grid == 0, return_indices=True)
-        self.nearest = np.stack([cols, rows], -1).astype(np.int32)  # (H, W, 2): x, y index
-
-    def clearance(self, xy: np.ndarray) -> np.ndarray:
-        """(..., 2) map-frame points -> (...) metres to the nearest rigid part (0 inside
-        one; points off the map, or a world without rigid parts, count as free)."""
-        xy = np.asarray(xy, dtype=float)
-        ij = np.floor((xy - self.origin) / self.resolution).astype(int)
-        h, w = self.nearest.shape[:2]
-        inside = (ij[..., 0] >= 0) & (ij[..., 0] < w) & (ij[..., 1] >= 0) & (ij[..., 1] < h)
-        d = np.full(ij.shape[:-1], np.inf)
-        if self.blocked:
-            cell = self.nearest[ij[..., 1][inside], ij[..., 0][inside]]
-            centre = self.origin + self.resolution * (cell + 0.5)
-            d[inside] = np.linalg.norm(xy[inside] - centre, axis=-1)
-        return np.maximum(d, 0.0)
-
-
-def colliding(clearance: ClearanceMap, positions: np.ndarray, pose: tuple) -> np.ndarray:
-    """(K,) whether each of (K, H, 2) robot-frame trajectories, placed at the map-frame
-    pose (x, y, yaw), passes within RADIUS of a rigid part."""
-    x, y, yaw = pose
-    c, s = math.cos(yaw), math.sin(yaw)
-    world = np.stack(
-        [x + c * positions[..., 0] - s * positions[..., 1],
-         y + s * positions[..., 0] + c * positions[..., 1]], -1
-    )  # fmt: skip
-    return (clearance.clearance(world) < RADIUS).any(axis=1)
 
 
 def privileged_scores(scores: np.ndarray, clearance: ClearanceMap, positions: np.ndarray,

@@ -64,6 +64,11 @@ def _train(args: argparse.Namespace) -> None:
         patience=args.patience,
         log_every=args.log_every,
         max_steps=args.max_steps,
+        negatives=None if args.negatives is None else str(args.negatives),
+        negatives_per_group=args.negatives_per_group,
+        negatives_weight=args.negatives_weight,
+        negatives_margin=args.negatives_margin,
+        init=None if args.init is None else str(args.init),
     )
     print(json.dumps(train(config)))
 
@@ -266,6 +271,16 @@ def main(argv: list[str] | None = None) -> None:
     )
     p.add_argument("--log-every", type=int, default=1000, help="steps between log points")
     p.add_argument("--max-steps", type=int, default=None)
+    p.add_argument(
+        "--negatives",
+        type=Path,
+        default=None,
+        help="library CSV: add the counterfactual-negatives term (hip_learner.negatives)",
+    )
+    p.add_argument("--negatives-per-group", type=int, default=8, help="colliding and free, each")
+    p.add_argument("--negatives-weight", type=float, default=1.0)
+    p.add_argument("--negatives-margin", type=float, default=10.0, help="nats")
+    p.add_argument("--init", type=Path, default=None, help="weights to start from (best.pt)")
     p.set_defaults(handler=_train)
 
     p = sub.add_parser("library", help="K-means trajectory library from training futures")

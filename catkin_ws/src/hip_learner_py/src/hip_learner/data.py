@@ -17,7 +17,10 @@ removed before it, is `labels`:
 
 Then the robot respawns. Every 0.2 s (5 Hz) the collector keeps the odometry pose
 and one RGB-D frame; an example at time t is the 10 past and 10 future positions
-in the robot frame at t, the frame at t and the action held at t. Each chunk also
+in the robot frame at t, the frame at t and the action held at t, with the
+simulator's true map pose at t (never a model input: it lets training ask the
+ground truth which other futures would have touched a rigid part, see
+hip_learner.negatives). Each chunk also
 counts how many of its kept futures (+ margin) touch a rigid part by the
 simulator's ground truth, whichever labels removed them.
 
@@ -130,6 +133,7 @@ def episode_examples(samples: list[dict], keep: int) -> list[dict]:
                 "action": samples[k]["action"],
                 "action_index": samples[k]["action_index"],
                 "time": samples[k]["time"],
+                "map_pose": np.asarray(samples[k]["map_pose"], dtype=np.float64),
             }
         )
     return out
@@ -163,11 +167,12 @@ def run_episode(
             index = int(rng.choice(len(actions), p=weights))
             hold = int(rng.integers(space.hold_frames[0], space.hold_frames[1] + 1))
         if frame % FRAMES_PER_STEP == 0:
-            odom = sim.odometry()
+            odom, state = sim.odometry(), sim.state()
             rgb, depth, _ = sim.camera()
             samples.append(
                 {
                     "pose": (odom["x"], odom["y"], odom["yaw"]),
+                    "map_pose": (state["x"], state["y"], state["yaw"]),  # ground truth
                     "rgb": rgb,
                     "depth": depth.astype(np.float16),
                     "action": actions[index],

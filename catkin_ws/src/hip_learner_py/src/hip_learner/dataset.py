@@ -15,6 +15,8 @@ import numpy as np
 import torch
 
 KEYS = ("rgb", "depth", "past", "future", "action_index")
+# What counterfactual labels need besides (hip_learner.negatives): never a model input.
+LABEL_KEYS = ("layout", "map_pose")
 
 
 def chunk_files(folder: str | Path) -> list[Path]:
@@ -25,9 +27,12 @@ def chunk_files(folder: str | Path) -> list[Path]:
     return files
 
 
-def load_chunk(path: Path) -> dict[str, np.ndarray]:
+def load_chunk(path: Path, keys: tuple[str, ...] = KEYS) -> dict[str, np.ndarray]:
     with np.load(path) as data:
-        return {k: data[k] for k in KEYS}
+        missing = [k for k in keys if k not in data.files]
+        if missing:
+            raise KeyError(f"{path}: no {', '.join(missing)} (collected by an older collector)")
+        return {k: data[k] for k in keys}
 
 
 def chunk_size(path: Path) -> int:
@@ -60,6 +65,7 @@ def batches(
     limit: int | None = None,
     drop_last: bool = True,
     skip: int = 0,
+    keys: tuple[str, ...] = KEYS,
 ) -> Iterator[dict[str, torch.Tensor]]:
     """One pass over the dataset in random order, as dicts of tensors (at most `limit` examples).
 
@@ -82,8 +88,8 @@ def batches(
                 rng.permutation(sum(sizes))  # keep the random stream as if it had been read
                 continue
             skip_here, skip = skip, 0
-        group = [load_chunk(f) for f in names]
-        merged = {k: np.concatenate([g[k] for g in group]) for k in KEYS}
+        group = [load_chunk(f, keys) for f in names]
+        merged = {k: np.concatenate([g[k] for g in group]) for k in keys}
         order = rng.permutation(len(merged["past"]))
         stop = len(order) - batch_size + 1 if drop_last else len(order)
         for b in range(0, stop, batch_size):
@@ -93,7 +99,7 @@ def batches(
             idx = order[b : b + batch_size]
             if limit is not None:
                 idx = idx[: limit - seen]
-            yield {k: torch.from_numpy(np.ascontiguousarray(merged[k][idx])) for k in KEYS}
+            yield {k: torch.from_numpy(np.ascontiguousarray(merged[k][idx])) for k in keys}
             seen += len(idx)
             if limit is not None and seen >= limit:
                 return

@@ -59,6 +59,14 @@ class TrainConfig:
     min_improvement: float = 0.02  # nats
     max_steps: int | None = None  # stop early (tests, smoke runs)
     actions: int = 20  # BC: size of the discretised action space
+    # Counterfactual negatives (hip_learner.negatives; None: the paper's NLL alone): the
+    # library whose trajectories are ranked, how many colliding and free ones per
+    # example, the term's weight and margin (nats).
+    negatives: str | None = None
+    negatives_per_group: int = 8
+    negatives_weight: float = 1.0
+    negatives_margin: float = 10.0
+    init: str | None = None  # weights (a run's best.pt) to start from instead of random
 
     def model_config(self) -> ModelConfig:
         return ModelConfig(
@@ -105,10 +113,17 @@ def learning_rate(config: TrainConfig, step: int, total_steps: int) -> float:
 
 
 def loss_of(
-    model: nn.Module, batch: dict, config: TrainConfig, perturb: bool, shuffle_images=False
+    model: nn.Module,
+    batch: dict,
+    config: TrainConfig,
+    perturb: bool,
+    shuffle_images=False,
+    negatives=None,
+    step: int = 0,
 ) -> torch.Tensor:
     """Mean NLL (dim) or cross-entropy (bc) of a batch; with shuffle_images each example is
-    given its neighbour's image (the image's worth: that loss minus the real one)."""
+    given its neighbour's image (the image's worth: that loss minus the real one); with
+    `negatives` (a hip_learner.negatives.CounterfactualTerm) plus its weighted term."""
     image = image_tensor(batch["rgb"], batch["depth"], config.model_config())
     if shuffle_images:
         image = image.roll(1, dims=0)
@@ -119,7 +134,12 @@ def loss_of(
     if config.kind == "dim":
         if perturb:
             future = future + config.sigma * torch.randn_like(future)
-        return -model(image, past, future).mean()  # NLL in nats
+        if negatives is None:
+            return -model(image, past, future).mean()  # NLL in nats
+        context = model.context(image, past)
+        log_q = model.log_prob_given_context(future, context)
+        ranking = negatives.loss(model, context, log_q, batch, step)
+        return -log_q.mean() + config.negatives_weight * ranking
     goal = future[:, -1]  # goal: where this sequence went, 2 s ahead
     return nn.functional.cross_entropy(model(image, past, goal), batch["action_index"].long())
 
@@ -173,6 +193,23 @@ def train(config: TrainConfig) -> dict:
     torch.manual_seed(config.seed)
     model = build(config)
     model.encoder.set_statistics(*image_statistics(config.train, config))
+    if config.init is not None:
+        model.load_state_dict(torch.load(config.init, weights_only=True))
+    negatives, keys = None, dataset.KEYS
+    if config.negatives is not None:
+        if config.kind != "dim":
+            raise ValueError("counterfactual negatives rank log q: only for kind dim")
+        from hip_learner.library import load_library
+        from hip_learner.negatives import CounterfactualTerm
+
+        negatives = CounterfactualTerm(
+            config.train,
+            load_library(config.negatives),
+            config.negatives_per_group,
+            config.negatives_margin,
+            config.seed,
+        )
+        keys = dataset.KEYS + dataset.LABEL_KEYS
     if config.channels_last:
         model.encoder.to(memory_format=torch.channels_last)
     optimiser = torch.optim.Adam(model.parameters(), lr=config.lr)
@@ -233,11 +270,14 @@ def train(config: TrainConfig) -> dict:
                 seed=config.seed * 1000 + state["epoch"],
                 chunks_at_once=config.mix_chunks,
                 skip=skip,
+                keys=keys,
             )
             for batch in batches:
                 for group in optimiser.param_groups:
                     group["lr"] = learning_rate(config, state["step"], total_steps)
-                loss = loss_of(model, batch, config, perturb=True)
+                loss = loss_of(
+                    model, batch, config, perturb=True, negatives=negatives, step=state["step"]
+                )
                 if not math.isfinite(loss.item()):
                     raise FloatingPointError(f"loss is {loss.item()} at step {state['step']}")
                 optimiser.zero_grad()
