@@ -181,6 +181,18 @@ def model_card(path: Path, meta: dict, rows: list[dict], config) -> str:
         f"gradient norm clipped to {config.grad_clip}, sigma {config.sigma}, seed {config.seed}; "
         f"stopped: {meta.get('stopped') or 'at the planned end or cut short'}; "
         f"shipped weights: {meta.get('weights', 'last step')}",
+        *(
+            [
+                "- counterfactual negatives (hip_learner.negatives): library "
+                f"`{config.negatives}`, {config.negatives_per_group} colliding and "
+                f"{config.negatives_per_group} free per example, weight "
+                f"{config.negatives_weight}, margin {config.negatives_margin} nats (the train "
+                "loss includes the term; validation is NLL alone)"
+            ]
+            if config.negatives
+            else []
+        ),
+        *([f"- started from the weights `{config.init}`"] if config.init else []),
         f"- {loss}: last train {last.get('train_loss', 'n/a')}, validation {meta['val_loss']}",
         f"- validation loss with another example's image at the last log point: "
         f"{last.get('val_shuffled_loss', 'n/a')} (its own image: {last.get('val_loss', 'n/a')})",
@@ -195,8 +207,16 @@ def model_card(path: Path, meta: dict, rows: list[dict], config) -> str:
         f"python -m hip_learner train --train {config.train} --val {config.val} --out <run> "
         f"--kind {config.kind} --modality {config.modality} --epochs {config.epochs} "
         f"--encoder-width {config.encoder_width} --encoder-input {config.encoder_input} "
-        f"--batch-size {config.batch_size} "
-        f"--max-steps {meta['steps']}",
+        f"--batch-size {config.batch_size} --lr {config.lr} --lr-final {config.lr_final} "
+        + (
+            f"--negatives {config.negatives} --negatives-per-group {config.negatives_per_group} "
+            f"--negatives-weight {config.negatives_weight} "
+            f"--negatives-margin {config.negatives_margin} "
+            if config.negatives
+            else ""
+        )
+        + (f"--init {config.init} " if config.init else "")
+        + f"--max-steps {meta['steps']}",
         f"python -m hip_learner export --run <run> --out models/{path.name}",
         "```",
         "",
