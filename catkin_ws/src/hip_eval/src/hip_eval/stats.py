@@ -2,20 +2,17 @@
 
 from __future__ import annotations
 
-import math
 from collections import Counter, defaultdict
 
-Z95 = 1.959963984540054
+from scipy.stats import binomtest
 
 
-def wilson(successes: int, n: int, z: float = Z95) -> tuple[float, float]:
+def wilson(successes: int, n: int, confidence: float = 0.95) -> tuple[float, float]:
     """The Wilson score interval of a binomial proportion (0, 1 when n is 0)."""
     if n == 0:
         return 0.0, 1.0
-    p = successes / n
-    centre = (p + z * z / (2 * n)) / (1 + z * z / n)
-    half = z * math.sqrt(p * (1 - p) / n + z * z / (4 * n * n)) / (1 + z * z / n)
-    return max(0.0, centre - half), min(1.0, centre + half)
+    ci = binomtest(successes, n).proportion_ci(confidence_level=confidence, method="wilson")
+    return float(ci.low), float(ci.high)
 
 
 def condition_name(record: dict) -> str:
@@ -67,11 +64,9 @@ def summarise(records: list[dict]) -> dict:
 def sign_test(wins: int, losses: int) -> float:
     """Exact two-sided McNemar (sign) test of discordant pairs: the chance of a split at least
     this uneven if either side were as likely to win each pair."""
-    n, k = wins + losses, min(wins, losses)
-    if n == 0:
+    if wins + losses == 0:
         return 1.0
-    tail = sum(math.comb(n, i) for i in range(k + 1)) / 2**n
-    return min(1.0, 2 * tail)
+    return float(binomtest(wins, wins + losses, 0.5).pvalue)
 
 
 def paired(records: list[dict], world: str, a: str, b: str) -> dict:
