@@ -115,7 +115,8 @@ class ImitativeModel(nn.Module):
         context = config.feature + 64
         self.init_hidden = nn.Linear(context, config.hidden)
         self.cell = nn.GRUCell(4, config.hidden)  # input: previous position and step
-        # Per step: 2 for the location, 2 for the scale (not one per step: see DESIGN.md).
+        # Per step: 2 for the location, 2 for the scale (x and y each: the head's size is
+        # 4 per step, not the horizon).
         self.head = nn.Sequential(
             nn.Linear(config.hidden + context, 64), nn.ReLU(), nn.Linear(64, 4)
         )

@@ -13,7 +13,7 @@
 
 namespace husky_sim {
 
-// husky_description (noetic) figures, see ../shared/DESIGN.md section 3.
+// Clearpath Husky A200 figures from ROS noetic's husky_description.
 struct HuskySpec {
   double length = 0.987, width = 0.571, height = 0.248;           // chassis box, m
   double wheelbase = 0.512, track = 0.571, wheel_radius = 0.165;  // m
