@@ -11,6 +11,7 @@
   <depend>hip_msgs</depend>
   <depend>std_msgs</depend>
   <exec_depend>sensor_msgs</exec_depend>
+  <exec_depend>message_filters</exec_depend>
   <exec_depend>nav_msgs</exec_depend>
   <exec_depend>husky_sim</exec_depend>
   <exec_depend>python3-rospkg</exec_depend>

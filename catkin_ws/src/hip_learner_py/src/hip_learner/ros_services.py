@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import math
 
+import message_filters
 import numpy as np
 import rospy
 import torch
@@ -50,12 +51,17 @@ class LearnerNode:
         self.rgb = self.depth = None
         self._load_model()
         # tcp_nodelay: the latest frame and pose, not what Nagle's algorithm lets through.
-        for topic, kind, callback, queue in (
-            ("camera/rgb/image_raw", Image, self._on_rgb, 1),
-            ("camera/depth/image_raw", Image, self._on_depth, 1),
-            ("odom", Odometry, self._on_odom, 10),
-        ):
-            rospy.Subscriber(topic, kind, callback, queue_size=queue, tcp_nodelay=True)
+        # An RGB frame goes with the depth frame stamped within ~pair_slop of it (the
+        # simulator stamps both alike; a RealSense's aligned depth comes within a frame).
+        cameras = [
+            message_filters.Subscriber(topic, Image, queue_size=2, tcp_nodelay=True)
+            for topic in ("camera/rgb/image_raw", "camera/depth/image_raw")
+        ]
+        self._pairs = message_filters.ApproximateTimeSynchronizer(
+            cameras, queue_size=5, slop=float(rospy.get_param("~pair_slop", 0.05))
+        )
+        self._pairs.registerCallback(self._on_frame)
+        rospy.Subscriber("odom", Odometry, self._on_odom, queue_size=10, tcp_nodelay=True)
 
     def _load_model(self) -> None:
         try:
@@ -68,11 +74,8 @@ class LearnerNode:
             self.model_error = f"no model loaded: {error}"
             rospy.logerr(self.model_error)
 
-    def _on_rgb(self, msg: Image) -> None:
-        self.rgb = msg
-
-    def _on_depth(self, msg: Image) -> None:
-        self.depth = msg
+    def _on_frame(self, rgb: Image, depth: Image) -> None:
+        self.rgb, self.depth = rgb, depth  # one assignment: a request sees a whole pair
 
     def _on_odom(self, msg: Odometry) -> None:
         p = msg.pose.pose
@@ -87,7 +90,10 @@ class LearnerNode:
         if self.model is None:
             raise ScoringError(self.model_error)
         if self.rgb is None or self.depth is None:
-            raise ScoringError("no camera image received yet on camera/rgb and camera/depth")
+            raise ScoringError(
+                "no camera image received yet: no camera/rgb and camera/depth images stamped "
+                "within ~pair_slop of each other"
+            )
         past = self.history.past(self.model.config.past)
         age = self.history.latest[0] - self.rgb.header.stamp.to_sec()
         if age > self.max_age:

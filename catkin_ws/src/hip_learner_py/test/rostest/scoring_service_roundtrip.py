@@ -35,8 +35,9 @@ def request(k: int, h: int, values=None) -> ScoreTrajectoriesRequest:
     return req
 
 
-def publish_observation(ns: str) -> rospy.Time:
-    """A camera frame and an odometry pose on the topics under ns (latched); their stamp."""
+def publish_observation(ns: str, depth_late: float = 0.0) -> rospy.Time:
+    """A camera frame and an odometry pose on the topics under ns (latched); their stamp.
+    With depth_late the depth image is stamped that many seconds after the RGB one."""
     rgb_pub = rospy.Publisher(f"{ns}/rgb", Image, queue_size=1, latch=True)
     depth_pub = rospy.Publisher(f"{ns}/depth", Image, queue_size=1, latch=True)
     odom_pub = rospy.Publisher(f"{ns}/odom", Odometry, queue_size=10, latch=True)
@@ -55,7 +56,8 @@ def publish_observation(ns: str) -> rospy.Time:
         step=400,
         data=np.full(10000, 5.0, dtype=np.float32).tobytes(),
     )
-    rgb.header.stamp = depth.header.stamp = stamp
+    rgb.header.stamp = stamp
+    depth.header.stamp = stamp + rospy.Duration(depth_late)
     odom = Odometry()
     odom.header.stamp = stamp
     odom.pose.pose.orientation.w = 1.0
@@ -96,6 +98,12 @@ class ScoringServiceRoundTrip(unittest.TestCase):
         rospy.wait_for_service(REAL, timeout=30.0)
         score = rospy.ServiceProxy(REAL, ScoreTrajectories)
         # Before any observation: refused, and the reason says what is missing.
+        response = score(request(200, 10))
+        self.assertFalse(response.success)
+        self.assertIn("no camera image", response.message)
+        # An RGB and a depth image 0.5 s apart are not one frame: still refused.
+        publish_observation("/test", depth_late=0.5)
+        rospy.sleep(1.0)
         response = score(request(200, 10))
         self.assertFalse(response.success)
         self.assertIn("no camera image", response.message)
