@@ -112,20 +112,14 @@ def test_paired_comparison_counts_discordant_pairs_and_tests_them():
     assert hip["time"] == pytest.approx((11 + 12 + 14) / 3) and hip["path_length"] == 9.0
 
 
-@pytest.mark.xfail(
-    strict=False,
-    reason="known race, issue 15 item 9: under ROS a borderline learner-free episode "
-    "sometimes ends otherwise (Straight, layout 50 seed 3: trapped at 32.1 s in-process, "
-    "reached the goal at 31.7 s under ROS); 2 of 5 runs on 2026-12-15 failed so, one on "
-    "an idle machine. A start-up delay of 0.1-0.3 s in-process does not reproduce it.",
-)
 def test_ros_mode_gives_the_in_process_outcomes():
     """sim.launch in lockstep and the in-process harness on the same episodes (development
     layout 50). The methods without a learner must end all six alike and to within 1 s (both
     clocks start at the first pose after the goal and agree to the 0.1 s tick). This held
     only once the planner node waited, on simulated time, for the odometry of its tick's
     frame (up to 1.5 control periods old): before, which frame's odometry it had when its
-    timer fired was up to the scheduler, and Straight on seed 3 went either way. HIP's
+    timer fired was up to the scheduler, and Straight on seed 3 went either way (since:
+    20 passes in 20 runs on a fresh clone beside a CPU hog, 2026-12-15). HIP's
     pairs (camera frames and cost grids reach the planner asynchronously) are reported."""
     from hip_eval.ros_episode import compare
 
