@@ -53,8 +53,8 @@ class LoadedModel:
 
     def image(self, rgb: np.ndarray, depth: np.ndarray) -> torch.Tensor:
         """(100, 100, 3) uint8 and (100, 100) metres -> the model's (1, C, 100, 100) input."""
-        return image_tensor(
-            torch.from_numpy(np.ascontiguousarray(rgb))[None],
+        return image_tensor(  # a copy: a message's buffer is read-only, and torch warns of it
+            torch.from_numpy(np.array(rgb, dtype=np.uint8))[None],
             torch.from_numpy(np.ascontiguousarray(depth, dtype=np.float32))[None],
             self.config,
         )
