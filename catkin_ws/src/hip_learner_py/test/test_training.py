@@ -174,3 +174,18 @@ def test_library_leaves_out_futures_that_end_behind():
     futures[2, -1] = (0.5, 1.5)
     kept = forward_futures(futures)
     assert len(kept) == 2 and (kept[:, -1, 0] > 0).all()
+
+
+@pytest.mark.parametrize("modality, channels", [("rgb", slice(0, 3)), ("depth", slice(3, 4))])
+def test_rgbd_weights_start_a_model_of_fewer_channels(tmp_path, modality, channels):
+    from hip_learner.train import load_initial_weights
+
+    source = build(TrainConfig(train="", val="", out="", encoder_width=0.35))
+    source.encoder.set_statistics([0.1, 0.2, 0.3, 0.4], [1.0, 2.0, 3.0, 4.0])
+    torch.save(source.state_dict(), tmp_path / "best.pt")
+    target = build(TrainConfig(train="", val="", out="", modality=modality, encoder_width=0.35))
+    load_initial_weights(target, str(tmp_path / "best.pt"), modality)
+    first = "encoder.features.0.0.weight"
+    assert torch.equal(target.state_dict()[first], source.state_dict()[first][:, channels])
+    assert torch.equal(target.encoder.std, source.encoder.std[:, channels])
+    assert torch.equal(target.past_net[0].weight, source.past_net[0].weight)  # the rest as is

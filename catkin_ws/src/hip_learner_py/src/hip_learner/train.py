@@ -105,6 +105,22 @@ def image_statistics(folder: str, config: TrainConfig, chunks: int = 8) -> tuple
     return mean.tolist(), std.tolist()
 
 
+# Which of an RGB-D image's channels (R, G, B, depth) each modality keeps.
+CHANNELS_OF = {"rgbd": slice(0, 4), "rgb": slice(0, 3), "depth": slice(3, 4)}
+CHANNEL_KEYS = ("encoder.mean", "encoder.std", "encoder.features.0.0.weight")
+
+
+def load_initial_weights(model: nn.Module, path: str, modality: str) -> None:
+    """Starts from a run's weights (best.pt). Weights of an RGB-D model may start an RGB
+    or a depth one: the input-channel tensors keep that modality's channels."""
+    state = torch.load(path, weights_only=True)
+    own = model.state_dict()
+    for key in CHANNEL_KEYS:
+        if key in state and state[key].shape[1] == 4 and own[key].shape[1] != 4:
+            state[key] = state[key][:, CHANNELS_OF[modality]].clone()
+    model.load_state_dict(state)
+
+
 def learning_rate(config: TrainConfig, step: int, total_steps: int) -> float:
     """Cosine decay from lr to lr * lr_final over the planned steps."""
     progress = min(1.0, step / max(total_steps, 1))
@@ -194,7 +210,7 @@ def train(config: TrainConfig) -> dict:
     model = build(config)
     model.encoder.set_statistics(*image_statistics(config.train, config))
     if config.init is not None:
-        model.load_state_dict(torch.load(config.init, weights_only=True))
+        load_initial_weights(model, config.init, config.modality)
     negatives, keys = None, dataset.KEYS
     if config.negatives is not None:
         if config.kind != "dim":
