@@ -188,7 +188,7 @@ def write_gates(card: Path, result: dict, out: Path) -> None:
         "image_nll_gain val_nll val_nll_shuffled_image collision_auc collision_auc_shuffled "
         "collision_auc_per_pose chosen_collision_rate random_collision_rate "
         "logq_per_metre_free chosen_speed region_speed length_weight chosen_speed_weighted "
-        "chosen_collision_rate_weighted"
+        "chosen_collision_rate_weighted privileged_fraction"
     ).split()
     shown = out.relative_to(ROOT) if out.is_relative_to(ROOT) else out
     lines = ["", GATES_HEADING, "", f"`make bench-learner-quality` ({shown}; "
