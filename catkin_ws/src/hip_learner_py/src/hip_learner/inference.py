@@ -55,7 +55,7 @@ class LoadedModel:
         """(100, 100, 3) uint8 and (100, 100) metres -> the model's (1, C, 100, 100) input."""
         return image_tensor(  # a copy: a message's buffer is read-only, and torch warns of it
             torch.from_numpy(np.array(rgb, dtype=np.uint8))[None],
-            torch.from_numpy(np.ascontiguousarray(depth, dtype=np.float32))[None],
+            torch.from_numpy(np.array(depth, dtype=np.float32))[None],
             self.config,
         )
 
