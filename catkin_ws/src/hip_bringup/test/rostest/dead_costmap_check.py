@@ -20,12 +20,7 @@ class DeadCostmapCheck(unittest.TestCase):
     def test_the_planner_notices_a_dead_costmap_and_takes_it_back(self):
         rospy.init_node("dead_costmap_check")
         watch = StackWatch(self, "/dead_costmap_check")
-        rospy.sleep(1.0)
-        watch.send_goal(-8.0, 8.0)  # 16 m to the left of the start
-        watch.wait_for(
-            lambda s: s.state == EpisodeStatus.ACTIVE and s.replans >= 3 and s.learner_available,
-            "three hybrid replans",
-        )
+        watch.drive_with_the_learner(-8.0, 8.0)  # 16 m to the left of the start
         self.assertNotIn("stale", watch.statuses[-1].message)
         pid = watch.pid_of("/hip_costmap")
         self.assertIsNotNone(pid)

@@ -21,12 +21,7 @@ class HungLearnerCheck(unittest.TestCase):
     def test_cmd_vel_flows_while_the_learner_hangs(self):
         rospy.init_node("hung_learner_check")
         watch = StackWatch(self, "/hung_learner_check")
-        rospy.sleep(1.0)
-        watch.send_goal(-8.0, 8.0)  # 16 m to the left of the start
-        watch.wait_for(
-            lambda s: s.state == EpisodeStatus.ACTIVE and s.replans >= 3 and s.learner_available,
-            "three hybrid replans",
-        )
+        watch.drive_with_the_learner(-8.0, 8.0)  # 16 m to the left of the start
         pid = watch.pid_of("/hip_scoring")
         self.assertIsNotNone(pid)
         os.kill(pid, signal.SIGSTOP)

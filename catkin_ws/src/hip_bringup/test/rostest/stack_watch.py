@@ -33,6 +33,15 @@ class StackWatch:
         goal.pose.orientation.w = 1.0
         self._goal.publish(goal)
 
+    def drive_with_the_learner(self, x: float, y: float) -> EpisodeStatus:
+        """Sends the goal (x, y) and waits for three replans that had the learner."""
+        rospy.sleep(1.0)  # the goal publisher's subscribers
+        self.send_goal(x, y)
+        return self.wait_for(
+            lambda s: s.state == EpisodeStatus.ACTIVE and s.replans >= 3 and s.learner_available,
+            "three hybrid replans",
+        )
+
     def wait_for(self, predicate, what: str, wall: float = 120.0) -> EpisodeStatus:
         """The first latest status that satisfies `predicate` within `wall` seconds."""
         deadline = time.time() + wall
