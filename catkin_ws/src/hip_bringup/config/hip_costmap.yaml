@@ -20,6 +20,7 @@ footprint_z_max: 1.0
 size: 40.0               # m
 recenter_distance: 2.0   # m
 window_margin: 5.0       # m: the octree forgets voxels farther than size/2 + this from the grid centre
+max_octree_nodes: 200000 # memory budget (~55 B a node): past it the octree keeps the nearest voxels
 # Obstacles: occupied voxels this high above the local ground (lowest voxel within
 # ground_window). The band that grass falls in is the paper's dilemma: see
 # hip_costmap_grass_lethal.yaml and hip_costmap_grass_passable.yaml. This default

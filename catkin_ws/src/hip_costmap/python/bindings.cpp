@@ -73,6 +73,9 @@ PYBIND11_MODULE(_core, m) {
           py::arg("points"), py::arg("sensor_origin"), py::arg("robot_pose"),
           "Points N x 3 in the map frame, the sensor origin, the 4x4 base_link pose.")
       .def("update_grid", &TraversabilityMap::updateGrid)
+      .def("clear", &TraversabilityMap::clear)
+      .def_property_readonly("voxels", &TraversabilityMap::voxels)
+      .def_property_readonly("octree_nodes", &TraversabilityMap::octreeNodes)
       .def_property_readonly("origin", &TraversabilityMap::origin)
       .def_property_readonly("resolution", &TraversabilityMap::resolution)
       .def_property_readonly("cells", &TraversabilityMap::cells)

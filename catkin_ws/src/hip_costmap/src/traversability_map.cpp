@@ -113,6 +113,8 @@ void CostmapParams::validate() const {
           "recenter_distance must be in [0, size/4)");
   require(window_margin >= recenter_distance && std::isfinite(window_margin),
           "window_margin must be finite and at least recenter_distance");
+  require(max_octree_nodes >= 1000 && std::isfinite(max_octree_nodes),
+          "max_octree_nodes must be at least 1000");
   require(band_min >= 0 && band_min < band_max, "need 0 <= band_min < band_max");
   require(band_max < 0.5 * 128 * resolution, "band_max must be below 64 voxels");
   require(ground_window >= 0 && ground_window < size / 4, "ground_window must be in [0, size/4)");
@@ -143,6 +145,7 @@ std::vector<std::pair<std::string, double CostmapParams::*>> plainFields() {
           {"size", &CostmapParams::size},
           {"recenter_distance", &CostmapParams::recenter_distance},
           {"window_margin", &CostmapParams::window_margin},
+          {"max_octree_nodes", &CostmapParams::max_octree_nodes},
           {"band_min", &CostmapParams::band_min},
           {"band_max", &CostmapParams::band_max},
           {"ground_window", &CostmapParams::ground_window},
@@ -291,7 +294,11 @@ void TraversabilityMap::recenter(const Eigen::Vector3d& robot) {
   placed_ = true;
   known_ = std::move(known);
   cropToWindow();
-  fillColumns(t, columns_);
+  refreshColumns();
+}
+
+void TraversabilityMap::refreshColumns() {
+  fillColumns(*tree_, columns_);
   top_.assign(static_cast<std::size_t>(n_) * n_, kEmptyColumn);
   bottom_.assign(static_cast<std::size_t>(n_) * n_, kEmptyColumn);
   for (int j = 0; j < n_; ++j) {
@@ -305,13 +312,50 @@ void TraversabilityMap::cropToWindow() {
   // when the tree has doubled since the last crop keeps the cost amortised.
   const std::size_t nodes = tree_->size();
   if (nodes <= std::max<std::size_t>(kMinCropNodes, 2 * kept_nodes_)) return;
-  const double reach = 0.5 * params_.size + params_.window_margin;
+  keepWithin(centre_, 0.5 * params_.size + params_.window_margin);
+}
+
+void TraversabilityMap::cropToBudget(const Eigen::Vector3d& robot) {
+  // Leaves by their distance from the robot (either axis), in rings of kRing.
+  constexpr double kRing = 0.5;  // m
+  std::vector<std::size_t> rings;
+  std::size_t leaves = 0;
+  for (auto it = tree_->begin_leafs(), end = tree_->end_leafs(); it != end; ++it) {
+    const double d = std::max(std::abs(it.getX() - robot.x()), std::abs(it.getY() - robot.y()));
+    const auto ring = static_cast<std::size_t>(d / kRing);
+    if (ring >= rings.size()) rings.resize(ring + 1, 0);
+    ++rings[ring];
+    ++leaves;
+  }
+  // Half the budget, in leaves at this tree's ratio of leaves to nodes: the
+  // tree then grows for a while before the next crop.
+  const double target = 0.5 * params_.max_octree_nodes * static_cast<double>(leaves) /
+                        static_cast<double>(std::max<std::size_t>(tree_->size(), 1));
+  std::size_t kept = 0, ring = 0;
+  while (ring + 1 < rings.size() && kept + rings[ring] <= target) kept += rings[ring++];
+  const double reach = std::max<double>(ring, 1) * kRing;
+  keepWithin(robot, reach);
+  // Cells beyond the kept voxels are unknown again, not seen free.
+  const Eigen::Vector2d o = origin();
+  const double res = params_.resolution;
+  for (int j = 0; j < n_; ++j) {
+    const double y = o.y() + (j + 0.5) * res;
+    for (int i = 0; i < n_; ++i) {
+      const double x = o.x() + (i + 0.5) * res;
+      if (std::abs(x - robot.x()) > reach || std::abs(y - robot.y()) > reach)
+        known_[j * n_ + i] = 0;
+    }
+  }
+  refreshColumns();
+}
+
+void TraversabilityMap::keepWithin(const Eigen::Vector3d& centre, double reach) {
   auto kept = makeTree();
   const double res = params_.resolution;
   for (auto it = tree_->begin_leafs(), end = tree_->end_leafs(); it != end; ++it) {
     const double half = 0.5 * it.getSize();
-    if (std::abs(it.getX() - centre_.x()) - half > reach ||
-        std::abs(it.getY() - centre_.y()) - half > reach) {
+    if (std::abs(it.getX() - centre.x()) - half > reach ||
+        std::abs(it.getY() - centre.y()) - half > reach) {
       continue;
     }
     const float log_odds = it->getLogOdds();
@@ -497,6 +541,7 @@ ScanStats TraversabilityMap::insertScan(const std::vector<Eigen::Vector3f>& poin
     octomap::OcTreeNode* node = tree.updateNode(key, true, /*lazy_eval=*/true);
     if (tree.isNodeOccupied(node)) setBit(key, true);
   }
+  if (static_cast<double>(tree_->size()) > params_.max_octree_nodes) cropToBudget(robot);
   return stats;
 }
 

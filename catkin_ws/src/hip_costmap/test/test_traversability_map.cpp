@@ -246,6 +246,35 @@ TEST(TraversabilityMap, TheOctreeKeepsOnlyARollingWindow) {
   EXPECT_EQ(map.obstacles()[cellOf(map, 3.05, 0.0)], 0);
 }
 
+TEST(TraversabilityMap, TheOctreeStaysWithinItsNodeBudget) {
+  CostmapParams params = smallParams();
+  params.max_octree_nodes = 25000;  // one 6-m scan of ground is ~15,000 nodes
+  TraversabilityMap map(params);
+  std::size_t peak = 0, before = 0;
+  int crops = 0;
+  for (double x = 0.0; x <= 60.0; x += 1.0) {
+    std::vector<Eigen::Vector3f> pts;
+    addGround(pts, 6.0);
+    addWall(pts, 3.05, -1.0, 1.0, 1.0);  // always 3 m ahead
+    for (auto& p : pts) p += Eigen::Vector3f(static_cast<float>(x), 0.f, 0.f);
+    map.insertScan(pts, kSensor + Eigen::Vector3d(x, 0, 0), robotAt(x, 0));
+    peak = std::max(peak, map.octreeNodes());
+    if (map.octreeNodes() < before) {
+      ++crops;
+      // What the robot sees now survives the crop; the trail 9 m behind reads
+      // unknown again rather than seen free.
+      map.updateGrid();
+      EXPECT_EQ(map.obstacles()[cellOf(map, x + 3.05, 0.0)], 1) << x;
+      EXPECT_NE(map.raw()[cellOf(map, x + 1.5, 3.0)], kUnknownCost) << x;
+      EXPECT_EQ(map.raw()[cellOf(map, x - 9.0, 3.0)], kUnknownCost) << x;
+    }
+    before = map.octreeNodes();
+  }
+  // Unbounded (the rolling window alone) the trail would hold ~88,000 nodes here.
+  EXPECT_LE(peak, 25000u);
+  EXPECT_GE(crops, 2);
+}
+
 TEST(CostmapParams, NamedAccessAndValidation) {
   CostmapParams p;
   setParam(p, "band_min", 0.4);

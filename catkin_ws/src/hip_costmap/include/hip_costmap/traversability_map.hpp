@@ -44,6 +44,12 @@ struct CostmapParams {
   // from the grid centre (either axis), so memory and insert time stay bounded
   // on a long run; ground the robot comes back to is observed anew.
   double window_margin = 5.0;  // m
+  // Memory budget: once the octree holds more nodes than this (inner and leaf,
+  // ~55 bytes each), it keeps only the voxels nearest the robot, about half the
+  // budget; grid cells beyond them read unknown until they are seen again. The
+  // window above bounds the map by area; this bounds it by bytes, whatever the
+  // LiDAR sees (a long drive can fill the whole window with ground).
+  double max_octree_nodes = 200000;
   // Obstacles: occupied voxels whose height above the local ground lies in the band.
   double band_min = 0.25, band_max = 1.2;  // m
   double ground_window = 0.3;  // m, radius of the neighbourhood the ground is taken from
@@ -87,6 +93,8 @@ class TraversabilityMap {
   void clear();
   // Leaf voxels the octree holds now (the rolling window bounds it).
   std::size_t voxels() const { return tree_->getNumLeafNodes(); }
+  // Nodes of the octree, inner ones included: what max_octree_nodes bounds.
+  std::size_t octreeNodes() const { return tree_->size(); }
 
   // The grid of the last updateGrid(): origin of cell (0, 0), size in cells.
   Eigen::Vector2d origin() const;
@@ -110,6 +118,12 @@ class TraversabilityMap {
 
   void recenter(const Eigen::Vector3d& robot);
   void cropToWindow();
+  // Keeps the nearest voxels within the node budget (see max_octree_nodes).
+  void cropToBudget(const Eigen::Vector3d& robot);
+  // Rebuilds the octree with only the leaves within `reach` of `centre` (either axis).
+  void keepWithin(const Eigen::Vector3d& centre, double reach);
+  // Columns and their top/bottom levels from the octree, on the current grid.
+  void refreshColumns();
   std::unique_ptr<octomap::OcTree> makeTree() const;
   void fillColumns(const octomap::OcTree& tree, std::vector<Bits>& columns) const;
   // `lowest` and `top`: per cell (row-major) the lowest and highest occupied level.
