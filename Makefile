@@ -1,6 +1,6 @@
 # HIP: the two commands of the README, and the pieces they are made of.
 # Every target sets up what it needs first (tools/setup.sh is idempotent).
-.PHONY: setup build test lint format demo install clean bench-sim bench-costmap bench-learner bench-planner bench-eval bench-train bench-learner-quality fuzz soak costmap-sweep pictures rviz-screenshot eval calibrate world-stats collect train library export
+.PHONY: setup build test test-unit test-ros test-ray lint format demo install clean bench-sim bench-costmap bench-learner bench-planner bench-eval bench-train bench-learner-quality fuzz soak costmap-sweep pictures rviz-screenshot eval calibrate world-stats collect train library export
 
 setup:
 	tools/setup.sh
@@ -10,6 +10,17 @@ build:
 
 test:
 	tools/test.sh
+
+# The same runners split by what they start (tools/test.sh; markers in pyproject.toml):
+# no master and no Ray / ROS nodes (rostests, pytest -m ros) / a local Ray instance.
+test-unit:
+	tools/test.sh unit
+
+test-ros:
+	tools/test.sh ros
+
+test-ray:
+	tools/test.sh ray
 
 lint: setup
 	tools/lint.sh

@@ -112,6 +112,7 @@ def test_paired_comparison_counts_discordant_pairs_and_tests_them():
     assert hip["time"] == pytest.approx((11 + 12 + 14) / 3) and hip["path_length"] == 9.0
 
 
+@pytest.mark.ros
 def test_ros_mode_gives_the_in_process_outcomes():
     """sim.launch in lockstep and the in-process harness on the same episodes (development
     layout 50). The methods without a learner must end all six alike and to within 1 s (both
@@ -143,6 +144,7 @@ def test_a_campaign_refuses_to_start_without_its_models(tmp_path):
         campaign.run(specs, tmp_path / "r.jsonl", workers=1, progress=False)
 
 
+@pytest.mark.ray
 def test_a_campaign_runs_on_a_local_ray_instance(tmp_path):
     ray = pytest.importorskip("ray")
     ray.init(num_cpus=2, include_dashboard=False, log_to_driver=False)

@@ -35,6 +35,16 @@ def test_pick_draws_each_group_from_its_own_pool():
     assert has_colliding.tolist() == [True, False] and has_free.tolist() == [True, True]
 
 
+def test_hardest_picks_are_the_colliding_trajectories_the_model_likes_most():
+    hit = np.array([[True, True, False, True, True], [True, False, False, False, False]])
+    log_q = np.array([[-5.0, 3.0, 9.0, 1.0, -2.0], [0.0, 0.0, 0.0, 0.0, 0.0]])
+    colliding, _, _, _ = pick(hit, 3, np.random.default_rng(0), log_q, hardest=2)
+    # The free trajectory 2 is the most likely but not a negative; 1 then 3 are.
+    assert colliding[0, :2].tolist() == [1, 3] and set(colliding[0]) <= {0, 1, 3, 4}
+    # One colliding trajectory only: no ranking to do, the random draw stands.
+    assert colliding[1].tolist() == [0, 0, 0]
+
+
 def test_the_ranking_loss_counts_only_the_pairs_it_is_given():
     colliding = torch.tensor([[0.0], [100.0]])
     reference = torch.tensor([[20.0, 100.0], [0.0, 0.0]])

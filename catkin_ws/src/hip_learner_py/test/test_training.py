@@ -189,3 +189,12 @@ def test_rgbd_weights_start_a_model_of_fewer_channels(tmp_path, modality, channe
     assert torch.equal(target.state_dict()[first], source.state_dict()[first][:, channels])
     assert torch.equal(target.encoder.std, source.encoder.std[:, channels])
     assert torch.equal(target.past_net[0].weight, source.past_net[0].weight)  # the rest as is
+
+
+def test_a_torchscript_export_is_refused_as_initial_weights(tmp_path):
+    from hip_learner.train import load_initial_weights
+
+    torch.jit.script(torch.nn.Linear(2, 2)).save(str(tmp_path / "exported.pt"))
+    model = build(TrainConfig(train="", val="", out="", encoder_width=0.35))
+    with pytest.raises(ValueError, match="TorchScript export"):
+        load_initial_weights(model, str(tmp_path / "exported.pt"), "rgbd")

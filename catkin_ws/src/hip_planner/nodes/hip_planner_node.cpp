@@ -46,6 +46,25 @@ namespace {
 using namespace hip_planner;
 using Clock = std::chrono::steady_clock;
 
+// The core's codes are the messages' codes: a change to either fails the build.
+using Status = hip_msgs::EpisodeStatus;
+using Event = hip_msgs::CollisionEvent;
+static_assert(static_cast<int>(EpisodeState::Idle) == Status::IDLE &&
+              static_cast<int>(EpisodeState::Active) == Status::ACTIVE &&
+              static_cast<int>(EpisodeState::Succeeded) == Status::SUCCEEDED &&
+              static_cast<int>(EpisodeState::Failed) == Status::FAILED);
+static_assert(static_cast<int>(Failure::None) == Status::NONE &&
+              static_cast<int>(Failure::Stuck) == Status::STUCK &&
+              static_cast<int>(Failure::Trapped) == Status::TRAPPED &&
+              static_cast<int>(Failure::Capsized) == Status::CAPSIZED &&
+              static_cast<int>(Failure::Contact) == Status::CONTACT &&
+              static_cast<int>(Failure::Timeout) == Status::TIMEOUT &&
+              static_cast<int>(Failure::Unreachable) == Status::UNREACHABLE &&
+              kFailureCount == Status::UNREACHABLE + 1);
+// A collision event's type is the failure it causes.
+static_assert(Event::STUCK == Status::STUCK && Event::TRAPPED == Status::TRAPPED &&
+              Event::CAPSIZED == Status::CAPSIZED && Event::CONTACT == Status::CONTACT);
+
 double msSince(Clock::time_point start) {
   return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
 }

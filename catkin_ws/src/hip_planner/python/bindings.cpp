@@ -82,25 +82,6 @@ NavigatorParams paramsFrom(const py::dict& d) {
   return p;
 }
 
-const char* stateName(EpisodeState s) {
-  switch (s) {
-    case EpisodeState::Idle:
-      return "idle";
-    case EpisodeState::Active:
-      return "active";
-    case EpisodeState::Succeeded:
-      return "succeeded";
-    default:
-      return "failed";
-  }
-}
-
-const char* failureName(Failure f) {
-  static const char* names[] = {"none",    "stuck",   "trapped",    "capsized",
-                                "contact", "timeout", "unreachable"};
-  return names[static_cast<int>(f)];
-}
-
 double msSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
       .count();
@@ -120,6 +101,11 @@ py::array_t<double> asArray(const std::vector<Eigen::Vector2d>& positions) {
 
 PYBIND11_MODULE(_core, m) {
   m.doc() = "hip_planner: the Navigator of hip_planner_node, for in-process evaluation (C++ core)";
+  // hip_msgs/EpisodeStatus failure codes by name, from the one C++ definition.
+  py::dict failure_codes;
+  for (int code = 0; code < kFailureCount; ++code)
+    failure_codes[toString(static_cast<Failure>(code))] = code;
+  m.attr("FAILURE_CODES") = failure_codes;
 
   py::class_<TrajectoryLibrary>(m, "TrajectoryLibrary")
       .def_static("load", &TrajectoryLibrary::load, py::arg("path"))
@@ -241,8 +227,8 @@ PYBIND11_MODULE(_core, m) {
                              [](const Navigator& n) {
                                const NavigatorStatus& s = n.status();
                                py::dict d;
-                               d["state"] = stateName(s.state);
-                               d["failure"] = failureName(s.failure);
+                               d["state"] = toString(s.state);
+                               d["failure"] = toString(s.failure);
                                d["message"] = s.message;
                                d["learner_available"] = s.learner_available;
                                d["replans"] = s.replans;

@@ -24,6 +24,40 @@ HybridPlannerParams withMethodPhi(const NavigatorParams& p) {
 
 }  // namespace
 
+const char* toString(EpisodeState state) {
+  switch (state) {
+    case EpisodeState::Idle:
+      return "idle";
+    case EpisodeState::Active:
+      return "active";
+    case EpisodeState::Succeeded:
+      return "succeeded";
+    case EpisodeState::Failed:
+      return "failed";
+  }
+  return "unknown";
+}
+
+const char* toString(Failure failure) {
+  switch (failure) {
+    case Failure::None:
+      return "none";
+    case Failure::Stuck:
+      return "stuck";
+    case Failure::Trapped:
+      return "trapped";
+    case Failure::Capsized:
+      return "capsized";
+    case Failure::Contact:
+      return "contact";
+    case Failure::Timeout:
+      return "timeout";
+    case Failure::Unreachable:
+      return "unreachable";
+  }
+  return "unknown";
+}
+
 void NavigatorParams::validate() const {
   auto positive = [](double v, const char* name) {
     if (!(v > 0) || !std::isfinite(v)) {

@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <set>
+#include <string>
 
 #include "hip_planner/navigator.hpp"
 
@@ -299,4 +301,16 @@ TEST(Navigator, RandomIsSeeded) {
     ASSERT_EQ(x.v, y.v);
     ASSERT_EQ(x.w, y.w);
   }
+}
+
+TEST(Failure, EveryCodeHasItsOwnName) {
+  std::set<std::string> names;
+  for (int code = 0; code < kFailureCount; ++code) {
+    const std::string name = toString(static_cast<Failure>(code));
+    EXPECT_NE(name, "unknown") << code;
+    names.insert(name);
+  }
+  EXPECT_EQ(names.size(), static_cast<std::size_t>(kFailureCount));
+  EXPECT_STREQ(toString(Failure::Trapped), "trapped");
+  EXPECT_STREQ(toString(EpisodeState::Succeeded), "succeeded");
 }

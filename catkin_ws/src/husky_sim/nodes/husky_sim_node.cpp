@@ -45,6 +45,14 @@ namespace {
 
 using husky_sim::Simulator;
 
+// The core's event codes are the message's: a change to either fails the build.
+using Event = hip_msgs::CollisionEvent;
+using husky_sim::EventType;
+static_assert(static_cast<int>(EventType::Stuck) == Event::STUCK &&
+              static_cast<int>(EventType::Trapped) == Event::TRAPPED &&
+              static_cast<int>(EventType::Capsized) == Event::CAPSIZED &&
+              static_cast<int>(EventType::Contact) == Event::CONTACT);
+
 geometry_msgs::Transform toTransform(const Eigen::Isometry3d& t) {
   geometry_msgs::Transform m;
   m.translation.x = t.translation().x();

@@ -27,7 +27,7 @@ import husky_sim
 from hip_costmap import TraversabilityMap, param_names
 from hip_learner.inference import LoadedModel
 from hip_learner.scoring import PoseHistory, ScoringError
-from hip_planner import Navigator, TrajectoryLibrary
+from hip_planner import FAILURE_CODES, Navigator, TrajectoryLibrary
 
 FRAMES_PER_CONTROL = 3  # 30 Hz frames per 10 Hz control step (husky_sim.yaml lockstep_frames)
 GLOBAL_MAP_RESOLUTION = 0.25  # m, husky_sim_node's global_map_resolution
@@ -38,7 +38,9 @@ NAVIGATOR_KEYS = {
     "max_goal_distance", "costmap_timeout", "replan_rate", "bc_rate", "oracle_inflation",
     "oracle_speed", "speeds", "yaw_rates", "hold_frames",
 }  # fmt: skip
-FAILURE_CODES = {"stuck": 1, "trapped": 2, "capsized": 3}
+# The simulator's collision heuristics that end an episode (contact events do not:
+# touching grass is driving); their event names are the planner's failure names.
+HEURISTIC_FAILURES = ("stuck", "trapped", "capsized")
 
 
 @dataclass(frozen=True)
@@ -314,7 +316,7 @@ def run_episode(spec: EpisodeSpec, threads: int = 1, on_replan=None, trace: bool
             costmap.update_grid()
             have_grid = True
         for event in result["events"]:
-            if event["type"] in FAILURE_CODES:
+            if event["type"] in HEURISTIC_FAILURES:
                 navigator.fail(FAILURE_CODES[event["type"]], "collision heuristic fired")
     status = navigator.status
     extra = {"trace": path} if trace else {}

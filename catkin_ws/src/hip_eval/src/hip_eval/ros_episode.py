@@ -14,6 +14,8 @@ import time
 from contextlib import contextmanager
 from dataclasses import asdict
 
+from hip_planner import FAILURE_CODES
+
 from hip_eval.episode import EpisodeSpec, bringup, run_episode, start_and_goal
 
 
@@ -71,8 +73,7 @@ def run_ros_episode(spec: EpisodeSpec, wall_timeout: float = 600.0) -> dict:
                 break
             time.sleep(0.1)
     s = last[-1] if last else EpisodeStatus()
-    failures = {0: "none", 1: "stuck", 2: "trapped", 3: "capsized", 4: "contact", 5: "timeout",
-                6: "unreachable"}  # fmt: skip
+    failures = {code: name for name, code in FAILURE_CODES.items()}
     return {
         **asdict(spec),
         "success": s.state == EpisodeStatus.SUCCEEDED,

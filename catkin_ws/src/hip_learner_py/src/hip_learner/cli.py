@@ -68,6 +68,7 @@ def _train(args: argparse.Namespace) -> None:
         negatives_per_group=args.negatives_per_group,
         negatives_weight=args.negatives_weight,
         negatives_margin=args.negatives_margin,
+        negatives_hardest=args.negatives_hardest,
         init=None if args.init is None else str(args.init),
     )
     print(json.dumps(train(config)))
@@ -300,6 +301,12 @@ def main(argv: list[str] | None = None) -> None:
     p.add_argument("--negatives-per-group", type=int, default=8, help="colliding and free, each")
     p.add_argument("--negatives-weight", type=float, default=1.0)
     p.add_argument("--negatives-margin", type=float, default=10.0, help="nats")
+    p.add_argument(
+        "--negatives-hardest",
+        type=int,
+        default=0,
+        help="of each example's colliding picks, this many are those the model likes most",
+    )
     p.add_argument("--init", type=Path, default=None, help="weights to start from (best.pt)")
     p.set_defaults(handler=_train)
 

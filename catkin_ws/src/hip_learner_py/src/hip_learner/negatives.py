@@ -74,9 +74,18 @@ class CounterfactualLabels:
         )
 
 
-def pick(hit: np.ndarray, per_group: int, rng: np.random.Generator):
+def pick(
+    hit: np.ndarray,
+    per_group: int,
+    rng: np.random.Generator,
+    log_q: np.ndarray | None = None,
+    hardest: int = 0,
+):
     """Per example, `per_group` colliding and `per_group` free library indices (drawn
-    with replacement where fewer exist) and whether the example has any of each."""
+    with replacement where fewer exist) and whether the example has any of each.
+    With `log_q` (B, K), the first `hardest` colliding picks are the colliding
+    trajectories the model likes most (the ones a planner would choose), the rest
+    random."""
     batch = hit.shape[0]
     colliding = np.zeros((batch, per_group), dtype=np.int64)
     free = np.zeros((batch, per_group), dtype=np.int64)
@@ -84,6 +93,9 @@ def pick(hit: np.ndarray, per_group: int, rng: np.random.Generator):
         for out, pool in ((colliding, np.flatnonzero(hit[b])), (free, np.flatnonzero(~hit[b]))):
             if len(pool):
                 out[b] = rng.choice(pool, per_group, replace=len(pool) < per_group)
+        pool = np.flatnonzero(hit[b])
+        if log_q is not None and hardest and len(pool) > hardest:
+            colliding[b, :hardest] = pool[np.argsort(-log_q[b, pool], kind="stable")[:hardest]]
     return colliding, free, hit.any(axis=1), (~hit).any(axis=1)
 
 
@@ -113,7 +125,7 @@ class CounterfactualTerm:
     (seed, step) so that a resumed run draws what an uninterrupted one would."""
 
     def __init__(self, folder: str | Path, library: np.ndarray, per_group: int, margin: float,
-                 seed: int):  # fmt: skip
+                 seed: int, hardest: int = 0):  # fmt: skip
         if not has_map_poses(folder):
             raise ValueError(
                 f"{folder}: its chunks hold no map_pose (an older collector's): recollect "
@@ -124,13 +136,28 @@ class CounterfactualTerm:
         self.per_group = per_group
         self.margin = margin
         self.seed = seed
+        if not 0 <= hardest <= per_group:
+            raise ValueError(f"hardest negatives {hardest} must lie in [0, per_group={per_group}]")
+        self.hardest = hardest
 
     def loss(self, model, context: torch.Tensor, log_q_future: torch.Tensor, batch: dict,
              step: int):  # fmt: skip
         hit = self.labels(batch["layout"].numpy(), batch["map_pose"].numpy())
         rng = np.random.default_rng([self.seed, step])
-        colliding, free, has_colliding, has_free = pick(hit, self.per_group, rng)
         batch_size, group = hit.shape[0], self.per_group
+        log_q_all = None
+        if self.hardest:
+            # The whole library under the batch's contexts, without gradients: the
+            # encoder ran once already, the flow is cheap per trajectory.
+            with torch.no_grad():
+                k = len(self.library)
+                log_q_all = model.log_prob_given_context(
+                    self.library.repeat(batch_size, 1, 1),
+                    context.detach().repeat_interleave(k, dim=0),
+                ).view(batch_size, k).numpy()
+        colliding, free, has_colliding, has_free = pick(
+            hit, group, rng, log_q_all, self.hardest
+        )
         index = torch.from_numpy(np.concatenate([colliding, free], axis=1))
         trajectories = self.library[index].flatten(0, 1)  # (B * 2G, H, 2)
         contexts = context[:, None].expand(-1, 2 * group, -1).flatten(0, 1)

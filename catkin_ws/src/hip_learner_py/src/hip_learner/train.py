@@ -66,6 +66,7 @@ class TrainConfig:
     negatives_per_group: int = 8
     negatives_weight: float = 1.0
     negatives_margin: float = 10.0
+    negatives_hardest: int = 0  # of the colliding picks, the most likely ones (hard negatives)
     init: str | None = None  # weights (a run's best.pt) to start from instead of random
 
     def model_config(self) -> ModelConfig:
@@ -113,7 +114,15 @@ CHANNEL_KEYS = ("encoder.mean", "encoder.std", "encoder.features.0.0.weight")
 def load_initial_weights(model: nn.Module, path: str, modality: str) -> None:
     """Starts from a run's weights (best.pt). Weights of an RGB-D model may start an RGB
     or a depth one: the input-channel tensors keep that modality's channels."""
-    state = torch.load(path, weights_only=True)
+    try:
+        state = torch.load(path, weights_only=True)
+    except RuntimeError as error:
+        if "TorchScript" not in str(error):
+            raise
+        raise ValueError(
+            f"{path} is a TorchScript export (what models/ ships): --init takes the "
+            "weights of a training run (its best.pt)"
+        ) from None
     own = model.state_dict()
     for key in CHANNEL_KEYS:
         if key in state and state[key].shape[1] == 4 and own[key].shape[1] != 4:
@@ -224,6 +233,7 @@ def train(config: TrainConfig) -> dict:
             config.negatives_per_group,
             config.negatives_margin,
             config.seed,
+            config.negatives_hardest,
         )
         keys = dataset.KEYS + dataset.LABEL_KEYS
     if config.channels_last:

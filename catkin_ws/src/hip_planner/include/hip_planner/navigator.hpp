@@ -55,6 +55,11 @@ enum class Failure : std::uint8_t {
   Timeout = 5,
   Unreachable = 6,
 };
+constexpr int kFailureCount = 7;  // codes 0 .. kFailureCount - 1
+// Lower-case names ("succeeded", "trapped"): what status messages, the Python
+// bindings and evaluation records call them.
+const char* toString(EpisodeState state);
+const char* toString(Failure failure);
 
 // What the learner answered: a value, or nothing and why; how long the call took.
 struct LearnerScores {
