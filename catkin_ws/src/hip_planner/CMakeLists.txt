@@ -27,6 +27,7 @@ add_library(${PROJECT_NAME}_core
   src/hybrid_planner.cpp
   src/methods.cpp
   src/navigator.cpp
+  src/navigator_params.cpp
   src/pid_tracker.cpp
   src/trajectory_library.cpp
 )

@@ -31,15 +31,18 @@
 #include <visualization_msgs/MarkerArray.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <future>
+#include <map>
 #include <memory>
 #include <optional>
 #include <utility>
 
 #include "hip_costmap/cost_grid.hpp"
 #include "hip_planner/navigator.hpp"
+#include "hip_planner/navigator_params.hpp"
 
 namespace {
 
@@ -84,38 +87,66 @@ std_msgs::ColorRGBA costColor(double t) {
   return c;
 }
 
+// The node's own keys (wiring and timing); the Navigator's come from navigator_params.hpp.
+const std::vector<std::string> kNodeKeys = {
+    "odom_frame",   "map_frame",    "library_file",     "scoring_service",      "bc_service",
+    "cost_topic",   "events_topic", "global_map_topic", "geofence_param",       "goal_x",
+    "goal_y",       "control_rate", "learner_timeout",  "learner_wall_timeout", "learner_wait",
+    "marker_height"};
+
+// A parameter as the table takes it: a number or a list of numbers; false otherwise.
+bool paramValue(const XmlRpc::XmlRpcValue& v, ParamValue& out) {
+  auto number = [](const XmlRpc::XmlRpcValue& x, double& d) {
+    if (x.getType() == XmlRpc::XmlRpcValue::TypeDouble) {
+      d = static_cast<double>(const_cast<XmlRpc::XmlRpcValue&>(x));
+    } else if (x.getType() == XmlRpc::XmlRpcValue::TypeInt) {
+      d = static_cast<int>(const_cast<XmlRpc::XmlRpcValue&>(x));
+    } else {
+      return false;
+    }
+    return true;
+  };
+  out.clear();
+  double d = 0.0;
+  if (number(v, d)) {
+    out.push_back(d);
+    return true;
+  }
+  if (v.getType() != XmlRpc::XmlRpcValue::TypeArray) return false;
+  for (int i = 0; i < v.size(); ++i) {
+    if (!number(const_cast<XmlRpc::XmlRpcValue&>(v)[i], d)) return false;
+    out.push_back(d);
+  }
+  return true;
+}
+
+// The Navigator's parameters from ~ (hip_planner.yaml, action_space.yaml, the launch
+// file's); every other key under ~ that neither the table nor the node knows is
+// reported, since a misspelt key would otherwise silently keep its default.
 NavigatorParams navigatorParams(ros::NodeHandle& pnh) {
-  NavigatorParams p;
-  p.method = parseMethod(pnh.param<std::string>("method", "hip"));
-  p.planner.phi = pnh.param("phi", p.planner.phi);
-  DirectiveCostParams& d = p.planner.directive;
-  d.width = pnh.param("directive_width", d.width);
-  d.offset = pnh.param("directive_offset", d.offset);
-  d.length = pnh.param("directive_length", d.length);
-  d.delta = pnh.param("directive_delta", d.delta);
-  d.near_goal_radius = pnh.param("directive_near_goal_radius", d.near_goal_radius);
-  d.distance_weight = pnh.param("directive_distance_weight", d.distance_weight);
-  p.planner.length_weight = pnh.param("learned_length_weight", p.planner.length_weight);
-  p.pid.lookahead = pnh.param("pid_lookahead", p.pid.lookahead);
-  p.pid.kp_speed = pnh.param("pid_kp_speed", p.pid.kp_speed);
-  p.pid.kp_yaw = pnh.param("pid_kp_yaw", p.pid.kp_yaw);
-  p.pid.kd_yaw = pnh.param("pid_kd_yaw", p.pid.kd_yaw);
-  p.goal_radius = pnh.param("goal_radius", p.goal_radius);
-  p.max_goal_distance = pnh.param("max_goal_distance", p.max_goal_distance);
-  p.costmap_timeout = pnh.param("costmap_timeout", p.costmap_timeout);
-  p.time_limit = pnh.param("time_limit", p.time_limit);
-  p.replan_period = 1.0 / pnh.param("replan_rate", 1.0 / p.replan_period);
-  p.bc_period = 1.0 / pnh.param("bc_rate", 1.0 / p.bc_period);
-  p.oracle_inflation = pnh.param("oracle_inflation", p.oracle_inflation);
-  p.oracle_speed = pnh.param("oracle_speed", p.oracle_speed);
-  pnh.getParam("speeds", p.speeds);
-  pnh.getParam("yaw_rates", p.yaw_rates);
-  std::vector<int> hold{15, 60};  // frames at 30 Hz (action_space.yaml)
-  pnh.getParam("hold_frames", hold);
-  p.hold_min = hold.at(0) / 30.0;
-  p.hold_max = hold.at(1) / 30.0;
-  p.seed = static_cast<unsigned long>(pnh.param("seed", 0));
-  return p;
+  std::map<std::string, ParamValue> values;
+  const auto& names = navigatorParamNames();
+  for (const std::string& name : names) {
+    XmlRpc::XmlRpcValue v;
+    if (name == "method" || !pnh.getParam(name, v)) continue;
+    if (!paramValue(v, values[name])) {
+      throw std::invalid_argument("navigator parameter '" + name +
+                                  "': expected a number or a list of numbers");
+    }
+  }
+  std::vector<std::string> all;
+  ros::param::getParamNames(all);
+  const std::string prefix = pnh.getNamespace() + "/";
+  for (const std::string& full : all) {
+    if (full.rfind(prefix, 0) != 0) continue;
+    const std::string key = full.substr(prefix.size());
+    const std::string top = key.substr(0, key.find('/'));
+    if (std::find(names.begin(), names.end(), top) == names.end() &&
+        std::find(kNodeKeys.begin(), kNodeKeys.end(), top) == kNodeKeys.end()) {
+      ROS_WARN("hip_planner: unknown parameter '%s' (ignored)", full.c_str());
+    }
+  }
+  return navigatorParamsFrom(values, pnh.param<std::string>("method", "hip"));
 }
 
 class HipPlannerNode {

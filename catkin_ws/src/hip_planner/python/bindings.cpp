@@ -9,77 +9,31 @@
 #include <chrono>
 
 #include "hip_planner/navigator.hpp"
+#include "hip_planner/navigator_params.hpp"
 
 namespace py = pybind11;
 using namespace hip_planner;
 
 namespace {
 
-// Parameters by the names of hip_bringup/config/hip_planner.yaml (rates as rates).
+// Parameters by the names of hip_bringup/config/hip_planner.yaml (navigator_params.hpp).
 NavigatorParams paramsFrom(const py::dict& d) {
-  NavigatorParams p;
+  std::map<std::string, ParamValue> values;
+  std::string method = "hip";
   for (const auto& item : d) {
     const std::string k = py::str(item.first);
     const py::handle v = item.second;
-    DirectiveCostParams& dir = p.planner.directive;
     if (k == "method") {
-      p.method = parseMethod(v.cast<std::string>());
-    } else if (k == "phi") {
-      p.planner.phi = v.cast<double>();
-    } else if (k == "directive_width") {
-      dir.width = v.cast<double>();
-    } else if (k == "directive_offset") {
-      dir.offset = v.cast<double>();
-    } else if (k == "directive_length") {
-      dir.length = v.cast<double>();
-    } else if (k == "directive_delta") {
-      dir.delta = v.cast<double>();
-    } else if (k == "directive_near_goal_radius") {
-      dir.near_goal_radius = v.cast<double>();
-    } else if (k == "directive_distance_weight") {
-      dir.distance_weight = v.cast<double>();
-    } else if (k == "learned_length_weight") {
-      p.planner.length_weight = v.cast<double>();
-    } else if (k == "pid_lookahead") {
-      p.pid.lookahead = v.cast<double>();
-    } else if (k == "pid_kp_speed") {
-      p.pid.kp_speed = v.cast<double>();
-    } else if (k == "pid_kp_yaw") {
-      p.pid.kp_yaw = v.cast<double>();
-    } else if (k == "pid_kd_yaw") {
-      p.pid.kd_yaw = v.cast<double>();
-    } else if (k == "goal_radius") {
-      p.goal_radius = v.cast<double>();
-    } else if (k == "time_limit") {
-      p.time_limit = v.cast<double>();
-    } else if (k == "max_goal_distance") {
-      p.max_goal_distance = v.cast<double>();
-    } else if (k == "costmap_timeout") {
-      p.costmap_timeout = v.cast<double>();
-    } else if (k == "replan_rate") {
-      p.replan_period = 1.0 / v.cast<double>();
-    } else if (k == "bc_rate") {
-      p.bc_period = 1.0 / v.cast<double>();
-    } else if (k == "oracle_inflation") {
-      p.oracle_inflation = v.cast<double>();
-    } else if (k == "oracle_speed") {
-      p.oracle_speed = v.cast<double>();
-    } else if (k == "speeds") {
-      p.speeds = v.cast<std::vector<double>>();
-    } else if (k == "yaw_rates") {
-      p.yaw_rates = v.cast<std::vector<double>>();
-    } else if (k == "hold_frames") {
-      const auto h = v.cast<std::vector<int>>();
-      if (h.size() != 2) throw std::invalid_argument("hold_frames must be [min, max]");
-      p.hold_min = h[0] / 30.0;
-      p.hold_max = h[1] / 30.0;
-    } else if (k == "seed") {
-      p.seed = v.cast<unsigned long>();
+      method = v.cast<std::string>();
+    } else if (py::isinstance<py::str>(v)) {
+      throw std::invalid_argument("navigator parameter '" + k + "': expected a number, got text");
+    } else if (py::isinstance<py::sequence>(v)) {
+      values[k] = v.cast<std::vector<double>>();
     } else {
-      throw std::invalid_argument("unknown navigator parameter '" + k + "'");
+      values[k] = {v.cast<double>()};
     }
   }
-  return p;
+  return navigatorParamsFrom(values, method);
 }
 
 double msSince(std::chrono::steady_clock::time_point start) {
@@ -106,6 +60,7 @@ PYBIND11_MODULE(_core, m) {
   for (int code = 0; code < kFailureCount; ++code)
     failure_codes[toString(static_cast<Failure>(code))] = code;
   m.attr("FAILURE_CODES") = failure_codes;
+  m.attr("NAVIGATOR_KEYS") = navigatorParamNames();
 
   py::class_<TrajectoryLibrary>(m, "TrajectoryLibrary")
       .def_static("load", &TrajectoryLibrary::load, py::arg("path"))

@@ -1,10 +1,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
 #include <set>
 #include <string>
 
 #include "hip_planner/navigator.hpp"
+#include "hip_planner/navigator_params.hpp"
 
 using namespace hip_planner;
 
@@ -313,4 +315,49 @@ TEST(Failure, EveryCodeHasItsOwnName) {
   EXPECT_EQ(names.size(), static_cast<std::size_t>(kFailureCount));
   EXPECT_STREQ(toString(Failure::Trapped), "trapped");
   EXPECT_STREQ(toString(EpisodeState::Succeeded), "succeeded");
+}
+
+TEST(NavigatorParams, KeysOfTheYamlSetTheirFields) {
+  const NavigatorParams p = navigatorParamsFrom({{"phi", {0.5}},
+                                                 {"replan_rate", {2.0}},
+                                                 {"directive_width", {3.0}},
+                                                 {"speeds", {0.5, 1.0}},
+                                                 {"hold_frames", {10, 40}},
+                                                 {"frame_rate_hz", {20.0}},
+                                                 {"seed", {7}}},
+                                                "costmap");
+  EXPECT_EQ(p.method, Method::Costmap);
+  EXPECT_DOUBLE_EQ(p.planner.phi, 0.5);
+  EXPECT_DOUBLE_EQ(p.replan_period, 0.5);
+  EXPECT_DOUBLE_EQ(p.planner.directive.width, 3.0);
+  EXPECT_EQ(p.speeds, (std::vector<double>{0.5, 1.0}));
+  EXPECT_DOUBLE_EQ(p.hold_min, 0.5);  // frames of the given frame rate
+  EXPECT_DOUBLE_EQ(p.hold_max, 2.0);
+  EXPECT_EQ(p.seed, 7u);
+  // Defaults: 15..60 frames at 30 Hz.
+  const NavigatorParams d = navigatorParamsFrom({});
+  EXPECT_DOUBLE_EQ(d.hold_min, 0.5);
+  EXPECT_DOUBLE_EQ(d.hold_max, 2.0);
+}
+
+TEST(NavigatorParams, UnknownKeysAndWrongShapesAreRefusedByName) {
+  auto message = [](const std::map<std::string, ParamValue>& values) {
+    try {
+      navigatorParamsFrom(values);
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  EXPECT_NE(message({{"directive_widht", {2.0}}}).find("'directive_widht': unknown"),
+            std::string::npos);
+  EXPECT_NE(message({{"phi", {0.5, 0.6}}}).find("'phi'"), std::string::npos);
+  EXPECT_NE(message({{"hold_frames", {15}}}).find("'hold_frames'"), std::string::npos);
+  EXPECT_NE(message({{"replan_rate", {0.0}}}).find("'replan_rate'"), std::string::npos);
+  // Every name the table lists is one it accepts (method aside: it is given by name).
+  for (const std::string& name : navigatorParamNames()) {
+    if (name == "method") continue;
+    const ParamValue value = name == "hold_frames" ? ParamValue{15, 60} : ParamValue{1.0};
+    EXPECT_EQ(message({{name, value}}), "accepted") << name;
+  }
 }

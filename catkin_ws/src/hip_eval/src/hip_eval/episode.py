@@ -27,17 +27,10 @@ import husky_sim
 from hip_costmap import TraversabilityMap, param_names
 from hip_learner.inference import LoadedModel
 from hip_learner.scoring import PoseHistory, ScoringError
-from hip_planner import FAILURE_CODES, Navigator, TrajectoryLibrary
+from hip_planner import FAILURE_CODES, NAVIGATOR_KEYS, Navigator, TrajectoryLibrary
 
 FRAMES_PER_CONTROL = 3  # 30 Hz frames per 10 Hz control step (husky_sim.yaml lockstep_frames)
 GLOBAL_MAP_RESOLUTION = 0.25  # m, husky_sim_node's global_map_resolution
-NAVIGATOR_KEYS = {
-    "phi", "directive_width", "directive_offset", "directive_length", "directive_delta",
-    "directive_near_goal_radius", "directive_distance_weight", "learned_length_weight",
-    "pid_lookahead", "pid_kp_speed", "pid_kp_yaw", "pid_kd_yaw", "goal_radius", "time_limit",
-    "max_goal_distance", "costmap_timeout", "replan_rate", "bc_rate", "oracle_inflation",
-    "oracle_speed", "speeds", "yaw_rates", "hold_frames",
-}  # fmt: skip
 # The simulator's collision heuristics that end an episode (contact events do not:
 # touching grass is driving); their event names are the planner's failure names.
 HEURISTIC_FAILURES = ("stuck", "trapped", "capsized")
@@ -185,10 +178,12 @@ def costmap_params(variant: str) -> dict:
     return {k: float(v) for k, v in params.items() if k in param_names()}
 
 
-def navigator_params(spec: EpisodeSpec) -> dict:
+def navigator_params(spec: EpisodeSpec, frame_rate_hz: float = 30.0) -> dict:
+    """hip_planner.yaml's and action_space.yaml's Navigator keys with the spec's method,
+    phi, seed and time limit; hold_frames count frames of the world's frame_rate_hz."""
     params = {k: v for k, v in _yaml("hip_planner.yaml").items() if k in NAVIGATOR_KEYS}
     params.update({k: v for k, v in _yaml("action_space.yaml").items() if k in NAVIGATOR_KEYS})
-    params.update(method=spec.method, phi=spec.phi, seed=spec.seed)
+    params.update(method=spec.method, phi=spec.phi, seed=spec.seed, frame_rate_hz=frame_rate_hz)
     if spec.time_limit is not None:
         params["time_limit"] = spec.time_limit
     return params
@@ -208,7 +203,7 @@ def run_episode(spec: EpisodeSpec, threads: int = 1, on_replan=None, trace: bool
     sim, start, goal, goal_odom = start_and_goal(spec)
 
     library = _library(str(models_dir() / "trajectory_library.csv"))
-    navigator = Navigator(navigator_params(spec), library)
+    navigator = Navigator(navigator_params(spec, 1.0 / sim.frame_dt), library)
     navigator.set_goal(goal_odom[0], goal_odom[1], sim.time)
     costmap = TraversabilityMap(costmap_params(spec.costmap_variant))
     grid_every = round(1.0 / _yaml("hip_costmap.yaml").get("publish_rate", 2.0) / sim.frame_dt)

@@ -14,9 +14,8 @@ import time
 from contextlib import contextmanager
 from dataclasses import asdict
 
-from hip_planner import FAILURE_CODES
-
 from hip_eval.episode import EpisodeSpec, bringup, run_episode, start_and_goal
+from hip_planner import FAILURE_CODES
 
 
 def launch_args(spec: EpisodeSpec, goal_odom: tuple[float, float], extra=()) -> list[str]:

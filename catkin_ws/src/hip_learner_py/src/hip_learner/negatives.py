@@ -151,13 +151,15 @@ class CounterfactualTerm:
             # encoder ran once already, the flow is cheap per trajectory.
             with torch.no_grad():
                 k = len(self.library)
-                log_q_all = model.log_prob_given_context(
-                    self.library.repeat(batch_size, 1, 1),
-                    context.detach().repeat_interleave(k, dim=0),
-                ).view(batch_size, k).numpy()
-        colliding, free, has_colliding, has_free = pick(
-            hit, group, rng, log_q_all, self.hardest
-        )
+                log_q_all = (
+                    model.log_prob_given_context(
+                        self.library.repeat(batch_size, 1, 1),
+                        context.detach().repeat_interleave(k, dim=0),
+                    )
+                    .view(batch_size, k)
+                    .numpy()
+                )
+        colliding, free, has_colliding, has_free = pick(hit, group, rng, log_q_all, self.hardest)
         index = torch.from_numpy(np.concatenate([colliding, free], axis=1))
         trajectories = self.library[index].flatten(0, 1)  # (B * 2G, H, 2)
         contexts = context[:, None].expand(-1, 2 * group, -1).flatten(0, 1)

@@ -7,6 +7,6 @@ from pkgutil import extend_path
 
 __path__ = extend_path(__path__, __name__)
 
-from hip_planner._core import FAILURE_CODES, Navigator, TrajectoryLibrary
+from hip_planner._core import FAILURE_CODES, NAVIGATOR_KEYS, Navigator, TrajectoryLibrary
 
-__all__ = ["FAILURE_CODES", "Navigator", "TrajectoryLibrary"]
+__all__ = ["FAILURE_CODES", "NAVIGATOR_KEYS", "Navigator", "TrajectoryLibrary"]

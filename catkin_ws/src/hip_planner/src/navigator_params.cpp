@@ -1,0 +1,110 @@
+#include "hip_planner/navigator_params.hpp"
+
+#include <cmath>
+#include <functional>
+#include <stdexcept>
+#include <utility>
+
+namespace hip_planner {
+
+namespace {
+
+using Setter = std::function<void(NavigatorParams&, double)>;
+
+// Scalar keys: how each sets its field.
+const std::vector<std::pair<std::string, Setter>>& scalarKeys() {
+  static const std::vector<std::pair<std::string, Setter>> keys = {
+      {"phi", [](NavigatorParams& p, double v) { p.planner.phi = v; }},
+      {"directive_width", [](NavigatorParams& p, double v) { p.planner.directive.width = v; }},
+      {"directive_offset", [](NavigatorParams& p, double v) { p.planner.directive.offset = v; }},
+      {"directive_length", [](NavigatorParams& p, double v) { p.planner.directive.length = v; }},
+      {"directive_delta", [](NavigatorParams& p, double v) { p.planner.directive.delta = v; }},
+      {"directive_near_goal_radius",
+       [](NavigatorParams& p, double v) { p.planner.directive.near_goal_radius = v; }},
+      {"directive_distance_weight",
+       [](NavigatorParams& p, double v) { p.planner.directive.distance_weight = v; }},
+      {"learned_length_weight", [](NavigatorParams& p, double v) { p.planner.length_weight = v; }},
+      {"pid_lookahead", [](NavigatorParams& p, double v) { p.pid.lookahead = v; }},
+      {"pid_kp_speed", [](NavigatorParams& p, double v) { p.pid.kp_speed = v; }},
+      {"pid_kp_yaw", [](NavigatorParams& p, double v) { p.pid.kp_yaw = v; }},
+      {"pid_kd_yaw", [](NavigatorParams& p, double v) { p.pid.kd_yaw = v; }},
+      {"goal_radius", [](NavigatorParams& p, double v) { p.goal_radius = v; }},
+      {"time_limit", [](NavigatorParams& p, double v) { p.time_limit = v; }},
+      {"max_goal_distance", [](NavigatorParams& p, double v) { p.max_goal_distance = v; }},
+      {"costmap_timeout", [](NavigatorParams& p, double v) { p.costmap_timeout = v; }},
+      {"replan_rate", [](NavigatorParams& p, double v) { p.replan_period = 1.0 / v; }},
+      {"bc_rate", [](NavigatorParams& p, double v) { p.bc_period = 1.0 / v; }},
+      {"oracle_inflation", [](NavigatorParams& p, double v) { p.oracle_inflation = v; }},
+      {"oracle_speed", [](NavigatorParams& p, double v) { p.oracle_speed = v; }},
+      {"seed", [](NavigatorParams& p, double v) { p.seed = static_cast<unsigned long>(v); }},
+  };
+  return keys;
+}
+
+// Keys that take a list (or need another key: hold_frames needs frame_rate_hz).
+const std::vector<std::string> kListKeys = {"speeds", "yaw_rates", "hold_frames", "frame_rate_hz"};
+
+[[noreturn]] void refuse(const std::string& key, const std::string& why) {
+  throw std::invalid_argument("navigator parameter '" + key + "': " + why);
+}
+
+double scalar(const std::string& key, const ParamValue& v) {
+  if (v.size() != 1) refuse(key, "expected one number, got a list of " + std::to_string(v.size()));
+  if (!std::isfinite(v[0])) refuse(key, "not a finite number");
+  return v[0];
+}
+
+}  // namespace
+
+const std::vector<std::string>& navigatorParamNames() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> n{"method"};
+    for (const auto& key : scalarKeys()) n.push_back(key.first);
+    n.insert(n.end(), kListKeys.begin(), kListKeys.end());
+    return n;
+  }();
+  return names;
+}
+
+NavigatorParams navigatorParamsFrom(const std::map<std::string, ParamValue>& values,
+                                    const std::string& method) {
+  NavigatorParams p;
+  p.method = parseMethod(method);
+  for (const auto& [key, value] : values) {
+    if (key == "method") refuse(key, "give the method by name (navigatorParamsFrom's argument)");
+    bool known = false;
+    for (const auto& [name, set] : scalarKeys()) {
+      if (name != key) continue;
+      const double v = scalar(key, value);
+      if ((key == "replan_rate" || key == "bc_rate") && !(v > 0.0)) refuse(key, "must be > 0 Hz");
+      if (key == "seed" && v < 0.0) refuse(key, "must be >= 0");
+      set(p, v);
+      known = true;
+    }
+    if (known) continue;
+    if (key == "speeds") {
+      p.speeds = value;
+    } else if (key == "yaw_rates") {
+      p.yaw_rates = value;
+    } else if (key != "hold_frames" && key != "frame_rate_hz") {
+      std::string known_keys;
+      for (const std::string& name : navigatorParamNames()) known_keys += " " + name;
+      refuse(key, "unknown; the known keys are" + known_keys);
+    }
+  }
+  double rate = 30.0;  // Hz, the worlds' sim.frame_rate_hz
+  if (const auto it = values.find("frame_rate_hz"); it != values.end()) {
+    rate = scalar("frame_rate_hz", it->second);
+    if (!(rate > 0.0)) refuse("frame_rate_hz", "must be > 0 Hz");
+  }
+  std::vector<double> hold{15, 60};  // frames (action_space.yaml)
+  if (const auto it = values.find("hold_frames"); it != values.end()) {
+    if (it->second.size() != 2) refuse("hold_frames", "must be [min, max] frames");
+    hold = it->second;
+  }
+  p.hold_min = hold[0] / rate;
+  p.hold_max = hold[1] / rate;
+  return p;
+}
+
+}  // namespace hip_planner
