@@ -198,9 +198,7 @@ void Navigator::replan(double time, const Pose2D& pose, const Perception& percep
   if (method == Method::Bc) {
     LearnerControl c;
     if (perception.control) {
-      const Eigen::Vector2d d = goal_ - Eigen::Vector2d(pose.x, pose.y);
-      const double cs = std::cos(pose.yaw), sn = std::sin(pose.yaw);
-      c = perception.control(Eigen::Vector2d(cs * d.x() + sn * d.y(), -sn * d.x() + cs * d.y()));
+      c = perception.control(pose.toRobot(goal_ - Eigen::Vector2d(pose.x, pose.y)));
     } else {
       c.why = "no control service";
     }

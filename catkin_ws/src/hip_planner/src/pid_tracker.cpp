@@ -46,17 +46,17 @@ Eigen::Vector2d PidTracker::target(double time) const {
 Command PidTracker::update(double time, const Pose2D& robot, double dt) {
   if (!has_plan_ || !(dt > 0)) return last_;
   const Eigen::Vector2d here(robot.x, robot.y);
-  const double c = std::cos(robot.yaw), s = std::sin(robot.yaw);
   // Steering: towards where the plan will be `lookahead` from now.
   const Eigen::Vector2d d = target(time + params_.lookahead) - here;
-  const double along = c * d.x() + s * d.y(), across = -s * d.x() + c * d.y();
+  const Eigen::Vector2d seen = robot.toRobot(d);
+  const double along = seen.x(), across = seen.y();
   const double yaw_error = d.norm() > 0.05 ? std::atan2(across, along) : 0.0;
   // Speed: the plan's own speed now (feed-forward) plus P(ID) on how far the robot
   // is behind where the plan is now. Without the feed-forward a fresh plan at each
   // 1 Hz replan starts with a small error and the robot settled at half the plan's
   // speed (seen in the demo).
   const Eigen::Vector2d now_error = target(time) - here;
-  const double speed_error = c * now_error.x() + s * now_error.y();
+  const double speed_error = robot.toRobot(now_error).x();
   const double feed_forward = (target(time + 0.05) - target(time - 0.05)).norm() / 0.1;
   integral_speed_ = std::clamp(integral_speed_ + speed_error * dt, -params_.integral_limit,
                                params_.integral_limit);

@@ -7,13 +7,10 @@
 namespace hip_planner {
 
 Trajectory Trajectory::placedAt(const Pose2D& pose) const {
-  const double c = std::cos(pose.yaw), s = std::sin(pose.yaw);
   Trajectory out;
   out.dt = dt;
   out.positions.reserve(positions.size());
-  for (const Eigen::Vector2d& p : positions) {
-    out.positions.emplace_back(pose.x + c * p.x() - s * p.y(), pose.y + s * p.x() + c * p.y());
-  }
+  for (const Eigen::Vector2d& p : positions) out.positions.push_back(pose.toWorld(p));
   return out;
 }
 

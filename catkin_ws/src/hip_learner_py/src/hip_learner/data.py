@@ -40,6 +40,8 @@ from pathlib import Path
 import numpy as np
 import yaml
 
+from hip_learner.frames import to_robot_frame
+
 H = 10  # future positions (2 s at 5 Hz)
 H_PAST = 10  # past positions
 FRAMES_PER_STEP = 6  # 30 Hz simulator frames per 5 Hz example step
@@ -108,14 +110,6 @@ class CollectorConfig:
 
 def chunk_path(out: Path, layout: int, chunk: int) -> Path:
     return out / f"layout{layout:04d}-chunk{chunk:04d}.npz"
-
-
-def to_robot_frame(xy: np.ndarray, pose: tuple[float, float, float]) -> np.ndarray:
-    """Positions (N, 2) in the odom frame -> the robot frame of pose (x, y, yaw)."""
-    x, y, yaw = pose
-    c, s = np.cos(yaw), np.sin(yaw)
-    d = xy - np.array([x, y])
-    return np.stack([c * d[:, 0] + s * d[:, 1], -s * d[:, 0] + c * d[:, 1]], axis=1)
 
 
 def episode_examples(samples: list[dict], keep: int) -> list[dict]:

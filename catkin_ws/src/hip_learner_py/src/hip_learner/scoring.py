@@ -11,6 +11,8 @@ from collections.abc import Sequence
 
 import numpy as np
 
+from hip_learner.frames import to_robot_frame
+
 
 class ScoringError(ValueError):
     """A request that cannot be scored; the message says why."""
@@ -101,11 +103,8 @@ class PoseHistory:
         if not before:
             before = [self.latest]
         before = [before[0]] * (n - len(before)) + before
-        c, s = np.cos(yaw), np.sin(yaw)
-        d = np.array([[p[1] - x, p[2] - y] for p in before])
-        return np.stack([c * d[:, 0] + s * d[:, 1], -s * d[:, 0] + c * d[:, 1]], 1).astype(
-            np.float32
-        )
+        xy = np.array([[p[1], p[2]] for p in before])
+        return to_robot_frame(xy, (x, y, yaw)).astype(np.float32)
 
 
 def image_arrays(rgb_msg, depth_msg, width: int = 100, height: int = 100):

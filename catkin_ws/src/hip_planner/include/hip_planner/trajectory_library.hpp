@@ -4,6 +4,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cmath>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -13,6 +14,18 @@ namespace hip_planner {
 // A planar pose: x, y in metres, yaw in radians about +z (map or odom frame).
 struct Pose2D {
   double x = 0, y = 0, yaw = 0;
+
+  // The one world <-> robot-frame conversion of the planner (x ahead, y left).
+  // A world-frame offset seen from the robot: rotated by -yaw.
+  Eigen::Vector2d toRobot(const Eigen::Vector2d& offset) const {
+    const double c = std::cos(yaw), s = std::sin(yaw);
+    return {c * offset.x() + s * offset.y(), -s * offset.x() + c * offset.y()};
+  }
+  // A robot-frame point in the world: rotated by yaw, moved to (x, y).
+  Eigen::Vector2d toWorld(const Eigen::Vector2d& p) const {
+    const double c = std::cos(yaw), s = std::sin(yaw);
+    return {x + c * p.x() - s * p.y(), y + s * p.x() + c * p.y()};
+  }
 };
 
 // H positions, dt apart, the start (0, 0) implicit. The one trajectory type of the
