@@ -183,3 +183,12 @@ def test_the_report_tables_hold_every_method_and_the_paper_numbers(tmp_path):
     new = doc.read_text()
     assert new.startswith("intro\n") and new.endswith("prose\n") and "old" not in new
     assert (tmp_path / "results_success.png").exists()
+
+
+def test_replaying_a_missing_results_file_is_an_error_naming_it(tmp_path, capsys):
+    from hip_eval.__main__ import main
+
+    with pytest.raises(SystemExit) as exit_info:
+        main(["replay", str(tmp_path / "no_such.jsonl")])
+    assert exit_info.value.code == 2
+    assert "no_such.jsonl: no such results file" in capsys.readouterr().err

@@ -40,6 +40,12 @@ def main(argv: list[str] | None = None) -> int | None:
     summary = sub.add_parser("summary", help="success rates, Wilson intervals, normalised")
     summary.add_argument("results", type=Path, nargs="+")
     args = parser.parse_args(argv)
+    # Reading a results file skips one that is absent (a campaign about to start);
+    # a file to replay or summarise must be there.
+    if args.command in ("replay", "summary"):
+        for path in args.results if isinstance(args.results, list) else [args.results]:
+            if not Path(path).is_file():
+                parser.error(f"{path}: no such results file")
 
     if args.command == "run":
         specs = campaign.episodes(
