@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 #include "hip_costmap/traversability_map.hpp"
@@ -273,6 +274,59 @@ TEST(TraversabilityMap, TheOctreeStaysWithinItsNodeBudget) {
   // Unbounded (the rolling window alone) the trail would hold ~88,000 nodes here.
   EXPECT_LE(peak, 25000u);
   EXPECT_GE(crops, 2);
+}
+
+TEST(TraversabilityMap, TheFastUpdateAgreesWithPlainOctomapInsertion) {
+  // A fixed scene scanned from seven poses: ground, a wall, a rock, and a post that
+  // stands in the first scan only (the later rays through it must clear it in both).
+  const CostmapParams params = smallParams();
+  TraversabilityMap map(params);
+  octomap::OcTree plain(params.resolution);
+  plain.setProbHit(params.prob_hit);
+  plain.setProbMiss(params.prob_miss);
+  plain.setClampingThresMin(params.clamp_min);
+  plain.setClampingThresMax(params.clamp_max);
+  plain.setOccupancyThres(params.occupancy_threshold);
+  for (int k = 0; k < 7; ++k) {
+    const double x = 0.25 * k;
+    std::vector<Eigen::Vector3f> pts;
+    addGround(pts, 8.0);
+    for (auto& p : pts) p += Eigen::Vector3f(static_cast<float>(x), 0.f, 0.f);
+    addWall(pts, 4.05, -1.5, 1.5, 1.0);
+    for (double rx = -2.3; rx <= -1.7; rx += 0.05) {  // a rock, 0.6 m high
+      for (double rz = 0.05; rz <= 0.6; rz += 0.05) pts.emplace_back(rx, 2.0, rz);
+    }
+    if (k == 0) {
+      for (double pz = 0.05; pz <= 0.8; pz += 0.05) pts.emplace_back(2.05, 0.55, pz);
+    }
+    const Eigen::Vector3d sensor = kSensor + Eigen::Vector3d(x, 0, 0);
+    map.insertScan(pts, sensor, robotAt(x, 0));
+    octomap::Pointcloud cloud;
+    for (const auto& p : pts) cloud.push_back(p.x(), p.y(), p.z());
+    plain.insertPointCloud(cloud, octomap::point3d(sensor.x(), sensor.y(), sensor.z()),
+                           params.max_range);
+  }
+  map.updateGrid();
+  const std::vector<std::uint8_t> ours = map.obstacles(), theirs = map.obstaclesOf(plain);
+  std::size_t same = 0, both = 0, either = 0;
+  for (std::size_t c = 0; c < ours.size(); ++c) {
+    same += ours[c] == theirs[c];
+    both += ours[c] && theirs[c];
+    either += ours[c] || theirs[c];
+  }
+  ASSERT_GT(either, 0u);
+  const double agreement = static_cast<double>(same) / ours.size();
+  const double iou = static_cast<double>(both) / either;
+  std::printf("agreement %.4f iou %.3f (obstacle cells: ours %zu, plain %zu)\n", agreement, iou,
+              static_cast<std::size_t>(std::count(ours.begin(), ours.end(), 1)),
+              static_cast<std::size_t>(std::count(theirs.begin(), theirs.end(), 1)));
+  EXPECT_GE(agreement, 0.98);  // make bench-costmap's target on a real drive
+  EXPECT_GE(iou, 0.9);
+  // The wall and the rock are obstacles in both; the post is cleared in both.
+  EXPECT_EQ(ours[cellOf(map, 4.05, 0.0)], 1);
+  EXPECT_EQ(ours[cellOf(map, -2.0, 2.0)], 1);
+  EXPECT_EQ(ours[cellOf(map, 2.05, 0.55)], 0);
+  EXPECT_EQ(theirs[cellOf(map, 2.05, 0.55)], 0);
 }
 
 TEST(CostmapParams, NamedAccessAndValidation) {
