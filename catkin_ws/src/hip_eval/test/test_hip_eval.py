@@ -42,9 +42,13 @@ def test_an_episode_replays_identically_and_the_oracle_reaches_its_goal():
 
 
 def test_hip_runs_with_the_shipped_models_in_process():
-    record = run_episode(EpisodeSpec(world=SPARSE, layout=100, seed=0, method="hip"))
-    assert record["outcome"] in ("succeeded", "failed")
-    assert record["replans"] >= 5
+    record = run_episode(EpisodeSpec(world=SPARSE, layout=100, seed=0, method="hip"), trace=True)
+    # The shipped models reach this goal (16.8 m; a regression in any part shows here).
+    assert record["success"] and record["replans"] >= 5
+    # The learned term acts: the costmap alone drives another path from the same start.
+    costmap = run_episode(EpisodeSpec(world=SPARSE, layout=100, seed=0, method="costmap"),
+                          trace=True)  # fmt: skip
+    assert record["trace"] != costmap["trace"]
     # Only the first replan comes before the first camera frame.
     assert record["learner_missing_replans"] <= 1
 
