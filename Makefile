@@ -1,6 +1,6 @@
 # HIP: the two commands of the README, and the pieces they are made of.
 # Every target sets up what it needs first (tools/setup.sh is idempotent).
-.PHONY: setup build test test-unit test-ros test-ray lint format demo install clean bench-sim bench-costmap bench-learner bench-planner bench-eval bench-train bench-learner-quality fuzz soak costmap-sweep pictures rviz-screenshot eval calibrate world-stats collect train library export
+.PHONY: setup build test test-unit test-ros test-ray test-asan lint format demo install clean bench-sim bench-costmap bench-learner bench-planner bench-eval bench-train bench-learner-quality fuzz soak costmap-sweep pictures rviz-screenshot eval calibrate world-stats collect train library export
 
 setup:
 	tools/setup.sh
@@ -21,6 +21,10 @@ test-ros:
 
 test-ray:
 	tools/test.sh ray
+
+# The gtests under AddressSanitizer + UndefinedBehaviorSanitizer (own build space).
+test-asan:
+	tools/test_asan.sh
 
 lint: setup
 	tools/lint.sh

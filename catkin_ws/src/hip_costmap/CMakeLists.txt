@@ -1,6 +1,9 @@
 cmake_minimum_required(VERSION 3.10)
 project(hip_costmap)
 
+# Every target of this package (core, node, bindings, tests): warnings are errors.
+add_compile_options(-Wall -Wextra -Werror)
+
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 if(NOT CMAKE_BUILD_TYPE)
@@ -28,13 +31,11 @@ add_library(${PROJECT_NAME}_core
 )
 target_include_directories(${PROJECT_NAME}_core PUBLIC include ${EIGEN3_INCLUDE_DIRS} ${OCTOMAP_INCLUDE_DIRS})
 target_link_libraries(${PROJECT_NAME}_core PUBLIC ${OCTOMAP_LIBRARIES})
-target_compile_options(${PROJECT_NAME}_core PRIVATE -Wall -Wextra)
 
 # Message <-> core conversions (message types only: testable without a master).
 add_library(${PROJECT_NAME}_conversions src/conversions.cpp)
 target_include_directories(${PROJECT_NAME}_conversions PUBLIC include ${catkin_INCLUDE_DIRS})
 target_link_libraries(${PROJECT_NAME}_conversions PUBLIC ${PROJECT_NAME}_core)
-target_compile_options(${PROJECT_NAME}_conversions PRIVATE -Wall -Wextra)
 add_dependencies(${PROJECT_NAME}_conversions ${catkin_EXPORTED_TARGETS})
 
 # The ROS node: wiring and timing over the core.

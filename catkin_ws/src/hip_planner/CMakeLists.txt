@@ -1,6 +1,9 @@
 cmake_minimum_required(VERSION 3.10)
 project(hip_planner)
 
+# Every target of this package (core, node, bindings, tests): warnings are errors.
+add_compile_options(-Wall -Wextra -Werror)
+
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 if(NOT CMAKE_BUILD_TYPE)
@@ -32,7 +35,6 @@ add_library(${PROJECT_NAME}_core
   src/trajectory_library.cpp
 )
 target_include_directories(${PROJECT_NAME}_core PUBLIC include ${EIGEN3_INCLUDE_DIRS})
-target_compile_options(${PROJECT_NAME}_core PRIVATE -Wall -Wextra)
 
 # The ROS node: message conversion, service calls and timing over the core.
 add_executable(hip_planner_node nodes/hip_planner_node.cpp)

@@ -1,6 +1,9 @@
 cmake_minimum_required(VERSION 3.10)
 project(husky_sim)
 
+# Every target of this package (core, node, bindings, tests): warnings are errors.
+add_compile_options(-Wall -Wextra -Werror)
+
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 if(NOT CMAKE_BUILD_TYPE)
@@ -38,7 +41,6 @@ add_library(${PROJECT_NAME}_core
 target_include_directories(${PROJECT_NAME}_core PUBLIC include ${EIGEN3_INCLUDE_DIRS}
   PRIVATE ${BULLET_INCLUDE_DIRS} ${YAML_CPP_INCLUDE_DIRS})
 target_link_libraries(${PROJECT_NAME}_core PRIVATE embree ${BULLET_LIBRARIES} ${YAML_CPP_LIBRARIES})
-target_compile_options(${PROJECT_NAME}_core PRIVATE -Wall -Wextra)
 
 # The ROS node: message conversion and timing over the core.
 add_executable(husky_sim_node nodes/husky_sim_node.cpp)

@@ -65,8 +65,9 @@ static_assert(static_cast<int>(Failure::None) == Status::NONE &&
               static_cast<int>(Failure::Unreachable) == Status::UNREACHABLE &&
               kFailureCount == Status::UNREACHABLE + 1);
 // A collision event's type is the failure it causes.
-static_assert(Event::STUCK == Status::STUCK && Event::TRAPPED == Status::TRAPPED &&
-              Event::CAPSIZED == Status::CAPSIZED && Event::CONTACT == Status::CONTACT);
+static_assert(int{Event::STUCK} == int{Status::STUCK} && int{Event::TRAPPED} == int{Status::TRAPPED} &&
+              int{Event::CAPSIZED} == int{Status::CAPSIZED} &&
+              int{Event::CONTACT} == int{Status::CONTACT});
 
 double msSince(Clock::time_point start) {
   return std::chrono::duration<double, std::milli>(Clock::now() - start).count();

@@ -45,7 +45,9 @@ TEST(GlobalPlanner, GoesAroundTheWallKeepingTheInflatedDistance) {
   for (const auto& p : path) {
     top = std::max(top, p.y());
     // Never within 0.5 m of the wall (x in [9.5, 10.5], y < 15).
-    if (p.y() < 15.0) EXPECT_TRUE(p.x() < 9.5 - 0.5 || p.x() > 10.5 + 0.5) << p.transpose();
+    if (p.y() < 15.0) {
+      EXPECT_TRUE(p.x() < 9.5 - 0.5 || p.x() > 10.5 + 0.5) << p.transpose();
+    }
   }
   EXPECT_GT(top, 15.0);  // over the wall's end
   // Around: 2 * (~10.5 up and down) + ~11 across, give or take the corners.

@@ -135,7 +135,9 @@ TEST(Navigator, OracleWaitsForItsMapThenGoesAroundTheWall) {
     robot.step(nav, p);
     const Eigen::Vector2d in_map = map_from_odom * Eigen::Vector2d(robot.pose.x, robot.pose.y);
     top = std::max(top, in_map.y());
-    if (in_map.y() < 15.0) EXPECT_TRUE(std::abs(in_map.x() - 10.0) > 0.5) << in_map.transpose();
+    if (in_map.y() < 15.0) {
+      EXPECT_TRUE(std::abs(in_map.x() - 10.0) > 0.5) << in_map.transpose();
+    }
   }
   EXPECT_EQ(nav.status().state, EpisodeState::Succeeded) << nav.status().message;
   EXPECT_GT(top, 15.0);  // over the wall's end
