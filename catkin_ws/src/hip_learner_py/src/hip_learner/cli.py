@@ -187,8 +187,14 @@ def model_card(path: Path, meta: dict, rows: list[dict], config) -> str:
                 "- counterfactual negatives (hip_learner.negatives): library "
                 f"`{config.negatives}`, {config.negatives_per_group} colliding and "
                 f"{config.negatives_per_group} free per example, weight "
-                f"{config.negatives_weight}, margin {config.negatives_margin} nats (the train "
-                "loss includes the term; validation is NLL alone)"
+                f"{config.negatives_weight}, margin {config.negatives_margin} nats"
+                + (
+                    f", {config.negatives_hardest} of the colliding ones the most likely under "
+                    "the model (hard negatives)"
+                    if config.negatives_hardest
+                    else ""
+                )
+                + " (the train loss includes the term; validation is NLL alone)"
             ]
             if config.negatives
             else []
@@ -213,6 +219,11 @@ def model_card(path: Path, meta: dict, rows: list[dict], config) -> str:
             f"--negatives {config.negatives} --negatives-per-group {config.negatives_per_group} "
             f"--negatives-weight {config.negatives_weight} "
             f"--negatives-margin {config.negatives_margin} "
+            + (
+                f"--negatives-hardest {config.negatives_hardest} "
+                if config.negatives_hardest
+                else ""
+            )
             if config.negatives
             else ""
         )
