@@ -2,4 +2,10 @@
 from catkin_pkg.python_setup import generate_distutils_setup
 from setuptools import setup
 
-setup(**generate_distutils_setup(packages=["hip_planner"], package_dir={"": "src"}))
+setup(
+    **generate_distutils_setup(
+        packages=["hip_planner"],
+        package_dir={"": "src"},
+        package_data={"hip_planner": ["_core.pyi", "py.typed"]},  # the compiled module's stubs
+    )
+)

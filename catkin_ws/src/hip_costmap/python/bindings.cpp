@@ -51,6 +51,18 @@ PYBIND11_MODULE(_core, m) {
     return d;
   });
 
+  py::class_<ScanStats>(m, "ScanStats", "What one insert_scan did with its points.")
+      .def_readonly("points", &ScanStats::points)
+      .def_readonly("dropped_invalid", &ScanStats::dropped_invalid)
+      .def_readonly("dropped_self", &ScanStats::dropped_self)
+      .def_readonly("dropped_near", &ScanStats::dropped_near)
+      .def_readonly("hits", &ScanStats::hits)
+      .def_readonly("cleared", &ScanStats::cleared)
+      .def("__repr__", [](const ScanStats& s) {
+        return "ScanStats(points=" + std::to_string(s.points) + ", hits=" + std::to_string(s.hits) +
+               ", cleared=" + std::to_string(s.cleared) + ")";
+      });
+
   py::class_<TraversabilityMap>(m, "TraversabilityMap")
       .def(py::init([](const py::dict& params) { return TraversabilityMap(paramsFrom(params)); }),
            py::arg("params") = py::dict(), "Parameters by name; unknown names raise ValueError.")
@@ -60,15 +72,7 @@ PYBIND11_MODULE(_core, m) {
              const py::array_t<float, py::array::c_style | py::array::forcecast>& points,
              const Eigen::Vector3d& origin, const Eigen::Matrix4d& robot_pose) {
             Eigen::Isometry3d pose(robot_pose);
-            const ScanStats s = map.insertScan(pointsFrom(points), origin, pose);
-            py::dict d;
-            d["points"] = s.points;
-            d["dropped_invalid"] = s.dropped_invalid;
-            d["dropped_self"] = s.dropped_self;
-            d["dropped_near"] = s.dropped_near;
-            d["hits"] = s.hits;
-            d["cleared"] = s.cleared;
-            return d;
+            return map.insertScan(pointsFrom(points), origin, pose);
           },
           py::arg("points"), py::arg("sensor_origin"), py::arg("robot_pose"),
           "Points N x 3 in the map frame, the sensor origin, the 4x4 base_link pose.")

@@ -38,7 +38,7 @@ def test_wall_is_lethal_and_costs_are_bounded():
     pose = np.eye(4)
     pose[2, 3] = 0.165
     stats = costmap.insert_scan(np.array(ground + wall, dtype=np.float32), [0, 0, 0.75], pose)
-    assert stats["hits"] == len(ground) + len(wall)
+    assert stats.hits == len(ground) + len(wall)
     costmap.update_grid()
     at = costmap.costs(np.array([[[3.05, 0.0], [0.0, 2.5]]]))
     assert at.shape == (1, 2)

@@ -124,8 +124,10 @@ def test_ros_mode_gives_the_in_process_outcomes():
     only once the planner node waited, on simulated time, for the odometry of its tick's
     frame (up to 1.5 control periods old): before, which frame's odometry it had when its
     timer fired was up to the scheduler, and Straight on seed 3 went either way (since:
-    20 passes in 20 runs on a fresh clone beside a CPU hog, 2026-12-15). HIP's
-    pairs (camera frames and cost grids reach the planner asynchronously) are reported."""
+    20 passes in 20 runs on a fresh clone beside a CPU hog, 2026-12-15). HIP's camera
+    frames and cost grids reach the planner asynchronously under ROS, so its pairs are
+    held to less: the same outcome, and the ROS episode within twice the in-process time
+    (measured: 19.7 / 27.6 s and 34.6 / 46.9 s on seeds 0 and 1)."""
     from hip_eval.ros_episode import compare
 
     specs = [EpisodeSpec(SPARSE, 50, s, m) for s in (0, 1, 3) for m in ("straight", "oracle")]
@@ -136,9 +138,11 @@ def test_ros_mode_gives_the_in_process_outcomes():
     ]
     for a, b in pairs:
         assert b["outcome"] in ("succeeded", "failed"), b  # the ROS episode ended
+        assert (a["outcome"], a["failure"]) == (b["outcome"], b["failure"]), report
         if a["method"] != "hip":
-            assert (a["outcome"], a["failure"]) == (b["outcome"], b["failure"]), report
             assert abs(a["time"] - b["time"]) < 1.0, report
+        else:
+            assert 0.5 * a["time"] <= b["time"] <= 2.0 * a["time"], report
     print(report)
 
 

@@ -65,7 +65,8 @@ static_assert(static_cast<int>(Failure::None) == Status::NONE &&
               static_cast<int>(Failure::Unreachable) == Status::UNREACHABLE &&
               kFailureCount == Status::UNREACHABLE + 1);
 // A collision event's type is the failure it causes.
-static_assert(int{Event::STUCK} == int{Status::STUCK} && int{Event::TRAPPED} == int{Status::TRAPPED} &&
+static_assert(int{Event::STUCK} == int{Status::STUCK} &&
+              int{Event::TRAPPED} == int{Status::TRAPPED} &&
               int{Event::CAPSIZED} == int{Status::CAPSIZED} &&
               int{Event::CONTACT} == int{Status::CONTACT});
 

@@ -62,6 +62,26 @@ PYBIND11_MODULE(_core, m) {
   m.attr("FAILURE_CODES") = failure_codes;
   m.attr("NAVIGATOR_KEYS") = navigatorParamNames();
 
+  py::class_<NavigatorStatus>(m, "NavigatorStatus",
+                              "What hip_msgs/EpisodeStatus carries, for the in-process path.")
+      .def_property_readonly("state", [](const NavigatorStatus& s) { return toString(s.state); })
+      .def_property_readonly("failure",
+                             [](const NavigatorStatus& s) { return toString(s.failure); })
+      .def_readonly("message", &NavigatorStatus::message)
+      .def_readonly("learner_available", &NavigatorStatus::learner_available)
+      .def_readonly("replans", &NavigatorStatus::replans)
+      .def_readonly("elapsed", &NavigatorStatus::elapsed)
+      .def_readonly("path_length", &NavigatorStatus::path_length)
+      .def_readonly("distance_to_goal", &NavigatorStatus::distance_to_goal)
+      .def_readonly("plan_cycle_ms", &NavigatorStatus::plan_cycle_ms)
+      .def_readonly("learner_call_ms", &NavigatorStatus::learner_call_ms)
+      .def_readonly("phi", &NavigatorStatus::phi)
+      .def("__repr__", [](const NavigatorStatus& s) {
+        return "NavigatorStatus(state=" + std::string(toString(s.state)) +
+               ", failure=" + toString(s.failure) + ", message='" + s.message +
+               "', replans=" + std::to_string(s.replans) + ")";
+      });
+
   py::class_<TrajectoryLibrary>(m, "TrajectoryLibrary")
       .def_static("load", &TrajectoryLibrary::load, py::arg("path"))
       .def("__len__", &TrajectoryLibrary::size)
@@ -178,23 +198,8 @@ PYBIND11_MODULE(_core, m) {
           "1 stuck, 2 trapped, 3 capsized (CollisionEvent codes).")
       .def_property_readonly("active", &Navigator::active)
       .def_property_readonly("replanned", &Navigator::replanned)
-      .def_property_readonly("status",
-                             [](const Navigator& n) {
-                               const NavigatorStatus& s = n.status();
-                               py::dict d;
-                               d["state"] = toString(s.state);
-                               d["failure"] = toString(s.failure);
-                               d["message"] = s.message;
-                               d["learner_available"] = s.learner_available;
-                               d["replans"] = s.replans;
-                               d["elapsed"] = s.elapsed;
-                               d["path_length"] = s.path_length;
-                               d["distance_to_goal"] = s.distance_to_goal;
-                               d["plan_cycle_ms"] = s.plan_cycle_ms;
-                               d["learner_call_ms"] = s.learner_call_ms;
-                               d["phi"] = s.phi;
-                               return d;
-                             })
+      .def_property_readonly("status", &Navigator::status,
+                             "The episode's NavigatorStatus now (a copy).")
       .def(
           "last_costs",
           [](const Navigator& n) {

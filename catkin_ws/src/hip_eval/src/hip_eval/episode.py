@@ -285,7 +285,7 @@ def run_episode(spec: EpisodeSpec, threads: int = 1, on_replan=None, trace: bool
                     math.atan2(map_odom[1, 0], map_odom[0, 0]),
                 ),
             )
-            if navigator.replanned and not navigator.status["learner_available"]:
+            if navigator.replanned and not navigator.status.learner_available:
                 learner_missing += 1
             if navigator.replanned and on_replan is not None:
                 context = {"sim": sim, "navigator": navigator, "library": library,
@@ -317,16 +317,16 @@ def run_episode(spec: EpisodeSpec, threads: int = 1, on_replan=None, trace: bool
     extra = {"trace": path} if trace else {}
     return {
         **asdict(spec),
-        "success": status["state"] == "succeeded",
-        "outcome": status["state"],
-        "failure": status["failure"],
-        "message": status["message"],
-        "time": round(status["elapsed"], 3),
-        "path_length": round(status["path_length"], 3),
-        "distance_to_goal": round(status["distance_to_goal"], 3),
+        "success": status.state == "succeeded",
+        "outcome": status.state,
+        "failure": status.failure,
+        "message": status.message,
+        "time": round(status.elapsed, 3),
+        "path_length": round(status.path_length, 3),
+        "distance_to_goal": round(status.distance_to_goal, 3),
         "goal_distance": round(math.hypot(goal[0] - start["x"], goal[1] - start["y"]), 3),
         "min_clearance": round(float(min_clearance), 3),
-        "replans": status["replans"],
+        "replans": status.replans,
         "learner_missing_replans": learner_missing,
         "start": [round(start["x"], 3), round(start["y"], 3), round(start["yaw"], 4)],
         "goal": [round(goal[0], 3), round(goal[1], 3)],

@@ -97,7 +97,7 @@ def _snapshot(world: str, layout: int, seed: int, replan: int) -> dict:
 
     def grab(ctx):
         nav = ctx["navigator"]
-        if nav.status["replans"] < replan:
+        if nav.status.replans < replan:
             return False
         costs, index = nav.last_costs()
         x, y, yaw = ctx["pose"]
