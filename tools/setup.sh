@@ -3,7 +3,8 @@
 #   1. the Debian packages in tools/debian-packages.txt (apt, as root or via sudo),
 #   2. the Python venv (.venv, Debian's python3 with system site packages so that
 #      rospy is visible) with requirements.txt,
-#   3. the catkin workspace (catkin_make, Release).
+#   3. git hooks from tools/hooks (commit subjects <= 72 characters), in a checkout,
+#   4. the catkin workspace (catkin_make, Release).
 # A second run checks each step and does nothing it need not do.
 set -euo pipefail
 
@@ -51,5 +52,11 @@ else
   echo "$want" >"$stamp"
 fi
 
-# --- 3. catkin workspace --------------------------------------------------
+# --- 3. commit-message habit (subject <= 72 characters): only in a git checkout
+if git -C "$ROOT" rev-parse --git-dir >/dev/null 2>&1 &&
+  [ "$(git -C "$ROOT" config core.hooksPath || true)" != tools/hooks ]; then
+  git -C "$ROOT" config core.hooksPath tools/hooks && log "git hooks: tools/hooks (commit-msg)"
+fi
+
+# --- 4. catkin workspace --------------------------------------------------
 "$ROOT/tools/build.sh"
