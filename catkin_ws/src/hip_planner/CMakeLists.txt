@@ -36,10 +36,16 @@ add_library(${PROJECT_NAME}_core
 )
 target_include_directories(${PROJECT_NAME}_core PUBLIC include ${EIGEN3_INCLUDE_DIRS})
 
-# The ROS node: message conversion, service calls and timing over the core.
+# Message <-> core conversions (message types only: testable without a master).
+add_library(${PROJECT_NAME}_conversions src/conversions.cpp)
+target_include_directories(${PROJECT_NAME}_conversions PUBLIC include ${catkin_INCLUDE_DIRS})
+target_link_libraries(${PROJECT_NAME}_conversions PUBLIC ${PROJECT_NAME}_core ${catkin_LIBRARIES})
+add_dependencies(${PROJECT_NAME}_conversions ${catkin_EXPORTED_TARGETS})
+
+# The ROS node: wiring, service calls and timing over the core.
 add_executable(hip_planner_node nodes/hip_planner_node.cpp)
 target_include_directories(hip_planner_node PRIVATE ${catkin_INCLUDE_DIRS})
-target_link_libraries(hip_planner_node ${PROJECT_NAME}_core ${catkin_LIBRARIES})
+target_link_libraries(hip_planner_node ${PROJECT_NAME}_conversions ${catkin_LIBRARIES})
 add_dependencies(hip_planner_node ${catkin_EXPORTED_TARGETS})
 install(TARGETS hip_planner_node RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
@@ -52,7 +58,7 @@ set_target_properties(${PROJECT_NAME}_py PROPERTIES OUTPUT_NAME _core
   LIBRARY_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_PYTHON_DESTINATION})
 install(TARGETS ${PROJECT_NAME}_py LIBRARY DESTINATION ${CATKIN_PACKAGE_PYTHON_DESTINATION})
 
-install(TARGETS ${PROJECT_NAME}_core
+install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_conversions
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
@@ -65,4 +71,6 @@ if(CATKIN_ENABLE_TESTING)
     catkin_add_gtest(test_${name} test/test_${name}.cpp)
     target_link_libraries(test_${name} ${PROJECT_NAME}_core GTest::gtest_main)
   endforeach()
+  catkin_add_gtest(test_hip_planner_conversions test/test_conversions.cpp)
+  target_link_libraries(test_hip_planner_conversions ${PROJECT_NAME}_conversions GTest::gtest_main)
 endif()

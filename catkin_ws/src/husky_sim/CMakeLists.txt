@@ -43,9 +43,15 @@ target_include_directories(${PROJECT_NAME}_core PUBLIC include ${EIGEN3_INCLUDE_
 target_link_libraries(${PROJECT_NAME}_core PRIVATE embree ${BULLET_LIBRARIES} ${YAML_CPP_LIBRARIES})
 
 # The ROS node: message conversion and timing over the core.
+# Core <-> message conversions (message types only: testable without a master).
+add_library(${PROJECT_NAME}_conversions src/conversions.cpp)
+target_include_directories(${PROJECT_NAME}_conversions PUBLIC include ${catkin_INCLUDE_DIRS})
+target_link_libraries(${PROJECT_NAME}_conversions PUBLIC ${PROJECT_NAME}_core ${catkin_LIBRARIES})
+add_dependencies(${PROJECT_NAME}_conversions ${catkin_EXPORTED_TARGETS})
+
 add_executable(husky_sim_node nodes/husky_sim_node.cpp)
 target_include_directories(husky_sim_node PRIVATE ${catkin_INCLUDE_DIRS})
-target_link_libraries(husky_sim_node ${PROJECT_NAME}_core ${catkin_LIBRARIES})
+target_link_libraries(husky_sim_node ${PROJECT_NAME}_conversions ${catkin_LIBRARIES})
 add_dependencies(husky_sim_node ${catkin_EXPORTED_TARGETS})
 install(TARGETS husky_sim_node RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
@@ -60,7 +66,7 @@ set_target_properties(${PROJECT_NAME}_py PROPERTIES OUTPUT_NAME _core
   LIBRARY_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_PYTHON_DESTINATION})
 install(TARGETS ${PROJECT_NAME}_py LIBRARY DESTINATION ${CATKIN_PACKAGE_PYTHON_DESTINATION})
 
-install(TARGETS ${PROJECT_NAME}_core
+install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_conversions
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
@@ -75,4 +81,7 @@ if(CATKIN_ENABLE_TESTING)
     target_link_libraries(test_${name} ${PROJECT_NAME}_core GTest::gtest_main)
     target_compile_definitions(test_${name} PRIVATE HIP_WORLDS_DIR="${_worlds}")
   endforeach()
+  catkin_add_gtest(test_husky_sim_conversions test/test_conversions.cpp)
+  target_link_libraries(test_husky_sim_conversions ${PROJECT_NAME}_conversions GTest::gtest_main)
+  target_compile_definitions(test_husky_sim_conversions PRIVATE HIP_WORLDS_DIR="${_worlds}")
 endif()

@@ -41,6 +41,7 @@
 #include <utility>
 
 #include "hip_costmap/cost_grid.hpp"
+#include "hip_planner/conversions.hpp"
 #include "hip_planner/navigator.hpp"
 #include "hip_planner/navigator_params.hpp"
 
@@ -74,53 +75,12 @@ double msSince(Clock::time_point start) {
   return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
 }
 
-double yawOf(const geometry_msgs::Quaternion& q) {
-  return std::atan2(2 * (q.w * q.z + q.x * q.y), 1 - 2 * (q.y * q.y + q.z * q.z));
-}
-
-// Blue (cheap) to red (costly), for the library's markers.
-std_msgs::ColorRGBA costColor(double t) {
-  std_msgs::ColorRGBA c;
-  t = std::clamp(t, 0.0, 1.0);
-  c.r = static_cast<float>(t);
-  c.g = static_cast<float>(0.2 * (1 - t));
-  c.b = static_cast<float>(1 - t);
-  c.a = 0.6f;
-  return c;
-}
-
 // The node's own keys (wiring and timing); the Navigator's come from navigator_params.hpp.
 const std::vector<std::string> kNodeKeys = {
     "odom_frame",   "map_frame",    "library_file",     "scoring_service",      "bc_service",
     "cost_topic",   "events_topic", "global_map_topic", "geofence_param",       "goal_x",
     "goal_y",       "control_rate", "learner_timeout",  "learner_wall_timeout", "learner_wait",
     "marker_height"};
-
-// A parameter as the table takes it: a number or a list of numbers; false otherwise.
-bool paramValue(const XmlRpc::XmlRpcValue& v, ParamValue& out) {
-  auto number = [](const XmlRpc::XmlRpcValue& x, double& d) {
-    if (x.getType() == XmlRpc::XmlRpcValue::TypeDouble) {
-      d = static_cast<double>(const_cast<XmlRpc::XmlRpcValue&>(x));
-    } else if (x.getType() == XmlRpc::XmlRpcValue::TypeInt) {
-      d = static_cast<int>(const_cast<XmlRpc::XmlRpcValue&>(x));
-    } else {
-      return false;
-    }
-    return true;
-  };
-  out.clear();
-  double d = 0.0;
-  if (number(v, d)) {
-    out.push_back(d);
-    return true;
-  }
-  if (v.getType() != XmlRpc::XmlRpcValue::TypeArray) return false;
-  for (int i = 0; i < v.size(); ++i) {
-    if (!number(const_cast<XmlRpc::XmlRpcValue&>(v)[i], d)) return false;
-    out.push_back(d);
-  }
-  return true;
-}
 
 // The Navigator's parameters from ~ (hip_planner.yaml, action_space.yaml, the launch
 // file's); every other key under ~ that neither the table nor the node knows is
@@ -234,8 +194,7 @@ class HipPlannerNode {
 
  private:
   void onOdom(const nav_msgs::Odometry& msg) {
-    pose_ = Pose2D{msg.pose.pose.position.x, msg.pose.pose.position.y,
-                   yawOf(msg.pose.pose.orientation)};
+    pose_ = poseOf(msg);
     pose_stamp_ = msg.header.stamp;
     have_pose_ = true;
     if (deferred_ && pose_stamp_ >= deferred_->first) {
@@ -250,15 +209,12 @@ class HipPlannerNode {
       ROS_WARN_THROTTLE(10.0, "hip_planner: cost grid in %s, expected %s",
                         msg.header.frame_id.c_str(), odom_frame_.c_str());
     }
-    hip_costmap::CostGrid grid;
-    grid.origin = Eigen::Vector2d(msg.info.origin.position.x, msg.info.origin.position.y);
-    grid.resolution = msg.info.resolution;
-    grid.width = msg.info.width;
-    grid.height = msg.info.height;
-    grid.data = msg.data;
-    grid.max_cost = msg.max_cost;
-    grid.outside_cost = msg.unknown_cost;
-    cost_ = std::move(grid);
+    try {
+      cost_ = costGridOf(msg);
+    } catch (const MalformedGrid& e) {
+      ROS_ERROR_THROTTLE(10.0, "hip_planner: cost grid refused: %s", e.what());
+      return;
+    }
     cost_received_ = ros::Time::now();
   }
 
@@ -269,12 +225,12 @@ class HipPlannerNode {
       return;
     }
     OccupancyGrid grid;
-    grid.origin = Eigen::Vector2d(msg.info.origin.position.x, msg.info.origin.position.y);
-    grid.resolution = msg.info.resolution;
-    grid.width = static_cast<int>(msg.info.width);
-    grid.height = static_cast<int>(msg.info.height);
-    grid.blocked.resize(msg.data.size());
-    for (std::size_t k = 0; k < msg.data.size(); ++k) grid.blocked[k] = msg.data[k] >= 50;
+    try {
+      grid = occupancyGridOf(msg);
+    } catch (const MalformedGrid& e) {
+      ROS_ERROR("hip_planner: global map refused: %s", e.what());
+      return;
+    }
     try {
       navigator_->setGlobalMap(grid);
     } catch (const std::invalid_argument& e) {
@@ -523,91 +479,17 @@ class HipPlannerNode {
   }
 
   void publishPlan(const ros::Time& now) {
-    const Trajectory& plan = navigator_->plan();
-    nav_msgs::Path path;
-    path.header.stamp = now;
-    path.header.frame_id = odom_frame_;
-    for (std::size_t k = 0; k < plan.positions.size(); ++k) {
-      geometry_msgs::PoseStamped p;
-      p.header.stamp = now + ros::Duration(plan.dt * (k + 1));
-      p.header.frame_id = odom_frame_;
-      p.pose.position.x = plan.positions[k].x();
-      p.pose.position.y = plan.positions[k].y();
-      p.pose.orientation.w = 1.0;
-      path.poses.push_back(p);
-    }
-    path_pub_.publish(path);
+    path_pub_.publish(pathOf(navigator_->plan(), now, odom_frame_));
   }
 
   void publishLibrary(const ros::Time& now) {
-    const Plan& last = navigator_->lastPlan();
-    if (library_pub_.getNumSubscribers() == 0 || last.costs.empty()) return;
-    double lo = INFINITY, hi = -INFINITY;
-    for (const TrajectoryCost& c : last.costs) {
-      lo = std::min(lo, c.total);
-      hi = std::max(hi, c.total);
-    }
-    const TrajectoryLibrary& library = navigator_->library();
-    visualization_msgs::MarkerArray array;
-    for (std::size_t k = 0; k < library.size(); ++k) {
-      visualization_msgs::Marker m;
-      m.header.stamp = now;
-      m.header.frame_id = odom_frame_;
-      m.ns = "library";
-      m.id = static_cast<int>(k);
-      m.type = visualization_msgs::Marker::LINE_STRIP;
-      m.pose.orientation.w = 1.0;
-      m.scale.x = k == last.index ? 0.08 : 0.02;
-      m.color = costColor(hi > lo ? (last.costs[k].total - lo) / (hi - lo) : 0.0);
-      if (k == last.index) m.color.g = 1.0f, m.color.r = m.color.b = 0.f, m.color.a = 1.f;
-      geometry_msgs::Point start;
-      start.x = pose_.x;
-      start.y = pose_.y;
-      start.z = marker_height_;
-      m.points.push_back(start);
-      for (const Eigen::Vector2d& p : library[k].placedAt(pose_).positions) {
-        geometry_msgs::Point q;
-        q.x = p.x();
-        q.y = p.y();
-        q.z = marker_height_;
-        m.points.push_back(q);
-      }
-      array.markers.push_back(m);
-    }
-    library_pub_.publish(array);
+    if (library_pub_.getNumSubscribers() == 0 || navigator_->lastPlan().costs.empty()) return;
+    library_pub_.publish(libraryMarkers(navigator_->library(), navigator_->lastPlan(), pose_,
+                                        marker_height_, now, odom_frame_));
   }
 
   void publishStatus() {
-    const NavigatorStatus& n = navigator_->status();
-    hip_msgs::EpisodeStatus s;
-    s.header.stamp = ros::Time::now();
-    s.header.frame_id = odom_frame_;
-    s.state = static_cast<std::uint8_t>(n.state);
-    s.failure = static_cast<std::uint8_t>(n.failure);
-    s.method = toString(method_);
-    s.phi = static_cast<float>(n.phi);
-    s.learner_available = n.learner_available;
-    s.goal.x = navigator_->goal().x();
-    s.goal.y = navigator_->goal().y();
-    s.position.x = pose_.x;
-    s.position.y = pose_.y;
-    s.distance_to_goal = static_cast<float>(n.distance_to_goal);
-    s.elapsed = static_cast<float>(n.elapsed);
-    s.path_length = static_cast<float>(n.path_length);
-    s.replans = n.replans;
-    s.plan_cycle_ms = static_cast<float>(n.plan_cycle_ms);
-    s.learner_call_ms = static_cast<float>(n.learner_call_ms);
-    const Plan& last = navigator_->lastPlan();
-    if (!last.costs.empty()) {
-      const TrajectoryCost& c = last.costs[last.index];
-      s.chosen.index = static_cast<std::uint32_t>(last.index);
-      s.chosen.directive = static_cast<float>(c.directive);
-      s.chosen.learned = static_cast<float>(c.learned);
-      s.chosen.costmap = static_cast<float>(c.costmap);
-      s.chosen.total = static_cast<float>(c.total);
-    }
-    s.message = n.message;
-    status_pub_.publish(s);
+    status_pub_.publish(statusOf(*navigator_, method_, pose_, ros::Time::now(), odom_frame_));
   }
 
   tf2_ros::Buffer tf_;

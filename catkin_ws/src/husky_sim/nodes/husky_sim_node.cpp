@@ -39,6 +39,7 @@
 #include <cstring>
 #include <memory>
 
+#include "husky_sim/conversions.hpp"
 #include "husky_sim/simulator.hpp"
 
 namespace {
@@ -53,37 +54,10 @@ static_assert(static_cast<int>(EventType::Stuck) == Event::STUCK &&
               static_cast<int>(EventType::Capsized) == Event::CAPSIZED &&
               static_cast<int>(EventType::Contact) == Event::CONTACT);
 
-geometry_msgs::Transform toTransform(const Eigen::Isometry3d& t) {
-  geometry_msgs::Transform m;
-  m.translation.x = t.translation().x();
-  m.translation.y = t.translation().y();
-  m.translation.z = t.translation().z();
-  const Eigen::Quaterniond q(t.linear());
-  m.rotation.x = q.x();
-  m.rotation.y = q.y();
-  m.rotation.z = q.z();
-  m.rotation.w = q.w();
-  return m;
-}
-
-geometry_msgs::Pose toPose(const Eigen::Isometry3d& t) {
-  const geometry_msgs::Transform tf = toTransform(t);
-  geometry_msgs::Pose p;
-  p.position.x = tf.translation.x;
-  p.position.y = tf.translation.y;
-  p.position.z = tf.translation.z;
-  p.orientation = tf.rotation;
-  return p;
-}
-
-std_msgs::ColorRGBA color(const Eigen::Vector3f& c, float alpha = 1.f) {
-  std_msgs::ColorRGBA m;
-  m.r = c.x();
-  m.g = c.y();
-  m.b = c.z();
-  m.a = alpha;
-  return m;
-}
+using husky_sim::Stamp;
+using husky_sim::toColor;
+using husky_sim::toPose;
+using husky_sim::toTransform;
 
 class HuskySimNode {
  public:
@@ -279,15 +253,7 @@ class HuskySimNode {
   void publishState() {
     const husky_sim::RobotState s = sim_->state();
     const husky_sim::Odometry o = sim_->odometry();
-    // odom -> base_link: wheel odometry in the plane; height and tilt as an IMU-aided
-    // estimator would give them. map -> odom closes the loop to the true pose.
-    Eigen::Isometry3d odom_base = Eigen::Isometry3d::Identity();
-    odom_base.linear() = (Eigen::AngleAxisd(o.yaw, Eigen::Vector3d::UnitZ()) *
-                          Eigen::AngleAxisd(s.pitch, Eigen::Vector3d::UnitY()) *
-                          Eigen::AngleAxisd(s.roll, Eigen::Vector3d::UnitX()))
-                             .toRotationMatrix();
-    odom_base.translation() = Eigen::Vector3d(o.x, o.y, s.pose.translation().z());
-    const Eigen::Isometry3d map_odom = s.pose * odom_base.inverse();
+    const Eigen::Isometry3d odom_base = sim_->odomToBase(), map_odom = sim_->mapToOdom();
 
     std::vector<geometry_msgs::TransformStamped> tfs(2);
     tfs[0].header.stamp = tfs[1].header.stamp = stamp_;
@@ -299,60 +265,10 @@ class HuskySimNode {
     tfs[1].transform = toTransform(odom_base);
     tf_.sendTransform(tfs);
 
-    nav_msgs::Odometry odom;
-    odom.header.stamp = stamp_;
-    odom.header.frame_id = odom_frame_;
-    odom.child_frame_id = base_frame_;
-    odom.pose.pose = toPose(odom_base);
-    odom.twist.twist.linear.x = o.v;
-    odom.twist.twist.angular.z = o.w;
-    odom_pub_.publish(odom);
-
-    nav_msgs::Odometry truth;
-    truth.header.stamp = stamp_;
-    truth.header.frame_id = map_frame_;
-    truth.child_frame_id = base_frame_;
-    truth.pose.pose = toPose(s.pose);
-    const Eigen::Vector3d v_body = s.pose.linear().transpose() * s.linear_velocity;
-    const Eigen::Vector3d w_body = s.pose.linear().transpose() * s.angular_velocity;
-    truth.twist.twist.linear.x = v_body.x();
-    truth.twist.twist.linear.y = v_body.y();
-    truth.twist.twist.linear.z = v_body.z();
-    truth.twist.twist.angular.x = w_body.x();
-    truth.twist.twist.angular.y = w_body.y();
-    truth.twist.twist.angular.z = w_body.z();
-    truth_pub_.publish(truth);
-
-    const husky_sim::ImuReading i = sim_->imu();
-    sensor_msgs::Imu imu;
-    imu.header.stamp = stamp_;
-    imu.header.frame_id = base_frame_;
-    imu.orientation.x = i.orientation.x();
-    imu.orientation.y = i.orientation.y();
-    imu.orientation.z = i.orientation.z();
-    imu.orientation.w = i.orientation.w();
-    imu.angular_velocity.x = i.angular_velocity.x();
-    imu.angular_velocity.y = i.angular_velocity.y();
-    imu.angular_velocity.z = i.angular_velocity.z();
-    imu.linear_acceleration.x = i.linear_acceleration.x();
-    imu.linear_acceleration.y = i.linear_acceleration.y();
-    imu.linear_acceleration.z = i.linear_acceleration.z();
-    imu_pub_.publish(imu);
-  }
-
-  sensor_msgs::CameraInfo cameraInfo() const {
-    const husky_sim::Camera& c = sim_->camera();
-    sensor_msgs::CameraInfo info;
-    info.header.stamp = stamp_;
-    info.header.frame_id = camera_frame_;
-    info.width = c.spec().width;
-    info.height = c.spec().height;
-    info.distortion_model = "plumb_bob";
-    info.D.assign(5, 0.0);
-    info.K = {c.fx(), 0, c.cx(), 0, c.fy(), c.cy(), 0, 0, 1};
-    info.R = {1, 0, 0, 0, 1, 0, 0, 0, 1};
-    info.P = {c.fx(), 0, c.cx(), 0, 0, c.fy(), c.cy(), 0, 0, 0, 1, 0};
-    return info;
+    odom_pub_.publish(
+        husky_sim::odometryMsg(odom_base, o, Stamp{stamp_, odom_frame_}, base_frame_));
+    truth_pub_.publish(husky_sim::truthMsg(s, Stamp{stamp_, map_frame_}, base_frame_));
+    imu_pub_.publish(husky_sim::imuMsg(sim_->imu(), Stamp{stamp_, base_frame_}));
   }
 
   void publishCamera() {
@@ -364,22 +280,10 @@ class HuskySimNode {
     }
     husky_sim::CameraFrame frame;
     sim_->renderCamera(frame);
-    sensor_msgs::Image rgb;
-    rgb.header.stamp = stamp_;
-    rgb.header.frame_id = camera_frame_;
-    rgb.width = frame.width;
-    rgb.height = frame.height;
-    rgb.encoding = "rgb8";
-    rgb.step = 3 * frame.width;
-    rgb.data = frame.rgb;
-    sensor_msgs::Image depth = rgb;
-    depth.encoding = "32FC1";
-    depth.step = 4 * frame.width;
-    depth.data.resize(frame.depth.size() * 4);
-    std::memcpy(depth.data.data(), frame.depth.data(), depth.data.size());
-    const sensor_msgs::CameraInfo info = cameraInfo();
-    rgb_pub_.publish(rgb);
-    depth_pub_.publish(depth);
+    const Stamp stamp{stamp_, camera_frame_};
+    const sensor_msgs::CameraInfo info = husky_sim::cameraInfo(sim_->camera(), stamp);
+    rgb_pub_.publish(husky_sim::rgbImage(frame, stamp));
+    depth_pub_.publish(husky_sim::depthImage(frame, stamp));
     rgb_info_pub_.publish(info);
     depth_info_pub_.publish(info);
   }
@@ -388,33 +292,7 @@ class HuskySimNode {
     if (cloud_pub_.getNumSubscribers() == 0) return;
     husky_sim::LidarScan scan;
     sim_->scanLidar(scan);
-    sensor_msgs::PointCloud2 cloud;
-    cloud.header.stamp = stamp_;
-    cloud.header.frame_id = lidar_frame_;
-    cloud.height = 1;
-    cloud.width = static_cast<std::uint32_t>(scan.points.size());
-    auto field = [](const char* name, std::uint32_t offset, std::uint8_t type) {
-      sensor_msgs::PointField f;
-      f.name = name;
-      f.offset = offset;
-      f.datatype = type;
-      f.count = 1;
-      return f;
-    };
-    cloud.fields = {field("x", 0, sensor_msgs::PointField::FLOAT32),
-                    field("y", 4, sensor_msgs::PointField::FLOAT32),
-                    field("z", 8, sensor_msgs::PointField::FLOAT32),
-                    field("ring", 12, sensor_msgs::PointField::UINT16)};
-    cloud.point_step = 16;
-    cloud.row_step = cloud.point_step * cloud.width;
-    cloud.is_dense = true;
-    cloud.is_bigendian = false;
-    cloud.data.assign(cloud.row_step, 0);
-    for (std::size_t k = 0; k < scan.points.size(); ++k) {
-      std::memcpy(&cloud.data[k * 16], scan.points[k].data(), 12);
-      std::memcpy(&cloud.data[k * 16 + 12], &scan.ring[k], 2);
-    }
-    cloud_pub_.publish(cloud);
+    cloud_pub_.publish(husky_sim::lidarCloud(scan, Stamp{stamp_, lidar_frame_}));
   }
 
   void publishStaticFrames() {
@@ -429,27 +307,8 @@ class HuskySimNode {
   }
 
   void publishGlobalMap(double resolution) {
-    const husky_sim::World& world = sim_->world();
-    const husky_sim::ObstacleMap obstacles = world.obstacleMap(resolution);
-    nav_msgs::OccupancyGrid grid;
-    grid.header.frame_id = map_frame_;
-    grid.header.stamp = ros::Time::now();
-    grid.info.resolution = static_cast<float>(resolution);
-    grid.info.width = obstacles.width;
-    grid.info.height = obstacles.height;
-    grid.info.origin.position.x = obstacles.origin.x();
-    grid.info.origin.position.y = obstacles.origin.y();
-    grid.info.origin.orientation.w = 1.0;
-    grid.data.resize(obstacles.data.size());
-    for (int j = 0; j < obstacles.height; ++j) {
-      for (int i = 0; i < obstacles.width; ++i) {
-        const std::size_t k = static_cast<std::size_t>(j) * obstacles.width + i;
-        const Eigen::Vector2d centre =
-            obstacles.origin + resolution * Eigen::Vector2d(i + 0.5, j + 0.5);
-        grid.data[k] = obstacles.data[k] || !world.insideGeofence(centre) ? 100 : 0;
-      }
-    }
-    global_map_pub_.publish(grid);
+    global_map_pub_.publish(husky_sim::occupancyGrid(sim_->world().globalMap(resolution),
+                                                     Stamp{ros::Time::now(), map_frame_}));
   }
 
   void publishWorldMarkers() {
@@ -462,7 +321,7 @@ class HuskySimNode {
     terrain.pose.orientation.w = 1.0;
     terrain.frame_locked = true;
     terrain.scale.x = terrain.scale.y = terrain.scale.z = 1.0;
-    terrain.color = color(world.spec().terrain.color);
+    terrain.color = toColor(world.spec().terrain.color);
     // Every other vertex keeps the marker small; the shape of the hills survives.
     const husky_sim::Terrain& t = world.terrain();
     const int stride = 2;
@@ -489,7 +348,7 @@ class HuskySimNode {
       m.ns = cls.name;
       m.id = id++;
       m.frame_locked = true;  // re-placed as tf changes (map -> odom moves at resets)
-      m.color = color(cls.parts[p.part_index].color);
+      m.color = toColor(cls.parts[p.part_index].color);
       Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
       pose.linear() = Eigen::AngleAxisd(p.yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
       pose.translation() = p.base + Eigen::Vector3d(0, 0, 0.5 * p.height);

@@ -162,6 +162,24 @@ PYBIND11_MODULE(_core, m) {
           py::arg("resolution") = 0.1,
           "Ground truth (grid uint8 HxW, rows along y; origin (x, y) of cell (0, 0); resolution).")
       .def(
+          "global_map",
+          [](const Simulator& s, double resolution) {
+            const ObstacleMap map = s.world().globalMap(resolution);
+            py::array_t<std::uint8_t> grid({map.height, map.width});
+            std::copy(map.data.begin(), map.data.end(), grid.mutable_data());
+            return py::make_tuple(grid, Eigen::Vector2d(map.origin), map.resolution);
+          },
+          py::arg("resolution") = 0.25,
+          "The Oracle's map as husky_sim_node publishes it: obstacle_map with the outside "
+          "of the geofence blocked.")
+      .def(
+          "odom_to_base",
+          [](const Simulator& s) { return Eigen::Matrix4d(s.odomToBase().matrix()); },
+          "4x4 odom -> base_link as the node's tf gives it (wheel odometry in the plane).")
+      .def(
+          "map_to_odom", [](const Simulator& s) { return Eigen::Matrix4d(s.mapToOdom().matrix()); },
+          "4x4 map -> odom as the node's tf gives it.")
+      .def(
           "camera_pose",
           [](const Simulator& s) {
             return Eigen::Matrix4d((s.state().pose * s.camera().opticalInBase()).matrix());

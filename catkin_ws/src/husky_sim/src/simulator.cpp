@@ -124,4 +124,15 @@ void Simulator::scanLidar(LidarScan& out) const {
   lidar_.scan(*scene_, physics_->state().pose, out);
 }
 
+Eigen::Isometry3d Simulator::odomToBase() const {
+  const RobotState s = state();
+  Eigen::Isometry3d odom_base = Eigen::Isometry3d::Identity();
+  odom_base.linear() = (Eigen::AngleAxisd(odometry_.yaw, Eigen::Vector3d::UnitZ()) *
+                        Eigen::AngleAxisd(s.pitch, Eigen::Vector3d::UnitY()) *
+                        Eigen::AngleAxisd(s.roll, Eigen::Vector3d::UnitX()))
+                           .toRotationMatrix();
+  odom_base.translation() = Eigen::Vector3d(odometry_.x, odometry_.y, s.pose.translation().z());
+  return odom_base;
+}
+
 }  // namespace husky_sim

@@ -258,4 +258,16 @@ bool World::sampleFreePosition(Rng& rng, double clearance, double max_slope, Eig
   return false;
 }
 
+ObstacleMap World::globalMap(double resolution) const {
+  ObstacleMap map = obstacleMap(resolution);
+  for (int j = 0; j < map.height; ++j) {
+    for (int i = 0; i < map.width; ++i) {
+      const std::size_t k = static_cast<std::size_t>(j) * map.width + i;
+      const Eigen::Vector2d centre = map.origin + resolution * Eigen::Vector2d(i + 0.5, j + 0.5);
+      if (!insideGeofence(centre)) map.data[k] = 1;
+    }
+  }
+  return map;
+}
+
 }  // namespace husky_sim

@@ -181,3 +181,14 @@ TEST(Simulator, SensorsFireAtTheirRates) {
   EXPECT_EQ(camera, 15);  // 5 Hz
   EXPECT_EQ(lidar, 30);   // 10 Hz
 }
+
+TEST(Simulator, MapToOdomTimesOdomToBaseIsTheTruePose) {
+  Simulator sim(tiny(), 0);
+  sim.reset(Eigen::Vector2d(-1.0, 0.5), 0.3, 7);
+  for (int k = 0; k < 90; ++k) sim.step(0.8, 0.4);  // odometry drifts from the truth
+  const Eigen::Isometry3d odom_base = sim.odomToBase();
+  EXPECT_NEAR(odom_base.translation().x(), sim.odometry().x, 1e-12);
+  EXPECT_NEAR(odom_base.translation().z(), sim.state().pose.translation().z(), 1e-12);
+  const Eigen::Matrix4d composed = (sim.mapToOdom() * odom_base).matrix();
+  EXPECT_TRUE(composed.isApprox(sim.state().pose.matrix(), 1e-9));
+}

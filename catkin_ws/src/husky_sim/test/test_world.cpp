@@ -112,3 +112,20 @@ TEST(World, FreePositionsAreFree) {
     EXPECT_LE(world.terrain().slope(p.x(), p.y()), 0.3);
   }
 }
+
+TEST(World, TheGlobalMapBlocksRigidPartsAndTheOutsideOfTheGeofence) {
+  const World world(loadWorldSpec(std::string(HIP_WORLDS_DIR) + "/in_distribution.yaml"), 50);
+  const ObstacleMap obstacles = world.obstacleMap(0.25), global = world.globalMap(0.25);
+  ASSERT_EQ(global.data.size(), obstacles.data.size());
+  int outside = 0;
+  for (int j = 0; j < global.height; ++j) {
+    for (int i = 0; i < global.width; ++i) {
+      const std::size_t k = static_cast<std::size_t>(j) * global.width + i;
+      const Eigen::Vector2d centre = global.origin + 0.25 * Eigen::Vector2d(i + 0.5, j + 0.5);
+      const bool inside = world.insideGeofence(centre);
+      outside += !inside;
+      EXPECT_EQ(global.data[k], inside ? obstacles.data[k] : 1) << i << " " << j;
+    }
+  }
+  EXPECT_GT(outside, 0);  // the terrain reaches beyond the geofence
+}

@@ -113,36 +113,9 @@ def start_and_goal(spec: EpisodeSpec, sim: husky_sim.Simulator | None = None):
     return sim, start, goal, (float(goal_odom[0]), float(goal_odom[1]))
 
 
-def global_map(sim: husky_sim.Simulator) -> tuple[np.ndarray, np.ndarray, float]:
-    """husky_sim_node's ~global_map: rigid parts and the outside of the geofence blocked."""
-    grid, origin, resolution = sim.obstacle_map(GLOBAL_MAP_RESOLUTION)
-    x0, x1, y0, y1 = sim.world_info()["geofence"]
-    xs = origin[0] + resolution * (np.arange(grid.shape[1]) + 0.5)
-    ys = origin[1] + resolution * (np.arange(grid.shape[0]) + 0.5)
-    inside = ((ys[:, None] >= y0) & (ys[:, None] <= y1)) & ((xs[None] >= x0) & (xs[None] <= x1))
-    return ((grid != 0) | ~inside).astype(np.uint8), np.asarray(origin), float(resolution)
-
-
 def _pose2(x: float, y: float, yaw: float) -> np.ndarray:
     c, s = math.cos(yaw), math.sin(yaw)
     return np.array([[c, -s, x], [s, c, y], [0, 0, 1.0]])
-
-
-def _rotation(roll: float, pitch: float, yaw: float) -> np.ndarray:
-    cr, sr, cp, sp, cy, sy = (f(a) for a in (roll, pitch, yaw) for f in (math.cos, math.sin))
-    rz = np.array([[cy, -sy, 0], [sy, cy, 0], [0, 0, 1]])
-    ry = np.array([[cp, 0, sp], [0, 1, 0], [-sp, 0, cp]])
-    rx = np.array([[1, 0, 0], [0, cr, -sr], [0, sr, cr]])
-    return rz @ ry @ rx
-
-
-def odom_base(state: dict, odom: dict) -> np.ndarray:
-    """odom -> base_link as husky_sim_node's tf gives it: wheel odometry in the plane,
-    height and tilt of the true pose."""
-    t = np.eye(4)
-    t[:3, :3] = _rotation(state["roll"], state["pitch"], odom["yaw"])
-    t[:3, 3] = (odom["x"], odom["y"], state["z"])
-    return t
 
 
 def model_path(spec: EpisodeSpec) -> Path | None:
@@ -208,7 +181,7 @@ def run_episode(spec: EpisodeSpec, threads: int = 1, on_replan=None, trace: bool
     costmap = TraversabilityMap(costmap_params(spec.costmap_variant))
     grid_every = round(1.0 / _yaml("hip_costmap.yaml").get("publish_rate", 2.0) / sim.frame_dt)
     if spec.method == "oracle":
-        navigator.set_global_map(*global_map(sim))
+        navigator.set_global_map(*sim.global_map(GLOBAL_MAP_RESOLUTION))
 
     # A missing or wrong model raises ModelLoadError: an evaluation must not quietly
     # become costmap-only, as the ROS stack (rightly, for a robot) would.
@@ -301,12 +274,12 @@ def run_episode(spec: EpisodeSpec, threads: int = 1, on_replan=None, trace: bool
             rgb, depth, _ = sim.camera()
             frame_rgbd = (rgb, depth)
         if result["lidar_due"]:
-            state, odom = sim.state(), sim.odometry()
             points, _, _ = sim.lidar()
             # Into the odom frame, as hip_costmap_node's tf lookup does.
-            to_odom = odom_base(state, odom) @ np.linalg.inv(state["pose"]) @ sim.lidar_pose()
+            odom_base = sim.odom_to_base()
+            to_odom = odom_base @ np.linalg.inv(sim.state()["pose"]) @ sim.lidar_pose()
             world = (points @ to_odom[:3, :3].T + to_odom[:3, 3]).astype(np.float32)
-            costmap.insert_scan(world, to_odom[:3, 3], odom_base(state, odom))
+            costmap.insert_scan(world, to_odom[:3, 3], odom_base)
         if frame % grid_every == 0:
             costmap.update_grid()
             have_grid = True

@@ -70,6 +70,11 @@ class Simulator {
   double frameDt() const { return frame_dt_; }
   RobotState state() const { return physics_->state(); }
   Odometry odometry() const { return odometry_; }
+  // tf's odom -> base_link: wheel odometry in the plane, height and tilt of the true
+  // pose (as an IMU-aided estimator gives them). map -> odom closes the loop to the
+  // true pose: state().pose == mapToOdom() * odomToBase().
+  Eigen::Isometry3d odomToBase() const;
+  Eigen::Isometry3d mapToOdom() const { return state().pose * odomToBase().inverse(); }
   ImuReading imu() const { return imu_; }
 
   void renderCamera(CameraFrame& out) const;

@@ -64,6 +64,9 @@ class World {
   // Label of the rigid object nearest to p within `radius`, empty if none.
   std::string rigidLabelNear(const Eigen::Vector2d& p, double radius) const;
   ObstacleMap obstacleMap(double resolution) const;
+  // The Oracle's global map: obstacleMap with every cell whose centre lies outside the
+  // geofence blocked too (what husky_sim_node publishes as ~global_map).
+  ObstacleMap globalMap(double resolution) const;
   // A position inside the geofence at least `clearance` from rigid parts and on a
   // slope below `max_slope`; false if none was found in `tries` draws.
   bool sampleFreePosition(Rng& rng, double clearance, double max_slope, Eigen::Vector2d& out,

@@ -1,0 +1,60 @@
+// Message <-> core conversions of hip_planner_node, ROS-message types only (no master,
+// no node handle), so that gtests can feed them anything a topic can.
+#pragma once
+
+#include <XmlRpcValue.h>
+#include <geometry_msgs/Quaternion.h>
+#include <hip_msgs/CostGrid.h>
+#include <hip_msgs/EpisodeStatus.h>
+#include <nav_msgs/OccupancyGrid.h>
+#include <nav_msgs/Odometry.h>
+#include <nav_msgs/Path.h>
+#include <ros/time.h>
+#include <std_msgs/ColorRGBA.h>
+#include <visualization_msgs/MarkerArray.h>
+
+#include <stdexcept>
+#include <string>
+
+#include "hip_costmap/cost_grid.hpp"
+#include "hip_planner/navigator.hpp"
+#include "hip_planner/navigator_params.hpp"
+
+namespace hip_planner {
+
+// A grid message that cannot be read as it says it is laid out.
+class MalformedGrid : public std::invalid_argument {
+ public:
+  using std::invalid_argument::invalid_argument;
+};
+
+double yawOf(const geometry_msgs::Quaternion& q);
+Pose2D poseOf(const nav_msgs::Odometry& odom);  // the planar pose of odom's pose
+
+// The costmap's grid. Throws MalformedGrid unless width * height == data.size(), the
+// resolution is positive and finite and the origin finite.
+hip_costmap::CostGrid costGridOf(const hip_msgs::CostGrid& msg);
+// The Oracle's global map: blocked where the occupancy is >= 50 (unknown, -1, is free).
+// Throws MalformedGrid as costGridOf.
+OccupancyGrid occupancyGridOf(const nav_msgs::OccupancyGrid& msg);
+
+// A parameter as navigator_params.hpp takes it: a number or a list of numbers;
+// false for anything else (text, a dict, a list holding text).
+bool paramValue(const XmlRpc::XmlRpcValue& value, ParamValue& out);
+
+// The plan in `frame`, each pose stamped when the robot should be there.
+nav_msgs::Path pathOf(const Trajectory& plan, const ros::Time& stamp, const std::string& frame);
+
+// Blue (cheap) to red (costly) for t in [0, 1].
+std_msgs::ColorRGBA costColor(double t);
+// The library placed at `pose`, one line strip per trajectory coloured by its total cost
+// at the last replan, the chosen one green and thicker, `height` above the odom plane.
+visualization_msgs::MarkerArray libraryMarkers(const TrajectoryLibrary& library, const Plan& last,
+                                               const Pose2D& pose, double height,
+                                               const ros::Time& stamp, const std::string& frame);
+
+// What hip_msgs/EpisodeStatus says of the navigator now (the stamp and frame given).
+hip_msgs::EpisodeStatus statusOf(const Navigator& navigator, Method method, const Pose2D& pose,
+                                 const ros::Time& stamp, const std::string& frame);
+
+}  // namespace hip_planner

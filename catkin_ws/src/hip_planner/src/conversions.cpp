@@ -1,0 +1,188 @@
+#include "hip_planner/conversions.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace hip_planner {
+
+namespace {
+
+template <typename Info>
+void checkLayout(const Info& info, std::size_t cells, const char* what) {
+  const std::size_t expected = static_cast<std::size_t>(info.width) * info.height;
+  if (expected != cells) {
+    throw MalformedGrid(std::string(what) + ": " + std::to_string(info.width) + " x " +
+                        std::to_string(info.height) + " cells but " + std::to_string(cells) +
+                        " values");
+  }
+  if (!(info.resolution > 0.0f) || !std::isfinite(info.resolution)) {
+    throw MalformedGrid(std::string(what) + ": resolution must be positive");
+  }
+  if (!std::isfinite(info.origin.position.x) || !std::isfinite(info.origin.position.y)) {
+    throw MalformedGrid(std::string(what) + ": origin is not finite");
+  }
+}
+
+bool number(const XmlRpc::XmlRpcValue& x, double& d) {
+  auto& v = const_cast<XmlRpc::XmlRpcValue&>(x);  // XmlRpc's conversions are not const
+  if (v.getType() == XmlRpc::XmlRpcValue::TypeDouble) {
+    d = static_cast<double>(v);
+  } else if (v.getType() == XmlRpc::XmlRpcValue::TypeInt) {
+    d = static_cast<int>(v);
+  } else {
+    return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+double yawOf(const geometry_msgs::Quaternion& q) {
+  return std::atan2(2 * (q.w * q.z + q.x * q.y), 1 - 2 * (q.y * q.y + q.z * q.z));
+}
+
+Pose2D poseOf(const nav_msgs::Odometry& odom) {
+  return Pose2D{odom.pose.pose.position.x, odom.pose.pose.position.y,
+                yawOf(odom.pose.pose.orientation)};
+}
+
+hip_costmap::CostGrid costGridOf(const hip_msgs::CostGrid& msg) {
+  checkLayout(msg.info, msg.data.size(), "cost grid");
+  hip_costmap::CostGrid grid;
+  grid.origin = Eigen::Vector2d(msg.info.origin.position.x, msg.info.origin.position.y);
+  grid.resolution = msg.info.resolution;
+  grid.width = static_cast<int>(msg.info.width);
+  grid.height = static_cast<int>(msg.info.height);
+  grid.data = msg.data;
+  grid.max_cost = msg.max_cost;
+  grid.outside_cost = msg.unknown_cost;
+  return grid;
+}
+
+OccupancyGrid occupancyGridOf(const nav_msgs::OccupancyGrid& msg) {
+  checkLayout(msg.info, msg.data.size(), "global map");
+  OccupancyGrid grid;
+  grid.origin = Eigen::Vector2d(msg.info.origin.position.x, msg.info.origin.position.y);
+  grid.resolution = msg.info.resolution;
+  grid.width = static_cast<int>(msg.info.width);
+  grid.height = static_cast<int>(msg.info.height);
+  grid.blocked.resize(msg.data.size());
+  for (std::size_t k = 0; k < msg.data.size(); ++k) grid.blocked[k] = msg.data[k] >= 50;
+  return grid;
+}
+
+bool paramValue(const XmlRpc::XmlRpcValue& value, ParamValue& out) {
+  out.clear();
+  double d = 0.0;
+  if (number(value, d)) {
+    out.push_back(d);
+    return true;
+  }
+  if (value.getType() != XmlRpc::XmlRpcValue::TypeArray) return false;
+  auto& list = const_cast<XmlRpc::XmlRpcValue&>(value);
+  for (int i = 0; i < list.size(); ++i) {
+    if (!number(list[i], d)) return false;
+    out.push_back(d);
+  }
+  return true;
+}
+
+nav_msgs::Path pathOf(const Trajectory& plan, const ros::Time& stamp, const std::string& frame) {
+  nav_msgs::Path path;
+  path.header.stamp = stamp;
+  path.header.frame_id = frame;
+  for (std::size_t k = 0; k < plan.positions.size(); ++k) {
+    geometry_msgs::PoseStamped p;
+    p.header.stamp = stamp + ros::Duration(plan.dt * (k + 1));
+    p.header.frame_id = frame;
+    p.pose.position.x = plan.positions[k].x();
+    p.pose.position.y = plan.positions[k].y();
+    p.pose.orientation.w = 1.0;
+    path.poses.push_back(p);
+  }
+  return path;
+}
+
+std_msgs::ColorRGBA costColor(double t) {
+  std_msgs::ColorRGBA c;
+  t = std::clamp(t, 0.0, 1.0);
+  c.r = static_cast<float>(t);
+  c.g = static_cast<float>(0.2 * (1 - t));
+  c.b = static_cast<float>(1 - t);
+  c.a = 0.6f;
+  return c;
+}
+
+visualization_msgs::MarkerArray libraryMarkers(const TrajectoryLibrary& library, const Plan& last,
+                                               const Pose2D& pose, double height,
+                                               const ros::Time& stamp, const std::string& frame) {
+  visualization_msgs::MarkerArray array;
+  if (last.costs.size() != library.size()) return array;
+  double lo = INFINITY, hi = -INFINITY;
+  for (const TrajectoryCost& c : last.costs) {
+    lo = std::min(lo, c.total);
+    hi = std::max(hi, c.total);
+  }
+  for (std::size_t k = 0; k < library.size(); ++k) {
+    visualization_msgs::Marker m;
+    m.header.stamp = stamp;
+    m.header.frame_id = frame;
+    m.ns = "library";
+    m.id = static_cast<int>(k);
+    m.type = visualization_msgs::Marker::LINE_STRIP;
+    m.pose.orientation.w = 1.0;
+    m.scale.x = k == last.index ? 0.08 : 0.02;
+    m.color = costColor(hi > lo ? (last.costs[k].total - lo) / (hi - lo) : 0.0);
+    if (k == last.index) m.color.g = 1.0f, m.color.r = m.color.b = 0.f, m.color.a = 1.f;
+    geometry_msgs::Point start;
+    start.x = pose.x;
+    start.y = pose.y;
+    start.z = height;
+    m.points.push_back(start);
+    for (const Eigen::Vector2d& p : library[k].placedAt(pose).positions) {
+      geometry_msgs::Point q;
+      q.x = p.x();
+      q.y = p.y();
+      q.z = height;
+      m.points.push_back(q);
+    }
+    array.markers.push_back(m);
+  }
+  return array;
+}
+
+hip_msgs::EpisodeStatus statusOf(const Navigator& navigator, Method method, const Pose2D& pose,
+                                 const ros::Time& stamp, const std::string& frame) {
+  const NavigatorStatus& n = navigator.status();
+  hip_msgs::EpisodeStatus s;
+  s.header.stamp = stamp;
+  s.header.frame_id = frame;
+  s.state = static_cast<std::uint8_t>(n.state);
+  s.failure = static_cast<std::uint8_t>(n.failure);
+  s.method = toString(method);
+  s.phi = static_cast<float>(n.phi);
+  s.learner_available = n.learner_available;
+  s.goal.x = navigator.goal().x();
+  s.goal.y = navigator.goal().y();
+  s.position.x = pose.x;
+  s.position.y = pose.y;
+  s.distance_to_goal = static_cast<float>(n.distance_to_goal);
+  s.elapsed = static_cast<float>(n.elapsed);
+  s.path_length = static_cast<float>(n.path_length);
+  s.replans = n.replans;
+  s.plan_cycle_ms = static_cast<float>(n.plan_cycle_ms);
+  s.learner_call_ms = static_cast<float>(n.learner_call_ms);
+  const Plan& last = navigator.lastPlan();
+  if (!last.costs.empty()) {
+    const TrajectoryCost& c = last.costs[last.index];
+    s.chosen.index = static_cast<std::uint32_t>(last.index);
+    s.chosen.directive = static_cast<float>(c.directive);
+    s.chosen.learned = static_cast<float>(c.learned);
+    s.chosen.costmap = static_cast<float>(c.costmap);
+    s.chosen.total = static_cast<float>(c.total);
+  }
+  s.message = n.message;
+  return s;
+}
+
+}  // namespace hip_planner

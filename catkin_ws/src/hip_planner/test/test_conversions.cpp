@@ -1,0 +1,155 @@
+#include <gtest/gtest.h>
+#include <tf2/LinearMath/Quaternion.h>
+
+#include <cmath>
+
+#include "hip_planner/conversions.hpp"
+
+using namespace hip_planner;
+
+namespace {
+
+hip_msgs::CostGrid costGrid(int width, int height, std::size_t values) {
+  hip_msgs::CostGrid msg;
+  msg.info.width = width;
+  msg.info.height = height;
+  msg.info.resolution = 0.1f;
+  msg.info.origin.position.x = -2.0;
+  msg.info.origin.position.y = 1.0;
+  msg.data.assign(values, 0.5f);
+  msg.max_cost = 6.4f;
+  msg.unknown_cost = 0.25f;
+  return msg;
+}
+
+TrajectoryLibrary twoLines() {
+  Trajectory ahead, left;
+  for (int k = 1; k <= 10; ++k) {
+    ahead.positions.emplace_back(0.2 * k, 0.0);
+    left.positions.emplace_back(0.0, 0.2 * k);
+  }
+  return TrajectoryLibrary({ahead, left});
+}
+
+}  // namespace
+
+TEST(Conversions, OdometryGivesThePlanarPose) {
+  nav_msgs::Odometry odom;
+  odom.pose.pose.position.x = 1.5;
+  odom.pose.pose.position.y = -2.0;
+  tf2::Quaternion q;
+  q.setRPY(0.1, -0.2, 0.7);  // tilt does not change the heading
+  odom.pose.pose.orientation.x = q.x();
+  odom.pose.pose.orientation.y = q.y();
+  odom.pose.pose.orientation.z = q.z();
+  odom.pose.pose.orientation.w = q.w();
+  const Pose2D p = poseOf(odom);
+  EXPECT_DOUBLE_EQ(p.x, 1.5);
+  EXPECT_DOUBLE_EQ(p.y, -2.0);
+  EXPECT_NEAR(p.yaw, 0.7, 1e-9);
+}
+
+TEST(Conversions, ACostGridKeepsItsLayoutAndLooksUpTheSameCells) {
+  hip_msgs::CostGrid msg = costGrid(4, 3, 12);
+  msg.data[1 * 4 + 2] = 6.4f;  // cell (2, 1)
+  const hip_costmap::CostGrid grid = costGridOf(msg);
+  EXPECT_EQ(grid.width, 4);
+  EXPECT_EQ(grid.height, 3);
+  EXPECT_FLOAT_EQ(grid.at(-2.0 + 0.25, 1.0 + 0.15), 6.4f);
+  EXPECT_FLOAT_EQ(grid.at(-2.0 + 0.05, 1.0 + 0.05), 0.5f);
+  EXPECT_FLOAT_EQ(grid.at(10.0, 10.0), 0.25f);  // outside: the unknown cost
+}
+
+TEST(Conversions, AGridWhoseDataDoesNotMatchItsSizeIsRefused) {
+  EXPECT_THROW(costGridOf(costGrid(4, 3, 11)), MalformedGrid);
+  EXPECT_THROW(costGridOf(costGrid(100000, 100000, 12)), MalformedGrid);
+  hip_msgs::CostGrid bad = costGrid(4, 3, 12);
+  bad.info.resolution = 0.0f;
+  EXPECT_THROW(costGridOf(bad), MalformedGrid);
+  bad = costGrid(4, 3, 12);
+  bad.info.origin.position.x = NAN;
+  EXPECT_THROW(costGridOf(bad), MalformedGrid);
+  nav_msgs::OccupancyGrid map;
+  map.info.width = 2;
+  map.info.height = 2;
+  map.info.resolution = 0.25f;
+  map.data = {0, 100, -1};
+  EXPECT_THROW(occupancyGridOf(map), MalformedGrid);
+}
+
+TEST(Conversions, TheGlobalMapIsBlockedFromFiftyAndUnknownIsFree) {
+  nav_msgs::OccupancyGrid map;
+  map.info.width = 2;
+  map.info.height = 2;
+  map.info.resolution = 0.25f;
+  map.data = {0, 100, -1, 50};
+  const OccupancyGrid grid = occupancyGridOf(map);
+  EXPECT_EQ(grid.blocked, (std::vector<std::uint8_t>{0, 1, 0, 1}));
+}
+
+TEST(Conversions, ParameterValuesAreNumbersOrListsOfNumbers) {
+  ParamValue out;
+  XmlRpc::XmlRpcValue one(2), real(0.5), text("fast"), list;
+  list.setSize(2);
+  list[0] = 15;
+  list[1] = 60.0;
+  EXPECT_TRUE(paramValue(one, out));
+  EXPECT_EQ(out, ParamValue{2.0});
+  EXPECT_TRUE(paramValue(real, out));
+  EXPECT_EQ(out, ParamValue{0.5});
+  EXPECT_TRUE(paramValue(list, out));
+  EXPECT_EQ(out, (ParamValue{15.0, 60.0}));
+  EXPECT_FALSE(paramValue(text, out));
+  list[1] = "sixty";
+  EXPECT_FALSE(paramValue(list, out));
+}
+
+TEST(Conversions, ThePathIsStampedWhenTheRobotShouldBeThere) {
+  Trajectory plan;
+  plan.dt = 0.2;
+  plan.positions = {{1.0, 0.0}, {2.0, 0.5}};
+  const nav_msgs::Path path = pathOf(plan, ros::Time(10.0), "odom");
+  ASSERT_EQ(path.poses.size(), 2u);
+  EXPECT_EQ(path.header.frame_id, "odom");
+  EXPECT_DOUBLE_EQ(path.poses[1].header.stamp.toSec(), 10.4);
+  EXPECT_DOUBLE_EQ(path.poses[1].pose.position.y, 0.5);
+}
+
+TEST(Conversions, LibraryMarkersStartAtTheRobotAndHighlightTheChoice) {
+  const TrajectoryLibrary library = twoLines();
+  Plan last;
+  last.index = 1;
+  last.costs.resize(2);
+  last.costs[0].total = 10.0;
+  last.costs[1].total = 2.0;
+  const Pose2D robot{3.0, 4.0, M_PI / 2};
+  const auto markers = libraryMarkers(library, last, robot, 1.2, ros::Time(1.0), "odom");
+  ASSERT_EQ(markers.markers.size(), 2u);
+  const auto& chosen = markers.markers[1];
+  EXPECT_GT(chosen.scale.x, markers.markers[0].scale.x);
+  EXPECT_FLOAT_EQ(chosen.color.g, 1.0f);
+  EXPECT_FLOAT_EQ(markers.markers[0].color.r, 1.0f);  // the costliest is red
+  ASSERT_EQ(chosen.points.size(), 11u);
+  EXPECT_DOUBLE_EQ(chosen.points[0].x, 3.0);
+  // "Left" in the robot frame is -x in the world when the robot faces +y.
+  EXPECT_NEAR(chosen.points[10].x, 1.0, 1e-9);
+  EXPECT_NEAR(chosen.points[10].y, 4.0, 1e-9);
+  EXPECT_DOUBLE_EQ(chosen.points[10].z, 1.2);
+  last.costs.resize(1);  // costs of another library: nothing to draw
+  EXPECT_TRUE(libraryMarkers(library, last, robot, 1.2, ros::Time(1.0), "odom").markers.empty());
+}
+
+TEST(Conversions, TheStatusCarriesTheNavigatorsState) {
+  NavigatorParams params;
+  params.method = Method::Straight;
+  Navigator nav(params, twoLines());
+  nav.setGoal(Eigen::Vector2d(NAN, 0.0), 0.0);  // refused at once
+  const hip_msgs::EpisodeStatus s =
+      statusOf(nav, Method::Straight, Pose2D{1.0, 2.0, 0.0}, ros::Time(5.0), "odom");
+  EXPECT_EQ(s.state, hip_msgs::EpisodeStatus::FAILED);
+  EXPECT_EQ(s.failure, hip_msgs::EpisodeStatus::UNREACHABLE);
+  EXPECT_EQ(s.method, "straight");
+  EXPECT_DOUBLE_EQ(s.position.y, 2.0);
+  EXPECT_EQ(s.header.frame_id, "odom");
+  EXPECT_FALSE(s.message.empty());
+}

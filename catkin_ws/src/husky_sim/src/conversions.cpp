@@ -1,0 +1,170 @@
+#include "husky_sim/conversions.hpp"
+
+#include <cstring>
+
+namespace husky_sim {
+
+geometry_msgs::Transform toTransform(const Eigen::Isometry3d& t) {
+  geometry_msgs::Transform m;
+  m.translation.x = t.translation().x();
+  m.translation.y = t.translation().y();
+  m.translation.z = t.translation().z();
+  const Eigen::Quaterniond q(t.linear());
+  m.rotation.x = q.x();
+  m.rotation.y = q.y();
+  m.rotation.z = q.z();
+  m.rotation.w = q.w();
+  return m;
+}
+
+geometry_msgs::Pose toPose(const Eigen::Isometry3d& t) {
+  const geometry_msgs::Transform tf = toTransform(t);
+  geometry_msgs::Pose p;
+  p.position.x = tf.translation.x;
+  p.position.y = tf.translation.y;
+  p.position.z = tf.translation.z;
+  p.orientation = tf.rotation;
+  return p;
+}
+
+std_msgs::ColorRGBA toColor(const Eigen::Vector3f& rgb, float alpha) {
+  std_msgs::ColorRGBA m;
+  m.r = rgb.x();
+  m.g = rgb.y();
+  m.b = rgb.z();
+  m.a = alpha;
+  return m;
+}
+
+nav_msgs::Odometry odometryMsg(const Eigen::Isometry3d& odom_base, const Odometry& odometry,
+                               const Stamp& stamp, const std::string& child_frame) {
+  nav_msgs::Odometry odom;
+  odom.header.stamp = stamp.time;
+  odom.header.frame_id = stamp.frame;
+  odom.child_frame_id = child_frame;
+  odom.pose.pose = toPose(odom_base);
+  odom.twist.twist.linear.x = odometry.v;
+  odom.twist.twist.angular.z = odometry.w;
+  return odom;
+}
+
+nav_msgs::Odometry truthMsg(const RobotState& state, const Stamp& stamp,
+                            const std::string& child_frame) {
+  nav_msgs::Odometry truth;
+  truth.header.stamp = stamp.time;
+  truth.header.frame_id = stamp.frame;
+  truth.child_frame_id = child_frame;
+  truth.pose.pose = toPose(state.pose);
+  const Eigen::Vector3d v = state.pose.linear().transpose() * state.linear_velocity;
+  const Eigen::Vector3d w = state.pose.linear().transpose() * state.angular_velocity;
+  truth.twist.twist.linear.x = v.x();
+  truth.twist.twist.linear.y = v.y();
+  truth.twist.twist.linear.z = v.z();
+  truth.twist.twist.angular.x = w.x();
+  truth.twist.twist.angular.y = w.y();
+  truth.twist.twist.angular.z = w.z();
+  return truth;
+}
+
+sensor_msgs::Imu imuMsg(const ImuReading& i, const Stamp& stamp) {
+  sensor_msgs::Imu imu;
+  imu.header.stamp = stamp.time;
+  imu.header.frame_id = stamp.frame;
+  imu.orientation.x = i.orientation.x();
+  imu.orientation.y = i.orientation.y();
+  imu.orientation.z = i.orientation.z();
+  imu.orientation.w = i.orientation.w();
+  imu.angular_velocity.x = i.angular_velocity.x();
+  imu.angular_velocity.y = i.angular_velocity.y();
+  imu.angular_velocity.z = i.angular_velocity.z();
+  imu.linear_acceleration.x = i.linear_acceleration.x();
+  imu.linear_acceleration.y = i.linear_acceleration.y();
+  imu.linear_acceleration.z = i.linear_acceleration.z();
+  return imu;
+}
+
+sensor_msgs::Image rgbImage(const CameraFrame& frame, const Stamp& stamp) {
+  sensor_msgs::Image rgb;
+  rgb.header.stamp = stamp.time;
+  rgb.header.frame_id = stamp.frame;
+  rgb.width = frame.width;
+  rgb.height = frame.height;
+  rgb.encoding = "rgb8";
+  rgb.step = 3 * frame.width;
+  rgb.data = frame.rgb;
+  return rgb;
+}
+
+sensor_msgs::Image depthImage(const CameraFrame& frame, const Stamp& stamp) {
+  sensor_msgs::Image depth;
+  depth.header.stamp = stamp.time;
+  depth.header.frame_id = stamp.frame;
+  depth.width = frame.width;
+  depth.height = frame.height;
+  depth.encoding = "32FC1";
+  depth.step = 4 * frame.width;
+  depth.data.resize(frame.depth.size() * 4);
+  std::memcpy(depth.data.data(), frame.depth.data(), depth.data.size());
+  return depth;
+}
+
+sensor_msgs::CameraInfo cameraInfo(const Camera& c, const Stamp& stamp) {
+  sensor_msgs::CameraInfo info;
+  info.header.stamp = stamp.time;
+  info.header.frame_id = stamp.frame;
+  info.width = c.spec().width;
+  info.height = c.spec().height;
+  info.distortion_model = "plumb_bob";
+  info.D.assign(5, 0.0);
+  info.K = {c.fx(), 0, c.cx(), 0, c.fy(), c.cy(), 0, 0, 1};
+  info.R = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+  info.P = {c.fx(), 0, c.cx(), 0, 0, c.fy(), c.cy(), 0, 0, 0, 1, 0};
+  return info;
+}
+
+sensor_msgs::PointCloud2 lidarCloud(const LidarScan& scan, const Stamp& stamp) {
+  sensor_msgs::PointCloud2 cloud;
+  cloud.header.stamp = stamp.time;
+  cloud.header.frame_id = stamp.frame;
+  cloud.height = 1;
+  cloud.width = static_cast<std::uint32_t>(scan.points.size());
+  auto field = [](const char* name, std::uint32_t offset, std::uint8_t type) {
+    sensor_msgs::PointField f;
+    f.name = name;
+    f.offset = offset;
+    f.datatype = type;
+    f.count = 1;
+    return f;
+  };
+  cloud.fields = {field("x", 0, sensor_msgs::PointField::FLOAT32),
+                  field("y", 4, sensor_msgs::PointField::FLOAT32),
+                  field("z", 8, sensor_msgs::PointField::FLOAT32),
+                  field("ring", 12, sensor_msgs::PointField::UINT16)};
+  cloud.point_step = 16;
+  cloud.row_step = cloud.point_step * cloud.width;
+  cloud.is_dense = true;
+  cloud.is_bigendian = false;
+  cloud.data.assign(cloud.row_step, 0);
+  for (std::size_t k = 0; k < scan.points.size(); ++k) {
+    std::memcpy(&cloud.data[k * 16], scan.points[k].data(), 12);
+    std::memcpy(&cloud.data[k * 16 + 12], &scan.ring[k], 2);
+  }
+  return cloud;
+}
+
+nav_msgs::OccupancyGrid occupancyGrid(const ObstacleMap& map, const Stamp& stamp) {
+  nav_msgs::OccupancyGrid grid;
+  grid.header.frame_id = stamp.frame;
+  grid.header.stamp = stamp.time;
+  grid.info.resolution = static_cast<float>(map.resolution);
+  grid.info.width = map.width;
+  grid.info.height = map.height;
+  grid.info.origin.position.x = map.origin.x();
+  grid.info.origin.position.y = map.origin.y();
+  grid.info.origin.orientation.w = 1.0;
+  grid.data.resize(map.data.size());
+  for (std::size_t k = 0; k < map.data.size(); ++k) grid.data[k] = map.data[k] ? 100 : 0;
+  return grid;
+}
+
+}  // namespace husky_sim
