@@ -106,7 +106,7 @@ bench-learner: setup
 # Training steps per second: fp32, channels_last, bf16 autocast, narrower encoders
 # -> bench/results/train.json (real batches when data/train exists)
 bench-train: setup
-	tools/run.sh python bench/bench_train.py
+	tools/run.sh python bench/bench_train.py $(ARGS)
 
 # Does the imitative model see? image NLL gain, collision AUC, chosen vs random collision
 # rate (the gates a model must pass to ship) -> bench/results/learner_quality.json
