@@ -80,6 +80,7 @@ NavigatorParams navigatorParamsFrom(const std::map<std::string, ParamValue>& val
       if (key == "seed" && v < 0.0) refuse(key, "must be >= 0");
       set(p, v);
       known = true;
+      break;
     }
     if (known) continue;
     if (key == "speeds") {

@@ -83,29 +83,31 @@ sensor_msgs::Imu imuMsg(const ImuReading& i, const Stamp& stamp) {
   return imu;
 }
 
+namespace {
+
+// An image of the frame's size whose pixels are `bytes_per_pixel` bytes of `pixels`.
+sensor_msgs::Image image(const CameraFrame& frame, const Stamp& stamp, const char* encoding,
+                         int bytes_per_pixel, const void* pixels) {
+  sensor_msgs::Image out;
+  out.header.stamp = stamp.time;
+  out.header.frame_id = stamp.frame;
+  out.width = frame.width;
+  out.height = frame.height;
+  out.encoding = encoding;
+  out.step = bytes_per_pixel * frame.width;
+  out.data.resize(static_cast<std::size_t>(out.step) * frame.height);
+  std::memcpy(out.data.data(), pixels, out.data.size());
+  return out;
+}
+
+}  // namespace
+
 sensor_msgs::Image rgbImage(const CameraFrame& frame, const Stamp& stamp) {
-  sensor_msgs::Image rgb;
-  rgb.header.stamp = stamp.time;
-  rgb.header.frame_id = stamp.frame;
-  rgb.width = frame.width;
-  rgb.height = frame.height;
-  rgb.encoding = "rgb8";
-  rgb.step = 3 * frame.width;
-  rgb.data = frame.rgb;
-  return rgb;
+  return image(frame, stamp, "rgb8", 3, frame.rgb.data());
 }
 
 sensor_msgs::Image depthImage(const CameraFrame& frame, const Stamp& stamp) {
-  sensor_msgs::Image depth;
-  depth.header.stamp = stamp.time;
-  depth.header.frame_id = stamp.frame;
-  depth.width = frame.width;
-  depth.height = frame.height;
-  depth.encoding = "32FC1";
-  depth.step = 4 * frame.width;
-  depth.data.resize(frame.depth.size() * 4);
-  std::memcpy(depth.data.data(), frame.depth.data(), depth.data.size());
-  return depth;
+  return image(frame, stamp, "32FC1", 4, frame.depth.data());
 }
 
 sensor_msgs::CameraInfo cameraInfo(const Camera& c, const Stamp& stamp) {
