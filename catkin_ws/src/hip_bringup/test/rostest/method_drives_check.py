@@ -27,16 +27,21 @@ class MethodDrivesCheck(unittest.TestCase):
         goal.header.frame_id = "odom"
         goal.pose.position.x = 10.0
         goal.pose.orientation.w = 1.0
+
+        def driving(s):
+            return s.state == EpisodeStatus.ACTIVE and s.replans >= 3 and s.learner_available
+
         deadline = time.time() + 150.0
         while time.time() < deadline:
             if not statuses:
                 goal_pub.publish(goal)  # until the planner has it (it starts with the learner)
-            s = statuses[-1] if statuses else None
-            if s and s.state == EpisodeStatus.ACTIVE and s.replans >= 3 and s.learner_available:
+            if any(driving(s) for s in list(statuses)):
                 break
             time.sleep(0.5)
         self.assertTrue(statuses, "no status from the planner")
-        s = statuses[-1]
+        # Every status counts, not only the one seen at a poll: BC replans at 5 Hz and
+        # may end its episode (a collision) between two polls 0.5 s apart.
+        s = next((s for s in list(statuses) if driving(s)), statuses[-1])
         self.assertEqual(s.state, EpisodeStatus.ACTIVE, s.message)
         self.assertTrue(s.learner_available, s.message)
         self.assertGreaterEqual(s.replans, 3)
