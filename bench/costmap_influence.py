@@ -26,7 +26,7 @@ def measure(variant: str) -> dict:
     def grab(ctx):
         costs, index = ctx["navigator"].last_costs()
         if len(costs) and np.isfinite(costs[:, 1]).all():
-            d, learned, c, _ = costs.T
+            d, learned, c = costs[:, 0], costs[:, 1], costs[:, 2]
             inside = 0.25 * learned[d == 0]
             rows.append((c.max(), (c > 0.1).any(), index != np.argmin(d + learned),
                          np.ptp(inside) if len(inside) else 0.0))  # fmt: skip

@@ -25,6 +25,7 @@ catkin_package(
 
 # ROS-free core: trajectory library, cost terms, PID tracking, baselines.
 add_library(${PROJECT_NAME}_core
+  src/cost_to_go.cpp
   src/directive_cost.cpp
   src/global_planner.cpp
   src/hybrid_planner.cpp
@@ -66,7 +67,7 @@ install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_conversions
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
-  foreach(name directive_cost trajectory_library hybrid_planner pid_tracker global_planner methods
+  foreach(name cost_to_go directive_cost trajectory_library hybrid_planner pid_tracker global_planner methods
       navigator)
     catkin_add_gtest(test_${name} test/test_${name}.cpp)
     target_link_libraries(test_${name} ${PROJECT_NAME}_core GTest::gtest_main)

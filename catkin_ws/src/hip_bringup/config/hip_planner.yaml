@@ -15,6 +15,17 @@ directive_near_goal_radius: 1.0  # m: nearer than the offset, ends must lie this
 directive_distance_weight: 16.0  # per m outside the region, on top of delta (ours: orders the
                                  # trajectories that all miss it; 0 gives the paper's flat delta)
 learned_length_weight: 0.0   # nats per m of trajectory length added to log q (ours; 0: the paper's)
+# Geometry past the 2-s horizon (ours; Costmap and HIP): a cost-to-go to the goal through
+# the cost grid's passable cells (hip_planner/cost_to_go.hpp, docs/PLANNER.md).
+cost_to_go_lookahead: 0.0  # m along it the directive region aims at; 0: at the goal (the paper's)
+cost_to_go_weight: 0.0     # per m of cost-to-go gained by a trajectory's end, times phi; 0: none
+# Adaptive phi (ours; HIP only): phi rises linearly from `phi` at the learner's unfamiliarity
+# unfamiliarity_low to phi_unfamiliar at unfamiliarity_high (hip_learner.familiarity: 1 = the
+# training frames' 95th percentile; the scoring service reports it with each answer).
+adaptive_phi: 0            # 1: on
+phi_unfamiliar: 0.95
+unfamiliarity_low: 1.0
+unfamiliarity_high: 2.0
 goal_radius: 1.0         # m: within it the goal is reached
 time_limit: 120.0        # s from the goal to a TIMEOUT failure
 max_goal_distance: 100.0 # m: a farther (or non-finite) goal fails at once as UNREACHABLE

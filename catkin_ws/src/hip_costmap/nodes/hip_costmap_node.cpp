@@ -193,6 +193,7 @@ class HipCostmapNode {
     cost.data = map_->cost().data;
     cost.max_cost = map_->cost().max_cost;
     cost.unknown_cost = map_->cost().outside_cost;
+    cost.raw_cost = map_->raw();
     cost_pub_.publish(cost);
   }
 

@@ -1,11 +1,13 @@
 """hip_eval: seeded in-process episodes, resumable campaigns, success statistics."""
 
 import json
+import math
+from dataclasses import asdict
 
 import pytest
 
 from hip_eval import campaign, stats
-from hip_eval.episode import EpisodeSpec, run_episode
+from hip_eval.episode import EpisodeSpec, costmap_params, navigator_params, run_episode
 
 # These tests check the harness, not the benchmark: they run on the sparse world, whose
 # episodes take a third of the dense benchmark worlds' time.
@@ -22,6 +24,42 @@ def test_conditions_parse_and_refuse_unknown_settings():
     assert campaign.parse_condition("learner,model=dim_rgb.pt")["model"] == "dim_rgb.pt"
     with pytest.raises(ValueError, match="'speed=2' is not key=value with a key of"):
         campaign.parse_condition("hip,speed=2")
+
+
+def test_planner_and_costmap_settings_parse_and_name_their_condition():
+    c = campaign.parse_condition(
+        "hip,cost_to_go_lookahead=4.5,adaptive_phi=1,costmap_variant=grass_lethal+alpha_per_cell"
+    )
+    assert c == {"method": "hip", "cost_to_go_lookahead": 4.5, "adaptive_phi": True,
+                 "costmap_variant": "grass_lethal+alpha_per_cell"}  # fmt: skip
+    spec = EpisodeSpec(world=SPARSE, layout=100, seed=0, **c)
+    name = stats.condition_name(asdict(spec))
+    assert "cost_to_go_lookahead=4.5" in name and "adaptive_phi=1" in name
+    assert navigator_params(spec)["cost_to_go_lookahead"] == 4.5
+    # Variants joined by '+' apply in order; an unknown one names its file.
+    params = costmap_params("grass_lethal+alpha_per_cell")
+    assert params["band_min"] == 0.25 and params["grid_softmax"] == 0
+    with pytest.raises(FileNotFoundError, match="hip_costmap_no_such_variant.yaml"):
+        costmap_params("no_such_variant")
+
+
+def test_the_cost_to_go_turns_the_directive_region_and_hip_reports_unfamiliarity():
+    aims = []
+
+    def grab(ctx):
+        nav, (x, y, _) = ctx["navigator"], ctx["pose"]
+        aims.append((nav.last_aim(), (x, y)))
+        return len(aims) >= 6
+
+    spec = EpisodeSpec(world=SPARSE, layout=100, seed=0, method="costmap",
+                       cost_to_go_lookahead=4.5)  # fmt: skip
+    run_episode(spec, on_replan=grab)
+    # Once the grid has come, the region aims 4.5 m along the cost-to-go, not at the goal.
+    later = [math.dist(aim, xy) for aim, xy in aims[2:]]
+    assert all(4.0 < d < 5.0 for d in later), later
+    record = run_episode(EpisodeSpec(world=SPARSE, layout=100, seed=0, method="hip"))
+    assert record["unfamiliarity_mean"] is not None and record["unfamiliarity_mean"] > 0
+    assert record["unfamiliarity_max"] >= record["unfamiliarity_mean"]
 
 
 def test_every_condition_meets_the_same_seeds_and_layouts():

@@ -13,3 +13,7 @@ float32[] data
 float32 max_cost
 # The cost given to cells that no LiDAR ray has observed.
 float32 unknown_cost
+# costmap_2d's C' behind `data` (254 lethal, 253 within the robot's inscribed radius, then
+# inflation down to 0 free, 255 unknown), same layout; the planner's cost-to-go reads which
+# cells the robot cannot enter from it. Empty: not sent.
+uint8[] raw_cost

@@ -23,6 +23,10 @@ uint8 failure
 string method
 # Cost balance phi of eq. 1 in use (dimensionless, 0..1).
 float32 phi
+# How unfamiliar the scene was to the learner at the last replan (hip_learner.familiarity:
+# 1 = its training frames' 95th percentile); NaN when not measured. With adaptive phi
+# it sets phi.
+float32 unfamiliarity
 # False while the scoring service is down or too slow and the planner drives on
 # the costmap only.
 bool learner_available

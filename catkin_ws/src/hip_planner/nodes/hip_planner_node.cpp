@@ -210,7 +210,9 @@ class HipPlannerNode {
                         msg.header.frame_id.c_str(), odom_frame_.c_str());
     }
     try {
+      auto lethal = lethalCellsOf(msg);  // both or neither
       cost_ = costGridOf(msg);
+      lethal_ = std::move(lethal);
     } catch (const MalformedGrid& e) {
       ROS_ERROR_THROTTLE(10.0, "hip_planner: cost grid refused: %s", e.what());
       return;
@@ -373,6 +375,7 @@ class HipPlannerNode {
     }
     const auto& ll = call->response.log_likelihoods;
     out.log_likelihoods = std::vector<double>(ll.begin(), ll.end());
+    out.unfamiliarity = call->response.unfamiliarity;
     return out;
   }
 
@@ -456,6 +459,7 @@ class HipPlannerNode {
           out.assign(p.size(), 0.f);  // no cost grid yet: nothing known
         }
       };
+      perception.lethal = lethal_;
       perception.costmap_age = cost_ ? (now - cost_received_).toSec() : INFINITY;
       if (!(perception.costmap_age <= navigator_->params().costmap_timeout) &&
           method_ != Method::Learner && scoresLibrary(method_)) {
@@ -497,6 +501,7 @@ class HipPlannerNode {
   Method method_ = Method::Hip;
   std::unique_ptr<Navigator> navigator_;
   std::optional<hip_costmap::CostGrid> cost_;
+  std::shared_ptr<const OccupancyGrid> lethal_;  // cost_'s cells the robot cannot enter
   ros::Time cost_received_;     // ROS clock: in lockstep a stalled simulation ages nothing
   ros::Time goal_time_;         // when the current goal came: older collision events are not its
   std::string geofence_param_;  // names the geofence list (see readGeofence)

@@ -6,8 +6,11 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <algorithm>
 #include <chrono>
+#include <memory>
 
+#include "hip_planner/cost_to_go.hpp"
 #include "hip_planner/navigator.hpp"
 #include "hip_planner/navigator_params.hpp"
 
@@ -76,6 +79,7 @@ PYBIND11_MODULE(_core, m) {
       .def_readonly("plan_cycle_ms", &NavigatorStatus::plan_cycle_ms)
       .def_readonly("learner_call_ms", &NavigatorStatus::learner_call_ms)
       .def_readonly("phi", &NavigatorStatus::phi)
+      .def_readonly("unfamiliarity", &NavigatorStatus::unfamiliarity)
       .def("__repr__", [](const NavigatorStatus& s) {
         return "NavigatorStatus(state=" + std::string(toString(s.state)) +
                ", failure=" + toString(s.failure) + ", message='" + s.message +
@@ -101,6 +105,42 @@ PYBIND11_MODULE(_core, m) {
             return a;
           },
           "(K, H, 2) positions in the robot frame.");
+
+  py::class_<OccupancyGrid, std::shared_ptr<OccupancyGrid>>(
+      m, "OccupancyGrid", "A 2D obstacle grid (what the cost-to-go plans on).")
+      .def_readonly("origin", &OccupancyGrid::origin)
+      .def_readonly("resolution", &OccupancyGrid::resolution)
+      .def_readonly("width", &OccupancyGrid::width)
+      .def_readonly("height", &OccupancyGrid::height)
+      .def("blocked", [](const OccupancyGrid& g) {
+        py::array_t<std::uint8_t> a(
+            {static_cast<py::ssize_t>(g.height), static_cast<py::ssize_t>(g.width)});
+        std::copy(g.blocked.begin(), g.blocked.end(), a.mutable_data());
+        return a;
+      });
+  m.def(
+      "lethal_cells",
+      [](const py::array_t<std::uint8_t, py::array::c_style>& raw, const Eigen::Vector2d& origin,
+         double resolution) {
+        if (raw.ndim() != 2) throw std::invalid_argument("lethal_cells: raw must be 2-D");
+        return std::make_shared<OccupancyGrid>(lethalCells(
+            std::vector<std::uint8_t>(raw.data(), raw.data() + raw.size()),
+            static_cast<int>(raw.shape(1)), static_cast<int>(raw.shape(0)), origin, resolution));
+      },
+      py::arg("raw"), py::arg("origin"), py::arg("resolution"),
+      "The cells of a costmap_2d C' grid (rows along y) the robot's centre cannot enter.");
+  m.def(
+      "cost_to_go",
+      [](const OccupancyGrid& grid, const Eigen::Vector2d& goal, const Eigen::Vector2d& from,
+         double lookahead) {
+        const CostToGo c(grid, goal);
+        py::array_t<float> d(
+            {static_cast<py::ssize_t>(grid.height), static_cast<py::ssize_t>(grid.width)});
+        std::copy(c.distances().begin(), c.distances().end(), d.mutable_data());
+        return py::make_tuple(d, c.aim(from, lookahead));
+      },
+      py::arg("grid"), py::arg("goal"), py::arg("start"), py::arg("lookahead"),
+      "(metres to the goal per cell (inf: none), the aim `lookahead` m along it from `start`).");
 
   py::class_<Navigator>(m, "Navigator")
       .def(py::init([](const py::dict& params, const TrajectoryLibrary& library) {
@@ -133,8 +173,10 @@ PYBIND11_MODULE(_core, m) {
           "update",
           [](Navigator& n, double time, const Eigen::Vector3d& pose, double dt,
              const py::object& costmap, const py::object& score, const py::object& control,
-             const std::optional<Eigen::Vector3d>& map_from_odom) {
+             const std::optional<Eigen::Vector3d>& map_from_odom,
+             const std::shared_ptr<const OccupancyGrid>& lethal) {
             Perception p;
+            p.lethal = lethal;
             if (!costmap.is_none()) {
               p.costmap = [costmap](const std::vector<Eigen::Vector2d>& xy,
                                     std::vector<float>& out) {
@@ -153,6 +195,10 @@ PYBIND11_MODULE(_core, m) {
                 s.call_ms = msSince(start);
                 if (py::isinstance<py::str>(r)) {
                   s.why = r.cast<std::string>();
+                } else if (py::isinstance<py::tuple>(r)) {  // (log-likelihoods, unfamiliarity)
+                  const auto t = r.cast<std::pair<std::vector<double>, double>>();
+                  s.log_likelihoods = t.first;
+                  s.unfamiliarity = t.second;
                 } else {
                   s.log_likelihoods = r.cast<std::vector<double>>();
                 }
@@ -185,10 +231,12 @@ PYBIND11_MODULE(_core, m) {
           },
           py::arg("time"), py::arg("pose"), py::arg("dt"), py::arg("costmap") = py::none(),
           py::arg("score") = py::none(), py::arg("control") = py::none(),
-          py::arg("map_from_odom") = py::none(),
+          py::arg("map_from_odom") = py::none(), py::arg("lethal") = py::none(),
           "One control step: (v, w). pose (x, y, yaw) in odom. costmap(xy (N, 2)) -> N costs; "
-          "score(library) -> K log-likelihoods or a str saying why not; control(gx, gy) -> "
-          "(v, w) or a str; map_from_odom (x, y, yaw) for the Oracle.")
+          "score(library) -> K log-likelihoods (or a tuple of them and the scene's unfamiliarity) "
+          "or a str saying why not; control(gx, gy) -> "
+          "(v, w) or a str; map_from_odom (x, y, yaw) for the Oracle; lethal: the cost grid's "
+          "lethal_cells, for the cost-to-go.")
       .def(
           "fail",
           [](Navigator& n, int failure, const std::string& why) {
@@ -204,17 +252,23 @@ PYBIND11_MODULE(_core, m) {
           "last_costs",
           [](const Navigator& n) {
             const Plan& p = n.lastPlan();
-            py::array_t<double> a({static_cast<py::ssize_t>(p.costs.size()), py::ssize_t{4}});
+            py::array_t<double> a({static_cast<py::ssize_t>(p.costs.size()), py::ssize_t{5}});
             auto w = a.mutable_unchecked<2>();
             for (std::size_t k = 0; k < p.costs.size(); ++k) {
               w(k, 0) = p.costs[k].directive;
               w(k, 1) = p.costs[k].learned;
               w(k, 2) = p.costs[k].costmap;
               w(k, 3) = p.costs[k].total;
+              w(k, 4) = p.costs[k].cost_to_go;
             }
             return py::make_tuple(a, p.index);
           },
-          "(K x [directive, learned, costmap, total], chosen index) of the last library replan.")
+          "(K x [directive, learned, costmap, total, cost_to_go], chosen index) of the last "
+          "library replan.")
+      .def(
+          "last_aim", [](const Navigator& n) { return n.lastPlan().aim; },
+          "Where the last library replan's directive region pointed (odom; the goal without a "
+          "cost-to-go).")
       .def(
           "plan", [](const Navigator& n) { return asArray(n.plan().positions); },
           "The plan the PID follows, (H, 2) in odom.");

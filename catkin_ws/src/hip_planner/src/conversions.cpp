@@ -59,6 +59,15 @@ hip_costmap::CostGrid costGridOf(const hip_msgs::CostGrid& msg) {
   return grid;
 }
 
+std::shared_ptr<const OccupancyGrid> lethalCellsOf(const hip_msgs::CostGrid& msg) {
+  if (msg.raw_cost.empty()) return nullptr;
+  checkLayout(msg.info, msg.raw_cost.size(), "cost grid's raw_cost");
+  return std::make_shared<const OccupancyGrid>(
+      lethalCells(msg.raw_cost, static_cast<int>(msg.info.width), static_cast<int>(msg.info.height),
+                  Eigen::Vector2d(msg.info.origin.position.x, msg.info.origin.position.y),
+                  msg.info.resolution));
+}
+
 OccupancyGrid occupancyGridOf(const nav_msgs::OccupancyGrid& msg) {
   checkLayout(msg.info, msg.data.size(), "global map");
   OccupancyGrid grid;
@@ -161,6 +170,7 @@ hip_msgs::EpisodeStatus statusOf(const Navigator& navigator, Method method, cons
   s.failure = static_cast<std::uint8_t>(n.failure);
   s.method = toString(method);
   s.phi = static_cast<float>(n.phi);
+  s.unfamiliarity = static_cast<float>(n.unfamiliarity);
   s.learner_available = n.learner_available;
   s.goal.x = navigator.goal().x();
   s.goal.y = navigator.goal().y();

@@ -34,13 +34,13 @@ DirectiveCost::DirectiveCost(const DirectiveCostParams& params) : params_(params
   params_.validate();
 }
 
-void DirectiveCost::setGoal(const Eigen::Vector2d& robot, const Eigen::Vector2d& goal) {
-  const Eigen::Vector2d to_goal = goal - robot;
-  const double distance = to_goal.norm();
+void DirectiveCost::setGoal(const Eigen::Vector2d& robot, const Eigen::Vector2d& goal,
+                            const Eigen::Vector2d& aim) {
+  const Eigen::Vector2d to_aim = aim - robot;
   goal_ = goal;
   // At the goal itself any direction will do: keep the previous axis.
-  if (distance > 1e-9) axis_ = to_goal / distance;
-  near_goal_ = distance < params_.offset;
+  if (to_aim.norm() > 1e-9) axis_ = to_aim / to_aim.norm();
+  near_goal_ = (goal - robot).norm() < params_.offset;
   centre_ = near_goal_ ? goal : Eigen::Vector2d(robot + params_.offset * axis_);
 }
 

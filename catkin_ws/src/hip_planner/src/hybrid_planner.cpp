@@ -1,5 +1,6 @@
 #include "hip_planner/hybrid_planner.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -15,7 +16,32 @@ void HybridPlannerParams::validate() const {
     throw std::invalid_argument("hybrid planner: length_weight must be >= 0, got " +
                                 std::to_string(length_weight));
   }
+  if (!(cost_to_go_lookahead >= 0.0) || !std::isfinite(cost_to_go_lookahead)) {
+    throw std::invalid_argument("hybrid planner: cost_to_go_lookahead must be >= 0, got " +
+                                std::to_string(cost_to_go_lookahead));
+  }
+  if (!(cost_to_go_weight >= 0.0) || !std::isfinite(cost_to_go_weight)) {
+    throw std::invalid_argument("hybrid planner: cost_to_go_weight must be >= 0, got " +
+                                std::to_string(cost_to_go_weight));
+  }
+  if (!(phi_unfamiliar >= 0.0 && phi_unfamiliar <= 1.0)) {
+    throw std::invalid_argument("hybrid planner: phi_unfamiliar must be in [0, 1], got " +
+                                std::to_string(phi_unfamiliar));
+  }
+  if (!(unfamiliarity_low >= 0.0 && unfamiliarity_high > unfamiliarity_low) ||
+      !std::isfinite(unfamiliarity_high)) {
+    throw std::invalid_argument(
+        "hybrid planner: need 0 <= unfamiliarity_low < unfamiliarity_high, got " +
+        std::to_string(unfamiliarity_low) + " and " + std::to_string(unfamiliarity_high));
+  }
   directive.validate();
+}
+
+double HybridPlannerParams::phiFor(double unfamiliarity) const {
+  if (!adaptive_phi || !std::isfinite(unfamiliarity)) return phi;
+  const double t = std::clamp(
+      (unfamiliarity - unfamiliarity_low) / (unfamiliarity_high - unfamiliarity_low), 0.0, 1.0);
+  return phi + t * (phi_unfamiliar - phi);
 }
 
 HybridPlanner::HybridPlanner(const HybridPlannerParams& params) : params_(params) {
@@ -24,7 +50,8 @@ HybridPlanner::HybridPlanner(const HybridPlannerParams& params) : params_(params
 
 Plan HybridPlanner::plan(const TrajectoryLibrary& library, const Pose2D& robot,
                          const Eigen::Vector2d& goal, const CostmapLookup& costmap,
-                         const std::optional<std::vector<double>>& log_likelihoods) const {
+                         const std::optional<std::vector<double>>& log_likelihoods,
+                         const CostToGo* cost_to_go, double unfamiliarity) const {
   const std::size_t k = library.size();
   const std::size_t h = static_cast<std::size_t>(library.horizon());
   if (log_likelihoods && log_likelihoods->size() != k) {
@@ -33,7 +60,8 @@ Plan HybridPlanner::plan(const TrajectoryLibrary& library, const Pose2D& robot,
   }
   Plan plan;
   plan.learner_used = log_likelihoods.has_value();
-  plan.phi = plan.learner_used ? params_.phi : 1.0;
+  plan.unfamiliarity = unfamiliarity;
+  plan.phi = plan.learner_used ? params_.phiFor(unfamiliarity) : 1.0;
 
   std::vector<Trajectory> placed;
   placed.reserve(k);
@@ -49,8 +77,17 @@ Plan HybridPlanner::plan(const TrajectoryLibrary& library, const Pose2D& robot,
     throw std::invalid_argument("hybrid planner: the costmap lookup returned the wrong count");
   }
 
+  const Eigen::Vector2d here(robot.x, robot.y);
+  plan.aim = cost_to_go && params_.cost_to_go_lookahead > 0
+                 ? cost_to_go->aim(here, params_.cost_to_go_lookahead)
+                 : goal;
   DirectiveCost directive(params_.directive);
-  directive.setGoal(Eigen::Vector2d(robot.x, robot.y), goal);
+  directive.setGoal(here, goal, plan.aim);
+  // Metres to go from the robot: the cost-to-go term is the change along a trajectory;
+  // an end on a blocked or cut-off cell counts as one that went its own length the
+  // wrong way (it cannot be driven to). No finite start: no term.
+  const double to_go_here = cost_to_go ? cost_to_go->at(here) : NAN;
+  const bool use_to_go = std::isfinite(to_go_here) && params_.cost_to_go_weight > 0;
   plan.costs.resize(k);
   for (std::size_t i = 0; i < k; ++i) {
     TrajectoryCost& c = plan.costs[i];
@@ -62,9 +99,14 @@ Plan HybridPlanner::plan(const TrajectoryLibrary& library, const Pose2D& robot,
       length += (p - previous).norm();
       previous = p;
     }
+    if (use_to_go) {
+      const double to_go_end = cost_to_go->at(placed[i].positions.back());
+      c.cost_to_go =
+          params_.cost_to_go_weight * (std::isfinite(to_go_end) ? to_go_end - to_go_here : length);
+    }
     c.learned = plan.learner_used ? -(*log_likelihoods)[i] - params_.length_weight * length : NAN;
-    c.total =
-        c.directive + plan.phi * c.costmap + (plan.learner_used ? (1 - plan.phi) * c.learned : 0);
+    c.total = c.directive + plan.phi * (c.costmap + c.cost_to_go) +
+              (plan.learner_used ? (1 - plan.phi) * c.learned : 0);
   }
   std::size_t best = 0;
   for (std::size_t i = 1; i < k; ++i) {

@@ -19,6 +19,7 @@ double msSince(Clock::time_point start) {
 HybridPlannerParams withMethodPhi(const NavigatorParams& p) {
   HybridPlannerParams hp = p.planner;
   hp.phi = phiOf(p.method, hp.phi);
+  hp.adaptive_phi = hp.adaptive_phi && p.method == Method::Hip;  // the others' phi is fixed
   return hp;
 }
 
@@ -232,6 +233,7 @@ void Navigator::replan(double time, const Pose2D& pose, const Perception& percep
     plan_ = *plan;
   } else {  // Hip, Costmap, Learner: eq. 1 over the library
     std::optional<std::vector<double>> scores;
+    double unfamiliarity = NAN;
     std::string why;
     if (needsLearner(method)) {
       LearnerScores s;
@@ -241,6 +243,7 @@ void Navigator::replan(double time, const Pose2D& pose, const Perception& percep
         s.why = "no scoring service";
       }
       scores = std::move(s.log_likelihoods);
+      unfamiliarity = s.unfamiliarity;
       why = s.why;
       status_.learner_call_ms = s.call_ms;
     }
@@ -256,10 +259,19 @@ void Navigator::replan(double time, const Pose2D& pose, const Perception& percep
     }
     const CostmapLookup nothing_known = [](const std::vector<Eigen::Vector2d>& p,
                                            std::vector<float>& out) { out.assign(p.size(), 0.f); };
+    // Geometry past the horizon for the methods with a geometric term.
+    const HybridPlannerParams& pp = params_.planner;
+    std::optional<CostToGo> to_go;
+    if (method != Method::Learner && perception.lethal &&
+        (pp.cost_to_go_lookahead > 0 || pp.cost_to_go_weight > 0)) {
+      to_go.emplace(*perception.lethal, goal_);
+    }
     last_plan_ = planner_.plan(library_, pose, goal_,
-                               perception.costmap ? perception.costmap : nothing_known, scores);
+                               perception.costmap ? perception.costmap : nothing_known, scores,
+                               to_go ? &*to_go : nullptr, unfamiliarity);
     plan_ = last_plan_.trajectory;
     status_.phi = last_plan_.phi;
+    status_.unfamiliarity = last_plan_.unfamiliarity;
   }
   tracker_.setPlan(plan_, pose, time);
   status_.plan_cycle_ms = msSince(start);

@@ -77,6 +77,24 @@ TEST(Conversions, AGridWhoseDataDoesNotMatchItsSizeIsRefused) {
   EXPECT_THROW(occupancyGridOf(map), MalformedGrid);
 }
 
+TEST(Conversions, TheCostGridsLethalCellsComeFromItsRawCost) {
+  hip_msgs::CostGrid msg = costGrid(4, 3, 12);
+  EXPECT_EQ(lethalCellsOf(msg), nullptr);  // no raw_cost: none known
+  msg.raw_cost.assign(12, 0);
+  msg.raw_cost[1 * 4 + 2] = 254;
+  msg.raw_cost[0] = 253;
+  msg.raw_cost[5] = 255;  // unknown: passable
+  const auto lethal = lethalCellsOf(msg);
+  ASSERT_NE(lethal, nullptr);
+  EXPECT_EQ(lethal->width, 4);
+  EXPECT_DOUBLE_EQ(lethal->origin.x(), msg.info.origin.position.x);
+  EXPECT_TRUE(lethal->isBlocked(2, 1));
+  EXPECT_TRUE(lethal->isBlocked(0, 0));
+  EXPECT_FALSE(lethal->isBlocked(1, 1));
+  msg.raw_cost.pop_back();
+  EXPECT_THROW(lethalCellsOf(msg), MalformedGrid);
+}
+
 TEST(Conversions, TheGlobalMapIsBlockedFromFiftyAndUnknownIsFree) {
   nav_msgs::OccupancyGrid map;
   map.info.width = 2;

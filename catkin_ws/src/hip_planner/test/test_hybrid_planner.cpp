@@ -136,3 +136,31 @@ TEST(HybridPlanner, RejectsBadInput) {
   EXPECT_THROW(planner.plan(fan(), {0, 0, 0}, {1, 0}, nothingThere, std::vector<double>{1.0}),
                std::invalid_argument);
 }
+
+TEST(HybridPlanner, AdaptivePhiRisesWithTheLearnersUnfamiliarity) {
+  HybridPlannerParams params;
+  params.phi = 0.5;
+  params.phi_unfamiliar = 0.9;
+  params.unfamiliarity_low = 1.0;
+  params.unfamiliarity_high = 2.0;
+  EXPECT_DOUBLE_EQ(params.phiFor(3.0), 0.5);  // off: the fixed phi
+  params.adaptive_phi = true;
+  EXPECT_DOUBLE_EQ(params.phiFor(0.4), 0.5);
+  EXPECT_DOUBLE_EQ(params.phiFor(1.5), 0.7);
+  EXPECT_DOUBLE_EQ(params.phiFor(7.0), 0.9);
+  EXPECT_DOUBLE_EQ(params.phiFor(NAN), 0.5);  // not measured
+  // The plan applies it: the learner likes the left trajectory, the costmap dislikes it;
+  // familiar, the learner wins, unfamiliar the costmap does.
+  params.directive.width = 10.0;
+  const HybridPlanner planner(params);
+  const std::vector<double> log_q{0.0, 10.0, -5.0};
+  const Plan familiar = planner.plan(fan(), {0, 0, 0}, {20, 0}, leftIsCostly, log_q, nullptr, 0.5);
+  const Plan novel = planner.plan(fan(), {0, 0, 0}, {20, 0}, leftIsCostly, log_q, nullptr, 5.0);
+  EXPECT_DOUBLE_EQ(familiar.phi, 0.5);
+  EXPECT_DOUBLE_EQ(novel.phi, 0.9);
+  EXPECT_DOUBLE_EQ(novel.unfamiliarity, 5.0);
+  EXPECT_EQ(familiar.index, 1u);
+  EXPECT_EQ(novel.index, 0u);
+  params.unfamiliarity_high = 1.0;
+  EXPECT_THROW(params.validate(), std::invalid_argument);
+}

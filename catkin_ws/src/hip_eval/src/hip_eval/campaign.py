@@ -33,6 +33,10 @@ SETTINGS = {
     "costmap_variant": str,
     "time_limit": float,
     "privileged": lambda v: bool(int(v)),  # a diagnostic: hip_eval.privileged
+    "cost_to_go_lookahead": float,
+    "cost_to_go_weight": float,
+    "adaptive_phi": lambda v: bool(int(v)),
+    "phi_unfamiliar": float,
 }
 
 

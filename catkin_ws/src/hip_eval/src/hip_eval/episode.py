@@ -27,7 +27,7 @@ import husky_sim
 from hip_costmap import TraversabilityMap, param_names
 from hip_learner.inference import LoadedModel
 from hip_learner.scoring import PoseHistory, ScoringError
-from hip_planner import FAILURE_CODES, NAVIGATOR_KEYS, Navigator, TrajectoryLibrary
+from hip_planner import FAILURE_CODES, NAVIGATOR_KEYS, Navigator, TrajectoryLibrary, lethal_cells
 
 FRAMES_PER_CONTROL = 3  # 30 Hz frames per 10 Hz control step (husky_sim.yaml lockstep_frames)
 GLOBAL_MAP_RESOLUTION = 0.25  # m, husky_sim_node's global_map_resolution
@@ -45,12 +45,20 @@ class EpisodeSpec:
     phi: float = 0.75
     model: str = "dim_rgbd.pt"  # in the models folder
     bc_model: str = "bc_rgbd.pt"
-    costmap_variant: str = ""  # '' | grass_lethal | grass_passable
+    # '' | grass_lethal | grass_passable | alpha_per_cell, or several joined by '+'
+    costmap_variant: str = ""
     time_limit: float | None = None  # s; None: hip_planner.yaml's
     min_goal_distance: float = 10.0  # m
     # A diagnostic, never a method (hip_eval.privileged): hip or learner whose learned
     # term also knows every rigid part from the simulator.
     privileged: bool = False
+    # The geometric look past the horizon (hip_planner/cost_to_go.hpp); None: the
+    # value in hip_planner.yaml.
+    cost_to_go_lookahead: float | None = None
+    cost_to_go_weight: float | None = None
+    # Adaptive phi from the learner's unfamiliarity (HybridPlannerParams); None: yaml's.
+    adaptive_phi: bool | None = None
+    phi_unfamiliar: float | None = None
 
 
 def bringup() -> Path:
@@ -145,10 +153,17 @@ def _library(path: str) -> TrajectoryLibrary:
 
 
 def costmap_params(variant: str) -> dict:
+    """hip_costmap.yaml with a variant's file over it; "a+b" applies a's, then b's."""
     params = _yaml("hip_costmap.yaml")
-    if variant:
-        params.update(_yaml(f"hip_costmap_{variant}.yaml"))
+    for name in filter(None, variant.split("+")):
+        params.update(_yaml(f"hip_costmap_{name}.yaml"))
     return {k: float(v) for k, v in params.items() if k in param_names()}
+
+
+# EpisodeSpec fields that override hip_planner.yaml's key of the same name when set.
+OVERRIDES = (
+    "time_limit", "cost_to_go_lookahead", "cost_to_go_weight", "adaptive_phi", "phi_unfamiliar",
+)  # fmt: skip
 
 
 def navigator_params(spec: EpisodeSpec, frame_rate_hz: float = 30.0) -> dict:
@@ -157,8 +172,9 @@ def navigator_params(spec: EpisodeSpec, frame_rate_hz: float = 30.0) -> dict:
     params = {k: v for k, v in _yaml("hip_planner.yaml").items() if k in NAVIGATOR_KEYS}
     params.update({k: v for k, v in _yaml("action_space.yaml").items() if k in NAVIGATOR_KEYS})
     params.update(method=spec.method, phi=spec.phi, seed=spec.seed, frame_rate_hz=frame_rate_hz)
-    if spec.time_limit is not None:
-        params["time_limit"] = spec.time_limit
+    for key in OVERRIDES:
+        if getattr(spec, key) is not None:
+            params[key] = float(getattr(spec, key))
     return params
 
 
@@ -198,6 +214,7 @@ def run_episode(spec: EpisodeSpec, threads: int = 1, on_replan=None, trace: bool
             raise ScoringError("no camera image yet")
         return frame_rgbd[0], frame_rgbd[1], history.past(model.config.past)
 
+    unfamiliarity: list[float] = []  # per scoring call
     clearance = None
     if spec.privileged:
         if spec.method not in ("hip", "learner"):
@@ -213,11 +230,14 @@ def run_episode(spec: EpisodeSpec, threads: int = 1, on_replan=None, trace: bool
             scores = model.score(rgb, depth, past, lib.positions(), eta)
         except ScoringError as error:
             return f"scoring service refused: {error}"
+        if model.familiarity is not None:  # as the scoring service reports it
+            unfamiliarity.append(model.unfamiliarity(rgb, depth))
         if clearance is None:
-            return scores
+            return (scores, unfamiliarity[-1]) if model.familiarity is not None else scores
         # The library is placed at the robot's pose now (true pose: no odometry noise).
         s = sim.state()
-        return privileged_scores(scores, clearance, lib.positions(), (s["x"], s["y"], s["yaw"]))
+        scores = privileged_scores(scores, clearance, lib.positions(), (s["x"], s["y"], s["yaw"]))
+        return (scores, unfamiliarity[-1]) if model.familiarity is not None else scores
 
     def control(gx, gy):
         try:
@@ -228,6 +248,11 @@ def run_episode(spec: EpisodeSpec, threads: int = 1, on_replan=None, trace: bool
 
     def costs(xy):
         return costmap.costs(xy)
+
+    # Which cells of the grid the robot cannot enter, for the cost-to-go of the
+    # methods with a geometric term (as hip_planner_node reads raw_cost).
+    lethal = None
+    wants_lethal = spec.method in ("hip", "costmap")
 
     command = (0.0, 0.0)
     frame = 0
@@ -257,6 +282,7 @@ def run_episode(spec: EpisodeSpec, threads: int = 1, on_replan=None, trace: bool
                     map_odom[1, 2],
                     math.atan2(map_odom[1, 0], map_odom[0, 0]),
                 ),
+                lethal=lethal,
             )
             if navigator.replanned and not navigator.status.learner_available:
                 learner_missing += 1
@@ -283,6 +309,8 @@ def run_episode(spec: EpisodeSpec, threads: int = 1, on_replan=None, trace: bool
         if frame % grid_every == 0:
             costmap.update_grid()
             have_grid = True
+            if wants_lethal:
+                lethal = lethal_cells(costmap.raw(), costmap.origin, costmap.resolution)
         for event in result["events"]:
             if event["type"] in HEURISTIC_FAILURES:
                 navigator.fail(FAILURE_CODES[event["type"]], "collision heuristic fired")
@@ -301,6 +329,9 @@ def run_episode(spec: EpisodeSpec, threads: int = 1, on_replan=None, trace: bool
         "min_clearance": round(float(min_clearance), 3),
         "replans": status.replans,
         "learner_missing_replans": learner_missing,
+        # the learner's unfamiliarity over the episode's replans (None: not measured)
+        "unfamiliarity_mean": round(float(np.mean(unfamiliarity)), 3) if unfamiliarity else None,
+        "unfamiliarity_max": round(float(np.max(unfamiliarity)), 3) if unfamiliarity else None,
         "start": [round(start["x"], 3), round(start["y"], 3), round(start["yaw"], 4)],
         "goal": [round(goal[0], 3), round(goal[1], 3)],
         "wall_s": round(time.time() - wall, 2),

@@ -27,6 +27,9 @@ def condition_name(record: dict) -> str:
         name += f",model={record['model']}"
     if record.get("costmap_variant"):
         name += f",costmap_variant={record['costmap_variant']}"
+    for key in ("cost_to_go_lookahead", "cost_to_go_weight", "adaptive_phi", "phi_unfamiliar"):
+        if record.get(key) is not None:
+            name += f",{key}={float(record[key]):g}"
     if record.get("privileged"):
         name += ",privileged=1"  # a diagnostic, not a method
     return name

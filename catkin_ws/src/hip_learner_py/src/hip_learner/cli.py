@@ -236,6 +236,16 @@ def model_card(path: Path, meta: dict, rows: list[dict], config) -> str:
     return "\n".join(lines)
 
 
+def _familiarity(args: argparse.Namespace) -> None:
+    from hip_learner.familiarity import FamiliarityConfig, fit
+
+    config = FamiliarityConfig(
+        model=str(args.model), data=str(args.data), out=str(args.out), frames=args.frames,
+        seed=args.seed, layer=args.layer,
+    )  # fmt: skip
+    print(json.dumps(fit(config), indent=2))
+
+
 def main(argv: list[str] | None = None) -> None:
     parser = argparse.ArgumentParser(prog="python -m hip_learner", description=__doc__)
     sub = parser.add_subparsers(dest="command", required=True)
@@ -332,6 +342,17 @@ def main(argv: list[str] | None = None) -> None:
     p.add_argument("--run", type=Path, required=True)
     p.add_argument("--out", type=Path, required=True)
     p.set_defaults(handler=_export)
+
+    p = sub.add_parser(
+        "familiarity", help="fit how familiar frames are to a model (hip_learner.familiarity)"
+    )
+    p.add_argument("--model", type=Path, required=True, help="TorchScript DIM")
+    p.add_argument("--data", type=Path, required=True, help="its training data folder")
+    p.add_argument("--out", type=Path, required=True, help=".npz (a .json card goes beside it)")
+    p.add_argument("--frames", type=int, default=6000)
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--layer", choices=["pooled", "projection"], default="pooled")
+    p.set_defaults(handler=_familiarity)
 
     args = parser.parse_args(argv)
     args.handler(args)

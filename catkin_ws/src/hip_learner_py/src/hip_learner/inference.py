@@ -7,10 +7,13 @@ either. Errors are :class:`~hip_learner.scoring.ScoringError` naming the problem
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import numpy as np
 import torch
 
 from hip_learner.export import ETA, load_model, model_id
+from hip_learner.familiarity import Familiarity, image_features
 from hip_learner.model import ModelConfig, image_tensor
 from hip_learner.scoring import (
     ScoringError,
@@ -20,8 +23,16 @@ from hip_learner.scoring import (
 )
 
 
+def familiarity_path(model_path: str | Path) -> Path:
+    """Where a model's familiarity statistics live: `<model>_familiarity.npz` beside it."""
+    p = Path(model_path)
+    return p.with_name(f"{p.stem}_familiarity.npz")
+
+
 class LoadedModel:
-    """A TorchScript model of `kind` ("dim" or "bc") with its metadata and input config.
+    """A TorchScript model of `kind` ("dim" or "bc") with its metadata and input config,
+    and its familiarity statistics when they lie beside it (`familiarity_path`) and were
+    fitted on this very file (else `familiarity` is None and `familiarity_note` says why).
 
     Raises hip_learner.export.ModelLoadError when the file is missing or unusable.
     """
@@ -36,6 +47,20 @@ class LoadedModel:
             depth_max=self.meta.get("depth_max", 30.0),
         )
         self.id = model_id(path, self.meta)
+        self.familiarity, self.familiarity_note = None, "no familiarity statistics"
+        stats = familiarity_path(path)
+        if kind == "dim" and stats.is_file():
+            try:
+                f = Familiarity.load(stats)
+            except ValueError as error:
+                self.familiarity_note = str(error)
+            else:
+                if f.model_id == self.id:
+                    self.familiarity, self.familiarity_note = f, f"familiarity: {stats.name}"
+                else:
+                    self.familiarity_note = (
+                        f"{stats.name} was fitted on {f.model_id}, not on {self.id}: not used"
+                    )
 
     def warm_up(self, calls: int = 3, trajectories: int = 200) -> None:
         """A few calls on a blank observation: TorchScript optimises a module during its
@@ -81,6 +106,16 @@ class LoadedModel:
             torch.from_numpy(np.asarray(trajectories, dtype=np.float32)),
         )
         return clamp_log_likelihoods(scores.numpy(), eta)
+
+    @torch.no_grad()
+    def unfamiliarity(self, rgb: np.ndarray, depth: np.ndarray) -> float:
+        """How unfamiliar the frame is to the model (hip_learner.familiarity); NaN without
+        statistics."""
+        if self.familiarity is None:
+            return float("nan")
+        features = image_features(self.module, np.asarray(rgb)[None], np.asarray(depth)[None],
+                                  self.config, self.familiarity.layer)  # fmt: skip
+        return float(self.familiarity.unfamiliarity(features)[0])
 
     @torch.no_grad()
     def control(

@@ -68,7 +68,7 @@ class LearnerNode:
             self.model = LoadedModel(self.model_path, self.kind)
             self.model.warm_up()  # before the first request, not during it
             self.meta, self.id = self.model.meta, self.model.id
-            rospy.loginfo("%s model: %s", self.kind, self.id)
+            rospy.loginfo("%s model: %s (%s)", self.kind, self.id, self.model.familiarity_note)
         except ModelLoadError as error:
             self.model = None
             self.model_error = f"no model loaded: {error}"
@@ -128,9 +128,11 @@ class ScoringServiceNode(LearnerNode):
             ).tolist()
             response.model_id = self.id
             response.observation_stamp = stamp
+            response.unfamiliarity = self.model.unfamiliarity(rgb, depth)  # NaN: no statistics
             response.success = True
         except ScoringError as error:
             response.success = False
+            response.unfamiliarity = float("nan")
             response.message = str(error)
             rospy.logwarn_throttle(5.0, "scoring request refused: %s", error)
         return response
@@ -161,9 +163,11 @@ class ControlServiceNode(LearnerNode):
             response.action_index, response.probability = index, probability
             response.model_id = self.id
             response.observation_stamp = stamp
+            response.unfamiliarity = self.model.unfamiliarity(rgb, depth)  # NaN: no statistics
             response.success = True
         except ScoringError as error:
             response.success = False
+            response.unfamiliarity = float("nan")
             response.message = str(error)
             rospy.logwarn_throttle(5.0, "control request refused: %s", error)
         return response

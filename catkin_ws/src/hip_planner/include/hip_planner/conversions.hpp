@@ -13,6 +13,7 @@
 #include <std_msgs/ColorRGBA.h>
 #include <visualization_msgs/MarkerArray.h>
 
+#include <memory>
 #include <stdexcept>
 #include <string>
 
@@ -34,6 +35,11 @@ Pose2D poseOf(const nav_msgs::Odometry& odom);  // the planar pose of odom's pos
 // The costmap's grid. Throws MalformedGrid unless width * height == data.size(), the
 // resolution is positive and finite and the origin finite.
 hip_costmap::CostGrid costGridOf(const hip_msgs::CostGrid& msg);
+
+// The cells of the message's raw_cost the robot cannot enter (cost_to_go.hpp's
+// lethalCells); null when the message carries no raw_cost. Throws MalformedGrid
+// when raw_cost does not fit the layout.
+std::shared_ptr<const OccupancyGrid> lethalCellsOf(const hip_msgs::CostGrid& msg);
 // The Oracle's global map: blocked where the occupancy is >= 50 (unknown, -1, is free).
 // Throws MalformedGrid as costGridOf.
 OccupancyGrid occupancyGridOf(const nav_msgs::OccupancyGrid& msg);

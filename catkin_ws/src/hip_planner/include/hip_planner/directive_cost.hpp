@@ -41,7 +41,13 @@ class DirectiveCost {
  public:
   explicit DirectiveCost(const DirectiveCostParams& params = {});
 
-  void setGoal(const Eigen::Vector2d& robot, const Eigen::Vector2d& goal);
+  void setGoal(const Eigen::Vector2d& robot, const Eigen::Vector2d& goal) {
+    setGoal(robot, goal, goal);
+  }
+  // The same with the rectangle pointing from the robot at `aim` instead (a point
+  // along the cost-to-go, cost_to_go.hpp); the disc near the goal is unchanged.
+  void setGoal(const Eigen::Vector2d& robot, const Eigen::Vector2d& goal,
+               const Eigen::Vector2d& aim);
   bool inRegion(const Eigen::Vector2d& end) const;
   // Metres from `end` to the region (0 inside).
   double distanceToRegion(const Eigen::Vector2d& end) const;

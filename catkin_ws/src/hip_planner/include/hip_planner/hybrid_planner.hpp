@@ -5,10 +5,12 @@
 // trajectory's length and w = length_weight (ours; 0 is the paper's eq. 1).
 #pragma once
 
+#include <cmath>
 #include <functional>
 #include <optional>
 #include <vector>
 
+#include "hip_planner/cost_to_go.hpp"
 #include "hip_planner/directive_cost.hpp"
 #include "hip_planner/trajectory_library.hpp"
 
@@ -22,14 +24,31 @@ struct HybridPlannerParams {
   // this undoes that preference for the Learner and HIP alike, inside the learned
   // term, so it keeps that term's weight (1 - phi). Issue 13 item 5, docs/PLANNER.md.
   double length_weight = 0.0;
+  // Geometry past the horizon (ours; cost_to_go.hpp). m along the costmap's
+  // cost-to-go that the directive region aims at; 0: at the goal, the paper's form.
+  // Used when the planner is given a cost-to-go (Costmap-only and HIP).
+  double cost_to_go_lookahead = 0.0;
+  // per metre of cost-to-go an end gains or loses against the robot's, inside the
+  // geometric term (weighted by phi like the costmap sum); 0: none.
+  double cost_to_go_weight = 0.0;
+  // Adaptive phi (ours, issue 14): with the learner's unfamiliarity u of the scene
+  // (hip_learner.familiarity: 1 = its training frames' 95th percentile), phi rises
+  // linearly from `phi` at u <= unfamiliarity_low to phi_unfamiliar at u >=
+  // unfamiliarity_high: geometry weighs more where the learner has not been.
+  bool adaptive_phi = false;
+  double phi_unfamiliar = 0.95;
+  double unfamiliarity_low = 1.0, unfamiliarity_high = 2.0;
   DirectiveCostParams directive;
+  // The phi for unfamiliarity u (NaN: unknown, the fixed phi).
+  double phiFor(double unfamiliarity) const;
   void validate() const;  // throws std::invalid_argument naming the field
 };
 
 // Every term of one trajectory (kept for logging and visualisation).
 struct TrajectoryCost {
   // learned: -log q - length_weight * length, as it enters the total
-  double directive = 0, learned = 0, costmap = 0, total = 0;
+  // cost_to_go: cost_to_go_weight * (metres to go from the end - from the robot)
+  double directive = 0, learned = 0, costmap = 0, cost_to_go = 0, total = 0;
 };
 
 struct Plan {
@@ -38,6 +57,8 @@ struct Plan {
   std::vector<TrajectoryCost> costs;  // per library trajectory
   bool learner_used = false;          // false: no log-likelihoods, planned on the costmap alone
   double phi = 0;                     // the phi actually applied
+  double unfamiliarity = NAN;         // the learner's, as given (NaN: none)
+  Eigen::Vector2d aim = Eigen::Vector2d::Zero();  // where the directive region points
 };
 
 // Costmap cost of world positions (hip_costmap's batched lookup, or any stand-in).
@@ -50,11 +71,13 @@ class HybridPlanner {
   // Scores the library placed at `robot` for `goal`. `log_likelihoods` (one per
   // trajectory, already clamped at eta) may be absent: then the learner's term is
   // dropped and phi is taken as 1 (costmap-only), as when the learner is down.
-  // Ties of the total go to the trajectory whose end is nearest the goal, then to
-  // the lowest index, so the choice is deterministic.
+  // `cost_to_go` (may be null: the paper's planner) turns the directive region
+  // towards it and adds its term; `unfamiliarity` sets phi when adaptive_phi. Ties of the total go
+  // to the trajectory whose end is nearest the goal, then to the lowest index, so the choice is
+  // deterministic.
   Plan plan(const TrajectoryLibrary& library, const Pose2D& robot, const Eigen::Vector2d& goal,
-            const CostmapLookup& costmap,
-            const std::optional<std::vector<double>>& log_likelihoods) const;
+            const CostmapLookup& costmap, const std::optional<std::vector<double>>& log_likelihoods,
+            const CostToGo* cost_to_go = nullptr, double unfamiliarity = NAN) const;
 
   const HybridPlannerParams& params() const { return params_; }
 

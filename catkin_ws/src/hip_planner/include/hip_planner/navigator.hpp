@@ -8,6 +8,7 @@
 #include <Eigen/Geometry>
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -64,6 +65,7 @@ const char* toString(Failure failure);
 // What the learner answered: a value, or nothing and why; how long the call took.
 struct LearnerScores {
   std::optional<std::vector<double>> log_likelihoods;  // one per library trajectory
+  double unfamiliarity = NAN;  // of the scene, to the learner (NaN: not measured)
   std::string why;
   double call_ms = NAN;
 };
@@ -85,6 +87,9 @@ struct Geofence {
 
 struct Perception {
   CostmapLookup costmap;  // empty: no cost grid yet (every position costs 0)
+  // The same grid's cells the robot's centre cannot enter (lethalCells of its C'),
+  // odom frame: Costmap and HIP plan their cost-to-go on it; null: none known.
+  std::shared_ptr<const OccupancyGrid> lethal;
   // s since the cost grid behind `costmap` was made (infinite: none has come yet).
   double costmap_age = 0.0;
   // Hip, Learner: scores of the library in the robot frame.
@@ -104,7 +109,8 @@ struct NavigatorStatus {
   std::uint32_t replans = 0;
   double elapsed = 0, path_length = 0, distance_to_goal = 0;
   double plan_cycle_ms = NAN, learner_call_ms = NAN;  // the last replan's
-  double phi = NAN;  // in use (1 while the learner is away); NaN without eq. 1
+  double phi = NAN;            // in use (1 while the learner is away); NaN without eq. 1
+  double unfamiliarity = NAN;  // the learner's, at the last replan (NaN: none)
 };
 
 class Navigator {

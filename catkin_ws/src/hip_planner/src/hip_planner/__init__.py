@@ -7,6 +7,22 @@ from pkgutil import extend_path
 
 __path__ = extend_path(__path__, __name__)
 
-from hip_planner._core import FAILURE_CODES, NAVIGATOR_KEYS, Navigator, TrajectoryLibrary
+from hip_planner._core import (
+    FAILURE_CODES,
+    NAVIGATOR_KEYS,
+    Navigator,
+    OccupancyGrid,
+    TrajectoryLibrary,
+    cost_to_go,
+    lethal_cells,
+)
 
-__all__ = ["FAILURE_CODES", "NAVIGATOR_KEYS", "Navigator", "TrajectoryLibrary"]
+__all__ = [
+    "FAILURE_CODES",
+    "NAVIGATOR_KEYS",
+    "Navigator",
+    "OccupancyGrid",
+    "TrajectoryLibrary",
+    "cost_to_go",
+    "lethal_cells",
+]

@@ -33,6 +33,8 @@ class NavigatorStatus:
     def learner_call_ms(self) -> float: ...
     @property
     def phi(self) -> float: ...
+    @property
+    def unfamiliarity(self) -> float: ...  # the learner's, at the last replan (nan: none)
 
 class TrajectoryLibrary:
     @staticmethod
@@ -41,6 +43,26 @@ class TrajectoryLibrary:
     @property
     def horizon(self) -> int: ...
     def positions(self) -> npt.NDArray[np.float64]: ...  # (K, H, 2), robot frame
+
+class OccupancyGrid:
+    """A 2D obstacle grid (cost_to_go.hpp); read-only."""
+
+    @property
+    def origin(self) -> npt.NDArray[np.float64]: ...
+    @property
+    def resolution(self) -> float: ...
+    @property
+    def width(self) -> int: ...
+    @property
+    def height(self) -> int: ...
+    def blocked(self) -> npt.NDArray[np.uint8]: ...  # (height, width), rows along y
+
+def lethal_cells(
+    raw: npt.NDArray[np.uint8], origin: Sequence[float], resolution: float
+) -> OccupancyGrid: ...
+def cost_to_go(
+    grid: OccupancyGrid, goal: Sequence[float], start: Sequence[float], lookahead: float
+) -> tuple[npt.NDArray[np.float32], npt.NDArray[np.float64]]: ...
 
 class Navigator:
     def __init__(self, params: dict[str, object], library: TrajectoryLibrary) -> None: ...
@@ -54,9 +76,14 @@ class Navigator:
         pose: Sequence[float],
         dt: float,
         costmap: Callable[[npt.NDArray[np.float64]], npt.NDArray[np.floating]] | None = None,
-        score: Callable[[npt.NDArray[np.float64]], npt.NDArray[np.floating] | str] | None = None,
+        score: Callable[
+            [TrajectoryLibrary],
+            npt.NDArray[np.floating] | tuple[npt.NDArray[np.floating], float] | str,
+        ]
+        | None = None,
         control: Callable[[float, float], tuple[float, float] | str] | None = None,
         map_from_odom: Sequence[float] | None = None,
+        lethal: OccupancyGrid | None = None,
     ) -> tuple[float, float]: ...
     def fail(self, failure: int, why: str) -> None: ...
     @property
@@ -66,4 +93,5 @@ class Navigator:
     @property
     def status(self) -> NavigatorStatus: ...
     def last_costs(self) -> tuple[npt.NDArray[np.float64], int]: ...
+    def last_aim(self) -> npt.NDArray[np.float64]: ...
     def plan(self) -> npt.NDArray[np.float64]: ...

@@ -1,0 +1,54 @@
+// Geometry past the 2-s horizon (ours, not the paper's): the geodesic distance to
+// the goal through the local costmap's passable cells, and the point a few metres
+// along it that the directive region aims at. The paper's directive region points
+// straight at the goal, so a wall or a row of trees between the robot and the goal
+// leaves every trajectory that ends inside it on the wrong side; aimed along the
+// cost-to-go, the region turns around what the costmap has seen. docs/PLANNER.md.
+#pragma once
+#include <Eigen/Core>
+#include <cstdint>
+#include <vector>
+
+#include "hip_planner/global_planner.hpp"
+
+namespace hip_planner {
+
+// costmap_2d values C' at and above this (the inscribed radius) put the robot's
+// centre in collision; 255 (unknown) is passable.
+constexpr std::uint8_t kInscribedCost = 253;
+
+// The cells of a C' grid (row-major, x fastest, cell (0, 0)'s corner at `origin`)
+// the robot's centre cannot enter: inscribed or lethal, unknown excluded.
+OccupancyGrid lethalCells(const std::vector<std::uint8_t>& raw, int width, int height,
+                          const Eigen::Vector2d& origin, double resolution);
+
+// Metres to the goal along 8-connected paths through the free cells of a grid
+// that may not hold the goal: Dijkstra from the goal's cell when the grid holds
+// it, else from every free border cell, seeded with its straight-line distance to
+// the goal (what lies outside the grid is taken as open).
+class CostToGo {
+ public:
+  CostToGo(const OccupancyGrid& grid, const Eigen::Vector2d& goal);
+
+  // Metres from the cell holding `p` (infinite: blocked, cut off, or outside the grid).
+  double at(const Eigen::Vector2d& p) const;
+
+  // The point `lookahead` metres from `from` along the steepest descent of the
+  // distance (cell centres; the goal itself when it is nearer). When `from` is not
+  // on a finite cell the nearest finite cell within 1 m is the start; when there is
+  // none, the goal is returned (nothing known says otherwise).
+  Eigen::Vector2d aim(const Eigen::Vector2d& from, double lookahead) const;
+
+  const OccupancyGrid& grid() const { return grid_; }
+  const std::vector<float>& distances() const { return distance_; }  // row-major, as the grid
+
+ private:
+  bool cellOf(const Eigen::Vector2d& p, int& i, int& j) const;
+  Eigen::Vector2d centre(int i, int j) const;
+
+  OccupancyGrid grid_;
+  Eigen::Vector2d goal_;
+  std::vector<float> distance_;
+};
+
+}  // namespace hip_planner

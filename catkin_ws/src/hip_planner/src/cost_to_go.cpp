@@ -1,0 +1,156 @@
+#include "hip_planner/cost_to_go.hpp"
+
+#include <cmath>
+#include <limits>
+#include <queue>
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+namespace hip_planner {
+
+namespace {
+
+constexpr float kInfinity = std::numeric_limits<float>::infinity();
+constexpr int kDi[8] = {1, -1, 0, 0, 1, 1, -1, -1};
+constexpr int kDj[8] = {0, 0, 1, -1, 1, -1, 1, -1};
+
+// A diagonal step may not cut the corner of a blocked cell.
+bool stepAllowed(const OccupancyGrid& g, int i, int j, int n) {
+  if (g.isBlocked(i + kDi[n], j + kDj[n])) return false;
+  return n < 4 || (!g.isBlocked(i + kDi[n], j) && !g.isBlocked(i, j + kDj[n]));
+}
+
+}  // namespace
+
+OccupancyGrid lethalCells(const std::vector<std::uint8_t>& raw, int width, int height,
+                          const Eigen::Vector2d& origin, double resolution) {
+  if (width < 0 || height < 0 ||
+      raw.size() != static_cast<std::size_t>(width) * static_cast<std::size_t>(height)) {
+    throw std::invalid_argument("lethal cells: " + std::to_string(raw.size()) + " values for " +
+                                std::to_string(width) + " x " + std::to_string(height) + " cells");
+  }
+  if (!(resolution > 0) || !std::isfinite(resolution)) {
+    throw std::invalid_argument("lethal cells: resolution must be > 0");
+  }
+  OccupancyGrid g;
+  g.origin = origin;
+  g.resolution = resolution;
+  g.width = width;
+  g.height = height;
+  g.blocked.resize(raw.size());
+  for (std::size_t k = 0; k < raw.size(); ++k) {
+    g.blocked[k] = raw[k] >= kInscribedCost && raw[k] != 255;
+  }
+  return g;
+}
+
+CostToGo::CostToGo(const OccupancyGrid& grid, const Eigen::Vector2d& goal)
+    : grid_(grid), goal_(goal) {
+  const int w = grid_.width, h = grid_.height;
+  distance_.assign(static_cast<std::size_t>(w) * static_cast<std::size_t>(h), kInfinity);
+  using Entry = std::pair<float, int>;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open;
+  auto seed = [&](int i, int j, float d) {
+    const int k = j * w + i;
+    if (grid_.isBlocked(i, j) || !(d < distance_[k])) return;
+    distance_[k] = d;
+    open.push({d, k});
+  };
+  int gi, gj;
+  if (cellOf(goal_, gi, gj)) {
+    seed(gi, gj, 0.f);
+  } else {
+    for (int i = 0; i < w; ++i) {
+      for (int j : {0, h - 1}) seed(i, j, static_cast<float>((centre(i, j) - goal_).norm()));
+    }
+    for (int j = 1; j + 1 < h; ++j) {
+      for (int i : {0, w - 1}) seed(i, j, static_cast<float>((centre(i, j) - goal_).norm()));
+    }
+  }
+  const float r = static_cast<float>(grid_.resolution);
+  const float step[8] = {
+      r, r, r, r, r * std::sqrt(2.f), r * std::sqrt(2.f), r * std::sqrt(2.f), r * std::sqrt(2.f)};
+  while (!open.empty()) {
+    const auto [d, u] = open.top();
+    open.pop();
+    if (d > distance_[u]) continue;
+    const int ui = u % w, uj = u / w;
+    for (int n = 0; n < 8; ++n) {
+      if (!stepAllowed(grid_, ui, uj, n)) continue;
+      const int v = (uj + kDj[n]) * w + (ui + kDi[n]);
+      if (d + step[n] < distance_[v]) {
+        distance_[v] = d + step[n];
+        open.push({distance_[v], v});
+      }
+    }
+  }
+}
+
+bool CostToGo::cellOf(const Eigen::Vector2d& p, int& i, int& j) const {
+  if (!p.allFinite()) return false;
+  i = static_cast<int>(std::floor((p.x() - grid_.origin.x()) / grid_.resolution));
+  j = static_cast<int>(std::floor((p.y() - grid_.origin.y()) / grid_.resolution));
+  return grid_.inside(i, j);
+}
+
+Eigen::Vector2d CostToGo::centre(int i, int j) const {
+  return grid_.origin + grid_.resolution * Eigen::Vector2d(i + 0.5, j + 0.5);
+}
+
+double CostToGo::at(const Eigen::Vector2d& p) const {
+  int i, j;
+  if (!cellOf(p, i, j)) return std::numeric_limits<double>::infinity();
+  return distance_[j * grid_.width + i];
+}
+
+Eigen::Vector2d CostToGo::aim(const Eigen::Vector2d& from, double lookahead) const {
+  const int w = grid_.width;
+  int i, j;
+  if (!cellOf(from, i, j)) return goal_;
+  if (!std::isfinite(distance_[j * w + i])) {  // start on the nearest finite cell within 1 m
+    const int r = static_cast<int>(std::ceil(1.0 / grid_.resolution));
+    double best = std::numeric_limits<double>::infinity();
+    int bi = -1, bj = -1;
+    for (int dj = -r; dj <= r; ++dj) {
+      for (int di = -r; di <= r; ++di) {
+        if (grid_.inside(i + di, j + dj) && std::isfinite(distance_[(j + dj) * w + i + di]) &&
+            std::hypot(di, dj) < best) {
+          best = std::hypot(di, dj);
+          bi = i + di;
+          bj = j + dj;
+        }
+      }
+    }
+    if (bi < 0) return goal_;
+    i = bi;
+    j = bj;
+  }
+  Eigen::Vector2d at = from;
+  double left = lookahead;
+  while (left > 0) {
+    int best = -1;
+    float lowest = distance_[j * w + i];
+    for (int n = 0; n < 8; ++n) {
+      if (!stepAllowed(grid_, i, j, n)) continue;
+      const float d = distance_[(j + kDj[n]) * w + (i + kDi[n])];
+      if (d < lowest) {
+        lowest = d;
+        best = n;
+      }
+    }
+    if (best < 0) {  // the goal's cell, or a border seed: on towards the goal in a line
+      const Eigen::Vector2d towards = goal_ - at;
+      const double n = towards.norm();
+      return n <= left ? goal_ : Eigen::Vector2d(at + towards * (left / n));
+    }
+    i += kDi[best];
+    j += kDj[best];
+    const Eigen::Vector2d next = centre(i, j);
+    left -= (next - at).norm();
+    at = next;
+  }
+  return at;
+}
+
+}  // namespace hip_planner

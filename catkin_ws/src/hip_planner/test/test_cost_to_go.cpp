@@ -1,0 +1,137 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "hip_planner/cost_to_go.hpp"
+#include "hip_planner/hybrid_planner.hpp"
+
+using namespace hip_planner;
+
+namespace {
+
+// A 20 x 20 m grid at 0.1 m around the origin, all free.
+OccupancyGrid openField() {
+  OccupancyGrid g;
+  g.origin = {-10, -10};
+  g.resolution = 0.1;
+  g.width = g.height = 200;
+  g.blocked.assign(200 * 200, 0);
+  return g;
+}
+
+// A wall across the x axis at x = 3 m, from y = -4 to 4 m, 0.3 m thick.
+OccupancyGrid wallAhead() {
+  OccupancyGrid g = openField();
+  for (int j = 60; j < 140; ++j) {
+    for (int i = 130; i < 133; ++i) g.blocked[j * g.width + i] = 1;
+  }
+  return g;
+}
+
+}  // namespace
+
+TEST(LethalCells, BlockInscribedAndLethalButNotUnknown) {
+  const OccupancyGrid g = lethalCells({0, 252, 253, 254, 255, 100}, 3, 2, {1, 2}, 0.5);
+  EXPECT_EQ(g.width, 3);
+  EXPECT_EQ(g.height, 2);
+  EXPECT_EQ(g.origin, Eigen::Vector2d(1, 2));
+  EXPECT_EQ(g.blocked, (std::vector<std::uint8_t>{0, 0, 1, 1, 0, 0}));
+  EXPECT_THROW(lethalCells({0, 1, 2}, 2, 2, {0, 0}, 0.5), std::invalid_argument);
+  EXPECT_THROW(lethalCells({0}, 1, 1, {0, 0}, 0.0), std::invalid_argument);
+}
+
+TEST(CostToGo, IsTheStraightLineDistanceInTheOpen) {
+  const CostToGo c(openField(), {5, 0});
+  EXPECT_NEAR(c.at({-5, 0}), 10.0, 0.1);
+  // 8-connected paths are at most ~8 % longer than the straight line.
+  const double d = c.at({-5, 6});
+  EXPECT_GE(d, std::hypot(10, 6) - 0.2);
+  EXPECT_LE(d, 1.09 * std::hypot(10, 6));
+  EXPECT_TRUE(c.aim({-5, 0}, 3).isApprox(Eigen::Vector2d(-2, 0), 0.05));
+}
+
+TEST(CostToGo, GoesAroundAWallAndAimsPastItsEnd) {
+  const CostToGo c(wallAhead(), {6, 0});
+  EXPECT_FALSE(std::isfinite(c.at({3.05, 0})));  // on the wall
+  // From the origin the way round either end of the wall: > 2 * hypot(3, 4).
+  EXPECT_GT(c.at({0, 0}), 2 * std::hypot(3.0, 4.0) - 0.2);
+  const Eigen::Vector2d aim = c.aim({0, 0}, 3);
+  EXPECT_GT(std::abs(aim.y()), 1.5) << "aim " << aim.transpose();  // towards an end of the wall
+  EXPECT_LT(aim.x(), 3.0);
+}
+
+TEST(CostToGo, AGoalOutsideTheGridIsReachedThroughItsBorder) {
+  const CostToGo c(openField(), {40, 0});
+  EXPECT_NEAR(c.at({0, 0}), 40.0, 0.2);
+  EXPECT_TRUE(c.aim({0, 0}, 4).isApprox(Eigen::Vector2d(4, 0), 0.05));
+  // Near the border the aim leaves the grid along the line to the goal.
+  EXPECT_NEAR(c.aim({9.5, 0}, 4).x(), 13.5, 0.1);
+}
+
+TEST(CostToGo, AnEnclosedGoalLeavesTheAimAtTheGoal) {
+  OccupancyGrid g = openField();
+  for (int j = 0; j < g.height; ++j) {
+    for (int i = 0; i < g.width; ++i) {
+      const double x = g.origin.x() + (i + 0.5) * g.resolution;
+      const double y = g.origin.y() + (j + 0.5) * g.resolution;
+      const double r = std::hypot(x - 5, y);
+      if (r > 1.0 && r < 1.3) g.blocked[j * g.width + i] = 1;  // a ring round the goal
+    }
+  }
+  const CostToGo c(g, {5, 0});
+  EXPECT_FALSE(std::isfinite(c.at({0, 0})));
+  EXPECT_EQ(c.aim({0, 0}, 3), Eigen::Vector2d(5, 0));
+}
+
+TEST(CostToGo, TurnsTheDirectiveRegionAroundAWall) {
+  // Straight 2.5 m trajectories fanned over +-60 degrees: the one straight ahead ends
+  // at the wall's foot, inside the paper's region; the cost-to-go's region lies off
+  // the axis, towards an end of the wall.
+  std::vector<Trajectory> ts;
+  for (int k = -6; k <= 6; ++k) {
+    Trajectory t;
+    const double a = k * M_PI / 18;
+    for (int h = 1; h <= 10; ++h)
+      t.positions.emplace_back(0.25 * h * std::cos(a), 0.25 * h * std::sin(a));
+    ts.push_back(t);
+  }
+  const TrajectoryLibrary library(ts);
+  const auto free = [](const std::vector<Eigen::Vector2d>& p, std::vector<float>& out) {
+    out.assign(p.size(), 0.f);
+  };
+  const CostToGo c(wallAhead(), {6, 0});
+  HybridPlannerParams paper;
+  HybridPlannerParams ours = paper;
+  ours.cost_to_go_lookahead = 4.5;
+  const Plan a = HybridPlanner(paper).plan(library, {0, 0, 0}, {6, 0}, free, std::nullopt, &c);
+  const Plan b = HybridPlanner(ours).plan(library, {0, 0, 0}, {6, 0}, free, std::nullopt, &c);
+  EXPECT_EQ(a.aim, Eigen::Vector2d(6, 0));
+  EXPECT_NEAR(a.trajectory.positions.back().y(), 0.0, 1e-9);  // straight at the wall
+  EXPECT_GT(std::abs(b.aim.y()), 1.0);
+  EXPECT_GT(std::abs(b.trajectory.positions.back().y()), 0.8);
+}
+
+TEST(CostToGo, ItsTermPrefersProgressAlongIt) {
+  // Two ends inside a wide region: the one nearer the goal along the cost-to-go wins
+  // once the term has weight, although the learner prefers the other.
+  std::vector<Trajectory> ts(2);
+  for (int h = 1; h <= 10; ++h) {
+    ts[0].positions.emplace_back(0.1 * h, 0.0);  // 1 m ahead
+    ts[1].positions.emplace_back(0.2 * h, 0.0);  // 2 m ahead
+  }
+  const TrajectoryLibrary library(ts);
+  const auto free = [](const std::vector<Eigen::Vector2d>& p, std::vector<float>& out) {
+    out.assign(p.size(), 0.f);
+  };
+  const CostToGo c(openField(), {8, 0});
+  HybridPlannerParams params;
+  params.phi = 0.5;
+  params.directive.width = 20;
+  params.directive.length = 20;
+  const std::vector<double> log_q{0.0, -1.0};
+  EXPECT_EQ(HybridPlanner(params).plan(library, {0, 0, 0}, {8, 0}, free, log_q, &c).index, 0u);
+  params.cost_to_go_weight = 2.0;
+  const Plan p = HybridPlanner(params).plan(library, {0, 0, 0}, {8, 0}, free, log_q, &c);
+  EXPECT_EQ(p.index, 1u);
+  EXPECT_NEAR(p.costs[1].cost_to_go - p.costs[0].cost_to_go, -2.0, 0.05);
+}
