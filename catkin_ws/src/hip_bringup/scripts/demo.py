@@ -113,6 +113,8 @@ def draw(out: Path, sim, start, goal, recorder: Recorder, status: EpisodeStatus,
         image.set_transform(to_map_frame + ax.transData)
     if recorder.library is not None:
         for m in recorder.library.markers:
+            if m.ns != "library":  # the total; the other namespaces colour by one term
+                continue
             pts = np.array([to_map(p.x, p.y) for p in m.points])
             ax.plot(
                 pts[:, 0],

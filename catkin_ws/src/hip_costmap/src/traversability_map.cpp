@@ -121,6 +121,9 @@ void CostmapParams::validate() const {
   require(overhang_window >= ground_window && overhang_window < size / 4,
           "overhang_window must be in [ground_window, size/4)");
   require(overhang_step > band_max, "overhang_step must exceed band_max");
+  require(max_slope >= 0 && max_slope < 90, "max_slope must be in [0, 90) degrees");
+  require(slope_baseline >= 2 * resolution && slope_baseline < size / 4,
+          "slope_baseline must be in [2 * resolution, size/4)");
   inflation.validate();
   normalization.validate();
 }
@@ -150,7 +153,9 @@ std::vector<std::pair<std::string, double CostmapParams::*>> plainFields() {
           {"band_max", &CostmapParams::band_max},
           {"ground_window", &CostmapParams::ground_window},
           {"overhang_window", &CostmapParams::overhang_window},
-          {"overhang_step", &CostmapParams::overhang_step}};
+          {"overhang_step", &CostmapParams::overhang_step},
+          {"max_slope", &CostmapParams::max_slope},
+          {"slope_baseline", &CostmapParams::slope_baseline}};
 }
 
 double* field(CostmapParams& p, const std::string& name) {
@@ -575,7 +580,35 @@ std::vector<std::uint8_t> TraversabilityMap::obstaclesFrom(
       obstacles[c] = (columns[tiled(i, j)] & levelMask(ground[c] + lo, ground[c] + hi)) ? 1 : 0;
     }
   }
+  if (params_.max_slope > 0) markSlopes(ground, obstacles);
   return obstacles;
+}
+
+void TraversabilityMap::markSlopes(const std::vector<std::uint8_t>& ground,
+                                   std::vector<std::uint8_t>& obstacles) const {
+  const int k =
+      std::max(1, static_cast<int>(std::lround(0.5 * params_.slope_baseline / params_.resolution)));
+  const double limit = std::tan(params_.max_slope * M_PI / 180.0);
+  auto at = [&](int i, int j) {
+    return i < 0 || j < 0 || i >= n_ || j >= n_ ? kNoGround : ground[j * n_ + i];
+  };
+  // Rise per cell along one axis: a central difference where both sides have ground,
+  // else the one-sided one; NaN where neither has.
+  auto gradient = [&](int i, int j, int di, int dj) {
+    const int c = at(i, j), a = at(i - di * k, j - dj * k), b = at(i + di * k, j + dj * k);
+    if (a != kNoGround && b != kNoGround) return (b - a) / (2.0 * k);
+    if (b != kNoGround) return (b - c) / static_cast<double>(k);
+    if (a != kNoGround) return (c - a) / static_cast<double>(k);
+    return static_cast<double>(NAN);
+  };
+  for (int j = 0; j < n_; ++j) {
+    for (int i = 0; i < n_; ++i) {
+      if (at(i, j) == kNoGround) continue;
+      const double gx = gradient(i, j, 1, 0), gy = gradient(i, j, 0, 1);
+      const double rise = std::hypot(std::isnan(gx) ? 0.0 : gx, std::isnan(gy) ? 0.0 : gy);
+      if (rise > limit) obstacles[j * n_ + i] = 1;
+    }
+  }
 }
 
 std::vector<std::uint8_t> TraversabilityMap::obstaclesOf(const octomap::OcTree& tree) const {

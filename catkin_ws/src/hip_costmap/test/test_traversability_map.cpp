@@ -121,6 +121,32 @@ TEST(TraversabilityMap, AHillIsNotAnObstacle) {
   EXPECT_EQ(count, 0);
 }
 
+TEST(TraversabilityMap, ASlopeSteeperThanMaxSlopeIsAnObstacleAndAGentleOneIsNot) {
+  // Ground rising at 12 degrees from x = 2 m to x = 4 m, then at 35 degrees.
+  auto height = [](double x) {
+    const double gentle = std::tan(12 * M_PI / 180), steep = std::tan(35 * M_PI / 180);
+    if (x <= 2) return 0.0;
+    if (x <= 4) return gentle * (x - 2);
+    return gentle * 2 + steep * (x - 4);
+  };
+  std::vector<Eigen::Vector3f> pts;
+  for (double x = -6; x <= 7; x += 0.05) {
+    for (double y = -3; y <= 3; y += 0.1) {
+      if (std::hypot(x, y) >= 0.8) pts.emplace_back(x, y, height(x));
+    }
+  }
+  CostmapParams params = smallParams();
+  params.max_slope = 22.0;
+  TraversabilityMap map(params);
+  map.insertScan(pts, kSensor, robotAt(0, 0));
+  map.updateGrid();
+  EXPECT_EQ(map.obstacles()[cellOf(map, 3.0, 0.0)], 0);   // 12 degrees
+  EXPECT_EQ(map.obstacles()[cellOf(map, -3.0, 1.0)], 0);  // flat
+  EXPECT_EQ(map.obstacles()[cellOf(map, 5.5, 0.0)], 1);   // 35 degrees
+  EXPECT_EQ(map.obstacles()[cellOf(map, 5.5, -2.0)], 1);
+  // (Off by default: AHillIsNotAnObstacle.)
+}
+
 TEST(TraversabilityMap, AClearedObstacleDisappearsAfterRaysPassThroughIt) {
   TraversabilityMap map(smallParams());
   std::vector<Eigen::Vector3f> with_box;

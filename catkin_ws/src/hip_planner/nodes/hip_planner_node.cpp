@@ -11,8 +11,10 @@
 // resume when it answers. BC asks ~bc_service (hip_msgs/PredictControl) for its
 // control at ~bc_rate and stands still while it does not answer.
 // Publishes cmd_vel at ~control_rate (always: in lockstep the simulator advances
-// on it), ~plan (nav_msgs/Path), ~library (MarkerArray coloured by total cost) and
-// ~status (hip_msgs/EpisodeStatus) at each replan.
+// on it), ~plan (nav_msgs/Path), ~library (MarkerArray: the library coloured by the
+// total and by each term, the directive's aim, phi and the learner's unfamiliarity),
+// ~cost_to_go (nav_msgs/OccupancyGrid, when used) and ~status (hip_msgs/EpisodeStatus)
+// at each replan.
 #include <geometry_msgs/PoseStamped.h>
 #include <geometry_msgs/Twist.h>
 #include <hip_msgs/CollisionEvent.h>
@@ -133,6 +135,8 @@ class HipPlannerNode {
     cmd_pub_ = nh.advertise<geometry_msgs::Twist>("cmd_vel", 1);
     path_pub_ = pnh.advertise<nav_msgs::Path>("plan", 1);
     library_pub_ = pnh.advertise<visualization_msgs::MarkerArray>("library", 1);
+    // The geometric look past the horizon, for rviz (Costmap and HIP with a cost-to-go).
+    cost_to_go_pub_ = pnh.advertise<nav_msgs::OccupancyGrid>("cost_to_go", 1);
     status_pub_ = pnh.advertise<hip_msgs::EpisodeStatus>("status", 1, true);
     // TCP_NODELAY: without it Nagle's algorithm held odometry back for up to a second in
     // lockstep (the pose froze while simulated time ran on and the robot crawled).
@@ -487,6 +491,9 @@ class HipPlannerNode {
   }
 
   void publishLibrary(const ros::Time& now) {
+    if (navigator_->lastCostToGo() && cost_to_go_pub_.getNumSubscribers()) {
+      cost_to_go_pub_.publish(costToGoGrid(*navigator_->lastCostToGo(), now, odom_frame_));
+    }
     if (library_pub_.getNumSubscribers() == 0 || navigator_->lastPlan().costs.empty()) return;
     library_pub_.publish(libraryMarkers(navigator_->library(), navigator_->lastPlan(), pose_,
                                         marker_height_, now, odom_frame_));
@@ -508,7 +515,7 @@ class HipPlannerNode {
   ros::ServiceClient scoring_, bc_;
   std::future<bool> pending_;  // a call that timed out, until it ends
   Clock::time_point pending_since_;
-  ros::Publisher cmd_pub_, path_pub_, library_pub_, status_pub_;
+  ros::Publisher cmd_pub_, path_pub_, library_pub_, status_pub_, cost_to_go_pub_;
   ros::Subscriber odom_sub_, cost_sub_, goal_sub_, events_sub_, map_sub_;
   ros::Timer control_timer_;
   ros::WallTimer wait_timer_, kick_timer_;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 namespace hip_planner {
 
@@ -122,42 +123,122 @@ std_msgs::ColorRGBA costColor(double t) {
   return c;
 }
 
+namespace {
+
+// Trajectory k's value of one term (TrajectoryCost's fields, by name).
+double termOf(const TrajectoryCost& c, const std::string& term) {
+  if (term == "learned") return c.learned;
+  if (term == "costmap") return c.costmap;
+  if (term == "directive") return c.directive;
+  if (term == "cost_to_go") return c.cost_to_go;
+  return c.total;
+}
+
+}  // namespace
+
 visualization_msgs::MarkerArray libraryMarkers(const TrajectoryLibrary& library, const Plan& last,
                                                const Pose2D& pose, double height,
                                                const ros::Time& stamp, const std::string& frame) {
   visualization_msgs::MarkerArray array;
   if (last.costs.size() != library.size()) return array;
-  double lo = INFINITY, hi = -INFINITY;
-  for (const TrajectoryCost& c : last.costs) {
-    lo = std::min(lo, c.total);
-    hi = std::max(hi, c.total);
-  }
-  for (std::size_t k = 0; k < library.size(); ++k) {
-    visualization_msgs::Marker m;
-    m.header.stamp = stamp;
-    m.header.frame_id = frame;
-    m.ns = "library";
-    m.id = static_cast<int>(k);
-    m.type = visualization_msgs::Marker::LINE_STRIP;
-    m.pose.orientation.w = 1.0;
-    m.scale.x = k == last.index ? 0.08 : 0.02;
-    m.color = costColor(hi > lo ? (last.costs[k].total - lo) / (hi - lo) : 0.0);
-    if (k == last.index) m.color.g = 1.0f, m.color.r = m.color.b = 0.f, m.color.a = 1.f;
-    geometry_msgs::Point start;
-    start.x = pose.x;
-    start.y = pose.y;
-    start.z = height;
-    m.points.push_back(start);
-    for (const Eigen::Vector2d& p : library[k].placedAt(pose).positions) {
-      geometry_msgs::Point q;
-      q.x = p.x();
-      q.y = p.y();
-      q.z = height;
-      m.points.push_back(q);
+  std::vector<Trajectory> placed;
+  for (std::size_t k = 0; k < library.size(); ++k) placed.push_back(library[k].placedAt(pose));
+  for (const std::string term : {"total", "learned", "costmap", "directive", "cost_to_go"}) {
+    double lo = INFINITY, hi = -INFINITY;
+    for (const TrajectoryCost& c : last.costs) {
+      const double v = termOf(c, term);
+      if (!std::isfinite(v)) continue;  // the learned term without the learner
+      lo = std::min(lo, v);
+      hi = std::max(hi, v);
     }
-    array.markers.push_back(m);
+    for (std::size_t k = 0; k < library.size(); ++k) {
+      visualization_msgs::Marker m;
+      m.header.stamp = stamp;
+      m.header.frame_id = frame;
+      m.ns = term == "total" ? std::string("library") : "library/" + term;
+      m.id = static_cast<int>(k);
+      m.type = visualization_msgs::Marker::LINE_STRIP;
+      m.pose.orientation.w = 1.0;
+      m.scale.x = k == last.index ? 0.08 : 0.02;
+      const double v = termOf(last.costs[k], term);
+      m.color = costColor(hi > lo && std::isfinite(v) ? (v - lo) / (hi - lo) : 0.0);
+      if (k == last.index) m.color.g = 1.0f, m.color.r = m.color.b = 0.f, m.color.a = 1.f;
+      geometry_msgs::Point start;
+      start.x = pose.x;
+      start.y = pose.y;
+      start.z = height;
+      m.points.push_back(start);
+      for (const Eigen::Vector2d& p : placed[k].positions) {
+        geometry_msgs::Point q;
+        q.x = p.x();
+        q.y = p.y();
+        q.z = height;
+        m.points.push_back(q);
+      }
+      array.markers.push_back(m);
+    }
   }
+  visualization_msgs::Marker aim;
+  aim.header.stamp = stamp;
+  aim.header.frame_id = frame;
+  aim.ns = "aim";
+  aim.type = visualization_msgs::Marker::SPHERE;
+  aim.pose.position.x = last.aim.x();
+  aim.pose.position.y = last.aim.y();
+  aim.pose.position.z = height;
+  aim.pose.orientation.w = 1.0;
+  aim.scale.x = aim.scale.y = aim.scale.z = 0.3;
+  aim.color.r = aim.color.g = 1.0f;
+  aim.color.a = 0.9f;
+  array.markers.push_back(aim);
+  visualization_msgs::Marker text = aim;
+  text.ns = "phi";
+  text.type = visualization_msgs::Marker::TEXT_VIEW_FACING;
+  text.pose.position.x = pose.x;
+  text.pose.position.y = pose.y;
+  text.pose.position.z = height + 0.8;
+  text.scale.x = text.scale.y = 0.0;
+  text.scale.z = 0.35;
+  text.color.b = 1.0f;
+  char buffer[96];
+  std::snprintf(buffer, sizeof buffer, "phi %.2f  unfamiliarity %.2f", last.phi,
+                last.unfamiliarity);
+  text.text = buffer;
+  array.markers.push_back(text);
   return array;
+}
+
+nav_msgs::OccupancyGrid costToGoGrid(const CostToGo& cost_to_go, const ros::Time& stamp,
+                                     const std::string& frame) {
+  const OccupancyGrid& g = cost_to_go.grid();
+  nav_msgs::OccupancyGrid out;
+  out.header.stamp = stamp;
+  out.header.frame_id = frame;
+  out.info.resolution = static_cast<float>(g.resolution);
+  out.info.width = static_cast<std::uint32_t>(g.width);
+  out.info.height = static_cast<std::uint32_t>(g.height);
+  out.info.origin.position.x = g.origin.x();
+  out.info.origin.position.y = g.origin.y();
+  out.info.origin.orientation.w = 1.0;
+  const std::vector<float>& d = cost_to_go.distances();
+  float lo = INFINITY, hi = -INFINITY;
+  for (const float v : d) {
+    if (!std::isfinite(v)) continue;
+    lo = std::min(lo, v);
+    hi = std::max(hi, v);
+  }
+  out.data.resize(d.size());
+  for (std::size_t k = 0; k < d.size(); ++k) {
+    if (g.blocked[k]) {
+      out.data[k] = 100;
+    } else if (!std::isfinite(d[k])) {
+      out.data[k] = -1;
+    } else {
+      out.data[k] =
+          static_cast<std::int8_t>(hi > lo ? std::lround(99.0 * (d[k] - lo) / (hi - lo)) : 0);
+    }
+  }
+  return out;
 }
 
 hip_msgs::EpisodeStatus statusOf(const Navigator& navigator, Method method, const Pose2D& pose,

@@ -34,6 +34,12 @@ void HybridPlannerParams::validate() const {
         "hybrid planner: need 0 <= unfamiliarity_low < unfamiliarity_high, got " +
         std::to_string(unfamiliarity_low) + " and " + std::to_string(unfamiliarity_high));
   }
+  if (!(footprint_length >= 0.0 && footprint_width >= 0.0) || !std::isfinite(footprint_length) ||
+      !std::isfinite(footprint_width)) {
+    throw std::invalid_argument("hybrid planner: the footprint must be >= 0 m, got " +
+                                std::to_string(footprint_length) + " x " +
+                                std::to_string(footprint_width));
+  }
   directive.validate();
 }
 
@@ -65,16 +71,42 @@ Plan HybridPlanner::plan(const TrajectoryLibrary& library, const Pose2D& robot,
 
   std::vector<Trajectory> placed;
   placed.reserve(k);
+  for (const Trajectory& t : library.trajectories()) placed.push_back(t.placedAt(robot));
+  // The points each position is looked up at: itself, or its footprint's 3 x 3.
+  const bool footprint = params_.footprint_length > 0 || params_.footprint_width > 0;
+  const std::size_t per = footprint ? 9 : 1;
   std::vector<Eigen::Vector2d> all;
-  all.reserve(k * h);
-  for (const Trajectory& t : library.trajectories()) {
-    placed.push_back(t.placedAt(robot));
-    all.insert(all.end(), placed.back().positions.begin(), placed.back().positions.end());
+  all.reserve(k * h * per);
+  for (const Trajectory& t : placed) {
+    double heading = robot.yaw;
+    Eigen::Vector2d previous(robot.x, robot.y);
+    for (const Eigen::Vector2d& p : t.positions) {
+      if (!footprint) {
+        all.push_back(p);
+        continue;
+      }
+      if ((p - previous).norm() > 0.01)
+        heading = std::atan2(p.y() - previous.y(), p.x() - previous.x());
+      previous = p;
+      const Eigen::Vector2d along(std::cos(heading), std::sin(heading)),
+          across(-along.y(), along.x());
+      for (const double a : {-0.5, 0.0, 0.5}) {
+        for (const double b : {-0.5, 0.0, 0.5}) {
+          all.push_back(p + a * params_.footprint_length * along +
+                        b * params_.footprint_width * across);
+        }
+      }
+    }
   }
-  std::vector<float> per_position;
-  costmap(all, per_position);
-  if (per_position.size() != all.size()) {
+  std::vector<float> looked_up;
+  costmap(all, looked_up);
+  if (looked_up.size() != all.size()) {
     throw std::invalid_argument("hybrid planner: the costmap lookup returned the wrong count");
+  }
+  std::vector<float> per_position(k * h, 0.f);
+  for (std::size_t n = 0; n < per_position.size(); ++n) {
+    for (std::size_t s = 0; s < per; ++s)
+      per_position[n] = std::max(per_position[n], looked_up[n * per + s]);
   }
 
   const Eigen::Vector2d here(robot.x, robot.y);

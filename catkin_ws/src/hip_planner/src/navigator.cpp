@@ -104,6 +104,7 @@ void Navigator::setGoal(const Eigen::Vector2d& goal, double time) {
   if (last_pose_)
     status_.distance_to_goal = (goal_ - Eigen::Vector2d(last_pose_->x, last_pose_->y)).norm();
   last_plan_ = Plan();
+  last_cost_to_go_.reset();
   if (!goal.allFinite()) {
     finish(
         EpisodeState::Failed, Failure::Unreachable,
@@ -261,14 +262,14 @@ void Navigator::replan(double time, const Pose2D& pose, const Perception& percep
                                            std::vector<float>& out) { out.assign(p.size(), 0.f); };
     // Geometry past the horizon for the methods with a geometric term.
     const HybridPlannerParams& pp = params_.planner;
-    std::optional<CostToGo> to_go;
+    last_cost_to_go_.reset();
     if (method != Method::Learner && perception.lethal &&
         (pp.cost_to_go_lookahead > 0 || pp.cost_to_go_weight > 0)) {
-      to_go.emplace(*perception.lethal, goal_);
+      last_cost_to_go_.emplace(*perception.lethal, goal_);
     }
     last_plan_ = planner_.plan(library_, pose, goal_,
                                perception.costmap ? perception.costmap : nothing_known, scores,
-                               to_go ? &*to_go : nullptr, unfamiliarity);
+                               last_cost_to_go_ ? &*last_cost_to_go_ : nullptr, unfamiliarity);
     plan_ = last_plan_.trajectory;
     status_.phi = last_plan_.phi;
     status_.unfamiliarity = last_plan_.unfamiliarity;

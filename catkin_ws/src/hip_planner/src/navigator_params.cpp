@@ -27,6 +27,8 @@ const std::vector<std::pair<std::string, Setter>>& scalarKeys() {
       {"cost_to_go_lookahead",
        [](NavigatorParams& p, double v) { p.planner.cost_to_go_lookahead = v; }},
       {"cost_to_go_weight", [](NavigatorParams& p, double v) { p.planner.cost_to_go_weight = v; }},
+      {"footprint_length", [](NavigatorParams& p, double v) { p.planner.footprint_length = v; }},
+      {"footprint_width", [](NavigatorParams& p, double v) { p.planner.footprint_width = v; }},
       {"adaptive_phi", [](NavigatorParams& p, double v) { p.planner.adaptive_phi = v != 0; }},
       {"phi_unfamiliar", [](NavigatorParams& p, double v) { p.planner.phi_unfamiliar = v; }},
       {"unfamiliarity_low", [](NavigatorParams& p, double v) { p.planner.unfamiliarity_low = v; }},

@@ -141,12 +141,22 @@ TEST(Conversions, LibraryMarkersStartAtTheRobotAndHighlightTheChoice) {
   last.costs[0].total = 10.0;
   last.costs[1].total = 2.0;
   const Pose2D robot{3.0, 4.0, M_PI / 2};
+  last.costs[0].learned = -5.0;  // the learner prefers the one the total does not
+  last.costs[1].learned = 5.0;
+  last.aim = Eigen::Vector2d(2.0, 7.0);
   const auto markers = libraryMarkers(library, last, robot, 1.2, ros::Time(1.0), "odom");
-  ASSERT_EQ(markers.markers.size(), 2u);
+  // Five colourings of the two trajectories, the aim and the text.
+  ASSERT_EQ(markers.markers.size(), 2u * 5 + 2);
   const auto& chosen = markers.markers[1];
+  EXPECT_EQ(chosen.ns, "library");
   EXPECT_GT(chosen.scale.x, markers.markers[0].scale.x);
   EXPECT_FLOAT_EQ(chosen.color.g, 1.0f);
   EXPECT_FLOAT_EQ(markers.markers[0].color.r, 1.0f);  // the costliest is red
+  EXPECT_EQ(markers.markers[2].ns, "library/learned");
+  EXPECT_FLOAT_EQ(markers.markers[2].color.r, 0.0f);  // by the learned term: the cheapest
+  EXPECT_EQ(markers.markers[10].ns, "aim");
+  EXPECT_DOUBLE_EQ(markers.markers[10].pose.position.y, 7.0);
+  EXPECT_EQ(markers.markers[11].text.rfind("phi ", 0), 0u);
   ASSERT_EQ(chosen.points.size(), 11u);
   EXPECT_DOUBLE_EQ(chosen.points[0].x, 3.0);
   // "Left" in the robot frame is -x in the world when the robot faces +y.
@@ -155,6 +165,18 @@ TEST(Conversions, LibraryMarkersStartAtTheRobotAndHighlightTheChoice) {
   EXPECT_DOUBLE_EQ(chosen.points[10].z, 1.2);
   last.costs.resize(1);  // costs of another library: nothing to draw
   EXPECT_TRUE(libraryMarkers(library, last, robot, 1.2, ros::Time(1.0), "odom").markers.empty());
+}
+
+TEST(Conversions, TheCostToGoLayerRanksReachableCellsAndMarksTheRest) {
+  OccupancyGrid g;
+  g.resolution = 1.0;
+  g.width = 4;
+  g.height = 1;
+  g.blocked = {0, 0, 1, 0};  // the goal's side is cut off by cell 2
+  const CostToGo c(g, {0.5, 0.5});
+  const nav_msgs::OccupancyGrid layer = costToGoGrid(c, ros::Time(2.0), "odom");
+  EXPECT_EQ(layer.info.width, 4u);
+  EXPECT_EQ(layer.data, (std::vector<std::int8_t>{0, 99, 100, -1}));
 }
 
 TEST(Conversions, TheStatusCarriesTheNavigatorsState) {

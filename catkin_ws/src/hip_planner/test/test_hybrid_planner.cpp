@@ -164,3 +164,26 @@ TEST(HybridPlanner, AdaptivePhiRisesWithTheLearnersUnfamiliarity) {
   params.unfamiliarity_high = 1.0;
   EXPECT_THROW(params.validate(), std::invalid_argument);
 }
+
+TEST(HybridPlanner, AFootprintFeelsARockBesideThePathThatAPointMisses) {
+  // Something 0.3-0.5 m left of the straight-ahead path, along it.
+  const auto rockOnTheLeft = [](const std::vector<Eigen::Vector2d>& p, std::vector<float>& out) {
+    out.resize(p.size());
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      out[i] = p[i].x() > 0.5 && p[i].y() > 0.3 && p[i].y() < 0.5 ? 6.4f : 0.f;
+    }
+  };
+  HybridPlannerParams params;
+  params.directive.width = 10.0;
+  const Plan point =
+      HybridPlanner(params).plan(fan(), {0, 0, 0}, {20, 0}, rockOnTheLeft, std::nullopt);
+  EXPECT_DOUBLE_EQ(point.costs[0].costmap, 0.0);
+  params.footprint_length = 0.99;  // the Husky
+  params.footprint_width = 0.67;
+  const Plan husky =
+      HybridPlanner(params).plan(fan(), {0, 0, 0}, {20, 0}, rockOnTheLeft, std::nullopt);
+  EXPECT_GT(husky.costs[0].costmap, 6.4 * 5);  // its left side brushes it most of the way
+  EXPECT_EQ(husky.index, 2u);                  // right, away from it
+  params.footprint_width = -1.0;
+  EXPECT_THROW(params.validate(), std::invalid_argument);
+}

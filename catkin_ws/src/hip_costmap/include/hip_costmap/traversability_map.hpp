@@ -56,6 +56,11 @@ struct CostmapParams {
   // A column whose ground (above) is more than overhang_step above the lowest
   // level within overhang_window sees an overhang: the wider ground counts.
   double overhang_window = 1.0, overhang_step = 1.5;  // m
+  // Slopes (ours, not the paper's): a cell whose local ground rises steeper than
+  // max_slope degrees, measured across slope_baseline metres, is an obstacle too (the
+  // Husky capsizes on the steep knolls, which no height band marks); 0: off.
+  double max_slope = 0.0;       // degrees
+  double slope_baseline = 1.0;  // m
   InflationParams inflation;
   NormalizationParams normalization;
 
@@ -130,6 +135,9 @@ class TraversabilityMap {
   std::vector<std::uint8_t> obstaclesFrom(const std::vector<Bits>& columns,
                                           const std::vector<std::uint8_t>& lowest,
                                           const std::vector<std::uint8_t>& top) const;
+  // Marks the cells of `ground` (levels, kEmptyColumn: none) steeper than max_slope.
+  void markSlopes(const std::vector<std::uint8_t>& ground,
+                  std::vector<std::uint8_t>& obstacles) const;
   // Index into columns_ of grid cell (i, j): 8x8 tiles, so that a ray's
   // consecutive cells share cache lines (the array is larger than L2).
   int tiled(int i, int j) const {

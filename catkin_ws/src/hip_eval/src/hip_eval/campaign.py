@@ -31,6 +31,7 @@ SETTINGS = {
     "model": str,
     "bc_model": str,
     "costmap_variant": str,
+    "planner_variant": str,
     "time_limit": float,
     "privileged": lambda v: bool(int(v)),  # a diagnostic: hip_eval.privileged
     "cost_to_go_lookahead": float,

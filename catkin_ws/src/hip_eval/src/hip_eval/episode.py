@@ -47,6 +47,8 @@ class EpisodeSpec:
     bc_model: str = "bc_rgbd.pt"
     # '' | grass_lethal | grass_passable | alpha_per_cell, or several joined by '+'
     costmap_variant: str = ""
+    # hip_planner_<name>.yaml over hip_planner.yaml ('' none; several joined by '+')
+    planner_variant: str = ""
     time_limit: float | None = None  # s; None: hip_planner.yaml's
     min_goal_distance: float = 10.0  # m
     # A diagnostic, never a method (hip_eval.privileged): hip or learner whose learned
@@ -169,7 +171,10 @@ OVERRIDES = (
 def navigator_params(spec: EpisodeSpec, frame_rate_hz: float = 30.0) -> dict:
     """hip_planner.yaml's and action_space.yaml's Navigator keys with the spec's method,
     phi, seed and time limit; hold_frames count frames of the world's frame_rate_hz."""
-    params = {k: v for k, v in _yaml("hip_planner.yaml").items() if k in NAVIGATOR_KEYS}
+    planner = _yaml("hip_planner.yaml")
+    for name in filter(None, spec.planner_variant.split("+")):
+        planner.update(_yaml(f"hip_planner_{name}.yaml"))
+    params = {k: v for k, v in planner.items() if k in NAVIGATOR_KEYS}
     params.update({k: v for k, v in _yaml("action_space.yaml").items() if k in NAVIGATOR_KEYS})
     params.update(method=spec.method, phi=spec.phi, seed=spec.seed, frame_rate_hz=frame_rate_hz)
     for key in OVERRIDES:

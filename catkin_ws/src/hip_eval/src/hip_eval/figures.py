@@ -202,8 +202,9 @@ def main(argv: list[str] | None = None) -> None:
         "--compare",
         nargs=3,
         metavar=("WORLD", "LAYOUT", "SEED"),
-        help="draw Straight's and the Oracle's paths for one start/goal pair",
+        help="draw the paths of --methods (Straight's and the Oracle's) for one start/goal pair",
     )
+    parser.add_argument("--methods", nargs="+", default=["straight", "oracle"])
     args = parser.parse_args(argv)
     args.out.mkdir(parents=True, exist_ok=True)
     from hip_eval.campaign import read_records
@@ -218,8 +219,11 @@ def main(argv: list[str] | None = None) -> None:
         cost_scenes(args.out / "results_cost_terms.png")
     if args.compare:
         world, layout, seed = args.compare[0], int(args.compare[1]), int(args.compare[2])
-        compare_paths(world, layout, seed, ["straight", "oracle"],
-                      args.out / f"{world}_straight_vs_oracle.png")  # fmt: skip
+        records = compare_paths(world, layout, seed, args.methods,
+                                args.out / f"{world}_{'_vs_'.join(args.methods)}.png")  # fmt: skip
+        for m, r in records.items():
+            verdict = "reached the goal" if r["success"] else r["failure"]
+            print(f"[compare] {m}: {verdict} after {r['time']:.1f} s, {r['path_length']:.1f} m")
 
 
 if __name__ == "__main__":

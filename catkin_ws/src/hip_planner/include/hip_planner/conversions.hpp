@@ -54,10 +54,18 @@ nav_msgs::Path pathOf(const Trajectory& plan, const ros::Time& stamp, const std:
 // Blue (cheap) to red (costly) for t in [0, 1].
 std_msgs::ColorRGBA costColor(double t);
 // The library placed at `pose`, one line strip per trajectory coloured by its total cost
-// at the last replan, the chosen one green and thicker, `height` above the odom plane.
+// at the last replan (namespace "library"), and again by each term alone ("library/learned",
+// "library/costmap", "library/directive", "library/cost_to_go": rviz shows one at a time),
+// the chosen one green and thicker, `height` above the odom plane; a sphere where the
+// directive region aimed ("aim") and a text of phi and the learner's unfamiliarity ("phi").
 visualization_msgs::MarkerArray libraryMarkers(const TrajectoryLibrary& library, const Plan& last,
                                                const Pose2D& pose, double height,
                                                const ros::Time& stamp, const std::string& frame);
+
+// The cost-to-go as a grid layer: 0..99 from the nearest to the farthest reachable cell,
+// 100 where the robot cannot enter, -1 where the goal cannot be reached from.
+nav_msgs::OccupancyGrid costToGoGrid(const CostToGo& cost_to_go, const ros::Time& stamp,
+                                     const std::string& frame);
 
 // What hip_msgs/EpisodeStatus says of the navigator now (the stamp and frame given).
 hip_msgs::EpisodeStatus statusOf(const Navigator& navigator, Method method, const Pose2D& pose,

@@ -38,6 +38,11 @@ struct HybridPlannerParams {
   bool adaptive_phi = false;
   double phi_unfamiliar = 0.95;
   double unfamiliarity_low = 1.0, unfamiliarity_high = 2.0;
+  // The robot's footprint (ours; 0 x 0: a point, the paper's): a trajectory position
+  // costs the dearest cell under a length x width rectangle along its heading (3 x 3
+  // points: corners, edge midpoints, centre), as ROS's local planners check a
+  // footprint; a point misses the Husky's corners brushing a rock beside its path.
+  double footprint_length = 0.0, footprint_width = 0.0;  // m
   DirectiveCostParams directive;
   // The phi for unfamiliarity u (NaN: unknown, the fixed phi).
   double phiFor(double unfamiliarity) const;

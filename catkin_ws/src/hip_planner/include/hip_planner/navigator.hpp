@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "hip_planner/cost_to_go.hpp"
 #include "hip_planner/global_planner.hpp"
 #include "hip_planner/hybrid_planner.hpp"
 #include "hip_planner/methods.hpp"
@@ -140,7 +141,9 @@ class Navigator {
   bool replanned() const { return replanned_; }  // during the last update
   const NavigatorStatus& status() const { return status_; }
   const Plan& lastPlan() const { return last_plan_; }  // library methods: every term
-  const Trajectory& plan() const { return plan_; }     // what the PID follows, odom frame
+  // The cost-to-go of the last library replan (none: not used or no grid yet).
+  const std::optional<CostToGo>& lastCostToGo() const { return last_cost_to_go_; }
+  const Trajectory& plan() const { return plan_; }  // what the PID follows, odom frame
   const Eigen::Vector2d& goal() const { return goal_; }
   const TrajectoryLibrary& library() const { return library_; }
   const NavigatorParams& params() const { return params_; }
@@ -164,6 +167,7 @@ class Navigator {
   std::optional<Pose2D> last_pose_;
   bool replanned_ = false;
   Plan last_plan_;
+  std::optional<CostToGo> last_cost_to_go_;
   Trajectory plan_;
   Command bc_command_;
 };
