@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <limits>
 #include <memory>
 
 #include "hip_planner/cost_to_go.hpp"
@@ -132,14 +133,15 @@ PYBIND11_MODULE(_core, m) {
   m.def(
       "cost_to_go",
       [](const OccupancyGrid& grid, const Eigen::Vector2d& goal, const Eigen::Vector2d& from,
-         double lookahead) {
-        const CostToGo c(grid, goal);
+         double lookahead, double blocked_cost) {
+        const CostToGo c(grid, goal, blocked_cost);
         py::array_t<float> d(
             {static_cast<py::ssize_t>(grid.height), static_cast<py::ssize_t>(grid.width)});
         std::copy(c.distances().begin(), c.distances().end(), d.mutable_data());
         return py::make_tuple(d, c.aim(from, lookahead));
       },
       py::arg("grid"), py::arg("goal"), py::arg("start"), py::arg("lookahead"),
+      py::arg("blocked_cost") = std::numeric_limits<double>::infinity(),
       "(metres to the goal per cell (inf: none), the aim `lookahead` m along it from `start`).");
 
   py::class_<Navigator>(m, "Navigator")

@@ -15,13 +15,17 @@ constexpr float kInfinity = std::numeric_limits<float>::infinity();
 constexpr int kDi[8] = {1, -1, 0, 0, 1, 1, -1, -1};
 constexpr int kDj[8] = {0, 0, 1, -1, 1, -1, 1, -1};
 
-// A diagonal step may not cut the corner of a blocked cell.
-bool stepAllowed(const OccupancyGrid& g, int i, int j, int n) {
-  if (g.isBlocked(i + kDi[n], j + kDj[n])) return false;
-  return n < 4 || (!g.isBlocked(i + kDi[n], j) && !g.isBlocked(i, j + kDj[n]));
+}  // namespace
+
+bool CostToGo::passable(int i, int j) const {
+  return grid_.inside(i, j) && (std::isfinite(blocked_cost_) || !grid_.isBlocked(i, j));
 }
 
-}  // namespace
+// A diagonal step may not cut the corner of a cell it could not enter.
+bool CostToGo::stepAllowed(int i, int j, int n) const {
+  if (!passable(i + kDi[n], j + kDj[n])) return false;
+  return n < 4 || (passable(i + kDi[n], j) && passable(i, j + kDj[n]));
+}
 
 OccupancyGrid lethalCells(const std::vector<std::uint8_t>& raw, int width, int height,
                           const Eigen::Vector2d& origin, double resolution) {
@@ -45,15 +49,16 @@ OccupancyGrid lethalCells(const std::vector<std::uint8_t>& raw, int width, int h
   return g;
 }
 
-CostToGo::CostToGo(const OccupancyGrid& grid, const Eigen::Vector2d& goal)
-    : grid_(grid), goal_(goal) {
+CostToGo::CostToGo(const OccupancyGrid& grid, const Eigen::Vector2d& goal, double blocked_cost)
+    : grid_(grid), goal_(goal), blocked_cost_(blocked_cost) {
+  if (!(blocked_cost_ >= 0)) throw std::invalid_argument("cost-to-go: blocked_cost must be >= 0");
   const int w = grid_.width, h = grid_.height;
   distance_.assign(static_cast<std::size_t>(w) * static_cast<std::size_t>(h), kInfinity);
   using Entry = std::pair<float, int>;
   std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open;
   auto seed = [&](int i, int j, float d) {
     const int k = j * w + i;
-    if (grid_.isBlocked(i, j) || !(d < distance_[k])) return;
+    if (!passable(i, j) || !(d < distance_[k])) return;
     distance_[k] = d;
     open.push({d, k});
   };
@@ -77,10 +82,15 @@ CostToGo::CostToGo(const OccupancyGrid& grid, const Eigen::Vector2d& goal)
     if (d > distance_[u]) continue;
     const int ui = u % w, uj = u / w;
     for (int n = 0; n < 8; ++n) {
-      if (!stepAllowed(grid_, ui, uj, n)) continue;
+      if (!stepAllowed(ui, uj, n)) continue;
       const int v = (uj + kDj[n]) * w + (ui + kDi[n]);
-      if (d + step[n] < distance_[v]) {
-        distance_[v] = d + step[n];
+      // Half of the step lies in each cell: a blocked one charges its half.
+      const int crossing = (grid_.blocked[u] != 0) + (grid_.blocked[v] != 0);
+      const float price =
+          crossing ? step[n] * (1.0f + 0.5f * crossing * static_cast<float>(blocked_cost_))
+                   : step[n];
+      if (d + price < distance_[v]) {
+        distance_[v] = d + price;
         open.push({distance_[v], v});
       }
     }
@@ -132,7 +142,7 @@ Eigen::Vector2d CostToGo::aim(const Eigen::Vector2d& from, double lookahead) con
     int best = -1;
     float lowest = distance_[j * w + i];
     for (int n = 0; n < 8; ++n) {
-      if (!stepAllowed(grid_, i, j, n)) continue;
+      if (!stepAllowed(i, j, n)) continue;
       const float d = distance_[(j + kDj[n]) * w + (i + kDi[n])];
       if (d < lowest) {
         lowest = d;

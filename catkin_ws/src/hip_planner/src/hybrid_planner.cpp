@@ -24,6 +24,10 @@ void HybridPlannerParams::validate() const {
     throw std::invalid_argument("hybrid planner: cost_to_go_weight must be >= 0, got " +
                                 std::to_string(cost_to_go_weight));
   }
+  if (!(cost_to_go_blocked_cost >= 0.0)) {
+    throw std::invalid_argument("hybrid planner: cost_to_go_blocked_cost must be >= 0, got " +
+                                std::to_string(cost_to_go_blocked_cost));
+  }
   if (!(phi_unfamiliar >= 0.0 && phi_unfamiliar <= 1.0)) {
     throw std::invalid_argument("hybrid planner: phi_unfamiliar must be in [0, 1], got " +
                                 std::to_string(phi_unfamiliar));

@@ -265,7 +265,7 @@ void Navigator::replan(double time, const Pose2D& pose, const Perception& percep
     last_cost_to_go_.reset();
     if (method != Method::Learner && perception.lethal &&
         (pp.cost_to_go_lookahead > 0 || pp.cost_to_go_weight > 0)) {
-      last_cost_to_go_.emplace(*perception.lethal, goal_);
+      last_cost_to_go_.emplace(*perception.lethal, goal_, pp.cost_to_go_blocked_cost);
     }
     last_plan_ = planner_.plan(library_, pose, goal_,
                                perception.costmap ? perception.costmap : nothing_known, scores,

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <stdexcept>
 #include <utility>
 
@@ -27,6 +28,11 @@ const std::vector<std::pair<std::string, Setter>>& scalarKeys() {
       {"cost_to_go_lookahead",
        [](NavigatorParams& p, double v) { p.planner.cost_to_go_lookahead = v; }},
       {"cost_to_go_weight", [](NavigatorParams& p, double v) { p.planner.cost_to_go_weight = v; }},
+      // A YAML value of 0 or less means a wall: infinite.
+      {"cost_to_go_blocked_cost",
+       [](NavigatorParams& p, double v) {
+         p.planner.cost_to_go_blocked_cost = v > 0 ? v : std::numeric_limits<double>::infinity();
+       }},
       {"footprint_length", [](NavigatorParams& p, double v) { p.planner.footprint_length = v; }},
       {"footprint_width", [](NavigatorParams& p, double v) { p.planner.footprint_width = v; }},
       {"adaptive_phi", [](NavigatorParams& p, double v) { p.planner.adaptive_phi = v != 0; }},

@@ -60,6 +60,21 @@ TEST(CostToGo, GoesAroundAWallAndAimsPastItsEnd) {
   EXPECT_LT(aim.x(), 3.0);
 }
 
+TEST(CostToGo, APricedBlockedCellIsADetourNotADeadEnd) {
+  // The wall now runs across the whole grid: no way round it.
+  OccupancyGrid g = openField();
+  for (int j = 0; j < g.height; ++j) {
+    for (int i = 130; i < 133; ++i) g.blocked[j * g.width + i] = 1;
+  }
+  EXPECT_FALSE(std::isfinite(CostToGo(g, {6, 0}).at({0, 0})));
+  // Crossing its 0.3 m at 1 + 4 m a metre: 6 m of open ground plus 4 x 0.3 m.
+  const CostToGo priced(g, {6, 0}, 4.0);
+  EXPECT_NEAR(priced.at({0, 0}), 6.0 + 4.0 * 0.3, 0.15);
+  EXPECT_TRUE(std::isfinite(priced.at({3.05, 0})));
+  EXPECT_NEAR(priced.aim({0, 0}, 3).y(), 0.0, 0.1);  // straight through, the cheapest way
+  EXPECT_THROW(CostToGo(g, {6, 0}, -1.0), std::invalid_argument);
+}
+
 TEST(CostToGo, AGoalOutsideTheGridIsReachedThroughItsBorder) {
   const CostToGo c(openField(), {40, 0});
   EXPECT_NEAR(c.at({0, 0}), 40.0, 0.2);

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <map>
+#include <memory>
 #include <set>
 #include <string>
 
@@ -361,5 +362,39 @@ TEST(NavigatorParams, UnknownKeysAndWrongShapesAreRefusedByName) {
     if (name == "method") continue;
     const ParamValue value = name == "hold_frames" ? ParamValue{15, 60} : ParamValue{1.0};
     EXPECT_EQ(message({{name, value}}), "accepted") << name;
+  }
+}
+
+TEST(Navigator, CostmapAndHipRouteAroundAWallTheLearnerDoesNotSee) {
+  // A wall across the way at x = 3 m, y in [-3, 3], in a 20 m grid.
+  auto wall = std::make_shared<OccupancyGrid>();
+  wall->origin = {-10, -10};
+  wall->resolution = 0.1;
+  wall->width = wall->height = 200;
+  wall->blocked.assign(200 * 200, 0);
+  for (int j = 70; j < 130; ++j) wall->blocked[j * 200 + 130] = 1;
+  Perception perception;
+  perception.lethal = wall;
+  perception.score = [](const TrajectoryLibrary& l) {
+    LearnerScores s;
+    s.log_likelihoods = std::vector<double>(l.size(), 0.0);
+    s.unfamiliarity = 1.5;
+    return s;
+  };
+  for (const Method method : {Method::Costmap, Method::Hip, Method::Learner}) {
+    NavigatorParams p = with(method);
+    p.planner.cost_to_go_lookahead = 4.5;
+    p.planner.adaptive_phi = true;
+    p.planner.phi = 0.5;
+    p.planner.phi_unfamiliar = 0.9;
+    Navigator nav(p, arcs());
+    nav.setGoal({6, 0}, 0.0);
+    nav.update(0.0, Pose2D{0, 0, 0}, 0.1, perception);
+    const bool geometric = method != Method::Learner;
+    EXPECT_EQ(nav.lastCostToGo().has_value(), geometric) << toString(method);
+    EXPECT_EQ(std::abs(nav.lastPlan().aim.y()) > 1.0, geometric) << toString(method);
+    // Adaptive phi moves only HIP's: halfway from 0.5 to 0.9 at u = 1.5.
+    const double phi = method == Method::Hip ? 0.7 : (method == Method::Costmap ? 1.0 : 0.0);
+    EXPECT_NEAR(nav.status().phi, phi, 1e-9) << toString(method);
   }
 }

@@ -7,6 +7,7 @@
 #pragma once
 #include <Eigen/Core>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include "hip_planner/global_planner.hpp"
@@ -25,10 +26,14 @@ OccupancyGrid lethalCells(const std::vector<std::uint8_t>& raw, int width, int h
 // Metres to the goal along 8-connected paths through the free cells of a grid
 // that may not hold the goal: Dijkstra from the goal's cell when the grid holds
 // it, else from every free border cell, seeded with its straight-line distance to
-// the goal (what lies outside the grid is taken as open).
+// the goal (what lies outside the grid is taken as open). With a finite
+// `blocked_cost` a blocked cell can be crossed, each metre through it counting as
+// 1 + blocked_cost metres: for a costmap that marks what a robot may drive through
+// (tall grass in a low height band), a wall of it is a detour, not a dead end.
 class CostToGo {
  public:
-  CostToGo(const OccupancyGrid& grid, const Eigen::Vector2d& goal);
+  CostToGo(const OccupancyGrid& grid, const Eigen::Vector2d& goal,
+           double blocked_cost = std::numeric_limits<double>::infinity());
 
   // Metres from the cell holding `p` (infinite: blocked, cut off, or outside the grid).
   double at(const Eigen::Vector2d& p) const;
@@ -46,8 +51,12 @@ class CostToGo {
   bool cellOf(const Eigen::Vector2d& p, int& i, int& j) const;
   Eigen::Vector2d centre(int i, int j) const;
 
+  bool passable(int i, int j) const;  // inside, and free or crossable
+  bool stepAllowed(int i, int j, int n) const;
+
   OccupancyGrid grid_;
   Eigen::Vector2d goal_;
+  double blocked_cost_;
   std::vector<float> distance_;
 };
 

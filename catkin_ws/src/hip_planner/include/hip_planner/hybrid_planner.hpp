@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <optional>
 #include <vector>
 
@@ -31,6 +32,10 @@ struct HybridPlannerParams {
   // per metre of cost-to-go an end gains or loses against the robot's, inside the
   // geometric term (weighted by phi like the costmap sum); 0: none.
   double cost_to_go_weight = 0.0;
+  // extra metres per metre through a cell the robot cannot enter; infinite: a wall
+  // (for a costmap that marks only what stops the robot), finite: a price (for one
+  // that marks tall grass too).
+  double cost_to_go_blocked_cost = std::numeric_limits<double>::infinity();
   // Adaptive phi (ours, issue 14): with the learner's unfamiliarity u of the scene
   // (hip_learner.familiarity: 1 = its training frames' 95th percentile), phi rises
   // linearly from `phi` at u <= unfamiliarity_low to phi_unfamiliar at u >=

@@ -61,7 +61,11 @@ def lethal_cells(
     raw: npt.NDArray[np.uint8], origin: Sequence[float], resolution: float
 ) -> OccupancyGrid: ...
 def cost_to_go(
-    grid: OccupancyGrid, goal: Sequence[float], start: Sequence[float], lookahead: float
+    grid: OccupancyGrid,
+    goal: Sequence[float],
+    start: Sequence[float],
+    lookahead: float,
+    blocked_cost: float = ...,
 ) -> tuple[npt.NDArray[np.float32], npt.NDArray[np.float64]]: ...
 
 class Navigator:
