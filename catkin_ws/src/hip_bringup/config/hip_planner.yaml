@@ -15,6 +15,7 @@ directive_near_goal_radius: 1.0  # m: nearer than the offset, ends must lie this
 directive_distance_weight: 16.0  # per m outside the region, on top of delta (ours: orders the
                                  # trajectories that all miss it; 0 gives the paper's flat delta)
 learned_length_weight: 0.0   # nats per m of trajectory length added to log q (ours; 0: the paper's)
+learned_cap: 0.0         # nats: -log q above it counts as it (ours); 0: no cap (the paper's)
 # Geometry past the 2-s horizon (ours; Costmap and HIP): a cost-to-go to the goal through
 # the cost grid's passable cells (hip_planner/cost_to_go.hpp, docs/PLANNER.md).
 cost_to_go_lookahead: 0.0  # m along it the directive region aims at; 0: at the goal (the paper's)

@@ -8,7 +8,7 @@
        There are no collision heuristics on the robot: the planner stops at the goal
        or at the time limit; keep the e-stop at hand. -->
   <arg name="method" default="hip" doc="hip | costmap | learner | straight | random | bc"/>
-  <arg name="phi" default="0.75"/>
+  <arg name="phi" default="" doc="eq. 1's phi; empty: hip_planner.yaml's"/>
   <arg name="model" default="$(optenv HIP_MODELS_DIR /nonexistent)/dim_rgbd.pt"/>
   <arg name="bc_model" default="$(optenv HIP_MODELS_DIR /nonexistent)/bc_rgbd.pt"/>
   <arg name="library" default="$(optenv HIP_MODELS_DIR /nonexistent)/trajectory_library.csv"/>

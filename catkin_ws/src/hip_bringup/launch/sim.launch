@@ -6,7 +6,7 @@
   <arg name="layout_seed" default="100" doc="evaluation layouts are >= 100"/>
   <arg name="seed" default="0" doc="episode seed: start pose"/>
   <arg name="method" default="hip"/>
-  <arg name="phi" default="0.75"/>
+  <arg name="phi" default="" doc="eq. 1's phi; empty: hip_planner.yaml's"/>
   <arg name="model" default="$(optenv HIP_MODELS_DIR /nonexistent)/dim_rgbd.pt"/>
   <arg name="bc_model" default="$(optenv HIP_MODELS_DIR /nonexistent)/bc_rgbd.pt"/>
   <arg name="library" default="$(optenv HIP_MODELS_DIR /nonexistent)/trajectory_library.csv"/>
@@ -42,6 +42,7 @@
     <arg name="goal_x" value="$(arg goal_x)"/>
     <arg name="goal_y" value="$(arg goal_y)"/>
     <arg name="geofence_param" value="/husky_sim/geofence"/>
+    <arg name="frame_rate_param" value="/husky_sim/frame_rate_hz"/>
   </include>
   <node if="$(eval rviz or not headless)" pkg="rviz" type="rviz" name="rviz"
         args="-d $(find hip_bringup)/rviz/hip.rviz"/>

@@ -79,10 +79,10 @@ double msSince(Clock::time_point start) {
 
 // The node's own keys (wiring and timing); the Navigator's come from navigator_params.hpp.
 const std::vector<std::string> kNodeKeys = {
-    "odom_frame",   "map_frame",    "library_file",     "scoring_service",      "bc_service",
-    "cost_topic",   "events_topic", "global_map_topic", "geofence_param",       "goal_x",
-    "goal_y",       "control_rate", "learner_timeout",  "learner_wall_timeout", "learner_wait",
-    "marker_height"};
+    "odom_frame",   "map_frame",    "library_file",     "scoring_service", "bc_service",
+    "cost_topic",   "events_topic", "global_map_topic", "geofence_param",  "frame_rate_param",
+    "goal_x",       "goal_y",       "control_rate",     "learner_timeout", "learner_wall_timeout",
+    "learner_wait", "marker_height"};
 
 // The Navigator's parameters from ~ (hip_planner.yaml, action_space.yaml, the launch
 // file's); every other key under ~ that neither the table nor the node knows is
@@ -108,6 +108,23 @@ NavigatorParams navigatorParams(ros::NodeHandle& pnh) {
     if (std::find(names.begin(), names.end(), top) == names.end() &&
         std::find(kNodeKeys.begin(), kNodeKeys.end(), top) == kNodeKeys.end()) {
       ROS_WARN("hip_planner: unknown parameter '%s' (ignored)", full.c_str());
+    }
+  }
+  // hold_frames count the world's frames: its rate comes from the simulator's
+  // parameter that ~frame_rate_param names (waited for a few seconds: the nodes start
+  // together), unless ~frame_rate_hz gives it.
+  const std::string rate_param = pnh.param<std::string>("frame_rate_param", "");
+  if (!values.count("frame_rate_hz") && !rate_param.empty()) {
+    double rate = 0;
+    const ros::WallTime until = ros::WallTime::now() + ros::WallDuration(5.0);
+    while (!ros::param::get(rate_param, rate) && ros::WallTime::now() < until && ros::ok()) {
+      ros::WallDuration(0.05).sleep();
+    }
+    if (rate > 0) {
+      values["frame_rate_hz"] = {rate};
+    } else {
+      ROS_WARN("hip_planner: no frame rate at %s after 5 s: hold_frames count 30 Hz frames",
+               rate_param.c_str());
     }
   }
   return navigatorParamsFrom(values, pnh.param<std::string>("method", "hip"));

@@ -24,6 +24,10 @@ void HybridPlannerParams::validate() const {
     throw std::invalid_argument("hybrid planner: cost_to_go_weight must be >= 0, got " +
                                 std::to_string(cost_to_go_weight));
   }
+  if (!(learned_cap > 0.0)) {
+    throw std::invalid_argument("hybrid planner: learned_cap must be > 0, got " +
+                                std::to_string(learned_cap));
+  }
   if (!(cost_to_go_blocked_cost >= 0.0)) {
     throw std::invalid_argument("hybrid planner: cost_to_go_blocked_cost must be >= 0, got " +
                                 std::to_string(cost_to_go_blocked_cost));
@@ -140,7 +144,9 @@ Plan HybridPlanner::plan(const TrajectoryLibrary& library, const Pose2D& robot,
       c.cost_to_go =
           params_.cost_to_go_weight * (std::isfinite(to_go_end) ? to_go_end - to_go_here : length);
     }
-    c.learned = plan.learner_used ? -(*log_likelihoods)[i] - params_.length_weight * length : NAN;
+    c.learned = plan.learner_used ? std::min(-(*log_likelihoods)[i], params_.learned_cap) -
+                                        params_.length_weight * length
+                                  : NAN;
     c.total = c.directive + plan.phi * (c.costmap + c.cost_to_go) +
               (plan.learner_used ? (1 - plan.phi) * c.learned : 0);
   }

@@ -25,6 +25,11 @@ const std::vector<std::pair<std::string, Setter>>& scalarKeys() {
       {"directive_distance_weight",
        [](NavigatorParams& p, double v) { p.planner.directive.distance_weight = v; }},
       {"learned_length_weight", [](NavigatorParams& p, double v) { p.planner.length_weight = v; }},
+      // A YAML value of 0 or less: no cap (the paper's).
+      {"learned_cap",
+       [](NavigatorParams& p, double v) {
+         p.planner.learned_cap = v > 0 ? v : std::numeric_limits<double>::infinity();
+       }},
       {"cost_to_go_lookahead",
        [](NavigatorParams& p, double v) { p.planner.cost_to_go_lookahead = v; }},
       {"cost_to_go_weight", [](NavigatorParams& p, double v) { p.planner.cost_to_go_weight = v; }},

@@ -187,3 +187,30 @@ TEST(HybridPlanner, AFootprintFeelsARockBesideThePathThatAPointMisses) {
   params.footprint_width = -1.0;
   EXPECT_THROW(params.validate(), std::invalid_argument);
 }
+
+TEST(HybridPlanner, ALearnedCapLetsTheCostmapOverruleAVeryUnlikelyVerdict) {
+  // The learner finds the right trajectory absurd (-log q 400), the left one likely; the
+  // costmap prices the left one's 7 costly positions at 6.4 each.
+  const auto costly = [](const std::vector<Eigen::Vector2d>& p, std::vector<float>& out) {
+    out.resize(p.size());
+    for (std::size_t i = 0; i < p.size(); ++i) out[i] = p[i].y() > 0.3 ? 6.4f : 0.f;
+  };
+  HybridPlannerParams params;
+  params.phi = 0.5;
+  params.directive.width = 10.0;
+  const std::vector<double> log_q{-400.0, 10.0, -400.0};
+  EXPECT_EQ(HybridPlanner(params).plan(fan(), {0, 0, 0}, {20, 0}, costly, log_q).index, 1u);
+  params.learned_cap = 64.0;
+  const Plan capped = HybridPlanner(params).plan(fan(), {0, 0, 0}, {20, 0}, costly, log_q);
+  EXPECT_DOUBLE_EQ(capped.costs[0].learned, 64.0);
+  // 0.5 x 64 = 32 against 0.5 x (7 x 6.4 - 10) = 17.4: still the left one ...
+  EXPECT_EQ(capped.index, 1u);
+  // ... but not with a costlier left (every position costly).
+  const auto all_left = [](const std::vector<Eigen::Vector2d>& p, std::vector<float>& out) {
+    out.resize(p.size());
+    for (std::size_t i = 0; i < p.size(); ++i) out[i] = p[i].y() > 0.05 ? 12.8f : 0.f;
+  };
+  EXPECT_NE(HybridPlanner(params).plan(fan(), {0, 0, 0}, {20, 0}, all_left, log_q).index, 1u);
+  params.learned_cap = 0.0;
+  EXPECT_THROW(params.validate(), std::invalid_argument);
+}

@@ -103,6 +103,8 @@ class HuskySimNode {
     // The geofence, for the planner to refuse goals outside it (hip_planner geofence_param).
     const auto& fence = sim_->world().spec().geofence;
     pnh.setParam("geofence", std::vector<double>(fence.begin(), fence.end()));
+    // The world's frame rate, for the planner's frame-counted settings (hold_frames).
+    pnh.setParam("frame_rate_hz", sim_->world().spec().sim.frame_rate_hz);
     const int episode_seed = pnh.param("episode_seed", 0);
     if (pnh.hasParam("start_x")) {
       sim_->reset(Eigen::Vector2d(pnh.param("start_x", 0.0), pnh.param("start_y", 0.0)),

@@ -120,6 +120,8 @@ class HuskySimNodeCheck(unittest.TestCase):
             j = int((y - grid.info.origin.position.y) / grid.info.resolution)
             return grid.data[j * grid.info.width + i]
 
+        # The world's frame rate, which the planner's hold_frames count (tiny.yaml: 30 Hz).
+        self.assertAlmostEqual(rospy.get_param("/husky_sim/frame_rate_hz"), 30.0)
         self.assertEqual(at(-8.0, -8.0), 0)
         self.assertEqual(grid.data[0], 100)  # the terrain's corner, outside the geofence
         occupied = sum(1 for v in grid.data if v == 100) / len(grid.data)

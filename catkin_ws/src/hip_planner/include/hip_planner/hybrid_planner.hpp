@@ -25,6 +25,12 @@ struct HybridPlannerParams {
   // this undoes that preference for the Learner and HIP alike, inside the learned
   // term, so it keeps that term's weight (1 - phi). Issue 13 item 5, docs/PLANNER.md.
   double length_weight = 0.0;
+  // nats: -log q above this counts as this (ours; infinite: the paper's). The service
+  // clamps log q at eta from above; far below, the density's verdicts on futures unlike
+  // any it was trained on (hundreds of nats apart among the trajectories of one
+  // replan) swamp a costmap term that is at most alpha x H = eta: capped at eta, "very
+  // unlikely" weighs at most as much as "runs through lethal cells all the way".
+  double learned_cap = std::numeric_limits<double>::infinity();
   // Geometry past the horizon (ours; cost_to_go.hpp). m along the costmap's
   // cost-to-go that the directive region aims at; 0: at the goal, the paper's form.
   // Used when the planner is given a cost-to-go (Costmap-only and HIP).

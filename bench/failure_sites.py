@@ -1,0 +1,64 @@
+#!/usr/bin/env python3
+"""Where do a condition's failures end? Replays the failed episodes of a records file
+and names the nearest part (by class) within 1 m of where each ended.
+
+    tools/run.sh python bench/failure_sites.py docs/results/development_hard.jsonl learner \
+        [--limit 60]
+
+Prints one line per episode (whether the replay ended as recorded, the nearest part
+and its distance from the robot's centre to the part's footprint) and the counts by
+(world, failure, nearest class within 1 m, or "none").
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+from collections import Counter
+
+import husky_sim
+from hip_eval import stats
+from hip_eval.episode import EpisodeSpec, run_episode, world_file
+
+
+def nearest_parts(world: str, layout: int, x: float, y: float) -> list[tuple[float, str]]:
+    """(distance to the footprint, class name) of every part on the ground, nearest first."""
+    info = husky_sim.Simulator(str(world_file(world)), layout).world_info()
+    out = []
+    for p in info["primitives"]:
+        cls = info["classes"][p["class_index"]]
+        if not (p["rigid"] or not cls["rigid"]):  # a canopy
+            continue
+        radius = p["radius"] if p["shape"] != "box" else 0.5 * min(p["length"], p["width"])
+        out.append((math.hypot(p["base"][0] - x, p["base"][1] - y) - radius, cls["name"]))
+    return sorted(out)
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("records")
+    parser.add_argument("condition", help="as hip_eval.stats.condition_name writes it")
+    parser.add_argument("--limit", type=int, default=60)
+    parser.add_argument("--world", default=None, help="only this world's episodes")
+    args = parser.parse_args()
+    records = [json.loads(line) for line in open(args.records) if line.strip()]
+    failed = [r for r in records if stats.condition_name(r) == args.condition and not r["success"]
+              and args.world in (None, r["world"])]  # fmt: skip
+    counts: Counter = Counter()
+    for r in failed[: args.limit]:
+        spec = EpisodeSpec(**{k: r[k] for k in EpisodeSpec.__dataclass_fields__ if k in r})
+        replay = run_episode(spec, trace=True)
+        x, y = replay["trace"][-1]
+        parts = nearest_parts(r["world"], r["layout"], x, y)
+        near = parts[0][1] if parts and parts[0][0] < 1.0 else "none"
+        same = "as recorded" if replay["failure"] == r["failure"] else "DIFFERS"
+        print(f"{r['world']} {r['layout']} {r['seed']} {replay['failure']} ({same}): "
+              f"nearest {parts[0][1]} at {parts[0][0]:.2f} m", flush=True)  # fmt: skip
+        counts[(r["world"], replay["failure"], near)] += 1
+    for key, n in sorted(counts.items()):
+        print(*key, n)
+
+
+if __name__ == "__main__":
+    main()
