@@ -23,24 +23,33 @@ window_margin: 5.0       # m: the octree forgets voxels farther than size/2 + th
 max_octree_nodes: 200000 # memory budget (~55 B a node): past it the octree keeps the nearest voxels
 # Obstacles: occupied voxels this high above the local ground (lowest voxel within
 # ground_window). The band that grass falls in is the paper's dilemma: see
-# hip_costmap_grass_lethal.yaml and hip_costmap_grass_passable.yaml. This default
-# has the best balanced accuracy in bench/results/costmap_band_sweep.json
-# (make costmap-sweep; docs/COSTMAP.md).
-band_min: 1.0
+# hip_costmap_grass_lethal.yaml and hip_costmap_grass_passable.yaml. From 0.15 m (just
+# above the Husky's 0.13 m ground clearance) it marks rocks to their rims, bushes and
+# tall grass alike: geometry cannot tell grass from a bush, the learned term can
+# (development_rocks.jsonl, docs/RESULTS.md item 11). 1.0 m, the best balanced
+# accuracy in bench/results/costmap_band_sweep.json, marks only trunks and walls
+# (variant paper: the configuration of the sparse campaign).
+band_min: 0.15
 band_max: 1.2
 ground_window: 0.3
 overhang_window: 1.0     # m: a column whose ground is overhang_step above the lowest level
 overhang_step: 1.5       # within this window sees a canopy, not the ground
+# Slopes (ours): ground steeper than this many degrees across slope_baseline metres is an
+# obstacle; the worlds' knolls reach 27-50 degrees, their gentle hills stay below 14.
+max_slope: 20.0          # 0: off
+slope_baseline: 1.0      # m
 # costmap_2d inflation: 254 lethal, 253 within the inscribed radius, then
 # 252 * exp(-w (d - r_inscribed)) out to the inflation radius
 inscribed_radius: 0.33   # m, the Husky's half width
 inflation_radius: 0.55   # m (costmap_2d default)
 cost_scaling_factor: 10.0
-# The paper's normalisation C = alpha * exp(C'/T) / sum exp(C'/T)
+# The normalisation: the paper's stated intent, a lethal cell costs alpha = eta / H
+# (C = alpha * exp((C' - 254)/T)), not its formula's grid-wide softmax
+# C = alpha * exp(C'/T) / sum exp(C'/T), under which each of n lethal cells costs ~alpha / n
+# (grid_softmax: 1, variant paper).
 alpha: 6.4               # eta / H
 temperature: 1.0
-grid_softmax: 1          # 1: the paper's formula (a lethal cell costs ~alpha / number of lethal
-                         # cells); 0: its stated intent, a lethal cell costs alpha (cost_grid.hpp)
+grid_softmax: 0          # 0: a lethal cell costs alpha; 1: the paper's formula (cost_grid.hpp)
 unknown_value: 0         # C' of unknown cells: 0 = free
 
 # The node's own

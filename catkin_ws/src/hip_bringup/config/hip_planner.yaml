@@ -15,14 +15,14 @@ directive_near_goal_radius: 1.0  # m: nearer than the offset, ends must lie this
 directive_distance_weight: 16.0  # per m outside the region, on top of delta (ours: orders the
                                  # trajectories that all miss it; 0 gives the paper's flat delta)
 learned_length_weight: 0.0   # nats per m of trajectory length added to log q (ours; 0: the paper's)
-learned_cap: 0.0         # nats: -log q above it counts as it (ours); 0: no cap (the paper's)
+learned_cap: 64.0        # nats: -log q above it counts as it (ours); 0: no cap (the paper's)
 # Geometry past the 2-s horizon (ours; Costmap and HIP): a cost-to-go to the goal through
 # the cost grid's passable cells (hip_planner/cost_to_go.hpp, docs/PLANNER.md).
-cost_to_go_lookahead: 0.0  # m along it the directive region aims at; 0: at the goal (the paper's)
+cost_to_go_lookahead: 4.5  # m along it the directive region aims at; 0: at the goal (the paper's)
 cost_to_go_weight: 0.0     # per m of cost-to-go gained by a trajectory's end, times phi; 0: none
-cost_to_go_blocked_cost: 0.0  # extra m per m through a cell the robot cannot enter; 0: never crossed
-footprint_length: 0.0      # m: a trajectory position costs the dearest cell under this footprint
-footprint_width: 0.0       # along its heading (ours); 0 x 0: the cell under its centre (the paper's)
+cost_to_go_blocked_cost: 4.0  # extra m per m through a cell the robot cannot enter; 0: never crossed
+footprint_length: 0.99     # m: a trajectory position costs the dearest cell under this footprint
+footprint_width: 0.67      # along its heading (ours; the Husky); 0 x 0: the cell under its centre (the paper's)
 # Adaptive phi (ours; HIP only): phi rises linearly from `phi` at the learner's unfamiliarity
 # unfamiliarity_low to phi_unfamiliar at unfamiliarity_high (hip_learner.familiarity: 1 = the
 # training frames' 95th percentile; the scoring service reports it with each answer).

@@ -1,0 +1,6 @@
+# Variant of hip_costmap.yaml: the costmap of the sparse campaign and of
+# development_hard.jsonl. The paper's normalisation (a grid-wide softmax), no slopes, and
+# the band with the best balanced accuracy (1.0-1.2 m: trunks and walls only).
+grid_softmax: 1
+max_slope: 0.0
+band_min: 1.0
