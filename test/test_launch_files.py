@@ -27,3 +27,39 @@ def test_every_method_parses(method):
     result = roslaunch_nodes("sim.launch", f"method:={method}")
     assert result.returncode == 0, result.stdout + result.stderr
     assert "/hip_planner" in result.stdout
+
+
+def roslaunch_params(*args: str) -> str:
+    # --dump-params: every parameter the launch tree would set, as YAML.
+    return subprocess.run(
+        ["roslaunch", "--dump-params", "hip_bringup", *args],
+        capture_output=True,
+        text=True,
+        timeout=60,
+        check=True,
+    ).stdout
+
+
+def test_the_paper_variants_restore_the_papers_form():
+    import yaml
+
+    shipped = yaml.safe_load(roslaunch_params("sim.launch"))
+    paper = yaml.safe_load(
+        roslaunch_params("sim.launch", "planner_variant:=paper", "costmap_variant:=paper")
+    )
+    assert shipped["/hip_planner/cost_to_go_lookahead"] > 0
+    assert shipped["/hip_planner/footprint_length"] > 0
+    assert shipped["/hip_costmap/grid_softmax"] == 0
+    assert paper["/hip_planner/cost_to_go_lookahead"] == 0
+    assert paper["/hip_planner/footprint_length"] == 0
+    assert paper["/hip_planner/learned_cap"] == 0
+    assert paper["/hip_planner/phi"] == 0.75
+    assert paper["/hip_costmap/grid_softmax"] == 1
+    assert paper["/hip_costmap/band_min"] == 1.0
+    # An explicit phi still wins over the variant's.
+    assert (
+        yaml.safe_load(roslaunch_params("sim.launch", "planner_variant:=paper", "phi:=0.5"))[
+            "/hip_planner/phi"
+        ]
+        == 0.5
+    )

@@ -3,6 +3,7 @@
 # (hip_bringup/scripts/demo.py: prints progress and the outcome, writes
 # docs/images/demo.png). Extra arguments go to demo.py (--seed, --method, ...).
 set -euo pipefail
+HYBRID_SCENE=${HYBRID_SCENE:-"out_of_distribution 52 23"}  # world, layout, seed
 ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 missing=()
 [ -f "$ROOT/models/dim_rgbd.pt" ] || missing+=("models/dim_rgbd.pt, the trained imitative model (issue #5)")
@@ -12,5 +13,14 @@ if [ ${#missing[@]} -gt 0 ]; then
   printf '  - %s\n' "${missing[@]}"
   exit 1
 fi
-exec "$ROOT/tools/run.sh" /usr/bin/python3 "$ROOT/catkin_ws/src/hip_bringup/scripts/demo.py" \
-  --out "$ROOT/docs/images/demo.png" "$@"
+code=0
+"$ROOT/tools/run.sh" /usr/bin/python3 "$ROOT/catkin_ws/src/hip_bringup/scripts/demo.py" \
+  --out "$ROOT/docs/images/demo.png" "$@" || code=$?
+# Then one seeded scene where the terms disagree (a development layout of the
+# out-of-distribution world: a rock, then a painted wall, and tall grass and bushes
+# along it between start and goal): HIP, the Learner and Costmap-only from the same
+# start, in process, drawn in one picture.
+echo "[demo] HIP, Learner and Costmap-only in one scene (in process):"
+"$ROOT/tools/run.sh" python -m hip_eval.figures --compare $HYBRID_SCENE \
+  --methods hip learner costmap --out "$ROOT/docs/images" || code=$?
+exit $code

@@ -1,6 +1,6 @@
 <launch>
   <!-- The geometric cost: LiDAR clouds in, ~grid / ~cost / ~occupied_voxels out. -->
-  <arg name="variant" default="" doc="'' (the default band), grass_lethal or grass_passable"/>
+  <arg name="variant" default="" doc="'' (the defaults), or a hip_costmap_NAME.yaml over them: paper, grass_lethal, grass_passable, ..."/>
   <!-- A costmap node that dies is started again after this many (wall) seconds; the
        planner goes on with its last grid meanwhile and says it is stale. -->
   <arg name="respawn_delay" default="5.0"/>

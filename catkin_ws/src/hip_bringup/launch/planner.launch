@@ -4,6 +4,7 @@
   <arg name="phi" default="" doc="eq. 1's phi; empty: hip_planner.yaml's"/>
   <arg name="library" default="$(optenv HIP_MODELS_DIR /nonexistent)/trajectory_library.csv"/>
   <arg name="seed" default="0"/>
+  <arg name="variant" default="" doc="'' (the defaults), or a hip_planner_NAME.yaml over them: paper, ..."/>
   <arg name="goal_x" default="" doc="a first goal in the odom frame; none: wait for one"/>
   <arg name="goal_y" default="0.0"/>
   <arg name="geofence_param" default="geofence"
@@ -17,6 +18,8 @@
   <node pkg="hip_planner" type="hip_planner_node" name="hip_planner" output="screen" required="true">
     <rosparam command="load" file="$(find hip_bringup)/config/hip_planner.yaml"/>
     <rosparam command="load" file="$(find hip_bringup)/config/action_space.yaml"/>
+    <rosparam if="$(eval variant != '')" command="load"
+              file="$(find hip_bringup)/config/hip_planner_$(arg variant).yaml"/>
     <param name="method" value="$(arg checked_method)"/>
     <param if="$(eval phi != '')" name="phi" value="$(arg phi)"/>
     <param name="library_file" value="$(arg library)"/>

@@ -15,6 +15,7 @@
   <arg name="goal_x" default="" doc="a first goal in the odom frame; none: wait for rviz"/>
   <arg name="goal_y" default="0.0"/>
   <arg name="costmap_variant" default=""/>
+  <arg name="planner_variant" default="" doc="hip_planner_NAME.yaml over hip_planner.yaml (paper: the paper's eq. 1)"/>
   <arg name="costmap_respawn_delay" default="5.0" doc="s before a dead costmap node restarts"/>
   <arg name="cmd_vel" default="/husky_velocity_controller/cmd_vel"/>
   <arg name="odom" default="/odometry/filtered"/>
@@ -44,6 +45,7 @@
     <remap from="odom" to="$(arg odom)"/>
     <remap from="cmd_vel" to="$(arg cmd_vel)"/>
     <include file="$(find hip_bringup)/launch/planner.launch">
+    <arg name="variant" value="$(arg planner_variant)"/>
       <arg name="method" value="$(arg method)"/>
       <arg name="phi" value="$(arg phi)"/>
       <arg name="library" value="$(arg library)"/>

@@ -13,6 +13,7 @@
   <arg name="goal_x" default="" doc="goal in the odom frame (the start is its origin, x ahead)"/>
   <arg name="goal_y" default="0.0"/>
   <arg name="costmap_variant" default=""/>
+  <arg name="planner_variant" default="" doc="hip_planner_NAME.yaml over hip_planner.yaml (paper: the paper's eq. 1)"/>
   <arg name="costmap_respawn_delay" default="5.0" doc="s before a dead costmap node restarts"/>
   <arg name="lockstep" default="true"/>
   <arg name="rviz" default="false"/>
@@ -35,6 +36,7 @@
     <arg name="bc_model" value="$(arg bc_model)"/>
   </include>
   <include file="$(find hip_bringup)/launch/planner.launch">
+    <arg name="variant" value="$(arg planner_variant)"/>
     <arg name="method" value="$(arg method)"/>
     <arg name="phi" value="$(arg phi)"/>
     <arg name="seed" value="$(arg seed)"/>

@@ -49,6 +49,19 @@ def test_planner_and_costmap_settings_parse_and_name_their_condition():
     assert "footprint_length" not in navigator_params(spec)
 
 
+def test_ros_episodes_take_one_variant_file_each_and_refuse_in_process_overrides():
+    from hip_eval.ros_episode import launch_args
+
+    spec = EpisodeSpec(world=SPARSE, layout=100, seed=0, method="hip", planner_variant="paper",
+                       costmap_variant="paper")  # fmt: skip
+    args = launch_args(spec, (1.0, 2.0))
+    assert "planner_variant:=paper" in args and "costmap_variant:=paper" in args
+    with pytest.raises(ValueError, match="one variant file"):
+        launch_args(EpisodeSpec(SPARSE, 100, 0, "hip", costmap_variant="rocks+slopes"), (1, 2))
+    with pytest.raises(ValueError, match="cost_to_go_lookahead: set in process only"):
+        launch_args(EpisodeSpec(SPARSE, 100, 0, "hip", cost_to_go_lookahead=4.5), (1, 2))
+
+
 def test_the_cost_to_go_turns_the_directive_region_and_hip_reports_unfamiliarity():
     aims = []
 

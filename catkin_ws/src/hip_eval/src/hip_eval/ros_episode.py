@@ -14,7 +14,7 @@ import time
 from contextlib import contextmanager
 from dataclasses import asdict
 
-from hip_eval.episode import EpisodeSpec, bringup, run_episode, start_and_goal
+from hip_eval.episode import OVERRIDES, EpisodeSpec, bringup, run_episode, start_and_goal
 from hip_planner import FAILURE_CODES
 
 
@@ -30,8 +30,17 @@ def launch_args(spec: EpisodeSpec, goal_odom: tuple[float, float], extra=()) -> 
     ]
     if spec.model != "dim_rgbd.pt":
         args.append(f"model:=$(optenv HIP_MODELS_DIR)/{spec.model}")
-    if spec.costmap_variant:
-        args.append(f"costmap_variant:={spec.costmap_variant}")
+    for key in ("costmap_variant", "planner_variant"):
+        value = getattr(spec, key)
+        if "+" in value:
+            raise ValueError(
+                f"{key} {value!r}: the launch files load one variant file, not several"
+            )
+        if value:
+            args.append(f"{key}:={value}")
+    overrides = [k for k in OVERRIDES if k != "time_limit" and getattr(spec, k) is not None]
+    if overrides:
+        raise ValueError(f"{', '.join(overrides)}: set in process only; use a planner variant file")
     return args + list(extra)
 
 
