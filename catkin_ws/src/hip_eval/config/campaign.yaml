@@ -13,6 +13,11 @@ groups:
   - worlds: [in_distribution, out_of_distribution]
     conditions: [random, straight, bc, costmap, learner, hip, oracle]
   - worlds: [in_distribution, out_of_distribution]  # phi 0 = learner, 0.75 = hip, 1 = costmap
-    conditions: ["hip,phi=0.25", "hip,phi=0.5", "hip,phi=0.9"]
+    conditions: ["hip,phi=0.25", "hip,phi=0.5", "hip,phi=0.9",
+                 "hip,adaptive_phi=1",  # phi 0.75 rising to 0.95 with the learner's unfamiliarity
+                 # eq. 1 as the paper writes it, with the sparse campaign's costmap
+                 "hip,planner_variant=paper,costmap_variant=paper"]
   - worlds: [in_distribution]  # the Learner with one modality
     conditions: ["learner,model=dim_rgb.pt", "learner,model=dim_depth.pt"]
+  - worlds: [in_distribution_sparse, out_of_distribution_sparse]  # the first benchmark, again
+    conditions: [hip, learner, costmap, straight, oracle]
