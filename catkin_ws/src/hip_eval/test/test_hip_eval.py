@@ -41,12 +41,12 @@ def test_planner_and_costmap_settings_parse_and_name_their_condition():
     assert params["band_min"] == 0.25 and params["grid_softmax"] == 0
     with pytest.raises(FileNotFoundError, match="hip_costmap_no_such_variant.yaml"):
         costmap_params("no_such_variant")
-    # A planner variant's keys reach the Navigator's parameters.
-    footprint = EpisodeSpec(world=SPARSE, layout=100, seed=0, method="hip",
-                            planner_variant="footprint")  # fmt: skip
-    assert navigator_params(footprint)["footprint_length"] > 0.5
-    assert "planner_variant=footprint" in stats.condition_name(asdict(footprint))
-    assert "footprint_length" not in navigator_params(spec)
+    # A planner variant's keys reach the Navigator's parameters over the defaults.
+    paper = EpisodeSpec(world=SPARSE, layout=100, seed=0, method="hip", planner_variant="paper")
+    assert navigator_params(spec)["footprint_length"] > 0.5
+    assert navigator_params(paper)["footprint_length"] == 0
+    assert navigator_params(paper)["learned_cap"] == 0
+    assert "planner_variant=paper" in stats.condition_name(asdict(paper))
 
 
 def test_ros_episodes_take_one_variant_file_each_and_refuse_in_process_overrides():

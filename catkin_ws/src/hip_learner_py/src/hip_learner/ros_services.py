@@ -163,11 +163,9 @@ class ControlServiceNode(LearnerNode):
             response.action_index, response.probability = index, probability
             response.model_id = self.id
             response.observation_stamp = stamp
-            response.unfamiliarity = self.model.unfamiliarity(rgb, depth)  # NaN: no statistics
             response.success = True
         except ScoringError as error:
             response.success = False
-            response.unfamiliarity = float("nan")
             response.message = str(error)
             rospy.logwarn_throttle(5.0, "control request refused: %s", error)
         return response

@@ -119,6 +119,8 @@ class ScoringServiceRoundTrip(unittest.TestCase):
         self.assertTrue(all(math.isfinite(v) and v <= 64.0 for v in response.log_likelihoods))
         self.assertIn("hip_rostest_scoring_dim.pt@", response.model_id)
         self.assertEqual(response.observation_stamp, stamp)
+        # No familiarity statistics beside this model: the service says so with NaN.
+        self.assertTrue(math.isnan(response.unfamiliarity))
         # A malformed request is refused and the node stays up.
         self.assertFalse(score(request(5, 10, [math.nan] * 100)).success)
         self.assertTrue(score(request(3, 10)).success)
