@@ -99,8 +99,7 @@ CostToGo::CostToGo(const OccupancyGrid& grid, const Eigen::Vector2d& goal, doubl
 
 bool CostToGo::cellOf(const Eigen::Vector2d& p, int& i, int& j) const {
   if (!p.allFinite()) return false;
-  i = static_cast<int>(std::floor((p.x() - grid_.origin.x()) / grid_.resolution));
-  j = static_cast<int>(std::floor((p.y() - grid_.origin.y()) / grid_.resolution));
+  grid_.cellOf(p, i, j);
   return grid_.inside(i, j);
 }
 
@@ -118,24 +117,11 @@ Eigen::Vector2d CostToGo::aim(const Eigen::Vector2d& from, double lookahead) con
   const int w = grid_.width;
   int i, j;
   if (!cellOf(from, i, j)) return goal_;
-  if (!std::isfinite(distance_[j * w + i])) {  // start on the nearest finite cell within 1 m
-    const int r = static_cast<int>(std::ceil(1.0 / grid_.resolution));
-    double best = std::numeric_limits<double>::infinity();
-    int bi = -1, bj = -1;
-    for (int dj = -r; dj <= r; ++dj) {
-      for (int di = -r; di <= r; ++di) {
-        if (grid_.inside(i + di, j + dj) && std::isfinite(distance_[(j + dj) * w + i + di]) &&
-            std::hypot(di, dj) < best) {
-          best = std::hypot(di, dj);
-          bi = i + di;
-          bj = j + dj;
-        }
-      }
-    }
-    if (bi < 0) return goal_;
-    i = bi;
-    j = bj;
-  }
+  // Start on the nearest finite cell within 1 m.
+  const auto finite = [&](int ci, int cj) {
+    return grid_.inside(ci, cj) && std::isfinite(distance_[cj * w + ci]);
+  };
+  if (!nearestCell(grid_, i, j, 1.0, finite)) return goal_;
   Eigen::Vector2d at = from;
   double left = lookahead;
   while (left > 0) {

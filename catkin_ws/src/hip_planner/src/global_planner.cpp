@@ -27,41 +27,14 @@ OccupancyGrid inflateObstacles(const OccupancyGrid& grid, double radius) {
   return out;
 }
 
-namespace {
-
-bool nearestFree(const OccupancyGrid& g, int& i, int& j) {
-  if (!g.isBlocked(i, j)) return true;
-  const int r = static_cast<int>(std::ceil(1.0 / g.resolution));
-  double best = std::numeric_limits<double>::infinity();
-  int bi = i, bj = j;
-  for (int dj = -r; dj <= r; ++dj) {
-    for (int di = -r; di <= r; ++di) {
-      if (!g.isBlocked(i + di, j + dj) && std::hypot(di, dj) < best) {
-        best = std::hypot(di, dj);
-        bi = i + di;
-        bj = j + dj;
-      }
-    }
-  }
-  if (!std::isfinite(best)) return false;
-  i = bi;
-  j = bj;
-  return true;
-}
-
-}  // namespace
-
 std::vector<Eigen::Vector2d> planPath(const OccupancyGrid& g, const Eigen::Vector2d& start,
                                       const Eigen::Vector2d& goal) {
-  auto cell = [&](const Eigen::Vector2d& p, int& i, int& j) {
-    i = static_cast<int>(std::floor((p.x() - g.origin.x()) / g.resolution));
-    j = static_cast<int>(std::floor((p.y() - g.origin.y()) / g.resolution));
-  };
   int si, sj, gi, gj;
-  cell(start, si, sj);
-  cell(goal, gi, gj);
-  if (!g.inside(si, sj) || !g.inside(gi, gj) || !nearestFree(g, si, sj) ||
-      !nearestFree(g, gi, gj)) {
+  g.cellOf(start, si, sj);
+  g.cellOf(goal, gi, gj);
+  const auto free = [&g](int i, int j) { return !g.isBlocked(i, j); };
+  if (!g.inside(si, sj) || !g.inside(gi, gj) || !nearestCell(g, si, sj, 1.0, free) ||
+      !nearestCell(g, gi, gj, 1.0, free)) {
     return {};
   }
   const int n = g.width * g.height;
