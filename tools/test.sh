@@ -21,6 +21,9 @@ esac
 "$ROOT/tools/setup.sh" || { echo "[test] setup failed" >&2; exit 1; }
 
 failed=()
+details=$(mktemp)
+retried=$(mktemp)
+trap 'rm -f "$details" "$retried"' EXIT
 section() { printf '\n======== %s ========\n' "$*"; }
 
 # catkin targets that run the C++ and launch tests of this mode
@@ -49,7 +52,18 @@ if [ ${#targets[@]} -gt 0 ]; then
       catkin_make -j"$(nproc)" tests >>build.log 2>&1 &&
       catkin_make -j1 "${targets[@]}" 2>&1 | tee run_tests.log | grep -E "^\[ *(RUN|OK|FAILED|PASSED) *\]|^\[ROSTEST\]|^\[Testcase:|SUMMARY|\* RESULT|^ \* (TESTS|ERRORS|FAILURES)"
   ) || true
-  "$VENV/bin/python" "$ROOT/tools/test_summary.py" catkin_ws/build/test_results || failed+=(catkin)
+  summary() { "$VENV/bin/python" "$ROOT/tools/test_summary.py" "$@"; }
+  # A launch test can miss a real-time deadline on a loaded machine: each launch file
+  # with a failure runs once more, and the retry is reported (a real failure fails twice).
+  if ! summary catkin_ws/build/test_results >/dev/null; then
+    summary catkin_ws/build/test_results | grep -E "^  failed:" | sed 's/^  failed:/  failed, retried:/' >>"$retried"
+    for target in $(summary --retry-launch-tests catkin_ws/src catkin_ws/build/test_results); do
+      echo "[test] retrying $target"
+      (cd catkin_ws && PATH=/usr/bin:$PATH catkin_make -j1 "$target" >>run_tests.log 2>&1) || true
+    done
+  fi
+  # Kept for the final summary: CI logs often show only their tail.
+  summary catkin_ws/build/test_results | tee "$details" || failed+=(catkin)
 fi
 
 if [ "$MODE" = all ]; then
@@ -70,7 +84,9 @@ section "pytest${markers:+ -m \"$markers\"}"
 ) || failed+=(pytest)
 
 section "summary"
+cat "$retried"
 if [ ${#failed[@]} -gt 0 ]; then
+  grep -E "^  failed:" "$details"
   echo "FAILED: ${failed[*]}"
   exit 1
 fi

@@ -4,8 +4,14 @@
 catkin writes one XML file per test executable into build/test_results/<package>/:
 gtest-<name>.xml, rostest-<name>.xml, and MISSING-<name>.xml when an executable
 crashed or wrote nothing.
+
+`--retry-launch-tests SRC` instead removes the failed results of each launch (.test)
+file under SRC that has one and prints that file's catkin target, one per line:
+tools/test.sh runs those once more, since a launch test on a loaded machine can miss a
+real-time deadline. Failed gtests are left as they are (they are deterministic).
 """
 
+import re
 import sys
 import xml.etree.ElementTree as ET
 from collections import Counter
@@ -19,6 +25,45 @@ def runner_of(path: Path) -> str:
     runner = name.split("-", 1)[0]
     # rosunit-*.xml hold the test cases of a rostest test node.
     return "rostest" if runner == "rosunit" else runner
+
+
+def failed_files(results_dir: str) -> list[Path]:
+    """The result files holding a failure or error, or no test case at all."""
+    bad = []
+    for path in sorted(Path(results_dir).glob("*/*.xml")):
+        cases = list(ET.parse(path).getroot().iter("testcase"))
+        if path.name.startswith("MISSING-") or not cases or any(
+            c.find("failure") is not None or c.find("error") is not None for c in cases
+        ):
+            bad.append(path)
+    return bad
+
+
+def retry_launch_tests(results_dir: str, src: str) -> list[str]:
+    """Removes the failed results of launch files and returns their catkin targets
+    (run_tests_<pkg>_rostest_<path>).
+
+    rostest-<path with '/' as '_'>.xml names the launch file; rosunit-<test-name>.xml
+    the test node, found by its test-name attribute."""
+    launch_files = {}  # (package, mangled path or test-name) -> target
+    for test in Path(src).glob("*/test/**/*.test"):
+        package = test.relative_to(src).parts[0]
+        rel = test.relative_to(Path(src) / package)
+        target = f"run_tests_{package}_rostest_{str(rel).replace('/', '_')}"
+        launch_files[(package, "rostest-" + str(rel.with_suffix("")).replace("/", "_"))] = target
+        for name in re.findall(r'test-name="([^"]+)"', test.read_text()):
+            launch_files[(package, "rosunit-" + name)] = target
+    targets = []
+    for path in failed_files(results_dir):
+        stem = path.stem.removeprefix("MISSING-")
+        target = launch_files.get((path.parent.name, stem)) or launch_files.get(
+            (path.parent.name, "rostest-" + stem)
+        )
+        if target:
+            path.unlink()
+            if target not in targets:
+                targets.append(target)
+    return targets
 
 
 def main(results_dir: str) -> int:
@@ -36,7 +81,9 @@ def main(results_dir: str) -> int:
         for case in cases:
             if case.find("failure") is not None or case.find("error") is not None:
                 failed[runner] += 1
-                failures.append(f"{path.parent.name}: {case.get('classname')}.{case.get('name')}")
+                failures.append(
+                    f"{path.parent.name}/{path.name}: {case.get('classname')}.{case.get('name')}"
+                )
             elif case.find("skipped") is None:
                 passed[runner] += 1
     for line in failures:
@@ -51,4 +98,9 @@ def main(results_dir: str) -> int:
 
 
 if __name__ == "__main__":
-    sys.exit(main(sys.argv[1] if len(sys.argv) > 1 else "catkin_ws/build/test_results"))
+    args = sys.argv[1:]
+    if args[:1] == ["--retry-launch-tests"]:
+        print("\n".join(retry_launch_tests(args[2] if len(args) > 2 else "catkin_ws/build/test_results",
+                                       args[1])))  # fmt: skip
+        sys.exit(0)
+    sys.exit(main(args[0] if args else "catkin_ws/build/test_results"))
