@@ -32,8 +32,10 @@ def failed_files(results_dir: str) -> list[Path]:
     bad = []
     for path in sorted(Path(results_dir).glob("*/*.xml")):
         cases = list(ET.parse(path).getroot().iter("testcase"))
-        if path.name.startswith("MISSING-") or not cases or any(
-            c.find("failure") is not None or c.find("error") is not None for c in cases
+        if (
+            path.name.startswith("MISSING-")
+            or not cases
+            or any(c.find("failure") is not None or c.find("error") is not None for c in cases)
         ):
             bad.append(path)
     return bad
@@ -100,7 +102,7 @@ def main(results_dir: str) -> int:
 if __name__ == "__main__":
     args = sys.argv[1:]
     if args[:1] == ["--retry-launch-tests"]:
-        print("\n".join(retry_launch_tests(args[2] if len(args) > 2 else "catkin_ws/build/test_results",
-                                       args[1])))  # fmt: skip
+        results = args[2] if len(args) > 2 else "catkin_ws/build/test_results"
+        print("\n".join(retry_launch_tests(results, args[1])))
         sys.exit(0)
     sys.exit(main(args[0] if args else "catkin_ws/build/test_results"))
