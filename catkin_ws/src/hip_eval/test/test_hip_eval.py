@@ -89,6 +89,29 @@ def test_every_condition_meets_the_same_seeds_and_layouts():
     assert by_method["hip"][24] == (24, 102)
 
 
+def test_a_campaign_file_runs_whole_or_by_group(tmp_path):
+    config = tmp_path / "c.yaml"
+    config.write_text(
+        "episodes: 4\nfirst_layout: 50\ngroups:\n"
+        "  - {worlds: [tiny], conditions: [hip, learner]}\n"
+        "  - {worlds: [tiny], conditions: [straight]}\n"
+    )
+    everything = campaign.from_config(config)
+    assert len(everything) == 12 and [s.seed for s in everything] == sorted(
+        s.seed for s in everything
+    )
+    assert {s.method for s in campaign.from_config(config, groups=[2])} == {"straight"}
+    first = campaign.from_config(config, episodes_cap=2, groups=[1])
+    assert [(s.seed, s.method) for s in first] == [
+        (0, "hip"),
+        (0, "learner"),
+        (1, "hip"),
+        (1, "learner"),
+    ]
+    with pytest.raises(ValueError, match="1..2"):
+        campaign.from_config(config, groups=[3])
+
+
 def test_an_episode_replays_identically_and_the_oracle_reaches_its_goal():
     spec = EpisodeSpec(world=SPARSE, layout=100, seed=0, method="oracle")
     first, second = run_episode(spec), run_episode(spec)

@@ -30,6 +30,9 @@ def main(argv: list[str] | None = None) -> int | None:
     camp.add_argument("config", type=Path, help="e.g. hip_eval/config/campaign.yaml")
     camp.add_argument("--out", type=Path, required=True, help="results file (JSONL)")
     camp.add_argument("--episodes", type=int, help="at most this many per world and condition")
+    camp.add_argument(
+        "--groups", type=int, nargs="+", help="only these groups of the file (1 = the first)"
+    )
     camp.add_argument("--workers", type=int, default=os.cpu_count() or 1)
     camp.add_argument("--ray-address", help="run the episodes on this Ray cluster instead")
     rep = sub.add_parser("replay", help="rerun a seeded sample of recorded episodes, compare")
@@ -58,7 +61,10 @@ def main(argv: list[str] | None = None) -> int | None:
         )
         print(json.dumps(campaign.run(specs, args.out, args.workers, args.ray_address)))
     elif args.command == "campaign":
-        specs = campaign.from_config(args.config, args.episodes)
+        try:
+            specs = campaign.from_config(args.config, args.episodes, args.groups)
+        except ValueError as error:
+            parser.error(str(error))
         print(json.dumps(campaign.run(specs, args.out, args.workers, args.ray_address)))
     elif args.command == "replay":
         result = campaign.replay(

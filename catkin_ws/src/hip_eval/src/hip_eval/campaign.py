@@ -75,14 +75,23 @@ def episodes(
     ]
 
 
-def from_config(path: Path, episodes_cap: int | None = None) -> list[EpisodeSpec]:
-    """The specs of a campaign file (config/campaign.yaml), optionally fewer episodes each."""
+def from_config(
+    path: Path, episodes_cap: int | None = None, groups: list[int] | None = None
+) -> list[EpisodeSpec]:
+    """The specs of a campaign file (config/campaign.yaml), optionally fewer episodes each
+    or only some of its groups (numbered from 1 in file order): a long campaign can run
+    its main comparison first and the rest later into the same results file."""
     import yaml
 
     config = yaml.safe_load(Path(path).read_text())
     count = config["episodes"] if episodes_cap is None else min(episodes_cap, config["episodes"])
+    n = len(config["groups"])
+    if groups is not None and not all(1 <= g <= n for g in groups):
+        raise ValueError(f"{path}: groups are numbered 1..{n}, got {groups}")
     specs: list[EpisodeSpec] = []
-    for group in config["groups"]:
+    for number, group in enumerate(config["groups"], start=1):
+        if groups is not None and number not in groups:
+            continue
         specs += episodes(
             group["worlds"],
             group["conditions"],
