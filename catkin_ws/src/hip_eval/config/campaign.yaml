@@ -10,8 +10,11 @@ first_seed: 0
 first_layout: 100
 per_layout: 10
 groups:
+  # 1: the hybrid against its parts (make eval GROUPS=1 runs it first)
   - worlds: [in_distribution, out_of_distribution]
-    conditions: [random, straight, bc, costmap, learner, hip, oracle]
+    conditions: [hip, learner, costmap]
+  - worlds: [in_distribution, out_of_distribution]
+    conditions: [random, straight, bc, oracle]
   - worlds: [in_distribution, out_of_distribution]  # phi 0 = learner, 0.75 = hip, 1 = costmap
     conditions: ["hip,phi=0.25", "hip,phi=0.5", "hip,phi=0.9",
                  "hip,adaptive_phi=1",  # phi 0.75 rising to 0.95 with the learner's unfamiliarity
