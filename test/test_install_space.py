@@ -40,7 +40,8 @@ def install_space():
 
 
 def test_packages_resolve_to_install_space():
-    for package in ("hip_msgs", "husky_sim", "hip_costmap", "hip_planner", "hip_learner_py"):
+    packages = ("hip_msgs", "hip_grid", "husky_sim", "hip_costmap", "hip_planner", "hip_learner_py")
+    for package in packages:
         assert in_install_space(f"rospack find {package}") == str(INSTALL / "share" / package)
 
 
@@ -57,6 +58,7 @@ def test_core_libraries_and_headers_installed():
     ]:
         assert (INSTALL / "include" / package / header).is_file()
         assert list((INSTALL / "lib").glob(f"lib{package}_core.*")), package
+    assert (INSTALL / "include" / "hip_grid" / "grid.hpp").is_file()  # header-only: no library
 
 
 def test_python_node_runs_with_debian_python_and_the_venv():

@@ -26,7 +26,8 @@ section() { printf '\n======== %s ========\n' "$*"; }
 # catkin targets that run the C++ and launch tests of this mode
 case "$MODE" in
   all) targets=(run_tests) ;;
-  unit) targets=(run_tests_hip_costmap_gtest run_tests_hip_planner_gtest run_tests_husky_sim_gtest) ;;
+  unit) targets=(run_tests_hip_grid_gtest run_tests_hip_costmap_gtest run_tests_hip_planner_gtest
+    run_tests_husky_sim_gtest) ;;
   ros) targets=(run_tests_hip_bringup_rostest run_tests_hip_learner_py_rostest) ;;
   ray) targets=() ;;
 esac
