@@ -10,7 +10,8 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 
-set(_ros_deps roscpp sensor_msgs nav_msgs visualization_msgs geometry_msgs std_msgs std_srvs tf2_ros hip_msgs)
+set(_ros_deps roscpp sensor_msgs nav_msgs visualization_msgs geometry_msgs std_msgs std_srvs tf2_ros hip_msgs
+  hip_grid)
 find_package(catkin REQUIRED COMPONENTS ${_ros_deps})
 catkin_python_setup()
 find_package(Eigen3 REQUIRED)
@@ -29,7 +30,8 @@ add_library(${PROJECT_NAME}_core
   src/inflation.cpp
   src/traversability_map.cpp
 )
-target_include_directories(${PROJECT_NAME}_core PUBLIC include ${EIGEN3_INCLUDE_DIRS} ${OCTOMAP_INCLUDE_DIRS})
+target_include_directories(${PROJECT_NAME}_core PUBLIC include ${hip_grid_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS}
+  ${OCTOMAP_INCLUDE_DIRS})
 target_link_libraries(${PROJECT_NAME}_core PUBLIC ${OCTOMAP_LIBRARIES})
 
 # Message <-> core conversions (message types only: testable without a master).

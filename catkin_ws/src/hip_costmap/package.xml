@@ -8,6 +8,7 @@
 
   <buildtool_depend>catkin</buildtool_depend>
   <depend>eigen</depend>
+  <depend>hip_grid</depend>
   <depend>octomap</depend>
   <depend>pybind11-dev</depend>
   <depend>roscpp</depend>

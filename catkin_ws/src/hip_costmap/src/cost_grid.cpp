@@ -26,10 +26,8 @@ void NormalizationParams::validate() const {
 }
 
 float CostGrid::at(double x, double y) const {
-  const int i = static_cast<int>(std::floor((x - origin.x()) / resolution));
-  const int j = static_cast<int>(std::floor((y - origin.y()) / resolution));
-  if (i < 0 || j < 0 || i >= width || j >= height) return outside_cost;
-  return data[static_cast<std::size_t>(j) * width + i];
+  int i, j;
+  return cellOf(Eigen::Vector2d(x, y), i, j) ? cell(i, j) : outside_cost;
 }
 
 void CostGrid::costs(const std::vector<Eigen::Vector2d>& positions, std::vector<float>& out) const {

@@ -12,6 +12,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "hip_grid/grid.hpp"
+
 namespace hip_costmap {
 
 struct NormalizationParams {
@@ -23,12 +25,8 @@ struct NormalizationParams {
   void validate() const;  // throws std::invalid_argument naming the field
 };
 
-// Row-major width x height grid of C_costmap, x fastest; cell (0, 0)'s corner at `origin`.
-struct CostGrid {
-  Eigen::Vector2d origin = Eigen::Vector2d::Zero();  // m, in the grid's frame (odom)
-  double resolution = 0.1;                           // m per cell
-  int width = 0, height = 0;
-  std::vector<float> data;
+// C_costmap per cell; origin in the grid's frame (odom).
+struct CostGrid : hip_grid::Grid<float> {
   float max_cost = 0.f;      // alpha: the largest value a cell can take
   float outside_cost = 0.f;  // what positions outside the grid cost (that of unknown cells)
 
