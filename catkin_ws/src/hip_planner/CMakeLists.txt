@@ -11,7 +11,7 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 
 set(_ros_deps roscpp geometry_msgs nav_msgs visualization_msgs tf2_ros tf2_geometry_msgs hip_msgs
-  hip_costmap)
+  hip_costmap hip_grid)
 find_package(catkin REQUIRED COMPONENTS ${_ros_deps})
 catkin_python_setup()
 find_package(Eigen3 REQUIRED)
@@ -35,7 +35,7 @@ add_library(${PROJECT_NAME}_core
   src/pid_tracker.cpp
   src/trajectory_library.cpp
 )
-target_include_directories(${PROJECT_NAME}_core PUBLIC include ${EIGEN3_INCLUDE_DIRS})
+target_include_directories(${PROJECT_NAME}_core PUBLIC include ${hip_grid_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS})
 
 # Message <-> core conversions (message types only: testable without a master).
 add_library(${PROJECT_NAME}_conversions src/conversions.cpp)

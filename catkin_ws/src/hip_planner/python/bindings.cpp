@@ -116,7 +116,7 @@ PYBIND11_MODULE(_core, m) {
       .def("blocked", [](const OccupancyGrid& g) {
         py::array_t<std::uint8_t> a(
             {static_cast<py::ssize_t>(g.height), static_cast<py::ssize_t>(g.width)});
-        std::copy(g.blocked.begin(), g.blocked.end(), a.mutable_data());
+        std::copy(g.data.begin(), g.data.end(), a.mutable_data());
         return a;
       });
   m.def(
@@ -166,7 +166,7 @@ PYBIND11_MODULE(_core, m) {
             g.resolution = resolution;
             g.height = static_cast<int>(grid.shape(0));
             g.width = static_cast<int>(grid.shape(1));
-            g.blocked.assign(grid.data(), grid.data() + grid.size());
+            g.data.assign(grid.data(), grid.data() + grid.size());
             n.setGlobalMap(g);
           },
           py::arg("grid"), py::arg("origin"), py::arg("resolution"),

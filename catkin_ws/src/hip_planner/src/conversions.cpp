@@ -76,8 +76,8 @@ OccupancyGrid occupancyGridOf(const nav_msgs::OccupancyGrid& msg) {
   grid.resolution = msg.info.resolution;
   grid.width = static_cast<int>(msg.info.width);
   grid.height = static_cast<int>(msg.info.height);
-  grid.blocked.resize(msg.data.size());
-  for (std::size_t k = 0; k < msg.data.size(); ++k) grid.blocked[k] = msg.data[k] >= 50;
+  grid.data.resize(msg.data.size());
+  for (std::size_t k = 0; k < msg.data.size(); ++k) grid.data[k] = msg.data[k] >= 50;
   return grid;
 }
 
@@ -229,7 +229,7 @@ nav_msgs::OccupancyGrid costToGoGrid(const CostToGo& cost_to_go, const ros::Time
   }
   out.data.resize(d.size());
   for (std::size_t k = 0; k < d.size(); ++k) {
-    if (g.blocked[k]) {
+    if (g.data[k]) {
       out.data[k] = 100;
     } else if (!std::isfinite(d[k])) {
       out.data[k] = -1;

@@ -42,9 +42,9 @@ OccupancyGrid lethalCells(const std::vector<std::uint8_t>& raw, int width, int h
   g.resolution = resolution;
   g.width = width;
   g.height = height;
-  g.blocked.resize(raw.size());
+  g.data.resize(raw.size());
   for (std::size_t k = 0; k < raw.size(); ++k) {
-    g.blocked[k] = raw[k] >= kInscribedCost && raw[k] != 255;
+    g.data[k] = raw[k] >= kInscribedCost && raw[k] != 255;
   }
   return g;
 }
@@ -53,12 +53,13 @@ CostToGo::CostToGo(const OccupancyGrid& grid, const Eigen::Vector2d& goal, doubl
     : grid_(grid), goal_(goal), blocked_cost_(blocked_cost) {
   if (!(blocked_cost_ >= 0)) throw std::invalid_argument("cost-to-go: blocked_cost must be >= 0");
   const int w = grid_.width, h = grid_.height;
-  distance_.assign(static_cast<std::size_t>(w) * static_cast<std::size_t>(h), kInfinity);
-  using Entry = std::pair<float, int>;
+  distance_.assign(grid_.cells(), kInfinity);
+  using Entry = std::pair<float, std::size_t>;
   std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open;
   auto seed = [&](int i, int j, float d) {
-    const int k = j * w + i;
-    if (!passable(i, j) || !(d < distance_[k])) return;
+    if (!passable(i, j)) return;
+    const std::size_t k = grid_.index(i, j);
+    if (!(d < distance_[k])) return;
     distance_[k] = d;
     open.push({d, k});
   };
@@ -67,10 +68,12 @@ CostToGo::CostToGo(const OccupancyGrid& grid, const Eigen::Vector2d& goal, doubl
     seed(gi, gj, 0.f);
   } else {
     for (int i = 0; i < w; ++i) {
-      for (int j : {0, h - 1}) seed(i, j, static_cast<float>((centre(i, j) - goal_).norm()));
+      for (int j : {0, h - 1})
+        seed(i, j, static_cast<float>((grid_.cellCenter(i, j) - goal_).norm()));
     }
     for (int j = 1; j + 1 < h; ++j) {
-      for (int i : {0, w - 1}) seed(i, j, static_cast<float>((centre(i, j) - goal_).norm()));
+      for (int i : {0, w - 1})
+        seed(i, j, static_cast<float>((grid_.cellCenter(i, j) - goal_).norm()));
     }
   }
   const float r = static_cast<float>(grid_.resolution);
@@ -80,12 +83,13 @@ CostToGo::CostToGo(const OccupancyGrid& grid, const Eigen::Vector2d& goal, doubl
     const auto [d, u] = open.top();
     open.pop();
     if (d > distance_[u]) continue;
-    const int ui = u % w, uj = u / w;
+    int ui, uj;
+    grid_.cellOfIndex(u, ui, uj);
     for (int n = 0; n < 8; ++n) {
       if (!stepAllowed(ui, uj, n)) continue;
-      const int v = (uj + kDj[n]) * w + (ui + kDi[n]);
+      const std::size_t v = grid_.index(ui + kDi[n], uj + kDj[n]);
       // Half of the step lies in each cell: a blocked one charges its half.
-      const int crossing = (grid_.blocked[u] != 0) + (grid_.blocked[v] != 0);
+      const int crossing = (grid_.data[u] != 0) + (grid_.data[v] != 0);
       const float price =
           crossing ? step[n] * (1.0f + 0.5f * crossing * static_cast<float>(blocked_cost_))
                    : step[n];
@@ -98,38 +102,31 @@ CostToGo::CostToGo(const OccupancyGrid& grid, const Eigen::Vector2d& goal, doubl
 }
 
 bool CostToGo::cellOf(const Eigen::Vector2d& p, int& i, int& j) const {
-  if (!p.allFinite()) return false;
-  grid_.cellOf(p, i, j);
-  return grid_.inside(i, j);
-}
-
-Eigen::Vector2d CostToGo::centre(int i, int j) const {
-  return grid_.origin + grid_.resolution * Eigen::Vector2d(i + 0.5, j + 0.5);
+  return p.allFinite() && grid_.cellOf(p, i, j);  // (the cast of a NaN is undefined)
 }
 
 double CostToGo::at(const Eigen::Vector2d& p) const {
   int i, j;
   if (!cellOf(p, i, j)) return std::numeric_limits<double>::infinity();
-  return distance_[j * grid_.width + i];
+  return distance_[grid_.index(i, j)];
 }
 
 Eigen::Vector2d CostToGo::aim(const Eigen::Vector2d& from, double lookahead) const {
-  const int w = grid_.width;
   int i, j;
   if (!cellOf(from, i, j)) return goal_;
   // Start on the nearest finite cell within 1 m.
   const auto finite = [&](int ci, int cj) {
-    return grid_.inside(ci, cj) && std::isfinite(distance_[cj * w + ci]);
+    return grid_.inside(ci, cj) && std::isfinite(distance_[grid_.index(ci, cj)]);
   };
-  if (!nearestCell(grid_, i, j, 1.0, finite)) return goal_;
+  if (!hip_grid::nearestCell(grid_, i, j, 1.0, finite)) return goal_;
   Eigen::Vector2d at = from;
   double left = lookahead;
   while (left > 0) {
     int best = -1;
-    float lowest = distance_[j * w + i];
+    float lowest = distance_[grid_.index(i, j)];
     for (int n = 0; n < 8; ++n) {
       if (!stepAllowed(i, j, n)) continue;
-      const float d = distance_[(j + kDj[n]) * w + (i + kDi[n])];
+      const float d = distance_[grid_.index(i + kDi[n], j + kDj[n])];
       if (d < lowest) {
         lowest = d;
         best = n;
@@ -142,7 +139,7 @@ Eigen::Vector2d CostToGo::aim(const Eigen::Vector2d& from, double lookahead) con
     }
     i += kDi[best];
     j += kDj[best];
-    const Eigen::Vector2d next = centre(i, j);
+    const Eigen::Vector2d next = grid_.cellCenter(i, j);
     left -= (next - at).norm();
     at = next;
   }

@@ -12,14 +12,14 @@ OccupancyGrid inflateObstacles(const OccupancyGrid& grid, double radius) {
   const int r = static_cast<int>(std::ceil(radius / grid.resolution));
   for (int j = 0; j < grid.height; ++j) {
     for (int i = 0; i < grid.width; ++i) {
-      if (!grid.blocked[j * grid.width + i]) continue;
+      if (!grid.cell(i, j)) continue;
       for (int dj = -r; dj <= r; ++dj) {
         for (int di = -r; di <= r; ++di) {
           if (std::hypot(di, dj) * grid.resolution > radius + 1e-9 ||
               !grid.inside(i + di, j + dj)) {
             continue;
           }
-          out.blocked[(j + dj) * grid.width + (i + di)] = 1;
+          out.cell(i + di, j + dj) = 1;
         }
       }
     }
@@ -30,19 +30,19 @@ OccupancyGrid inflateObstacles(const OccupancyGrid& grid, double radius) {
 std::vector<Eigen::Vector2d> planPath(const OccupancyGrid& g, const Eigen::Vector2d& start,
                                       const Eigen::Vector2d& goal) {
   int si, sj, gi, gj;
-  g.cellOf(start, si, sj);
-  g.cellOf(goal, gi, gj);
   const auto free = [&g](int i, int j) { return !g.isBlocked(i, j); };
-  if (!g.inside(si, sj) || !g.inside(gi, gj) || !nearestCell(g, si, sj, 1.0, free) ||
-      !nearestCell(g, gi, gj, 1.0, free)) {
+  if (!g.cellOf(start, si, sj) || !g.cellOf(goal, gi, gj) ||
+      !hip_grid::nearestCell(g, si, sj, 1.0, free) ||
+      !hip_grid::nearestCell(g, gi, gj, 1.0, free)) {
     return {};
   }
-  const int n = g.width * g.height;
+  const std::size_t n = g.cells();
+  constexpr std::size_t kNone = std::numeric_limits<std::size_t>::max();
   std::vector<double> cost(n, std::numeric_limits<double>::infinity());
-  std::vector<int> parent(n, -1);
-  using Entry = std::pair<double, int>;  // (f = g + h, index)
+  std::vector<std::size_t> parent(n, kNone);
+  using Entry = std::pair<double, std::size_t>;  // (f = g + h, index)
   std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open;
-  const int s = sj * g.width + si, t = gj * g.width + gi;
+  const std::size_t s = g.index(si, sj), t = g.index(gi, gj);
   auto heuristic = [&](int i, int j) { return std::hypot(i - gi, j - gj); };
   cost[s] = 0;
   open.push({heuristic(si, sj), s});
@@ -50,14 +50,15 @@ std::vector<Eigen::Vector2d> planPath(const OccupancyGrid& g, const Eigen::Vecto
     const auto [f, u] = open.top();
     open.pop();
     if (u == t) break;
-    const int ui = u % g.width, uj = u / g.width;
+    int ui, uj;
+    g.cellOfIndex(u, ui, uj);
     if (f > cost[u] + heuristic(ui, uj) + 1e-9) continue;  // a stale entry
     for (int dj = -1; dj <= 1; ++dj) {
       for (int di = -1; di <= 1; ++di) {
         if ((di == 0 && dj == 0) || g.isBlocked(ui + di, uj + dj)) continue;
         // No corner cutting between two blocked cells.
         if (di && dj && (g.isBlocked(ui + di, uj) || g.isBlocked(ui, uj + dj))) continue;
-        const int v = (uj + dj) * g.width + (ui + di);
+        const std::size_t v = g.index(ui + di, uj + dj);
         const double c = cost[u] + std::hypot(di, dj);
         if (c < cost[v]) {
           cost[v] = c;
@@ -69,8 +70,10 @@ std::vector<Eigen::Vector2d> planPath(const OccupancyGrid& g, const Eigen::Vecto
   }
   if (!std::isfinite(cost[t])) return {};
   std::vector<Eigen::Vector2d> path;
-  for (int v = t; v != -1; v = parent[v]) {
-    path.push_back(g.origin + g.resolution * Eigen::Vector2d(v % g.width + 0.5, v / g.width + 0.5));
+  for (std::size_t v = t; v != kNone; v = parent[v]) {
+    int i, j;
+    g.cellOfIndex(v, i, j);
+    path.push_back(g.cellCenter(i, j));
   }
   std::reverse(path.begin(), path.end());
   return path;
@@ -81,8 +84,8 @@ bool segmentFree(const OccupancyGrid& g, const Eigen::Vector2d& a, const Eigen::
   const int steps = std::max(1, static_cast<int>(std::ceil(length / (0.25 * g.resolution))));
   for (int k = 0; k <= steps; ++k) {
     const Eigen::Vector2d p = a + (b - a) * (static_cast<double>(k) / steps);
-    const int i = static_cast<int>(std::floor((p.x() - g.origin.x()) / g.resolution));
-    const int j = static_cast<int>(std::floor((p.y() - g.origin.y()) / g.resolution));
+    int i, j;
+    g.cellOf(p, i, j);
     if (g.isBlocked(i, j)) return false;
   }
   return true;

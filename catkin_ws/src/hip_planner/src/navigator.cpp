@@ -113,11 +113,10 @@ void Navigator::setGoal(const Eigen::Vector2d& goal, double time) {
 }
 
 void Navigator::setGlobalMap(const OccupancyGrid& map) {
-  if (map.width <= 0 || map.height <= 0 ||
-      map.blocked.size() != static_cast<std::size_t>(map.width) * map.height) {
+  if (map.width <= 0 || map.height <= 0 || map.data.size() != map.cells()) {
     throw std::invalid_argument("navigator: global map of " + std::to_string(map.width) + "x" +
                                 std::to_string(map.height) + " cells has " +
-                                std::to_string(map.blocked.size()) + " values");
+                                std::to_string(map.data.size()) + " values");
   }
   global_map_ = inflateObstacles(map, params_.oracle_inflation);
 }

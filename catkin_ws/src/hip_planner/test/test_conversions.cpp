@@ -102,7 +102,7 @@ TEST(Conversions, TheGlobalMapIsBlockedFromFiftyAndUnknownIsFree) {
   map.info.resolution = 0.25f;
   map.data = {0, 100, -1, 50};
   const OccupancyGrid grid = occupancyGridOf(map);
-  EXPECT_EQ(grid.blocked, (std::vector<std::uint8_t>{0, 1, 0, 1}));
+  EXPECT_EQ(grid.data, (std::vector<std::uint8_t>{0, 1, 0, 1}));
 }
 
 TEST(Conversions, ParameterValuesAreNumbersOrListsOfNumbers) {
@@ -172,7 +172,7 @@ TEST(Conversions, TheCostToGoLayerRanksReachableCellsAndMarksTheRest) {
   g.resolution = 1.0;
   g.width = 4;
   g.height = 1;
-  g.blocked = {0, 0, 1, 0};  // the goal's side is cut off by cell 2
+  g.data = {0, 0, 1, 0};  // the goal's side is cut off by cell 2
   const CostToGo c(g, {0.5, 0.5});
   const nav_msgs::OccupancyGrid layer = costToGoGrid(c, ros::Time(2.0), "odom");
   EXPECT_EQ(layer.info.width, 4u);

@@ -15,7 +15,7 @@ OccupancyGrid openField() {
   g.origin = {-10, -10};
   g.resolution = 0.1;
   g.width = g.height = 200;
-  g.blocked.assign(200 * 200, 0);
+  g.data.assign(200 * 200, 0);
   return g;
 }
 
@@ -23,7 +23,7 @@ OccupancyGrid openField() {
 OccupancyGrid wallAhead() {
   OccupancyGrid g = openField();
   for (int j = 60; j < 140; ++j) {
-    for (int i = 130; i < 133; ++i) g.blocked[j * g.width + i] = 1;
+    for (int i = 130; i < 133; ++i) g.cell(i, j) = 1;
   }
   return g;
 }
@@ -35,7 +35,7 @@ TEST(LethalCells, BlockInscribedAndLethalButNotUnknown) {
   EXPECT_EQ(g.width, 3);
   EXPECT_EQ(g.height, 2);
   EXPECT_EQ(g.origin, Eigen::Vector2d(1, 2));
-  EXPECT_EQ(g.blocked, (std::vector<std::uint8_t>{0, 0, 1, 1, 0, 0}));
+  EXPECT_EQ(g.data, (std::vector<std::uint8_t>{0, 0, 1, 1, 0, 0}));
   EXPECT_THROW(lethalCells({0, 1, 2}, 2, 2, {0, 0}, 0.5), std::invalid_argument);
   EXPECT_THROW(lethalCells({0}, 1, 1, {0, 0}, 0.0), std::invalid_argument);
 }
@@ -64,7 +64,7 @@ TEST(CostToGo, APricedBlockedCellIsADetourNotADeadEnd) {
   // The wall now runs across the whole grid: no way round it.
   OccupancyGrid g = openField();
   for (int j = 0; j < g.height; ++j) {
-    for (int i = 130; i < 133; ++i) g.blocked[j * g.width + i] = 1;
+    for (int i = 130; i < 133; ++i) g.cell(i, j) = 1;
   }
   EXPECT_FALSE(std::isfinite(CostToGo(g, {6, 0}).at({0, 0})));
   // Crossing its 0.3 m at 1 + 4 m a metre: 6 m of open ground plus 4 x 0.3 m.
@@ -90,7 +90,7 @@ TEST(CostToGo, AnEnclosedGoalLeavesTheAimAtTheGoal) {
       const double x = g.origin.x() + (i + 0.5) * g.resolution;
       const double y = g.origin.y() + (j + 0.5) * g.resolution;
       const double r = std::hypot(x - 5, y);
-      if (r > 1.0 && r < 1.3) g.blocked[j * g.width + i] = 1;  // a ring round the goal
+      if (r > 1.0 && r < 1.3) g.cell(i, j) = 1;  // a ring round the goal
     }
   }
   const CostToGo c(g, {5, 0});

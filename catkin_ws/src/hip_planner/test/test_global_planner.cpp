@@ -13,9 +13,9 @@ OccupancyGrid walled() {
   OccupancyGrid g;
   g.resolution = 0.25;
   g.width = g.height = 80;
-  g.blocked.assign(80 * 80, 0);
+  g.data.assign(80 * 80, 0);
   for (int j = 0; j < 60; ++j) {
-    for (int i = 38; i < 42; ++i) g.blocked[j * 80 + i] = 1;
+    for (int i = 38; i < 42; ++i) g.cell(i, j) = 1;
   }
   return g;
 }
@@ -58,7 +58,7 @@ TEST(GlobalPlanner, GoesAroundTheWallKeepingTheInflatedDistance) {
 TEST(GlobalPlanner, UnreachableGoalGivesNoPath) {
   OccupancyGrid g = walled();
   for (int j = 60; j < 80; ++j) {
-    for (int i = 38; i < 42; ++i) g.blocked[j * 80 + i] = 1;  // close the gap
+    for (int i = 38; i < 42; ++i) g.cell(i, j) = 1;  // close the gap
   }
   EXPECT_TRUE(planPath(g, {5, 5}, {15, 5}).empty());
   EXPECT_TRUE(planPath(g, {5, 5}, {50, 5}).empty());  // outside the grid

@@ -109,9 +109,9 @@ TEST(Navigator, OracleWaitsForItsMapThenGoesAroundTheWall) {
   OccupancyGrid g;
   g.resolution = 0.25;
   g.width = g.height = 80;
-  g.blocked.assign(80 * 80, 0);
+  g.data.assign(80 * 80, 0);
   for (int j = 0; j < 60; ++j) {
-    for (int i = 39; i < 41; ++i) g.blocked[j * 80 + i] = 1;
+    for (int i = 39; i < 41; ++i) g.cell(i, j) = 1;
   }
   // The odom frame starts at (5, 5) of the map, turned by 90 degrees.
   Eigen::Isometry2d map_from_odom = Eigen::Isometry2d::Identity();
@@ -166,8 +166,8 @@ TEST(Navigator, OracleWithoutAPathFailsUnreachable) {
   Navigator nav(with(Method::Oracle), arcs());
   OccupancyGrid g;
   g.width = g.height = 40;
-  g.blocked.assign(40 * 40, 0);
-  for (int j = 0; j < 40; ++j) g.blocked[j * 40 + 20] = 1;  // a wall across the whole map
+  g.data.assign(40 * 40, 0);
+  for (int j = 0; j < 40; ++j) g.cell(20, j) = 1;  // a wall across the whole map
   nav.setGlobalMap(g);
   nav.setGoal({8, 2}, 0.0);
   Unicycle robot;
@@ -371,8 +371,8 @@ TEST(Navigator, CostmapAndHipRouteAroundAWallTheLearnerDoesNotSee) {
   wall->origin = {-10, -10};
   wall->resolution = 0.1;
   wall->width = wall->height = 200;
-  wall->blocked.assign(200 * 200, 0);
-  for (int j = 70; j < 130; ++j) wall->blocked[j * 200 + 130] = 1;
+  wall->data.assign(200 * 200, 0);
+  for (int j = 70; j < 130; ++j) wall->cell(130, j) = 1;
   Perception perception;
   perception.lethal = wall;
   perception.score = [](const TrajectoryLibrary& l) {

@@ -48,8 +48,7 @@ class CostToGo {
   const std::vector<float>& distances() const { return distance_; }  // row-major, as the grid
 
  private:
-  bool cellOf(const Eigen::Vector2d& p, int& i, int& j) const;
-  Eigen::Vector2d centre(int i, int j) const;
+  bool cellOf(const Eigen::Vector2d& p, int& i, int& j) const;  // false also for a non-finite p
 
   bool passable(int i, int j) const;  // inside, and free or crossable
   bool stepAllowed(int i, int j, int n) const;

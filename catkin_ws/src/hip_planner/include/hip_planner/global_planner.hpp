@@ -4,50 +4,20 @@
 #pragma once
 
 #include <Eigen/Core>
-#include <cmath>
 #include <cstdint>
-#include <limits>
 #include <vector>
+
+#include "hip_grid/grid.hpp"
 
 namespace hip_planner {
 
-struct OccupancyGrid {
-  Eigen::Vector2d origin = Eigen::Vector2d::Zero();  // corner of cell (0, 0)
-  double resolution = 0.25;                          // m per cell
-  int width = 0, height = 0;
-  std::vector<std::uint8_t> blocked;  // row-major, x fastest; nonzero: obstacle
+// data: nonzero where an obstacle is.
+struct OccupancyGrid : hip_grid::Grid<std::uint8_t> {
+  OccupancyGrid() { resolution = 0.25; }  // m: the Oracle's map (~global_map_resolution)
 
-  bool inside(int i, int j) const { return i >= 0 && j >= 0 && i < width && j < height; }
-  bool isBlocked(int i, int j) const { return !inside(i, j) || blocked[j * width + i] != 0; }
-  // The cell (i, j) holding p (which may lie outside the grid: check inside()).
-  void cellOf(const Eigen::Vector2d& p, int& i, int& j) const {
-    i = static_cast<int>(std::floor((p.x() - origin.x()) / resolution));
-    j = static_cast<int>(std::floor((p.y() - origin.y()) / resolution));
-  }
+  // Outside the grid counts as blocked: no path leaves it.
+  bool isBlocked(int i, int j) const { return !inside(i, j) || cell(i, j) != 0; }
 };
-
-// Moves (i, j) to the nearest cell within `radius` metres for which `wanted(i, j)`
-// holds (itself if it does); false, and (i, j) unchanged, when there is none.
-template <typename Wanted>
-bool nearestCell(const OccupancyGrid& g, int& i, int& j, double radius, Wanted wanted) {
-  if (wanted(i, j)) return true;
-  const int r = static_cast<int>(std::ceil(radius / g.resolution));
-  double best = std::numeric_limits<double>::infinity();
-  int bi = i, bj = j;
-  for (int dj = -r; dj <= r; ++dj) {
-    for (int di = -r; di <= r; ++di) {
-      if (std::hypot(di, dj) < best && wanted(i + di, j + dj)) {
-        best = std::hypot(di, dj);
-        bi = i + di;
-        bj = j + dj;
-      }
-    }
-  }
-  if (!std::isfinite(best)) return false;
-  i = bi;
-  j = bj;
-  return true;
-}
 
 // Grows the obstacles by `radius` metres (a disc), so that a path through free
 // cells keeps the robot's centre that far from every obstacle.
