@@ -11,7 +11,7 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 
 set(_ros_deps roscpp rosgraph_msgs geometry_msgs nav_msgs sensor_msgs std_msgs std_srvs
-  visualization_msgs tf2_ros hip_msgs)
+  visualization_msgs tf2_ros hip_msgs hip_grid)
 find_package(catkin REQUIRED COMPONENTS ${_ros_deps})
 catkin_python_setup()
 find_package(Eigen3 REQUIRED)
@@ -38,7 +38,7 @@ add_library(${PROJECT_NAME}_core
   src/world.cpp
   src/world_spec.cpp
 )
-target_include_directories(${PROJECT_NAME}_core PUBLIC include ${EIGEN3_INCLUDE_DIRS}
+target_include_directories(${PROJECT_NAME}_core PUBLIC include ${hip_grid_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS}
   PRIVATE ${BULLET_INCLUDE_DIRS} ${YAML_CPP_INCLUDE_DIRS})
 target_link_libraries(${PROJECT_NAME}_core PRIVATE embree ${BULLET_LIBRARIES} ${YAML_CPP_LIBRARIES})
 

@@ -8,6 +8,7 @@
 
   <buildtool_depend>catkin</buildtool_depend>
   <depend>eigen</depend>
+  <depend>hip_grid</depend>
   <depend>bullet</depend>
   <depend>libembree-dev</depend>
   <depend>yaml-cpp</depend>

@@ -21,10 +21,8 @@ double Primitive::footprintDistance(const Eigen::Vector2d& p) const {
 }
 
 bool ObstacleMap::at(const Eigen::Vector2d& p) const {
-  const int x = static_cast<int>(std::floor((p.x() - origin.x()) / resolution));
-  const int y = static_cast<int>(std::floor((p.y() - origin.y()) / resolution));
-  if (x < 0 || y < 0 || x >= width || y >= height) return false;
-  return data[y * width + x] != 0;
+  int i, j;
+  return cellOf(p, i, j) && cell(i, j) != 0;
 }
 
 namespace {
@@ -220,7 +218,7 @@ ObstacleMap World::obstacleMap(double resolution) const {
   map.origin = -spec_.terrain.size / 2;
   map.width = static_cast<int>(std::ceil(spec_.terrain.size.x() / resolution));
   map.height = static_cast<int>(std::ceil(spec_.terrain.size.y() / resolution));
-  map.data.assign(static_cast<std::size_t>(map.width) * map.height, 0);
+  map.data.assign(map.cells(), 0);
   for (const Primitive& prim : primitives_) {
     if (!blocks(prim)) continue;
     // A cell is blocked when the footprint comes within its half-diagonal of the cell's
@@ -228,6 +226,7 @@ ObstacleMap World::obstacleMap(double resolution) const {
     // 0.25 m grid (no cell centre need lie inside it).
     const double reach = resolution * std::sqrt(0.5);
     const double r = prim.footprintRadius() + reach;
+    // The cells to test, clamped to the map: a truncated bound will do, the distance decides.
     const int x0 = std::max(0, static_cast<int>((prim.base.x() - r - map.origin.x()) / resolution));
     const int x1 = std::min(map.width - 1,
                             static_cast<int>((prim.base.x() + r - map.origin.x()) / resolution));
@@ -236,8 +235,7 @@ ObstacleMap World::obstacleMap(double resolution) const {
                             static_cast<int>((prim.base.y() + r - map.origin.y()) / resolution));
     for (int y = y0; y <= y1; ++y) {
       for (int x = x0; x <= x1; ++x) {
-        const Eigen::Vector2d centre = map.origin + resolution * Eigen::Vector2d(x + 0.5, y + 0.5);
-        if (prim.footprintDistance(centre) <= reach) map.data[y * map.width + x] = 1;
+        if (prim.footprintDistance(map.cellCenter(x, y)) <= reach) map.cell(x, y) = 1;
       }
     }
   }
@@ -262,9 +260,7 @@ ObstacleMap World::globalMap(double resolution) const {
   ObstacleMap map = obstacleMap(resolution);
   for (int j = 0; j < map.height; ++j) {
     for (int i = 0; i < map.width; ++i) {
-      const std::size_t k = static_cast<std::size_t>(j) * map.width + i;
-      const Eigen::Vector2d centre = map.origin + resolution * Eigen::Vector2d(i + 0.5, j + 0.5);
-      if (!insideGeofence(centre)) map.data[k] = 1;
+      if (!insideGeofence(map.cellCenter(i, j))) map.cell(i, j) = 1;
     }
   }
   return map;

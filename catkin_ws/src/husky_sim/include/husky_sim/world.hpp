@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "hip_grid/grid.hpp"
 #include "husky_sim/terrain.hpp"
 #include "husky_sim/world_spec.hpp"
 
@@ -34,12 +35,8 @@ struct ObjectInstance {
 };
 
 // A boolean grid over the terrain: 1 where a rigid part stands low enough to block the robot.
-struct ObstacleMap {
-  Eigen::Vector2d origin = Eigen::Vector2d::Zero();  // corner of cell (0, 0)
-  double resolution = 0.1;
-  int width = 0, height = 0;
-  std::vector<std::uint8_t> data;  // row-major, x fastest
-  bool at(const Eigen::Vector2d& p) const;
+struct ObstacleMap : hip_grid::Grid<std::uint8_t> {
+  bool at(const Eigen::Vector2d& p) const;  // false outside the map
 };
 
 class World {
