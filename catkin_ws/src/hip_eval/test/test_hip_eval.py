@@ -89,18 +89,18 @@ def test_every_condition_meets_the_same_seeds_and_layouts():
     assert by_method["hip"][24] == (24, 102)
 
 
-def test_a_campaign_file_runs_whole_or_by_group(tmp_path):
+def test_a_campaign_file_runs_whole_or_by_group_each_condition_once(tmp_path):
     config = tmp_path / "c.yaml"
     config.write_text(
         "episodes: 4\nfirst_layout: 50\ngroups:\n"
         "  - {worlds: [tiny], conditions: [hip, learner]}\n"
-        "  - {worlds: [tiny], conditions: [straight]}\n"
+        "  - {worlds: [tiny], conditions: [straight, hip]}\n"
     )
     everything = campaign.from_config(config)
     assert len(everything) == 12 and [s.seed for s in everything] == sorted(
         s.seed for s in everything
     )
-    assert {s.method for s in campaign.from_config(config, groups=[2])} == {"straight"}
+    assert {s.method for s in campaign.from_config(config, groups=[2])} == {"straight", "hip"}
     first = campaign.from_config(config, episodes_cap=2, groups=[1])
     assert [(s.seed, s.method) for s in first] == [
         (0, "hip"),

@@ -100,8 +100,10 @@ def from_config(
             config.get("first_layout", 100),
             config.get("per_layout", 10),
         )
+    # A condition in two groups of one world runs once.
+    unique = list({key_of(asdict(s)): s for s in specs}.values())
     # Episode-major across groups too: a partial campaign covers every condition evenly.
-    return sorted(specs, key=lambda s: s.seed)
+    return sorted(unique, key=lambda s: s.seed)
 
 
 def key_of(record: dict) -> tuple:
