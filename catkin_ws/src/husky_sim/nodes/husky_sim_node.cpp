@@ -231,7 +231,6 @@ class HuskySimNode {
     if (frames_ == 1) publishWorldMarkers();
     if (r.camera_due) publishCamera();
     if (r.lidar_due) publishLidar();
-    std::size_t contact = 0;
     for (const husky_sim::Event& e : r.events) {
       hip_msgs::CollisionEvent msg;
       msg.header.stamp = stamp_;
@@ -240,7 +239,7 @@ class HuskySimNode {
       msg.position.x = e.position.x();
       msg.position.y = e.position.y();
       msg.value = static_cast<float>(e.value);
-      if (e.type == husky_sim::EventType::Contact) msg.object_label = r.contact_labels[contact++];
+      msg.object_label = e.label;
       events_pub_.publish(msg);
       ROS_INFO("husky_sim: %s at t=%.2f s", husky_sim::toString(e.type), clock_);
     }

@@ -103,9 +103,9 @@ FrameResult Simulator::step(double v, double w) {
   // Ground truth: a Contact event when a rigid part is first touched.
   for (int p : touched) {
     if (std::find(touched_.begin(), touched_.end(), p) != touched_.end()) continue;
-    result.events.push_back({EventType::Contact, t, xy, 0.0});
     const Primitive& prim = world_->primitives()[p];
-    result.contact_labels.push_back(world_->spec().classes[prim.class_index].label);
+    result.events.push_back(
+        {EventType::Contact, t, xy, 0.0, world_->spec().classes[prim.class_index].label});
   }
   result.rigid_contacts = static_cast<int>(touched.size());
   touched_ = std::move(touched);

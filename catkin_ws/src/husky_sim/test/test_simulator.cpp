@@ -90,8 +90,10 @@ TEST(Simulator, ABushInTheWayMakesItStuckAfterAboutFourSeconds) {
   sim.reset(Eigen::Vector2d(1.5, 0.0), 0.0);  // bush at (4, 0), radius 0.5
   const Event contact = driveUntil(sim, 1.0, 0.0, 5.0, EventType::Contact);
   ASSERT_GT(contact.time, 0.0);
+  EXPECT_EQ(contact.label, "rigid obstacle");  // the bush's class label
   const Event stuck = driveUntil(sim, 1.0, 0.0, 10.0, EventType::Stuck);
   ASSERT_GT(stuck.time, 0.0);
+  EXPECT_EQ(stuck.label, "");  // heuristics touch nothing
   EXPECT_NEAR(stuck.time - contact.time, 4.0, 0.5);
   // Stopped at the bush: the chassis front (0.49 m ahead) at its surface.
   EXPECT_NEAR(sim.state().pose.translation().x(), 4.0 - 0.5 - 0.49, 0.1);

@@ -4,6 +4,7 @@
 
 #include <Eigen/Core>
 #include <deque>
+#include <string>
 #include <vector>
 
 namespace husky_sim {
@@ -18,6 +19,7 @@ struct Event {
   double time;               // s, simulation time at which the heuristic fired
   Eigen::Vector2d position;  // m, robot position in the map frame
   double value;              // the quantity that crossed its threshold (see CollisionEvent.msg)
+  std::string label = {};    // Contact: the label of the touched part's class; others empty
 };
 
 struct CollisionHeuristicsParams {

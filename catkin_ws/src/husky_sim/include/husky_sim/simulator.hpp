@@ -27,7 +27,6 @@ struct SimulatorOptions {
 // What one simulator frame produced besides the new state.
 struct FrameResult {
   std::vector<Event> events;  // heuristics and ground-truth contact (Contact: value 0)
-  std::vector<std::string> contact_labels;  // label per Contact event
   // Rigid parts the robot touched during this frame (ground truth; a Contact event
   // fires only when a touch begins, this counts every frame it lasts).
   int rigid_contacts = 0;
