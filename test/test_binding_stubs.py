@@ -18,7 +18,12 @@ def stub_names(path: Path) -> dict[str, set[str]]:
     for node in tree.body:
         if isinstance(node, ast.ClassDef):
             names[""].add(node.name)
-            names[node.name] = {n.name for n in node.body if isinstance(n, ast.FunctionDef)}
+            # Methods and properties, and attributes a class declares (read-write fields).
+            names[node.name] = {n.name for n in node.body if isinstance(n, ast.FunctionDef)} | {
+                n.target.id
+                for n in node.body
+                if isinstance(n, ast.AnnAssign) and isinstance(n.target, ast.Name)
+            }
         elif isinstance(node, ast.FunctionDef):
             names[""].add(node.name)
         elif isinstance(node, ast.AnnAssign) and isinstance(node.target, ast.Name):
