@@ -85,10 +85,10 @@ def development_poses(world: str, count: int, seed: int = 0) -> list[dict]:
             samples, keep, _ = run_episode(sim, rng, space, config)
             # Odometry is noise-free here: map <- odom from the last true pose.
             state, odom = sim.state(), sim.odometry()
-            dyaw = state["yaw"] - odom["yaw"]
+            dyaw = state.yaw - odom.yaw
             c, s = math.cos(dyaw), math.sin(dyaw)
-            ox = state["x"] - (c * odom["x"] - s * odom["y"])
-            oy = state["y"] - (s * odom["x"] + c * odom["y"])
+            ox = state.x - (c * odom.x - s * odom.y)
+            oy = state.y - (s * odom.x + c * odom.y)
             odom_xy = np.array([smp["pose"][:2] for smp in samples])
             for k in range(H_PAST, len(samples), 10):
                 x, y, yaw = samples[k]["pose"]

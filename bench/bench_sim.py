@@ -42,8 +42,8 @@ class PybulletScene:
         self.p = p
         self.client = p.connect(p.DIRECT)
         info = sim.world_info()
-        heights = info["heights"]
-        res = info["terrain_resolution"]
+        heights = info.heights
+        res = info.terrain_resolution
         rows, cols = heights.shape
         terrain = p.createCollisionShape(
             p.GEOM_HEIGHTFIELD,
@@ -55,17 +55,17 @@ class PybulletScene:
         )
         # pybullet centres heightfields on their height range, like Bullet.
         centre_z = 0.5 * (heights.min() + heights.max())
-        ox, oy = info["terrain_origin"]
+        ox, oy = info.terrain_origin
         p.createMultiBody(
             0,
             terrain,
             basePosition=[ox + res * (cols - 1) / 2, oy + res * (rows - 1) / 2, centre_z],
             physicsClientId=self.client,
         )
-        for prim in info["primitives"]:
-            color = list(info["classes"][prim["class_index"]]["part_colors"][prim["part_index"]])
-            if prim["shape"] == "box":
-                half = [prim["length"] / 2, prim["width"] / 2, prim["height"] / 2]
+        for prim in info.primitives:
+            color = list(info.classes[prim.class_index].part_colors[prim.part_index])
+            if prim.shape == "box":
+                half = [prim.length / 2, prim.width / 2, prim.height / 2]
                 col = p.createCollisionShape(
                     p.GEOM_BOX, halfExtents=half, physicsClientId=self.client
                 )
@@ -75,63 +75,61 @@ class PybulletScene:
                     rgbaColor=color + [1.0],
                     physicsClientId=self.client,
                 )
-            elif prim["shape"] == "sphere":  # ellipsoids as spheres
+            elif prim.shape == "sphere":  # ellipsoids as spheres
                 col = p.createCollisionShape(
-                    p.GEOM_SPHERE, radius=prim["radius"], physicsClientId=self.client
+                    p.GEOM_SPHERE, radius=prim.radius, physicsClientId=self.client
                 )
                 vis = p.createVisualShape(
                     p.GEOM_SPHERE,
-                    radius=prim["radius"],
+                    radius=prim.radius,
                     rgbaColor=color + [1.0],
                     physicsClientId=self.client,
                 )
             else:  # cylinders; cones as cylinders, pybullet has no cone
                 col = p.createCollisionShape(
                     p.GEOM_CYLINDER,
-                    radius=prim["radius"],
-                    height=prim["height"],
+                    radius=prim.radius,
+                    height=prim.height,
                     physicsClientId=self.client,
                 )
                 vis = p.createVisualShape(
                     p.GEOM_CYLINDER,
-                    radius=prim["radius"],
-                    length=prim["height"],
+                    radius=prim.radius,
+                    length=prim.height,
                     rgbaColor=color + [1.0],
                     physicsClientId=self.client,
                 )
-            base = prim["base"]
+            base = prim.base
             p.createMultiBody(
                 0,
                 col,
                 vis,
-                basePosition=[base[0], base[1], base[2] + prim["height"] / 2],
-                baseOrientation=p.getQuaternionFromEuler([0, 0, prim["yaw"]]),
+                basePosition=[base[0], base[1], base[2] + prim.height / 2],
+                baseOrientation=p.getQuaternionFromEuler([0, 0, prim.yaw]),
                 physicsClientId=self.client,
             )
         self.intrinsics = sim.camera_intrinsics()
         config = sim.sensor_config()
-        self.camera_range = config["camera"]["max_range"]
-        lidar = config["lidar"]
-        elevations = np.radians(np.linspace(*lidar["vfov_deg"], lidar["beams"]))
-        azimuths = 2 * np.pi * np.arange(lidar["horizontal_samples"]) / lidar["horizontal_samples"]
+        self.camera_range = config.camera.max_range
+        lidar = config.lidar
+        elevations = np.radians(np.linspace(*lidar.vfov_deg, lidar.beams))
+        azimuths = 2 * np.pi * np.arange(lidar.horizontal_samples) / lidar.horizontal_samples
         el, az = np.meshgrid(elevations, azimuths, indexing="ij")
         self.lidar_dirs = np.stack(
             [np.cos(el) * np.cos(az), np.cos(el) * np.sin(az), np.sin(el)], axis=-1
         ).reshape(-1, 3)
-        self.lidar_range = lidar["max_range"]
+        self.lidar_range = lidar.max_range
 
     def render(self, camera_pose: np.ndarray, lidar_pose: np.ndarray) -> None:
         p, k = self.p, self.intrinsics
         eye = camera_pose[:3, 3]
         forward, down = camera_pose[:3, 2], camera_pose[:3, 1]
         view = p.computeViewMatrix(eye.tolist(), (eye + forward).tolist(), (-down).tolist())
-        vfov = np.degrees(2 * np.arctan(0.5 * k["height"] / k["fy"]))
-        projection = p.computeProjectionMatrixFOV(
-            vfov, k["width"] / k["height"], 0.05, self.camera_range
-        )
+        vfov = np.degrees(2 * np.arctan(0.5 * k.height / k.fy))
+        projection = p.computeProjectionMatrixFOV(vfov, k.width / k.height, 0.05, self.camera_range)
         p.getCameraImage(
-            k["width"],
-            k["height"],
+            k.width,
+            k.height,
             view,
             projection,
             renderer=p.ER_TINY_RENDERER,
@@ -150,9 +148,9 @@ def realtime_factor(sim: husky_sim.Simulator, seconds: float) -> float:
     start = time.perf_counter()
     for k in range(frames):
         frame = sim.step(0.8, 0.5 * np.sin(k / 40))
-        if frame["camera_due"]:
+        if frame.camera_due:
             sim.camera()
-        if frame["lidar_due"]:
+        if frame.lidar_due:
             sim.lidar()
     return seconds / (time.perf_counter() - start)
 
@@ -187,7 +185,7 @@ def main() -> None:
         "targets": {"speedup_vs_pybullet": ">= 20", "realtime_factor": ">= 50"},
         "world": Path(args.world).name,
         "layout_seed": 0,
-        "sensor_config": sim.sensor_config(),
+        "sensor_config": sim.sensor_config().to_dict(),
         "machine": {
             "cpu": platform.processor() or platform.machine(),
             "cores_used": 1,

@@ -49,7 +49,7 @@ def rss_mb(pid: int | None) -> float | None:
 
 
 def pick_goal(sim, rng, x: float, y: float) -> tuple[float, float]:
-    x0, x1, y0, y1 = sim.world_info()["geofence"]
+    x0, x1, y0, y1 = sim.world_info().geofence
     for _ in range(10000):
         gx, gy = rng.uniform(x0 + 1, x1 - 1), rng.uniform(y0 + 1, y1 - 1)
         if 8.0 <= math.hypot(gx - x, gy - y) <= 25.0 and sim.rigid_clearance(gx, gy) > 1.5:

@@ -51,13 +51,13 @@ def record(layout: int, seed: int, seconds: float):
         if k % 45 == 0:  # sticky random turns, 1.5 s each
             w = rng.uniform(-0.8, 0.8)
         frame = sim.step(v, w)
-        if any(e["type"] != "contact" for e in frame["events"]):
+        if any(e.type != "contact" for e in frame.events):
             sim.reset(int(rng.integers(1 << 30)))
-        if frame["lidar_due"]:
+        if frame.lidar_due:
             points, _, _ = sim.lidar()
             pose = sim.lidar_pose()
             world = (points @ pose[:3, :3].T + pose[:3, 3]).astype(np.float32)
-            scans.append((world, pose[:3, 3].copy(), sim.state()["pose"]))
+            scans.append((world, pose[:3, 3].copy(), sim.state().pose))
     return sim, scans
 
 
@@ -65,19 +65,15 @@ def objects_seen(sim: husky_sim.Simulator, path: np.ndarray, reach: float) -> li
     """Ground-truth footprints the drive came within `reach` of (canopies excluded)."""
     info = sim.world_info()
     out = []
-    for prim in info["primitives"]:
-        cls = info["classes"][prim["class_index"]]
-        if cls["rigid"] and not prim["rigid"]:
+    for prim in info.primitives:
+        cls = info.classes[prim.class_index]
+        if cls.rigid and not prim.rigid:
             continue  # canopies: overhead, not obstacles
-        x, y = prim["base"][0], prim["base"][1]
+        x, y = prim.base[:2]
         if np.min(np.hypot(path[:, 0] - x, path[:, 1] - y)) > reach:
             continue
-        r = (
-            prim["radius"]
-            if prim["shape"] != "box"
-            else 0.5 * np.hypot(prim["length"], prim["width"])
-        )
-        out.append({"class": cls["name"], "x": x, "y": y, "r": r})
+        r = prim.radius if prim.shape != "box" else 0.5 * np.hypot(prim.length, prim.width)
+        out.append({"class": cls.name, "x": x, "y": y, "r": r})
     return out
 
 

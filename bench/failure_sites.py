@@ -26,12 +26,13 @@ def nearest_parts(world: str, layout: int, x: float, y: float) -> list[tuple[flo
     """(distance to the footprint, class name) of every part on the ground, nearest first."""
     info = husky_sim.Simulator(str(world_file(world)), layout).world_info()
     out = []
-    for p in info["primitives"]:
-        cls = info["classes"][p["class_index"]]
-        if not (p["rigid"] or not cls["rigid"]):  # a canopy
+    for p in info.primitives:
+        cls = info.classes[p.class_index]
+        if not (p.rigid or not cls.rigid):  # a canopy
             continue
-        radius = p["radius"] if p["shape"] != "box" else 0.5 * min(p["length"], p["width"])
-        out.append((math.hypot(p["base"][0] - x, p["base"][1] - y) - radius, cls["name"]))
+        radius = p.radius if p.shape != "box" else 0.5 * min(p.length, p.width)
+        px, py = p.base[:2]
+        out.append((math.hypot(px - x, py - y) - radius, cls.name))
     return sorted(out)
 
 

@@ -40,12 +40,12 @@ def frames(world: str, per_class: int, seed: int):
         sim = husky_sim.Simulator(str(world_file(world)), layout)
         info = sim.world_info()
         by_class = defaultdict(list)
-        for p in info["primitives"]:
-            cls = info["classes"][p["class_index"]]
-            if p["rigid"] or not cls["rigid"]:  # not a canopy
-                radius = p["radius"] if p["shape"] != "box" else 0.5 * min(p["length"], p["width"])
-                by_class[cls["name"]].append((p["base"][0], p["base"][1], radius))
-        g = info["geofence"]
+        for p in info.primitives:
+            cls = info.classes[p.class_index]
+            if p.rigid or not cls.rigid:  # not a canopy
+                radius = p.radius if p.shape != "box" else 0.5 * min(p.length, p.width)
+                by_class[cls.name].append((p.base[0], p.base[1], radius))
+        g = info.geofence
         poses = []
         for name, objects in sorted(by_class.items()):
             kept = tries = 0

@@ -44,7 +44,7 @@ def module_names(module) -> dict[str, set[str]]:
     return names
 
 
-@pytest.mark.parametrize("package", ["hip_planner", "hip_costmap"])
+@pytest.mark.parametrize("package", ["hip_planner", "hip_costmap", "husky_sim"])
 def test_the_stub_names_every_binding(package):
     stub = stub_names(SRC / package / "src" / package / "_core.pyi")
     real = module_names(importlib.import_module(f"{package}._core"))

@@ -109,7 +109,7 @@ def draw(out: Path, sim, start, goal, recorder: Recorder, status: EpisodeStatus,
             extent=(ox, ox + res * g.info.width, oy, oy + res * g.info.height),
             interpolation="nearest",
         )
-        to_map_frame = Affine2D().rotate(start["yaw"]).translate(start["x"], start["y"])
+        to_map_frame = Affine2D().rotate(start.yaw).translate(start.x, start.y)
         image.set_transform(to_map_frame + ax.transData)
     if recorder.library is not None:
         for m in recorder.library.markers:
@@ -127,8 +127,8 @@ def draw(out: Path, sim, start, goal, recorder: Recorder, status: EpisodeStatus,
     if len(path):
         ax.plot(path[:, 0], path[:, 1], color="red", linewidth=2, label="driven path")
     ax.plot(
-        start["x"],
-        start["y"],
+        start.x,
+        start.y,
         "o",
         color="white",
         markeredgecolor="black",
@@ -137,8 +137,8 @@ def draw(out: Path, sim, start, goal, recorder: Recorder, status: EpisodeStatus,
     )
     ax.plot(*goal, "*", color="yellow", markeredgecolor="black", markersize=16, label="goal")
     margin = 8
-    xs = [start["x"], goal[0]] + (list(path[:, 0]) if len(path) else [])
-    ys = [start["y"], goal[1]] + (list(path[:, 1]) if len(path) else [])
+    xs = [start.x, goal[0]] + (list(path[:, 0]) if len(path) else [])
+    ys = [start.y, goal[1]] + (list(path[:, 1]) if len(path) else [])
     ax.set_xlim(min(xs) - margin, max(xs) + margin)
     ax.set_ylim(min(ys) - margin, max(ys) + margin)
     outcome = {EpisodeStatus.SUCCEEDED: "goal reached", EpisodeStatus.FAILED: "failed"}.get(
@@ -174,11 +174,11 @@ def main() -> None:
     )
     with ros_episode.sim_launch(spec) as (sim, start, goal, goal_odom):
         # The odom frame starts at the robot's start pose.
-        c, s = math.cos(start["yaw"]), math.sin(start["yaw"])
-        map_odom = lambda x, y: (start["x"] + c * x - s * y, start["y"] + s * x + c * y)  # noqa: E731
+        c, s = math.cos(start.yaw), math.sin(start.yaw)
+        map_odom = lambda x, y: (start.x + c * x - s * y, start.y + s * x + c * y)  # noqa: E731
         print(
             f"[demo] {args.world} layout {args.layout}, seed {args.seed}: start "
-            f"({start['x']:.1f}, {start['y']:.1f}), goal ({goal[0]:.1f}, {goal[1]:.1f}), "
+            f"({start.x:.1f}, {start.y:.1f}), goal ({goal[0]:.1f}, {goal[1]:.1f}), "
             f"{math.hypot(*goal_odom):.1f} m away; method {args.method}",
             flush=True,
         )

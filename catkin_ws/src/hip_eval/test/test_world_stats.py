@@ -2,6 +2,7 @@
 
 import hashlib
 import json
+from types import SimpleNamespace
 
 import numpy as np
 import pytest
@@ -36,10 +37,10 @@ def test_a_line_crosses_what_its_swept_width_touches(tiny, start, goal, crossed)
 
 
 def test_box_footprints_match_the_simulators():
-    info = {"primitives": [{"shape": "box", "base": [1.0, 2.0, 0.0], "yaw": np.pi / 2,
-                            "radius": 0.0, "length": 4.0, "width": 0.2}]}  # fmt: skip
-    d = world_stats.footprint_distance(np.array([[1.0, 2.0], [1.0, 5.0], [2.0, 2.0]]),
-                                       info["primitives"])  # fmt: skip
+    # A stand-in for a husky_sim.Primitive (which only the simulator makes).
+    box = SimpleNamespace(shape="box", base=np.array([1.0, 2.0, 0.0]), yaw=np.pi / 2,
+                          radius=0.0, length=4.0, width=0.2)  # fmt: skip
+    d = world_stats.footprint_distance(np.array([[1.0, 2.0], [1.0, 5.0], [2.0, 2.0]]), [box])
     np.testing.assert_allclose(d[0], [-0.1, 1.0, 0.9], atol=1e-9)
 
 

@@ -1,5 +1,6 @@
-// Python module husky_sim._core over the C++ simulator (pybind11). Arrays come
-// back as numpy arrays; the Python package husky_sim re-exports these names.
+// Python module husky_sim._core over the C++ simulator (pybind11). Results come back
+// as bound read-only structs (typed in husky_sim/_core.pyi), arrays as numpy arrays;
+// the Python package husky_sim re-exports these names.
 #include <pybind11/eigen.h>
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
@@ -12,37 +13,50 @@ using namespace husky_sim;
 
 namespace {
 
-py::dict stateDict(const RobotState& s) {
-  py::dict d;
-  const Eigen::Vector3d p = s.pose.translation();
-  d["x"] = p.x();
-  d["y"] = p.y();
-  d["z"] = p.z();
-  d["roll"] = s.roll;
-  d["pitch"] = s.pitch;
-  d["yaw"] = s.yaw;
-  d["forward_speed"] = s.forward_speed;
-  d["yaw_rate"] = s.yaw_rate;
-  d["on_ground"] = s.on_ground;
-  d["pose"] = Eigen::Matrix4d(s.pose.matrix());
-  return d;
+// Pinhole intrinsics of the camera's optical frame, as camera_intrinsics() gives them.
+struct CameraIntrinsics {
+  double fx = 0, fy = 0, cx = 0, cy = 0;  // pixels
+  int width = 0, height = 0;
+};
+
+// What a picture or a marker array needs of a world: terrain, geofence, classes and
+// primitives. The lists are built once, so that indexing them in a loop is cheap.
+struct WorldInfo {
+  std::string name, source;
+  std::uint64_t layout_seed = 0;
+  py::array_t<float> heights;  // (samples y, samples x), m
+  Eigen::Vector2d terrain_origin = Eigen::Vector2d::Zero();
+  double terrain_resolution = 0;
+  Eigen::Vector3f terrain_color = Eigen::Vector3f::Zero();
+  std::array<double, 4> geofence{};
+  py::list classes;     // ObjectClassSpec, by class index
+  py::list primitives;  // Primitive, by World::primitives() index
+};
+
+WorldInfo worldInfo(const World& w) {
+  const Terrain& t = w.terrain();
+  WorldInfo info;
+  info.name = w.spec().name;
+  info.source = w.spec().source;
+  info.layout_seed = w.layoutSeed();
+  info.heights = py::array_t<float>({t.samplesY(), t.samplesX()});
+  std::copy(t.heights().begin(), t.heights().end(), info.heights.mutable_data());
+  info.terrain_origin = t.origin();
+  info.terrain_resolution = t.resolution();
+  info.terrain_color = w.spec().terrain.color;
+  info.geofence = w.spec().geofence;
+  for (const ObjectClassSpec& c : w.spec().classes) info.classes.append(py::cast(c));
+  for (const Primitive& p : w.primitives()) info.primitives.append(py::cast(p));
+  return info;
 }
 
-py::list eventList(const FrameResult& r) {
-  py::list events;
-  std::size_t contact = 0;
-  for (const Event& e : r.events) {
-    py::dict d;
-    d["type"] = toString(e.type);
-    d["time"] = e.time;
-    d["x"] = e.position.x();
-    d["y"] = e.position.y();
-    d["value"] = e.value;
-    d["label"] = e.type == EventType::Contact ? r.contact_labels.at(contact++) : std::string();
-    events.append(d);
-  }
-  return events;
+// Returns a copy: numpy arrays of a struct's Eigen members are the caller's own.
+template <typename T, typename M>
+auto copyOf(M T::*member) {
+  return [member](const T& t) { return M(t.*member); };
 }
+
+py::tuple vfov(const LidarSpec& l) { return py::make_tuple(l.vfov_min_deg, l.vfov_max_deg); }
 
 }  // namespace
 
@@ -58,6 +72,190 @@ PYBIND11_MODULE(_core, m) {
       .def_property(
           "capsize_angle", [](const SimulatorOptions& o) { return o.heuristics.capsize_angle; },
           [](SimulatorOptions& o, double v) { o.heuristics.capsize_angle = v; });
+
+  py::class_<RobotState>(m, "RobotState",
+                         "The robot's true state: base_link in the world (map) frame. Read-only.")
+      .def_property_readonly("x", [](const RobotState& s) { return s.pose.translation().x(); })
+      .def_property_readonly("y", [](const RobotState& s) { return s.pose.translation().y(); })
+      .def_property_readonly("z", [](const RobotState& s) { return s.pose.translation().z(); })
+      .def_readonly("roll", &RobotState::roll)
+      .def_readonly("pitch", &RobotState::pitch)
+      .def_readonly("yaw", &RobotState::yaw)
+      .def_readonly("forward_speed", &RobotState::forward_speed)
+      .def_readonly("yaw_rate", &RobotState::yaw_rate)
+      .def_readonly("on_ground", &RobotState::on_ground)
+      .def_property_readonly(
+          "pose", [](const RobotState& s) { return Eigen::Matrix4d(s.pose.matrix()); },
+          "4x4 pose of base_link in the world (a new array at each read).")
+      .def("__repr__", [](const RobotState& s) {
+        const Eigen::Vector3d p = s.pose.translation();
+        return py::str("RobotState(x={:.3f}, y={:.3f}, z={:.3f}, yaw={:.3f})")
+            .format(p.x(), p.y(), p.z(), s.yaw);
+      });
+
+  py::class_<Odometry>(m, "Odometry",
+                       "Wheel odometry in the odom frame (starts at the origin at reset). "
+                       "Read-only.")
+      .def_readonly("x", &Odometry::x)
+      .def_readonly("y", &Odometry::y)
+      .def_readonly("yaw", &Odometry::yaw)
+      .def_readonly("v", &Odometry::v)
+      .def_readonly("w", &Odometry::w)
+      .def("__repr__", [](const Odometry& o) {
+        return py::str("Odometry(x={:.3f}, y={:.3f}, yaw={:.3f}, v={:.3f}, w={:.3f})")
+            .format(o.x, o.y, o.yaw, o.v, o.w);
+      });
+
+  py::class_<ImuReading>(m, "ImuReading", "The IMU of base_link at this frame. Read-only.")
+      .def_property_readonly(
+          "orientation_xyzw",
+          [](const ImuReading& i) {
+            return Eigen::Vector4d(i.orientation.x(), i.orientation.y(), i.orientation.z(),
+                                   i.orientation.w());
+          },
+          "Quaternion (x, y, z, w) of base_link in the world.")
+      .def_property_readonly("angular_velocity", copyOf(&ImuReading::angular_velocity),
+                             "rad/s in base_link.")
+      .def_property_readonly("linear_acceleration", copyOf(&ImuReading::linear_acceleration),
+                             "m/s^2 in base_link, gravity included.");
+
+  py::class_<Event>(m, "Event",
+                    "A collision heuristic that fired (stuck, trapped, capsized) or a rigid "
+                    "part first touched (contact). Read-only.")
+      .def_property_readonly(
+          "type", [](const Event& e) { return toString(e.type); },
+          "stuck, trapped, capsized or contact.")
+      .def_readonly("time", &Event::time, "s, simulation time.")
+      .def_property_readonly("x", [](const Event& e) { return e.position.x(); })
+      .def_property_readonly("y", [](const Event& e) { return e.position.y(); })
+      .def_readonly("value", &Event::value, "The quantity that crossed its threshold (contact: 0).")
+      .def_readonly("label", &Event::label, "contact: the touched part's class label; else ''.")
+      .def("__repr__", [](const Event& e) {
+        return py::str("Event(type='{}', time={:.3f}, x={:.3f}, y={:.3f})")
+            .format(toString(e.type), e.time, e.position.x(), e.position.y());
+      });
+
+  py::class_<FrameResult>(m, "FrameResult", "What one step() produced. Read-only.")
+      .def_readonly("events", &FrameResult::events, "The Events of this frame (usually none).")
+      .def_readonly("rigid_contacts", &FrameResult::rigid_contacts,
+                    "Rigid parts touched this frame (ground truth; every frame a touch lasts).")
+      .def_readonly("camera_due", &FrameResult::camera_due,
+                    "A camera frame falls on this frame (by the camera rate).")
+      .def_readonly("lidar_due", &FrameResult::lidar_due,
+                    "A LiDAR scan falls on this frame (by the LiDAR rate).");
+
+  py::class_<CameraIntrinsics>(m, "CameraIntrinsics",
+                               "Pinhole intrinsics of the camera's optical frame, pixels. "
+                               "Read-only.")
+      .def_readonly("fx", &CameraIntrinsics::fx)
+      .def_readonly("fy", &CameraIntrinsics::fy)
+      .def_readonly("cx", &CameraIntrinsics::cx)
+      .def_readonly("cy", &CameraIntrinsics::cy)
+      .def_readonly("width", &CameraIntrinsics::width)
+      .def_readonly("height", &CameraIntrinsics::height);
+
+  py::class_<CameraSpec>(m, "CameraSpec", "The world's RGB-D camera (its sim.camera). Read-only.")
+      .def_readonly("width", &CameraSpec::width)
+      .def_readonly("height", &CameraSpec::height)
+      .def_readonly("hfov_deg", &CameraSpec::hfov_deg)
+      .def_readonly("rate_hz", &CameraSpec::rate_hz)
+      .def_readonly("max_range", &CameraSpec::max_range)
+      .def_readonly("pitch_deg", &CameraSpec::pitch_deg)
+      .def_property_readonly("mount", copyOf(&CameraSpec::mount), "m in base_link.");
+
+  py::class_<LidarSpec>(m, "LidarSpec", "The world's LiDAR (its sim.lidar). Read-only.")
+      .def_readonly("beams", &LidarSpec::beams)
+      .def_property_readonly("vfov_deg", &vfov, "(lowest, highest) beam elevation.")
+      .def_readonly("horizontal_samples", &LidarSpec::horizontal_samples)
+      .def_readonly("rate_hz", &LidarSpec::rate_hz)
+      .def_readonly("max_range", &LidarSpec::max_range)
+      .def_property_readonly("mount", copyOf(&LidarSpec::mount), "m in base_link.");
+
+  py::class_<SimSpec>(m, "SimSpec",
+                      "The world's frame and physics rates and sensors, as benchmarks report "
+                      "them. Read-only.")
+      .def_readonly("frame_rate_hz", &SimSpec::frame_rate_hz)
+      .def_readonly("physics_rate_hz", &SimSpec::physics_rate_hz)
+      .def_readonly("camera", &SimSpec::camera)
+      .def_readonly("lidar", &SimSpec::lidar)
+      .def(
+          "to_dict",
+          [](const SimSpec& sim) {
+            py::dict camera, lidar, d;
+            camera["width"] = sim.camera.width;
+            camera["height"] = sim.camera.height;
+            camera["hfov_deg"] = sim.camera.hfov_deg;
+            camera["rate_hz"] = sim.camera.rate_hz;
+            camera["max_range"] = sim.camera.max_range;
+            camera["pitch_deg"] = sim.camera.pitch_deg;
+            camera["mount"] = sim.camera.mount;
+            lidar["beams"] = sim.lidar.beams;
+            lidar["vfov_deg"] = vfov(sim.lidar);
+            lidar["horizontal_samples"] = sim.lidar.horizontal_samples;
+            lidar["rate_hz"] = sim.lidar.rate_hz;
+            lidar["max_range"] = sim.lidar.max_range;
+            lidar["mount"] = sim.lidar.mount;
+            d["frame_rate_hz"] = sim.frame_rate_hz;
+            d["physics_rate_hz"] = sim.physics_rate_hz;
+            d["camera"] = camera;
+            d["lidar"] = lidar;
+            return d;
+          },
+          "The same as nested dicts (mounts as numpy arrays), for a JSON report.");
+
+  py::class_<ObjectClassSpec>(m, "ObjectClass",
+                              "An object class of the world file: what pictures need of it. "
+                              "Read-only.")
+      .def_readonly("name", &ObjectClassSpec::name)
+      .def_readonly("label", &ObjectClassSpec::label)
+      .def_readonly("rigid", &ObjectClassSpec::rigid)
+      .def_property_readonly(
+          "part_colors",
+          [](const ObjectClassSpec& c) {
+            std::vector<Eigen::Vector3f> colors;
+            for (const PartSpec& p : c.parts) colors.push_back(p.color);
+            return colors;
+          },
+          "Linear RGB albedo (float32) of each part, by part index.");
+
+  py::class_<Primitive>(m, "Primitive", "One placed part of an object; sizes in m. Read-only.")
+      .def_property_readonly(
+          "shape", [](const Primitive& p) { return toString(p.shape); },
+          "box, cylinder, sphere or cone.")
+      .def_property_readonly("base", copyOf(&Primitive::base),
+                             "Centre of its bottom in the world frame.")
+      .def_readonly("yaw", &Primitive::yaw)
+      .def_readonly("radius", &Primitive::radius)
+      .def_readonly("length", &Primitive::length)
+      .def_readonly("width", &Primitive::width)
+      .def_readonly("height", &Primitive::height)
+      .def_readonly("class_index", &Primitive::class_index)
+      .def_readonly("part_index", &Primitive::part_index)
+      .def_readonly("object_index", &Primitive::object_index)
+      .def_readonly("rigid", &Primitive::rigid, "It stops the robot.");
+
+  py::class_<WorldInfo>(m, "WorldInfo",
+                        "What a picture or a marker array needs of a world: terrain, geofence, "
+                        "classes and primitives. Read-only.")
+      .def_readonly("name", &WorldInfo::name)
+      .def_readonly("source", &WorldInfo::source)
+      .def_readonly("layout_seed", &WorldInfo::layout_seed)
+      .def_readonly("heights", &WorldInfo::heights,
+                    "float32 (samples y, samples x) terrain heights, m.")
+      .def_property_readonly("terrain_origin", copyOf(&WorldInfo::terrain_origin),
+                             "(x, y) of heights[0, 0].")
+      .def_readonly("terrain_resolution", &WorldInfo::terrain_resolution)
+      .def_property_readonly("terrain_color", copyOf(&WorldInfo::terrain_color))
+      .def_property_readonly(
+          "geofence",
+          [](const WorldInfo& i) {
+            const auto& g = i.geofence;
+            return py::make_tuple(g[0], g[1], g[2], g[3]);
+          },
+          "(x_min, x_max, y_min, y_max).")
+      .def_readonly("classes", &WorldInfo::classes, "ObjectClass by class index.")
+      .def_readonly("primitives", &WorldInfo::primitives,
+                    "Primitive by index (the camera's and LiDAR's primitive ids).");
 
   py::class_<Simulator>(m, "Simulator")
       .def(py::init([](const std::string& world_file, std::uint64_t layout_seed,
@@ -75,45 +273,14 @@ PYBIND11_MODULE(_core, m) {
             s.reset(Eigen::Vector2d(x, y), yaw, seed);
           },
           py::arg("x"), py::arg("y"), py::arg("yaw"), py::arg("seed") = 0)
-      .def(
-          "step",
-          [](Simulator& s, double v, double w) {
-            const FrameResult r = s.step(v, w);
-            py::dict d;
-            d["events"] = eventList(r);
-            d["rigid_contacts"] = r.rigid_contacts;
-            d["camera_due"] = r.camera_due;
-            d["lidar_due"] = r.lidar_due;
-            return d;
-          },
-          py::arg("v"), py::arg("w"),
-          "One frame under (v m/s, w rad/s): {'events': [...], 'rigid_contacts' (parts touched "
-          "this frame, ground truth), 'camera_due', 'lidar_due'}.")
+      .def("step", &Simulator::step, py::arg("v"), py::arg("w"),
+           "One frame under (v m/s, w rad/s): its FrameResult.")
       .def_property_readonly("time", &Simulator::time)
       .def_property_readonly("frame", &Simulator::frame)
       .def_property_readonly("frame_dt", &Simulator::frameDt)
-      .def("state", [](const Simulator& s) { return stateDict(s.state()); })
-      .def("odometry",
-           [](const Simulator& s) {
-             const Odometry o = s.odometry();
-             py::dict d;
-             d["x"] = o.x;
-             d["y"] = o.y;
-             d["yaw"] = o.yaw;
-             d["v"] = o.v;
-             d["w"] = o.w;
-             return d;
-           })
-      .def("imu",
-           [](const Simulator& s) {
-             const ImuReading i = s.imu();
-             py::dict d;
-             d["orientation_xyzw"] = Eigen::Vector4d(i.orientation.x(), i.orientation.y(),
-                                                     i.orientation.z(), i.orientation.w());
-             d["angular_velocity"] = i.angular_velocity;
-             d["linear_acceleration"] = i.linear_acceleration;
-             return d;
-           })
+      .def("state", &Simulator::state, "The true RobotState.")
+      .def("odometry", &Simulator::odometry, "Wheel Odometry in the odom frame.")
+      .def("imu", &Simulator::imu, "The ImuReading of this frame.")
       .def(
           "camera",
           [](const Simulator& s) {
@@ -194,39 +361,12 @@ PYBIND11_MODULE(_core, m) {
       .def("camera_intrinsics",
            [](const Simulator& s) {
              const Camera& c = s.camera();
-             py::dict d;
-             d["fx"] = c.fx();
-             d["fy"] = c.fy();
-             d["cx"] = c.cx();
-             d["cy"] = c.cy();
-             d["width"] = c.spec().width;
-             d["height"] = c.spec().height;
-             return d;
+             return CameraIntrinsics{c.fx(), c.fy(),         c.cx(),
+                                     c.cy(), c.spec().width, c.spec().height};
            })
-      .def("sensor_config",
-           [](const Simulator& s) {
-             // The world's sensor configuration, as benchmarks report it.
-             const SimSpec& sim = s.world().spec().sim;
-             py::dict camera, lidar, d;
-             camera["width"] = sim.camera.width;
-             camera["height"] = sim.camera.height;
-             camera["hfov_deg"] = sim.camera.hfov_deg;
-             camera["rate_hz"] = sim.camera.rate_hz;
-             camera["max_range"] = sim.camera.max_range;
-             camera["pitch_deg"] = sim.camera.pitch_deg;
-             camera["mount"] = sim.camera.mount;
-             lidar["beams"] = sim.lidar.beams;
-             lidar["vfov_deg"] = py::make_tuple(sim.lidar.vfov_min_deg, sim.lidar.vfov_max_deg);
-             lidar["horizontal_samples"] = sim.lidar.horizontal_samples;
-             lidar["rate_hz"] = sim.lidar.rate_hz;
-             lidar["max_range"] = sim.lidar.max_range;
-             lidar["mount"] = sim.lidar.mount;
-             d["frame_rate_hz"] = sim.frame_rate_hz;
-             d["physics_rate_hz"] = sim.physics_rate_hz;
-             d["camera"] = camera;
-             d["lidar"] = lidar;
-             return d;
-           })
+      .def(
+          "sensor_config", [](const Simulator& s) { return s.world().spec().sim; },
+          "The world's SimSpec (a copy).")
       .def("rigid_clearance",
            [](const Simulator& s, double x, double y) {
              return s.world().rigidClearance(Eigen::Vector2d(x, y));
@@ -239,51 +379,7 @@ PYBIND11_MODULE(_core, m) {
           py::arg("x"), py::arg("y"), py::arg("margin") = 0.0)
       .def("terrain_height",
            [](const Simulator& s, double x, double y) { return s.world().terrain().height(x, y); })
-      .def("world_info", [](const Simulator& s) {
-        // What a picture or a marker array needs: terrain, geofence, classes, primitives.
-        const World& w = s.world();
-        const Terrain& t = w.terrain();
-        py::dict d;
-        d["name"] = w.spec().name;
-        d["source"] = w.spec().source;
-        d["layout_seed"] = w.layoutSeed();
-        py::array_t<float> heights({t.samplesY(), t.samplesX()});
-        std::copy(t.heights().begin(), t.heights().end(), heights.mutable_data());
-        d["heights"] = heights;
-        d["terrain_origin"] = Eigen::Vector2d(t.origin());
-        d["terrain_resolution"] = t.resolution();
-        d["terrain_color"] = Eigen::Vector3f(w.spec().terrain.color);
-        const auto& g = w.spec().geofence;
-        d["geofence"] = py::make_tuple(g[0], g[1], g[2], g[3]);
-        py::list classes;
-        for (const ObjectClassSpec& c : w.spec().classes) {
-          py::dict cd;
-          cd["name"] = c.name;
-          cd["label"] = c.label;
-          cd["rigid"] = c.rigid;
-          py::list colors;
-          for (const PartSpec& p : c.parts) colors.append(Eigen::Vector3f(p.color));
-          cd["part_colors"] = colors;
-          classes.append(cd);
-        }
-        d["classes"] = classes;
-        py::list prims;
-        for (const Primitive& p : w.primitives()) {
-          py::dict pd;
-          pd["shape"] = toString(p.shape);
-          pd["base"] = Eigen::Vector3d(p.base);
-          pd["yaw"] = p.yaw;
-          pd["radius"] = p.radius;
-          pd["length"] = p.length;
-          pd["width"] = p.width;
-          pd["height"] = p.height;
-          pd["class_index"] = p.class_index;
-          pd["part_index"] = p.part_index;
-          pd["object_index"] = p.object_index;
-          pd["rigid"] = p.rigid;
-          prims.append(pd);
-        }
-        d["primitives"] = prims;
-        return d;
-      });
+      .def(
+          "world_info", [](const Simulator& s) { return worldInfo(s.world()); },
+          "The WorldInfo of this world and layout (a new one at each call).");
 }

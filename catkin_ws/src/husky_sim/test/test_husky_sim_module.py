@@ -17,10 +17,40 @@ def test_step_drives_and_reports_events():
     sim.reset_at(1.5, 0.0, 0.0)  # the bush at (4, 0) is 2 m ahead
     types = []
     for _ in range(200):
-        types += [e["type"] for e in sim.step(1.0, 0.0)["events"]]
+        types += [e.type for e in sim.step(1.0, 0.0).events]
     assert types[:2] == ["contact", "stuck"]
-    assert sim.state()["x"] == pytest.approx(3.0, abs=0.1)
+    assert sim.state().x == pytest.approx(3.0, abs=0.1)
     assert sim.time == pytest.approx(200 / 30)
+
+
+def test_results_are_read_only_structs_of_plain_values():
+    sim = husky_sim.Simulator(TINY)
+    sim.reset_at(1.5, 0.0, 0.0)  # the bush at (4, 0) is 2 m ahead
+    contact = None
+    while contact is None:
+        contact = next((e for e in sim.step(1.0, 0.0).events if e.type == "contact"), None)
+    assert contact.label == "rigid obstacle" and contact.value == 0.0
+    assert isinstance(contact.time, float) and contact.x == pytest.approx(3.0, abs=0.1)
+    state, odom, imu = sim.state(), sim.odometry(), sim.imu()
+    assert isinstance(state.x, float) and isinstance(state.on_ground, bool)
+    assert state.pose.shape == (4, 4) and state.pose.dtype == np.float64
+    np.testing.assert_allclose(state.pose, sim.map_to_odom() @ sim.odom_to_base(), atol=1e-9)
+    assert (state.x, state.y, state.z) == tuple(state.pose[:3, 3])
+    assert odom.x == pytest.approx(1.5, abs=0.1)  # from the start, x ahead
+    assert np.linalg.norm(imu.orientation_xyzw) == pytest.approx(1.0)
+    assert imu.linear_acceleration.shape == (3,)
+    for obj, field in [(state, "x"), (state, "pose"), (odom, "yaw"), (contact, "type")]:
+        with pytest.raises(AttributeError):
+            setattr(obj, field, 0.0)
+    config, k = sim.sensor_config(), sim.camera_intrinsics()
+    assert (k.width, k.height) == (config.camera.width, config.camera.height) == (100, 100)
+    as_dict = config.to_dict()
+    assert as_dict["lidar"]["vfov_deg"] == config.lidar.vfov_deg == (-15.0, 15.0)
+    np.testing.assert_array_equal(as_dict["camera"]["mount"], config.camera.mount)
+    assert as_dict["frame_rate_hz"] == config.frame_rate_hz == 30.0
+    info = sim.world_info()
+    assert info.primitives is info.primitives  # built once: indexing it in a loop is cheap
+    assert info.heights.dtype == np.float32 and len(info.geofence) == 4
 
 
 def _trace(sim, seed):
@@ -28,7 +58,7 @@ def _trace(sim, seed):
     out = []
     for k in range(120):
         sim.step(0.7, 0.4 * np.sin(k / 9))
-        out.append((sim.state()["x"], sim.state()["y"], sim.state()["yaw"]))
+        out.append((sim.state().x, sim.state().y, sim.state().yaw))
     return out
 
 
@@ -47,9 +77,9 @@ def test_sensor_arrays():
     assert depth.shape == (100, 100) and depth.dtype == np.float32
     assert np.isinf(depth[0, 50])  # sky
     info = sim.world_info()
-    wall = [c["name"] for c in info["classes"]].index("wall")
-    prims = info["primitives"]
-    assert prims[primitive[42, 50]]["class_index"] == wall
+    wall = [c.name for c in info.classes].index("wall")
+    prims = info.primitives
+    assert prims[primitive[42, 50]].class_index == wall
     assert 5.5 < depth[42, 50] < 5.7
     points, owner, ring = sim.lidar()
     assert points.shape[1] == 3 and len(points) == len(owner) == len(ring) > 1000

@@ -41,12 +41,12 @@ def drive(sim: husky_sim.Simulator, costmap: TraversabilityMap, seconds: float, 
             w = rng.uniform(-0.8, 0.8)
         frame = sim.step(0.8, w)
         state = sim.state()
-        path.append((state["x"], state["y"]))
-        if frame["lidar_due"]:
+        path.append((state.x, state.y))
+        if frame.lidar_due:
             points, _, _ = sim.lidar()
             pose = sim.lidar_pose()
             world = (points @ pose[:3, :3].T + pose[:3, 3]).astype(np.float32)
-            costmap.insert_scan(world, pose[:3, 3], state["pose"])
+            costmap.insert_scan(world, pose[:3, 3], state.pose)
     costmap.update_grid()
     return np.array(path)
 

@@ -97,11 +97,11 @@ def pick_goal(sim: husky_sim.Simulator, seed: int, min_distance: float) -> tuple
     geofence (1 m margin), at least `min_distance` from the start and 1.5 m from rigid parts."""
     start = sim.state()
     rng = np.random.default_rng(seed)
-    x0, x1, y0, y1 = sim.world_info()["geofence"]
+    x0, x1, y0, y1 = sim.world_info().geofence
     for _ in range(10000):
         gx, gy = rng.uniform(x0 + 1, x1 - 1), rng.uniform(y0 + 1, y1 - 1)
         if (
-            math.hypot(gx - start["x"], gy - start["y"]) >= min_distance
+            math.hypot(gx - start.x, gy - start.y) >= min_distance
             and sim.rigid_clearance(gx, gy) > 1.5
         ):
             return float(gx), float(gy)
@@ -118,7 +118,7 @@ def start_and_goal(spec: EpisodeSpec, sim: husky_sim.Simulator | None = None):
     sim.reset(spec.seed)
     start = sim.state()
     goal = pick_goal(sim, spec.seed, spec.min_goal_distance)
-    odom_from_map = np.linalg.inv(_pose2(start["x"], start["y"], start["yaw"]))
+    odom_from_map = np.linalg.inv(_pose2(start.x, start.y, start.yaw))
     goal_odom = odom_from_map @ np.array([goal[0], goal[1], 1.0])
     return sim, start, goal, (float(goal_odom[0]), float(goal_odom[1]))
 
@@ -241,7 +241,7 @@ def run_episode(spec: EpisodeSpec, threads: int = 1, on_replan=None, trace: bool
             return (scores, unfamiliarity[-1]) if model.familiarity is not None else scores
         # The library is placed at the robot's pose now (true pose: no odometry noise).
         s = sim.state()
-        scores = privileged_scores(scores, clearance, lib.positions(), (s["x"], s["y"], s["yaw"]))
+        scores = privileged_scores(scores, clearance, lib.positions(), (s.x, s.y, s.yaw))
         return (scores, unfamiliarity[-1]) if model.familiarity is not None else scores
 
     def control(gx, gy):
@@ -268,16 +268,16 @@ def run_episode(spec: EpisodeSpec, threads: int = 1, on_replan=None, trace: bool
     while navigator.active:
         state, odom = sim.state(), sim.odometry()
         if trace and frame % FRAMES_PER_CONTROL == 0:
-            path.append([round(state["x"], 3), round(state["y"], 3)])
-        history.add(sim.time, odom["x"], odom["y"], odom["yaw"])
-        min_clearance = min(min_clearance, sim.rigid_clearance(state["x"], state["y"]))
+            path.append([round(state.x, 3), round(state.y, 3)])
+        history.add(sim.time, odom.x, odom.y, odom.yaw)
+        min_clearance = min(min_clearance, sim.rigid_clearance(state.x, state.y))
         if frame % FRAMES_PER_CONTROL == 0:
-            map_odom = _pose2(state["x"], state["y"], state["yaw"]) @ np.linalg.inv(
-                _pose2(odom["x"], odom["y"], odom["yaw"])
+            map_odom = _pose2(state.x, state.y, state.yaw) @ np.linalg.inv(
+                _pose2(odom.x, odom.y, odom.yaw)
             )
             command = navigator.update(
                 sim.time,
-                (odom["x"], odom["y"], odom["yaw"]),
+                (odom.x, odom.y, odom.yaw),
                 FRAMES_PER_CONTROL * sim.frame_dt,
                 costmap=costs if have_grid else None,
                 score=score,
@@ -293,7 +293,7 @@ def run_episode(spec: EpisodeSpec, threads: int = 1, on_replan=None, trace: bool
                 learner_missing += 1
             if navigator.replanned and on_replan is not None:
                 context = {"sim": sim, "navigator": navigator, "library": library,
-                           "costmap": costmap, "pose": (odom["x"], odom["y"], odom["yaw"]),
+                           "costmap": costmap, "pose": (odom.x, odom.y, odom.yaw),
                            "map_from_odom": map_odom}  # fmt: skip
                 if on_replan(context):
                     break
@@ -301,14 +301,14 @@ def run_episode(spec: EpisodeSpec, threads: int = 1, on_replan=None, trace: bool
                 break
         result = sim.step(*command)
         frame += 1
-        if result["camera_due"] and model is not None:
+        if result.camera_due and model is not None:
             rgb, depth, _ = sim.camera()
             frame_rgbd = (rgb, depth)
-        if result["lidar_due"]:
+        if result.lidar_due:
             points, _, _ = sim.lidar()
             # Into the odom frame, as hip_costmap_node's tf lookup does.
             odom_base = sim.odom_to_base()
-            to_odom = odom_base @ np.linalg.inv(sim.state()["pose"]) @ sim.lidar_pose()
+            to_odom = odom_base @ np.linalg.inv(sim.state().pose) @ sim.lidar_pose()
             world = (points @ to_odom[:3, :3].T + to_odom[:3, 3]).astype(np.float32)
             costmap.insert_scan(world, to_odom[:3, 3], odom_base)
         if frame % grid_every == 0:
@@ -316,9 +316,9 @@ def run_episode(spec: EpisodeSpec, threads: int = 1, on_replan=None, trace: bool
             have_grid = True
             if wants_lethal:
                 lethal = lethal_cells(costmap.raw(), costmap.origin, costmap.resolution)
-        for event in result["events"]:
-            if event["type"] in HEURISTIC_FAILURES:
-                navigator.fail(FAILURE_CODES[event["type"]], "collision heuristic fired")
+        for event in result.events:
+            if event.type in HEURISTIC_FAILURES:
+                navigator.fail(FAILURE_CODES[event.type], "collision heuristic fired")
     status = navigator.status
     extra = {"trace": path} if trace else {}
     return {
@@ -330,14 +330,14 @@ def run_episode(spec: EpisodeSpec, threads: int = 1, on_replan=None, trace: bool
         "time": round(status.elapsed, 3),
         "path_length": round(status.path_length, 3),
         "distance_to_goal": round(status.distance_to_goal, 3),
-        "goal_distance": round(math.hypot(goal[0] - start["x"], goal[1] - start["y"]), 3),
+        "goal_distance": round(math.hypot(goal[0] - start.x, goal[1] - start.y), 3),
         "min_clearance": round(float(min_clearance), 3),
         "replans": status.replans,
         "learner_missing_replans": learner_missing,
         # the learner's unfamiliarity over the episode's replans (None: not measured)
         "unfamiliarity_mean": round(float(np.mean(unfamiliarity)), 3) if unfamiliarity else None,
         "unfamiliarity_max": round(float(np.max(unfamiliarity)), 3) if unfamiliarity else None,
-        "start": [round(start["x"], 3), round(start["y"], 3), round(start["yaw"], 4)],
+        "start": [round(start.x, 3), round(start.y, 3), round(start.yaw, 4)],
         "goal": [round(goal[0], 3), round(goal[1], 3)],
         "wall_s": round(time.time() - wall, 2),
         "code_version": _code_version(),

@@ -164,8 +164,8 @@ def compare_paths(world: str, layout: int, seed: int, methods: list[str], out: P
     records = {m: run_episode(EpisodeSpec(world, layout, seed, m), trace=True) for m in methods}
     sim, start, goal, _ = start_and_goal(EpisodeSpec(world, layout, seed, methods[0]))
     pad = 6.0
-    width = abs(goal[0] - start["x"]) + 2 * pad
-    height = abs(goal[1] - start["y"]) + 2 * pad
+    width = abs(goal[0] - start.x) + 2 * pad
+    height = abs(goal[1] - start.y) + 2 * pad
     fig, ax = plt.subplots(figsize=(8.0, max(4.0, 8.0 * height / width)), dpi=120)
     draw_world(ax, sim.world_info())
     classes = ax.get_legend()  # the world's, kept beside the paths'
@@ -177,12 +177,12 @@ def compare_paths(world: str, layout: int, seed: int, methods: list[str], out: P
         ax.plot(path[:, 0], path[:, 1], color=colour, linewidth=2.2,
                 label=f"{LABELS.get(m, m)}: {verdict}, {r['time']:.0f} s")  # fmt: skip
         ax.plot(*path[-1], marker="x", color=colour, markersize=9, markeredgewidth=2.5)
-    ax.plot(start["x"], start["y"], marker="o", color="white", markeredgecolor="black",
+    ax.plot(start.x, start.y, marker="o", color="white", markeredgecolor="black",
             markersize=9, linestyle="none", label="start")  # fmt: skip
     ax.plot(*goal, marker="*", color="yellow", markeredgecolor="black", markersize=16,
             linestyle="none", label="goal")  # fmt: skip
-    ax.set_xlim(min(start["x"], goal[0]) - pad, max(start["x"], goal[0]) + pad)
-    ax.set_ylim(min(start["y"], goal[1]) - pad, max(start["y"], goal[1]) + pad)
+    ax.set_xlim(min(start.x, goal[0]) - pad, max(start.x, goal[0]) + pad)
+    ax.set_ylim(min(start.y, goal[1]) - pad, max(start.y, goal[1]) + pad)
     ax.legend(loc="lower left", fontsize=8, framealpha=0.85)
     if classes is not None:
         ax.add_artist(classes)

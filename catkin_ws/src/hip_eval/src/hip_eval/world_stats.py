@@ -37,18 +37,18 @@ WORLDS = [
 ]
 
 
-def footprint_distance(points: np.ndarray, prims: list[dict]) -> np.ndarray:
+def footprint_distance(points: np.ndarray, prims: list[husky_sim.Primitive]) -> np.ndarray:
     """(len(prims), len(points)) distances from each point to each primitive's footprint
     (negative inside), as husky_sim's Primitive::footprintDistance."""
     if not prims:
         return np.zeros((0, len(points)))
-    base = np.array([p["base"][:2] for p in prims])
+    base = np.array([p.base[:2] for p in prims])
     d = points[None, :, :] - base[:, None, :]
-    out = np.linalg.norm(d, axis=2) - np.array([p["radius"] for p in prims])[:, None]
-    boxes = [k for k, p in enumerate(prims) if p["shape"] == "box"]
+    out = np.linalg.norm(d, axis=2) - np.array([p.radius for p in prims])[:, None]
+    boxes = [k for k, p in enumerate(prims) if p.shape == "box"]
     if boxes:
-        yaw = np.array([prims[k]["yaw"] for k in boxes])[:, None]
-        half = np.array([[prims[k]["length"] / 2, prims[k]["width"] / 2] for k in boxes])
+        yaw = np.array([prims[k].yaw for k in boxes])[:, None]
+        half = np.array([[prims[k].length / 2, prims[k].width / 2] for k in boxes])
         c, s = np.cos(yaw), np.sin(yaw)
         lx = c * d[boxes, :, 0] + s * d[boxes, :, 1]
         ly = -s * d[boxes, :, 0] + c * d[boxes, :, 1]
@@ -58,26 +58,26 @@ def footprint_distance(points: np.ndarray, prims: list[dict]) -> np.ndarray:
     return out
 
 
-def primitive_groups(info: dict) -> dict[str, list[dict]]:
+def primitive_groups(info: husky_sim.WorldInfo) -> dict[str, list[husky_sim.Primitive]]:
     """The world's primitives by what a crossing of them means (see the module doc)."""
-    classes = info["classes"]
-    prims = info["primitives"]
-    grass = [p for p in prims if not classes[p["class_index"]]["rigid"]]
-    tallest_grass = max((p["height"] for p in grass), default=0.0)
-    rigid = [p for p in prims if p["rigid"]]
+    classes = info.classes
+    prims = info.primitives
+    grass = [p for p in prims if not classes[p.class_index].rigid]
+    tallest_grass = max((p.height for p in grass), default=0.0)
+    rigid = [p for p in prims if p.rigid]
 
-    def novel(p: dict) -> bool:
-        return classes[p["class_index"]]["label"].startswith("novel")
+    def novel(p: husky_sim.Primitive) -> bool:
+        return classes[p.class_index].label.startswith("novel")
 
     return {
         "grass": grass,
-        "rigid": [p for p in rigid if not novel(p) and p["height"] <= tallest_grass],
+        "rigid": [p for p in rigid if not novel(p) and p.height <= tallest_grass],
         "novel": [p for p in rigid if novel(p)],
         "any_rigid": rigid,
     }
 
 
-def crossings(info: dict, start: tuple, goal: tuple, half_width: float = HALF_WIDTH,
+def crossings(info: husky_sim.WorldInfo, start: tuple, goal: tuple, half_width: float = HALF_WIDTH,
               groups: dict | None = None) -> dict:  # fmt: skip
     """{group: whether the straight segment start -> goal, swept by the robot, touches it}.
     `groups`: primitive_groups(info), when the caller has it already."""
@@ -89,7 +89,7 @@ def crossings(info: dict, start: tuple, goal: tuple, half_width: float = HALF_WI
     lo, hi = np.minimum(a, b) - reach, np.maximum(a, b) + reach
     out = {}
     for group, prims in (groups or primitive_groups(info)).items():
-        bases = np.array([p["base"][:2] for p in prims]).reshape(-1, 2)
+        bases = np.array([p.base[:2] for p in prims]).reshape(-1, 2)
         mask = np.all((bases >= lo) & (bases <= hi), axis=1)
         near = [p for p, m in zip(prims, mask, strict=True) if m]
         out[group] = bool((footprint_distance(points, near) < half_width).any())
@@ -101,7 +101,7 @@ def world_stats(world: str, episodes: int = 100, first_layout: int = 50,
     """The crossing fractions of one world over its first `episodes` start/goal pairs."""
     counts = {"grass": 0, "rigid": 0, "novel": 0, "any_rigid": 0}
     lengths = []
-    infos: dict[int, dict] = {}
+    infos: dict[int, husky_sim.WorldInfo] = {}
     groups: dict[int, dict] = {}
     sims: dict[int, husky_sim.Simulator] = {}
     for k in range(episodes):
@@ -111,16 +111,16 @@ def world_stats(world: str, episodes: int = 100, first_layout: int = 50,
         if layout not in infos:  # one world_info and grouping per layout, not per pair
             sims[layout], infos[layout] = sim, sim.world_info()
             groups[layout] = primitive_groups(infos[layout])
-        crossed = crossings(infos[layout], (start["x"], start["y"]), goal, groups=groups[layout])
+        crossed = crossings(infos[layout], (start.x, start.y), goal, groups=groups[layout])
         for group, hit in crossed.items():
             counts[group] += hit
-        lengths.append(float(np.hypot(goal[0] - start["x"], goal[1] - start["y"])))
+        lengths.append(float(np.hypot(goal[0] - start.x, goal[1] - start.y)))
     density: dict[str, list[float]] = {}  # objects per 100 m^2 inside the geofence, per layout
     for layout, info in infos.items():
-        x0, x1, y0, y1 = info["geofence"]
+        x0, x1, y0, y1 = info.geofence
         for group, prims in groups[layout].items():
-            inside = {p["object_index"] for p in prims
-                      if x0 <= p["base"][0] <= x1 and y0 <= p["base"][1] <= y1}  # fmt: skip
+            inside = {p.object_index for p in prims
+                      if x0 <= p.base[0] <= x1 and y0 <= p.base[1] <= y1}  # fmt: skip
             density.setdefault(group, []).append(100 * len(inside) / ((x1 - x0) * (y1 - y0)))
     return {
         "world_file_sha256": world_sha256(world),

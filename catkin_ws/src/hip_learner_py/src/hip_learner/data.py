@@ -165,8 +165,8 @@ def run_episode(
             rgb, depth, _ = sim.camera()
             samples.append(
                 {
-                    "pose": (odom["x"], odom["y"], odom["yaw"]),
-                    "map_pose": (state["x"], state["y"], state["yaw"]),  # ground truth
+                    "pose": (odom.x, odom.y, odom.yaw),
+                    "map_pose": (state.x, state.y, state.yaw),  # ground truth
                     "rgb": rgb,
                     "depth": depth.astype(np.float16),
                     "action": actions[index],
@@ -178,20 +178,20 @@ def run_episode(
         result = sim.step(float(actions[index, 0]), float(actions[index, 1]))
         hold -= 1
         frame += 1
-        if result["rigid_contacts"] > 0:
+        if result.rigid_contacts > 0:
             samples[-1]["contact"] = True
             if ground_truth:
                 end = "contact"
                 # Keep the samples up to `margin` before this one: the last example they
                 # make (its future within them) then ends a margin before the touch.
                 drop_after = samples[-1]["time"] - config.contact_margin + 1e-6
-        for event in result["events"]:
-            if end is None and event["type"] in ("stuck", "trapped", "capsized"):
-                end = event["type"]
+        for event in result.events:
+            if end is None and event.type in ("stuck", "trapped", "capsized"):
+                end = event.type
                 if not (ground_truth and end == "trapped"):
-                    drop_after = event["time"] - getattr(config, f"drop_before_{end}")
+                    drop_after = event.time - getattr(config, f"drop_before_{end}")
         state = sim.state()
-        if end is None and not sim.inside_geofence(state["x"], state["y"]):
+        if end is None and not sim.inside_geofence(state.x, state.y):
             end = "geofence"
         if end is None and sim.time >= config.max_episode_s:
             end = "timeout"
@@ -241,12 +241,13 @@ def facing_start(sim, objects: np.ndarray, rng: np.random.Generator,
 def facing_objects(sim) -> np.ndarray:
     """(N, 3) x, y, footprint radius of every rigid part and grass tuft near the ground."""
     info = sim.world_info()
-    classes = info["classes"]
+    classes = info.classes
     rows = []
-    for p in info["primitives"]:
-        if p["rigid"] or not classes[p["class_index"]]["rigid"]:  # not a canopy
-            radius = p["radius"] if p["shape"] != "box" else 0.5 * min(p["length"], p["width"])
-            rows.append((p["base"][0], p["base"][1], radius))
+    for p in info.primitives:
+        if p.rigid or not classes[p.class_index].rigid:  # not a canopy
+            radius = p.radius if p.shape != "box" else 0.5 * min(p.length, p.width)
+            base = p.base
+            rows.append((base[0], base[1], radius))
     return np.array(rows, dtype=float).reshape(-1, 3)
 
 

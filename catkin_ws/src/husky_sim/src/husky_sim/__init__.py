@@ -1,7 +1,8 @@
 """husky_sim: an off-road Husky simulator (Bullet physics, Embree ray-cast sensors).
 
 The simulation itself is the C++ core (``_core``); this package re-exports it
-and adds the Python-only tools (pictures of worlds and sensor frames).
+(the simulator and the read-only structs its methods return, typed in
+``_core.pyi``) and adds the Python-only tools (pictures of worlds and sensor frames).
 """
 
 # The compiled _core lives in the devel/install space's husky_sim folder. catkin's
@@ -11,6 +12,38 @@ from pkgutil import extend_path
 
 __path__ = extend_path(__path__, __name__)
 
-from husky_sim._core import Simulator, SimulatorOptions, WorldFileError
+from husky_sim._core import (
+    CameraIntrinsics,
+    CameraSpec,
+    Event,
+    FrameResult,
+    ImuReading,
+    LidarSpec,
+    ObjectClass,
+    Odometry,
+    Primitive,
+    RobotState,
+    SimSpec,
+    Simulator,
+    SimulatorOptions,
+    WorldFileError,
+    WorldInfo,
+)
 
-__all__ = ["Simulator", "SimulatorOptions", "WorldFileError"]
+__all__ = [
+    "CameraIntrinsics",
+    "CameraSpec",
+    "Event",
+    "FrameResult",
+    "ImuReading",
+    "LidarSpec",
+    "ObjectClass",
+    "Odometry",
+    "Primitive",
+    "RobotState",
+    "SimSpec",
+    "Simulator",
+    "SimulatorOptions",
+    "WorldFileError",
+    "WorldInfo",
+]

@@ -19,24 +19,24 @@ import numpy as np  # noqa: E402
 from matplotlib.colors import LightSource  # noqa: E402
 from matplotlib.patches import Circle, Polygon, Rectangle  # noqa: E402
 
-from husky_sim import Simulator  # noqa: E402
+from husky_sim import Primitive, RobotState, Simulator, WorldInfo  # noqa: E402
 
 
-def _footprint(prim: dict, **style):
-    x, y = prim["base"][0], prim["base"][1]
-    if prim["shape"] == "box":
-        c, s = np.cos(prim["yaw"]), np.sin(prim["yaw"])
-        hx, hy = prim["length"] / 2, prim["width"] / 2
+def _footprint(prim: Primitive, **style):
+    x, y = prim.base[:2]
+    if prim.shape == "box":
+        c, s = np.cos(prim.yaw), np.sin(prim.yaw)
+        hx, hy = prim.length / 2, prim.width / 2
         corners = [(-hx, -hy), (hx, -hy), (hx, hy), (-hx, hy)]
         return Polygon([(x + c * a - s * b, y + s * a + c * b) for a, b in corners], **style)
-    return Circle((x, y), prim["radius"], **style)
+    return Circle((x, y), prim.radius, **style)
 
 
-def draw_world(ax, info: dict, legend: bool = True) -> None:
+def draw_world(ax, info: WorldInfo, legend: bool = True) -> None:
     """Draws terrain shading, every primitive in its class colour and the geofence."""
-    heights = info["heights"]
-    res = info["terrain_resolution"]
-    ox, oy = info["terrain_origin"]
+    heights = info.heights
+    res = info.terrain_resolution
+    ox, oy = info.terrain_origin
     extent = (
         ox - res / 2,
         ox + res * (heights.shape[1] - 0.5),
@@ -44,7 +44,7 @@ def draw_world(ax, info: dict, legend: bool = True) -> None:
         oy + res * (heights.shape[0] - 0.5),
     )
     shade = LightSource(azdeg=315, altdeg=40).hillshade(heights, vert_exag=3, dx=res, dy=res)
-    base = np.asarray(info["terrain_color"], dtype=float)
+    base = np.asarray(info.terrain_color, dtype=float)
     ax.imshow(
         base * (0.55 + 0.45 * shade[..., None]),
         origin="lower",
@@ -52,22 +52,23 @@ def draw_world(ax, info: dict, legend: bool = True) -> None:
         interpolation="bilinear",
     )
     # Low parts first, canopies (overhead, not obstacles) last and translucent.
-    order = sorted(range(len(info["primitives"])), key=lambda k: info["primitives"][k]["base"][2])
+    prims, classes = info.primitives, info.classes
+    order = sorted(range(len(prims)), key=lambda k: prims[k].base[2])
     for k in order:
-        prim = info["primitives"][k]
-        cls = info["classes"][prim["class_index"]]
-        color = cls["part_colors"][prim["part_index"]]
-        overhead = not prim["rigid"] and cls["rigid"]
+        prim = prims[k]
+        cls = classes[prim.class_index]
+        color = cls.part_colors[prim.part_index]
+        overhead = not prim.rigid and cls.rigid
         ax.add_patch(
             _footprint(
                 prim,
                 facecolor=color,
-                edgecolor="black" if prim["rigid"] else "none",
+                edgecolor="black" if prim.rigid else "none",
                 linewidth=0.3,
                 alpha=0.35 if overhead else 0.95,
             )
         )
-    x0, x1, y0, y1 = info["geofence"]
+    x0, x1, y0, y1 = info.geofence
     ax.add_patch(
         Rectangle(
             (x0, y0), x1 - x0, y1 - y0, fill=False, edgecolor="white", linestyle="--", linewidth=1.2
@@ -84,11 +85,11 @@ def draw_world(ax, info: dict, legend: bool = True) -> None:
                 (0, 0),
                 1,
                 1,
-                facecolor=c["part_colors"][0],
-                edgecolor="black" if c["rigid"] else "none",
-                label=f"{c['name']} ({'rigid' if c['rigid'] else 'passable'})",
+                facecolor=c.part_colors[0],
+                edgecolor="black" if c.rigid else "none",
+                label=f"{c.name} ({'rigid' if c.rigid else 'passable'})",
             )
-            for c in info["classes"]
+            for c in classes
         ]
         handles.append(
             Rectangle((0, 0), 1, 1, fill=False, edgecolor="white", linestyle="--", label="geofence")
@@ -96,20 +97,20 @@ def draw_world(ax, info: dict, legend: bool = True) -> None:
         ax.legend(handles=handles, loc="upper right", fontsize=7, framealpha=0.8)
 
 
-def save_world_png(sim: Simulator, path: Path, robot: dict | None = None) -> None:
+def save_world_png(sim: Simulator, path: Path, robot: RobotState | None = None) -> None:
     info = sim.world_info()
     fig, ax = plt.subplots(figsize=(7, 7), dpi=120)
     draw_world(ax, info)
     if robot is not None:
         ax.plot(
-            robot["x"],
-            robot["y"],
-            marker=(3, 0, np.degrees(robot["yaw"]) - 90),
+            robot.x,
+            robot.y,
+            marker=(3, 0, np.degrees(robot.yaw) - 90),
             markersize=12,
             color="red",
             label="robot",
         )
-    ax.set_title(f"{info['name']} (layout seed {info['layout_seed']})")
+    ax.set_title(f"{info.name} (layout seed {info.layout_seed})")
     fig.tight_layout()
     fig.savefig(path)
     plt.close(fig)
