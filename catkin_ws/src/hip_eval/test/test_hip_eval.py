@@ -278,6 +278,12 @@ def test_the_report_tables_hold_every_method_and_the_paper_numbers(tmp_path):
     new = doc.read_text()
     assert new.startswith("intro\n") and new.endswith("prose\n") and "old" not in new
     assert (tmp_path / "results_success.png").exists()
+    # a second campaign's tables in the same document, between their own markers
+    doc.write_text(new + "<!-- dense -->\n<!-- /dense -->\n")
+    report.main([str(results), "--doc", str(doc), "--images", str(tmp_path),
+                 "--marker", "dense", "--prefix", "dense"])  # fmt: skip
+    assert doc.read_text().count("| HIP | 1/2 = 0.50") == 2
+    assert (tmp_path / "dense_phi.png").exists()
 
 
 def test_replaying_a_missing_results_file_is_an_error_naming_it(tmp_path, capsys):

@@ -2,7 +2,9 @@
 
 `python -m hip_eval.report docs/results/campaign.jsonl --doc docs/RESULTS.md` rewrites
 the part of the document between `<!-- tables -->` and `<!-- /tables -->` (the prose
-around it is written by hand) and the figures beside it.
+around it is written by hand) and the figures beside it; `--marker NAME` writes between
+`<!-- NAME -->` and `<!-- /NAME -->` instead (one document, several campaigns) and
+`--prefix` names its figures.
 """
 
 from __future__ import annotations
@@ -116,10 +118,12 @@ def main(argv: list[str] | None = None) -> None:
     parser.add_argument("results", type=Path, nargs="+")
     parser.add_argument("--doc", type=Path, default=Path("docs/RESULTS.md"))
     parser.add_argument("--images", type=Path, default=Path("docs/images"))
+    parser.add_argument("--marker", default="tables", help="the <!-- NAME --> pair to fill")
+    parser.add_argument("--prefix", default="results", help="figures: PREFIX_success.png, ...")
     args = parser.parse_args(argv)
     records = read_records(*args.results)
     text = args.doc.read_text()
-    start, end = "<!-- tables -->", "<!-- /tables -->"
+    start, end = f"<!-- {args.marker} -->", f"<!-- /{args.marker} -->"
     if start not in text or end not in text:
         raise SystemExit(f"{args.doc} lacks the {start} ... {end} markers")
     head, rest = text.split(start, 1)
@@ -127,8 +131,8 @@ def main(argv: list[str] | None = None) -> None:
     args.doc.write_text(f"{head}{start}\n{tables(records)}\n{end}{tail}")
     summary = stats.summarise(records)
     worlds = benchmark_worlds(records)
-    success_bars(summary, args.images / "results_success.png", worlds)
-    phi_sweep(summary, args.images / "results_phi.png", worlds)
+    success_bars(summary, args.images / f"{args.prefix}_success.png", worlds)
+    phi_sweep(summary, args.images / f"{args.prefix}_phi.png", worlds)
     print(f"{args.doc}: {len(records)} episodes")
 
 
