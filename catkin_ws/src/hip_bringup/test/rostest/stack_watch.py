@@ -11,6 +11,9 @@ from geometry_msgs.msg import PoseStamped, Twist
 
 from hip_msgs.msg import EpisodeStatus
 
+# the planner waits for it before it drives with the learner (learner.launch)
+SCORING_SERVICE = "/hip_scoring/score_trajectories"
+
 
 class StackWatch:
     def __init__(self, test, caller: str):
@@ -34,8 +37,11 @@ class StackWatch:
         self._goal.publish(goal)
 
     def drive_with_the_learner(self, x: float, y: float) -> EpisodeStatus:
-        """Sends the goal (x, y) and waits for three replans that had the learner."""
-        rospy.sleep(1.0)  # the goal publisher's subscribers
+        """Sends the goal (x, y) once the scoring service is up and waits for three
+        replans that had the learner. (A goal sent while the model still loads, which on
+        a loaded machine took over 4 s, left the robot standing until "stuck".)"""
+        rospy.wait_for_service(SCORING_SERVICE, timeout=120.0)
+        rospy.sleep(1.0)  # the goal publisher's subscribers, the planner's service proxy
         self.send_goal(x, y)
         return self.wait_for(
             lambda s: s.state == EpisodeStatus.ACTIVE and s.replans >= 3 and s.learner_available,
