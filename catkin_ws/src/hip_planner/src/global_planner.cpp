@@ -3,27 +3,24 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <queue>
+
+#include "hip_grid/stamp.hpp"
 
 namespace hip_planner {
 
 OccupancyGrid inflateObstacles(const OccupancyGrid& grid, double radius) {
   OccupancyGrid out = grid;
   const int r = static_cast<int>(std::ceil(radius / grid.resolution));
-  for (int j = 0; j < grid.height; ++j) {
-    for (int i = 0; i < grid.width; ++i) {
-      if (!grid.cell(i, j)) continue;
-      for (int dj = -r; dj <= r; ++dj) {
-        for (int di = -r; di <= r; ++di) {
-          if (std::hypot(di, dj) * grid.resolution > radius + 1e-9 ||
-              !grid.inside(i + di, j + dj)) {
-            continue;
-          }
-          out.cell(i + di, j + dj) = 1;
-        }
-      }
-    }
-  }
+  hip_grid::stampDisc(
+      grid.width, grid.height, grid.resolution, r,
+      [&grid](std::size_t k) { return grid.data[k] != 0; },
+      [radius](double distance) -> std::optional<std::uint8_t> {
+        if (distance > radius + 1e-9) return std::nullopt;
+        return 1;
+      },
+      [&out](std::size_t k, std::uint8_t blocked) { out.data[k] = blocked; });
   return out;
 }
 
