@@ -2,8 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 #include <string>
+
+#include "hip_grid/stamp.hpp"
 
 namespace hip_costmap {
 
@@ -44,36 +47,28 @@ std::vector<std::uint8_t> inflate(const std::vector<std::uint8_t>& grid, int wid
   }
 
   // Stamp a precomputed kernel of costs around every obstacle cell: exact
-  // Euclidean distances, O(obstacles * kernel) work.
+  // Euclidean distances, O(obstacles * kernel) work. Offsets whose cost is free
+  // are left out of the kernel: neither combination below changes a cell for them.
   const int r = static_cast<int>(std::floor(params.inflation_radius / resolution));
-  std::vector<std::uint8_t> kernel((2 * r + 1) * (2 * r + 1));
-  for (int dy = -r; dy <= r; ++dy) {
-    for (int dx = -r; dx <= r; ++dx) {
-      kernel[(dy + r) * (2 * r + 1) + (dx + r)] =
-          inflationCost(std::hypot(dx, dy) * resolution, params);
-    }
-  }
-
   std::vector<std::uint8_t> inflated(grid.size(), kFreeCost);
   for (std::size_t i = 0; i < grid.size(); ++i) {
     inflated[i] = grid[i] == kUnknownCost ? kUnknownCost : kFreeCost;
   }
-  for (int y = 0; y < height; ++y) {
-    for (int x = 0; x < width; ++x) {
-      if (grid[y * width + x] != kLethalCost) continue;
-      for (int dy = std::max(-r, -y); dy <= std::min(r, height - 1 - y); ++dy) {
-        for (int dx = std::max(-r, -x); dx <= std::min(r, width - 1 - x); ++dx) {
-          const std::uint8_t cost = kernel[(dy + r) * (2 * r + 1) + (dx + r)];
-          std::uint8_t& cell = inflated[(y + dy) * width + (x + dx)];
-          if (cell == kUnknownCost) {
-            if (cost >= kInscribedCost) cell = cost;
-          } else {
-            cell = std::max(cell, cost);
-          }
+  hip_grid::stampDisc(
+      width, height, resolution, r, [&grid](std::size_t k) { return grid[k] == kLethalCost; },
+      [&params](double distance) -> std::optional<std::uint8_t> {
+        const std::uint8_t cost = inflationCost(distance, params);
+        if (cost == kFreeCost) return std::nullopt;
+        return cost;
+      },
+      [&inflated](std::size_t k, std::uint8_t cost) {
+        std::uint8_t& cell = inflated[k];
+        if (cell == kUnknownCost) {
+          if (cost >= kInscribedCost) cell = cost;
+        } else {
+          cell = std::max(cell, cost);
         }
-      }
-    }
-  }
+      });
   return inflated;
 }
 
