@@ -27,18 +27,24 @@ def runner_of(path: Path) -> str:
     return "rostest" if runner == "rosunit" else runner
 
 
+def case_failed(case: ET.Element) -> bool:
+    return case.find("failure") is not None or case.find("error") is not None
+
+
+def test_cases(path: Path) -> list[ET.Element]:
+    """The test cases of one result file; none for a MISSING- file (a crash)."""
+    if path.name.startswith("MISSING-"):
+        return []
+    return list(ET.parse(path).getroot().iter("testcase"))
+
+
 def failed_files(results_dir: str) -> list[Path]:
     """The result files holding a failure or error, or no test case at all."""
-    bad = []
-    for path in sorted(Path(results_dir).glob("*/*.xml")):
-        cases = list(ET.parse(path).getroot().iter("testcase"))
-        if (
-            path.name.startswith("MISSING-")
-            or not cases
-            or any(c.find("failure") is not None or c.find("error") is not None for c in cases)
-        ):
-            bad.append(path)
-    return bad
+    return [
+        path
+        for path in sorted(Path(results_dir).glob("*/*.xml"))
+        if not (cases := test_cases(path)) or any(map(case_failed, cases))
+    ]
 
 
 def retry_launch_tests(results_dir: str, src: str) -> list[str]:
@@ -74,14 +80,13 @@ def main(results_dir: str) -> int:
     failures = []
     for path in files:
         runner = runner_of(path)
-        root = ET.parse(path).getroot()
-        cases = list(root.iter("testcase"))
-        if path.name.startswith("MISSING-") or not cases:
+        cases = test_cases(path)
+        if not cases:
             failed[runner] += 1
             failures.append(f"{path.parent.name}/{path.name}: no results (crashed or not run)")
             continue
         for case in cases:
-            if case.find("failure") is not None or case.find("error") is not None:
+            if case_failed(case):
                 failed[runner] += 1
                 failures.append(
                     f"{path.parent.name}/{path.name}: {case.get('classname')}.{case.get('name')}"
