@@ -266,8 +266,13 @@ def test_the_report_tables_hold_every_method_and_the_paper_numbers(tmp_path):
         for m, s, seed in [("oracle", True, 0), ("hip", True, 0), ("hip", False, 1),
                            ("learner", False, 0)]
     ]  # fmt: skip
+    records += [dict(records[1], adaptive_phi=1, success=False),
+                dict(records[1], costmap_variant="paper", planner_variant="paper")]  # fmt: skip
     text = report.tables(records)
     assert "| HIP | 1/2 = 0.50" in text
+    assert "| adaptive φ (0.75, rising to 0.95 on unfamiliar scenes) | 0/1 = 0.00" in text
+    assert "| eq. 1 as the paper writes it (φ = 0.75) | 1/1 = 1.00" in text
+    assert "| HIP, adaptive φ (0.75, rising to 0.95 on unfamiliar scenes) | 1 / 0 of 1" in text
     assert "| RGB-D | 0/1 = 0.00" in text and "| 0.76 |" in text
     assert "| Learner (φ = 0) | 1 / 0 of 1, p = 1 |" in text  # HIP's pair against it
     doc = tmp_path / "R.md"

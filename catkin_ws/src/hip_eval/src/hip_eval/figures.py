@@ -80,8 +80,15 @@ def phi_sweep(summary: dict, out: Path, worlds: dict[str, str]) -> None:
         if points:
             p = np.array(points)
             yerr = np.maximum([p[:, 1] - p[:, 2], p[:, 3] - p[:, 1]], 0.0)
-            ax.errorbar(p[:, 0], p[:, 1], yerr=yerr,
-                        marker="o", capsize=3, label=label)  # fmt: skip
+            line = ax.errorbar(p[:, 0], p[:, 1], yerr=yerr,
+                               marker="o", capsize=3, label=label)  # fmt: skip
+            adaptive = entries.get("hip,adaptive_phi=1")
+            if adaptive:  # phi starts at 0.75 and rises: drawn just right of it
+                lo, hi = adaptive["ci95"]
+                ax.errorbar([0.8], [adaptive["rate"]], color=line[0].get_color(),
+                            yerr=[[max(adaptive["rate"] - lo, 0)], [max(hi - adaptive["rate"], 0)]],
+                            marker="*", markersize=10, capsize=3, linestyle="none",
+                            label=f"{label}, adaptive φ")  # fmt: skip
     ax.set_xlabel("φ (0: learner only, 1: costmap only)")
     ax.set_ylabel("success rate")
     ax.set_ylim(0, 1)

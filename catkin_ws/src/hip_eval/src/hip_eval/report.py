@@ -18,12 +18,18 @@ from hip_eval.figures import LABELS, METHODS, benchmark_worlds, phi_sweep, succe
 
 # What the paper reports (normalised by its oracle, whose raw success was 0.72).
 PAPER_ABLATION = {"dim_rgbd.pt": 0.76, "dim_rgb.pt": 0.60, "dim_depth.pt": 0.65}
+# HIP beyond the fixed-phi sweep: campaign.yaml's condition names (stats.condition_name).
+HIP_VARIANTS = {
+    "hip,adaptive_phi=1": "adaptive φ (0.75, rising to 0.95 on unfamiliar scenes)",
+    "hip,costmap_variant=paper,planner_variant=paper": "eq. 1 as the paper writes it (φ = 0.75)",
+}
 # The conditions HIP is compared with pair by pair.
 COMPARED = {
     "learner": "Learner (φ = 0)",
     "hip,phi=0.25": "HIP φ = 0.25",
     "hip,phi=0.5": "HIP φ = 0.5",
     "hip,phi=0.9": "HIP φ = 0.9",
+    **{name: f"HIP, {label}" for name, label in HIP_VARIANTS.items()},
     "costmap": "Costmap (φ = 1)",
     "straight": "Straight",
     "bc": "BC",
@@ -67,6 +73,9 @@ def tables(records: list[dict]) -> str:
     for phi in (0.0, 0.25, 0.5, 0.75, 0.9, 1.0):
         name = {0.0: "learner", 0.75: "hip", 1.0: "costmap"}.get(phi, f"hip,phi={phi:g}")
         out += [f"| {phi:g} | " + " | ".join(_cell(summary.get(w, {}).get(name)) for w in worlds)
+                + " |"]  # fmt: skip
+    for name, label in HIP_VARIANTS.items():
+        out += [f"| {label} | " + " | ".join(_cell(summary.get(w, {}).get(name)) for w in worlds)
                 + " |"]  # fmt: skip
     out += ["", "### HIP (φ = 0.75) against each condition on the same start/goal pairs", ""]
     out += ["Pairs where only HIP reached the goal / only the other did, and the exact sign "
