@@ -268,8 +268,11 @@ def test_the_report_tables_hold_every_method_and_the_paper_numbers(tmp_path):
     ]  # fmt: skip
     records += [dict(records[1], adaptive_phi=1, success=False),
                 dict(records[1], costmap_variant="paper", planner_variant="paper")]  # fmt: skip
+    for r, u in zip(records[1:3], (0.5, 2.5), strict=True):
+        r.update(unfamiliarity_mean=u / 2, unfamiliarity_max=u)
     text = report.tables(records)
     assert "| HIP | 1/2 = 0.50" in text
+    assert "| in distribution | 2 | 0.75 | 1.50 | 0.50 | 0.50 |" in text
     assert "| adaptive φ (0.75, rising to 0.95 on unfamiliar scenes) | 0/1 = 0.00" in text
     assert "| eq. 1 as the paper writes it (φ = 0.75) | 1/1 = 1.00" in text
     assert "| HIP, adaptive φ (0.75, rising to 0.95 on unfamiliar scenes) | 1 / 0 of 1" in text
@@ -283,6 +286,7 @@ def test_the_report_tables_hold_every_method_and_the_paper_numbers(tmp_path):
     new = doc.read_text()
     assert new.startswith("intro\n") and new.endswith("prose\n") and "old" not in new
     assert (tmp_path / "results_success.png").exists()
+    assert (tmp_path / "results_unfamiliarity.png").exists()
     # a second campaign's tables in the same document, between their own markers
     doc.write_text(new + "<!-- dense -->\n<!-- /dense -->\n")
     report.main([str(results), "--doc", str(doc), "--images", str(tmp_path),

@@ -98,6 +98,32 @@ def phi_sweep(summary: dict, out: Path, worlds: dict[str, str]) -> None:
     plt.close(fig)
 
 
+def unfamiliarity_histogram(records: list[dict], out: Path, worlds: dict[str, str]) -> bool:
+    """Histogram of HIP's episodes by the learner's largest unfamiliarity in the episode,
+    one per world; False (nothing drawn) without measured episodes."""
+    values = {w: [r["unfamiliarity_max"] for r in records
+                  if r["world"] == w and stats.condition_name(r) == "hip"
+                  and r.get("unfamiliarity_max") is not None] for w in worlds}  # fmt: skip
+    if not any(values.values()):
+        return False
+    fig, ax = plt.subplots(figsize=(5.5, 3.2))
+    top = max(max(v) for v in values.values() if v)
+    bins = np.linspace(0.0, max(top, 2.5), 26)
+    for world, v in values.items():
+        if v:
+            ax.hist(v, bins=bins, histtype="step", linewidth=1.5,
+                    label=f"{worlds[world]} ({len(v)} episodes)")  # fmt: skip
+    for u in (1.0, 2.0):  # adaptive phi's ramp (hip_planner.yaml unfamiliarity_low/high)
+        ax.axvline(u, color="grey", linewidth=0.8, linestyle=":")
+    ax.set_xlabel("largest unfamiliarity of the learner in a HIP episode")
+    ax.set_ylabel("episodes")
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(out, dpi=120)
+    plt.close(fig)
+    return True
+
+
 def _snapshot(world: str, layout: int, seed: int, replan: int) -> dict:
     """Runs HIP to its `replan`-th replan and keeps what the figure draws."""
     snap: dict = {}

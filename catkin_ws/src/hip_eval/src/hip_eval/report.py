@@ -10,11 +10,19 @@ around it is written by hand) and the figures beside it; `--marker NAME` writes 
 from __future__ import annotations
 
 import argparse
+import statistics
 from pathlib import Path
 
 from hip_eval import stats
 from hip_eval.campaign import read_records
-from hip_eval.figures import LABELS, METHODS, benchmark_worlds, phi_sweep, success_bars
+from hip_eval.figures import (
+    LABELS,
+    METHODS,
+    benchmark_worlds,
+    phi_sweep,
+    success_bars,
+    unfamiliarity_histogram,
+)
 
 # What the paper reports (normalised by its oracle, whose raw success was 0.72).
 PAPER_ABLATION = {"dim_rgbd.pt": 0.76, "dim_rgb.pt": 0.60, "dim_depth.pt": 0.65}
@@ -107,6 +115,20 @@ def tables(records: list[dict]) -> str:
         out += [
             f"| {label} | {_cell(e)} | {_norm(e)} | {PAPER_ABLATION[model]:.2f} | {_times(e)} |"
         ]
+    out += ["", "### The learner's unfamiliarity in HIP's episodes", ""]
+    out += ["Per episode, the mean and the largest unfamiliarity over its replans "
+            "(1 = the 95th percentile of the training frames).", ""]  # fmt: skip
+    out += ["| world | episodes | median of the means | median of the largest "
+            "| largest > 1 | largest > 2 |", "|---|---|---|---|---|---|"]  # fmt: skip
+    for world, wname in worlds.items():
+        hip = [r for r in records if r["world"] == world and stats.condition_name(r) == "hip"
+               and r.get("unfamiliarity_max") is not None]  # fmt: skip
+        if hip:
+            tops = [r["unfamiliarity_max"] for r in hip]
+            out += [f"| {wname} | {len(hip)} "
+                    f"| {statistics.median(r['unfamiliarity_mean'] for r in hip):.2f} "
+                    f"| {statistics.median(tops):.2f} | {sum(t > 1 for t in tops) / len(tops):.2f} "
+                    f"| {sum(t > 2 for t in tops) / len(tops):.2f} |"]  # fmt: skip
     out += ["", "### How episodes failed (share of each method's episodes)", ""]
     for world, wname in worlds.items():
         out += [f"{wname}:", "", "| method | " + " | ".join(FAILURES) + " |",
@@ -142,6 +164,7 @@ def main(argv: list[str] | None = None) -> None:
     worlds = benchmark_worlds(records)
     success_bars(summary, args.images / f"{args.prefix}_success.png", worlds)
     phi_sweep(summary, args.images / f"{args.prefix}_phi.png", worlds)
+    unfamiliarity_histogram(records, args.images / f"{args.prefix}_unfamiliarity.png", worlds)
     print(f"{args.doc}: {len(records)} episodes")
 
 
