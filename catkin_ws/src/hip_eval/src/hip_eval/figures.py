@@ -22,6 +22,7 @@ from hip_eval.episode import EpisodeSpec, run_episode  # noqa: E402
 METHODS = ["random", "straight", "bc", "costmap", "learner", "hip", "oracle"]
 LABELS = {"random": "Random", "straight": "Straight", "bc": "BC", "costmap": "Costmap",
           "learner": "Learner", "hip": "HIP", "oracle": "Oracle"}  # fmt: skip
+ADAPTIVE_PHI = "hip,adaptive_phi=1"  # campaign.yaml's condition (stats.condition_name)
 # Scenes for the cost-term figure: (world, layout, seed, replan), development layouts
 # of the sparse benchmark (docs/RESULTS.md's campaign).
 SCENES = [("in_distribution_sparse", 50, 1, 6), ("out_of_distribution_sparse", 50, 2, 5),
@@ -82,7 +83,7 @@ def phi_sweep(summary: dict, out: Path, worlds: dict[str, str]) -> None:
             yerr = np.maximum([p[:, 1] - p[:, 2], p[:, 3] - p[:, 1]], 0.0)
             line = ax.errorbar(p[:, 0], p[:, 1], yerr=yerr,
                                marker="o", capsize=3, label=label)  # fmt: skip
-            adaptive = entries.get("hip,adaptive_phi=1")
+            adaptive = entries.get(ADAPTIVE_PHI)
             if adaptive:  # phi starts at 0.75 and rises: drawn just right of it
                 lo, hi = adaptive["ci95"]
                 ax.errorbar([0.8], [adaptive["rate"]], color=line[0].get_color(),
@@ -101,9 +102,7 @@ def phi_sweep(summary: dict, out: Path, worlds: dict[str, str]) -> None:
 def unfamiliarity_histogram(records: list[dict], out: Path, worlds: dict[str, str]) -> bool:
     """Histogram of HIP's episodes by the learner's largest unfamiliarity in the episode,
     one per world; False (nothing drawn) without measured episodes."""
-    values = {w: [r["unfamiliarity_max"] for r in records
-                  if r["world"] == w and stats.condition_name(r) == "hip"
-                  and r.get("unfamiliarity_max") is not None] for w in worlds}  # fmt: skip
+    values = {w: [top for _, top in stats.unfamiliarity(records, w)] for w in worlds}
     if not any(values.values()):
         return False
     fig, ax = plt.subplots(figsize=(5.5, 3.2))

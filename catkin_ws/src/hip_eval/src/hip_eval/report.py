@@ -16,6 +16,7 @@ from pathlib import Path
 from hip_eval import stats
 from hip_eval.campaign import read_records
 from hip_eval.figures import (
+    ADAPTIVE_PHI,
     LABELS,
     METHODS,
     benchmark_worlds,
@@ -28,7 +29,7 @@ from hip_eval.figures import (
 PAPER_ABLATION = {"dim_rgbd.pt": 0.76, "dim_rgb.pt": 0.60, "dim_depth.pt": 0.65}
 # HIP beyond the fixed-phi sweep: campaign.yaml's condition names (stats.condition_name).
 HIP_VARIANTS = {
-    "hip,adaptive_phi=1": "adaptive φ (0.75, rising to 0.95 on unfamiliar scenes)",
+    ADAPTIVE_PHI: "adaptive φ (0.75, rising to 0.95 on unfamiliar scenes)",
     "hip,costmap_variant=paper,planner_variant=paper": "eq. 1 as the paper writes it (φ = 0.75)",
 }
 # The conditions HIP is compared with pair by pair.
@@ -121,12 +122,11 @@ def tables(records: list[dict]) -> str:
     out += ["| world | episodes | median of the means | median of the largest "
             "| largest > 1 | largest > 2 |", "|---|---|---|---|---|---|"]  # fmt: skip
     for world, wname in worlds.items():
-        hip = [r for r in records if r["world"] == world and stats.condition_name(r) == "hip"
-               and r.get("unfamiliarity_max") is not None]  # fmt: skip
+        hip = stats.unfamiliarity(records, world)
         if hip:
-            tops = [r["unfamiliarity_max"] for r in hip]
+            tops = [top for _, top in hip]
             out += [f"| {wname} | {len(hip)} "
-                    f"| {statistics.median(r['unfamiliarity_mean'] for r in hip):.2f} "
+                    f"| {statistics.median(mean for mean, _ in hip):.2f} "
                     f"| {statistics.median(tops):.2f} | {sum(t > 1 for t in tops) / len(tops):.2f} "
                     f"| {sum(t > 2 for t in tops) / len(tops):.2f} |"]  # fmt: skip
     out += ["", "### How episodes failed (share of each method's episodes)", ""]

@@ -86,3 +86,11 @@ def paired(records: list[dict], world: str, a: str, b: str) -> dict:
     b_only = sum(outcome[b][k] and not outcome[a][k] for k in shared)
     return {"pairs": len(shared), "a_only": a_only, "b_only": b_only,
             "p": sign_test(a_only, b_only)}  # fmt: skip
+
+
+def unfamiliarity(records: list[dict], world: str, condition: str = "hip") -> list[tuple]:
+    """(mean, largest) unfamiliarity of the learner per episode of `condition` in `world`,
+    for the episodes that measured it."""
+    return [(r["unfamiliarity_mean"], r["unfamiliarity_max"]) for r in records
+            if r["world"] == world and condition_name(r) == condition
+            and r.get("unfamiliarity_max") is not None]  # fmt: skip
