@@ -293,6 +293,16 @@ def test_the_report_tables_hold_every_method_and_the_paper_numbers(tmp_path):
                  "--marker", "dense", "--prefix", "dense"])  # fmt: skip
     assert doc.read_text().count("| HIP | 1/2 = 0.50") == 2
     assert (tmp_path / "dense_phi.png").exists()
+    # one world of a file holding two benchmarks; a world it lacks is an error naming it
+    other = [dict(r, world="in_distribution_sparse", success=False) for r in records]
+    results.write_text("\n".join(json.dumps(r) for r in records + other))
+    report.main([str(results), "--doc", str(doc), "--images", str(tmp_path),
+                 "--worlds", "in_distribution_sparse"])  # fmt: skip
+    only = doc.read_text().split("<!-- tables -->")[1].split("<!-- /tables -->")[0]
+    assert "| HIP | 0/2 = 0.00" in only and "(sparse)" in only
+    assert "in distribution (success" not in only
+    with pytest.raises(SystemExit, match="no_such_world"):
+        report.main([str(results), "--doc", str(doc), "--worlds", "no_such_world"])
 
 
 def test_replaying_a_missing_results_file_is_an_error_naming_it(tmp_path, capsys):

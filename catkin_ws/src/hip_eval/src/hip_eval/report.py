@@ -151,8 +151,18 @@ def main(argv: list[str] | None = None) -> None:
     parser.add_argument("--images", type=Path, default=Path("docs/images"))
     parser.add_argument("--marker", default="tables", help="the <!-- NAME --> pair to fill")
     parser.add_argument("--prefix", default="results", help="figures: PREFIX_success.png, ...")
+    parser.add_argument(
+        "--worlds", nargs="+", help="only these worlds' records (one campaign file, two benchmarks)"
+    )
     args = parser.parse_args(argv)
     records = read_records(*args.results)
+    if args.worlds:
+        unknown = sorted(set(args.worlds) - {r["world"] for r in records})
+        if unknown:
+            raise SystemExit(
+                f"no records of the worlds {unknown} in {[str(p) for p in args.results]}"
+            )
+        records = [r for r in records if r["world"] in args.worlds]
     text = args.doc.read_text()
     start, end = f"<!-- {args.marker} -->", f"<!-- /{args.marker} -->"
     if start not in text or end not in text:
