@@ -92,6 +92,11 @@ def _yaml(name: str) -> dict:
     return yaml.safe_load((bringup() / "config" / name).read_text()) or {}
 
 
+def planner_config() -> dict:
+    """hip_planner.yaml as shipped: the Navigator's defaults, before a spec's overrides."""
+    return _yaml("hip_planner.yaml")
+
+
 def pick_goal(sim: husky_sim.Simulator, seed: int, min_distance: float) -> tuple[float, float]:
     """A goal (map frame) for the robot the simulator just reset with `seed`: inside the
     geofence (1 m margin), at least `min_distance` from the start and 1.5 m from rigid parts."""
@@ -171,7 +176,7 @@ OVERRIDES = (
 def navigator_params(spec: EpisodeSpec, frame_rate_hz: float = 30.0) -> dict:
     """hip_planner.yaml's and action_space.yaml's Navigator keys with the spec's method,
     phi, seed and time limit; hold_frames count frames of the world's frame_rate_hz."""
-    planner = _yaml("hip_planner.yaml")
+    planner = planner_config()
     for name in filter(None, spec.planner_variant.split("+")):
         planner.update(_yaml(f"hip_planner_{name}.yaml"))
     params = {k: v for k, v in planner.items() if k in NAVIGATOR_KEYS}

@@ -17,12 +17,22 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 from hip_eval import stats  # noqa: E402
-from hip_eval.episode import EpisodeSpec, run_episode  # noqa: E402
+from hip_eval.episode import EpisodeSpec, planner_config, run_episode  # noqa: E402
 
 METHODS = ["random", "straight", "bc", "costmap", "learner", "hip", "oracle"]
 LABELS = {"random": "Random", "straight": "Straight", "bc": "BC", "costmap": "Costmap",
           "learner": "Learner", "hip": "HIP", "oracle": "Oracle"}  # fmt: skip
 ADAPTIVE_PHI = "hip,adaptive_phi=1"  # campaign.yaml's condition (stats.condition_name)
+
+
+def adaptive_phi_ramp() -> dict[str, float]:
+    """Adaptive phi as shipped (hip_planner.yaml): phi at unfamiliarity_low or below,
+    rising linearly to phi_unfamiliar at unfamiliarity_high."""
+    config = planner_config()
+    keys = ("phi", "phi_unfamiliar", "unfamiliarity_low", "unfamiliarity_high")
+    return {k: float(config[k]) for k in keys}
+
+
 # Scenes for the cost-term figure: (world, layout, seed, replan), development layouts
 # of the sparse benchmark (docs/RESULTS.md's campaign).
 SCENES = [("in_distribution_sparse", 50, 1, 6), ("out_of_distribution_sparse", 50, 2, 5),
@@ -84,9 +94,10 @@ def phi_sweep(summary: dict, out: Path, worlds: dict[str, str]) -> None:
             line = ax.errorbar(p[:, 0], p[:, 1], yerr=yerr,
                                marker="o", capsize=3, label=label)  # fmt: skip
             adaptive = entries.get(ADAPTIVE_PHI)
-            if adaptive:  # phi starts at 0.75 and rises: drawn just right of it
+            if adaptive:  # phi starts at the shipped phi and rises: drawn just right of it
                 lo, hi = adaptive["ci95"]
-                ax.errorbar([0.8], [adaptive["rate"]], color=line[0].get_color(),
+                x = adaptive_phi_ramp()["phi"] + 0.05
+                ax.errorbar([x], [adaptive["rate"]], color=line[0].get_color(),
                             yerr=[[max(adaptive["rate"] - lo, 0)], [max(hi - adaptive["rate"], 0)]],
                             marker="*", markersize=10, capsize=3, linestyle="none",
                             label=f"{label}, adaptive φ")  # fmt: skip
@@ -112,7 +123,8 @@ def unfamiliarity_histogram(records: list[dict], out: Path, worlds: dict[str, st
         if v:
             ax.hist(v, bins=bins, histtype="step", linewidth=1.5,
                     label=f"{worlds[world]} ({len(v)} episodes)")  # fmt: skip
-    for u in (1.0, 2.0):  # adaptive phi's ramp (hip_planner.yaml unfamiliarity_low/high)
+    ramp = adaptive_phi_ramp()
+    for u in (ramp["unfamiliarity_low"], ramp["unfamiliarity_high"]):
         ax.axvline(u, color="grey", linewidth=0.8, linestyle=":")
     ax.set_xlabel("largest unfamiliarity of the learner in a HIP episode")
     ax.set_ylabel("episodes")

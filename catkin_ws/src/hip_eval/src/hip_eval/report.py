@@ -19,6 +19,7 @@ from hip_eval.figures import (
     ADAPTIVE_PHI,
     LABELS,
     METHODS,
+    adaptive_phi_ramp,
     benchmark_worlds,
     phi_sweep,
     success_bars,
@@ -28,8 +29,10 @@ from hip_eval.figures import (
 # What the paper reports (normalised by its oracle, whose raw success was 0.72).
 PAPER_ABLATION = {"dim_rgbd.pt": 0.76, "dim_rgb.pt": 0.60, "dim_depth.pt": 0.65}
 # HIP beyond the fixed-phi sweep: campaign.yaml's condition names (stats.condition_name).
+_RAMP = adaptive_phi_ramp()
 HIP_VARIANTS = {
-    ADAPTIVE_PHI: "adaptive φ (0.75, rising to 0.95 on unfamiliar scenes)",
+    ADAPTIVE_PHI: f"adaptive φ ({_RAMP['phi']:g}, rising to {_RAMP['phi_unfamiliar']:g}"
+    " on unfamiliar scenes)",
     "hip,costmap_variant=paper,planner_variant=paper": "eq. 1 as the paper writes it (φ = 0.75)",
 }
 # The conditions HIP is compared with pair by pair.
