@@ -278,6 +278,8 @@ def test_the_report_tables_hold_every_method_and_the_paper_numbers(tmp_path):
     assert "| HIP, adaptive φ (0.75, rising to 0.95 on unfamiliar scenes) | 1 / 0 of 1" in text
     assert "| RGB-D | 0/1 = 0.00" in text and "| 0.76 |" in text
     assert "| Learner (φ = 0) | 1 / 0 of 1, p = 1 |" in text  # HIP's pair against it
+    assert "| 0.75 | 0 / 1 of 1, p = 1 (best) |" in text  # adaptive phi against HIP
+    assert "| 0 | 0 / 0 of 1, p = 1 |" in text  # ... and against the Learner
     doc = tmp_path / "R.md"
     doc.write_text("intro\n<!-- tables -->\nold\n<!-- /tables -->\nprose\n")
     results = tmp_path / "r.jsonl"

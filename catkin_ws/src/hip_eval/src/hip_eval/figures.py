@@ -23,6 +23,12 @@ METHODS = ["random", "straight", "bc", "costmap", "learner", "hip", "oracle"]
 LABELS = {"random": "Random", "straight": "Straight", "bc": "BC", "costmap": "Costmap",
           "learner": "Learner", "hip": "HIP", "oracle": "Oracle"}  # fmt: skip
 ADAPTIVE_PHI = "hip,adaptive_phi=1"  # campaign.yaml's condition (stats.condition_name)
+PHIS = (0.0, 0.25, 0.5, 0.75, 0.9, 1.0)  # the sweep: 0 is the Learner, 1 Costmap-only
+
+
+def fixed_phi_condition(phi: float) -> str:
+    """The campaign condition that ran HIP's equation with this fixed phi."""
+    return {0.0: "learner", 0.75: "hip", 1.0: "costmap"}.get(phi, f"hip,phi={phi:g}")
 
 
 def adaptive_phi_ramp() -> dict[str, float]:
@@ -84,8 +90,8 @@ def phi_sweep(summary: dict, out: Path, worlds: dict[str, str]) -> None:
     for world, label in worlds.items():
         entries = summary.get(world, {})
         points = []
-        for phi in (0.0, 0.25, 0.5, 0.75, 0.9, 1.0):
-            name = {0.0: "learner", 0.75: "hip", 1.0: "costmap"}.get(phi, f"hip,phi={phi:g}")
+        for phi in PHIS:
+            name = fixed_phi_condition(phi)
             if name in entries:
                 points.append((phi, entries[name]["rate"], *entries[name]["ci95"]))
         if points:

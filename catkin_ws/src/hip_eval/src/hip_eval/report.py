@@ -19,8 +19,10 @@ from hip_eval.figures import (
     ADAPTIVE_PHI,
     LABELS,
     METHODS,
+    PHIS,
     adaptive_phi_ramp,
     benchmark_worlds,
+    fixed_phi_condition,
     phi_sweep,
     success_bars,
     unfamiliarity_histogram,
@@ -68,6 +70,34 @@ def _times(e: dict | None) -> str:
     return f"{e['time']:.1f} s, {e['path_length']:.1f} m ({e['successes']})"
 
 
+def _adaptive_against_fixed(records: list[dict], summary: dict, worlds: dict) -> list[str]:
+    """Issue 14 asks adaptive phi to be at least as good as the best fixed phi: the paired
+    test against every fixed phi, the best of them on their shared pairs marked."""
+    if not any(ADAPTIVE_PHI in summary.get(w, {}) for w in worlds):
+        return []
+    out = ["", "### Adaptive φ against each fixed φ on the same start/goal pairs", ""]
+    out += ["Pairs where only adaptive φ reached the goal / only the fixed φ did, and the "
+            "sign test's p. (best): the fixed φ with the most successes on the pairs that "
+            "every fixed φ and adaptive φ ran (chosen after the fact, which favours it).",
+            ""]  # fmt: skip
+    out += ["| fixed φ | " + " | ".join(worlds.values()) + " |", "|---" * (1 + len(worlds)) + "|"]
+    best = {}
+    for w in worlds:
+        ran = [c for c in map(fixed_phi_condition, PHIS) if c in summary.get(w, {})]
+        pairs, successes = stats.shared_successes(records, w, ran + [ADAPTIVE_PHI])
+        top = max(successes[c] for c in ran) if ran and pairs else None
+        best[w] = {c for c in ran if successes[c] == top}
+    for phi in PHIS:
+        cells = []
+        for w in worlds:
+            c = stats.paired(records, w, ADAPTIVE_PHI, fixed_phi_condition(phi))
+            cell = f"{c['a_only']} / {c['b_only']} of {c['pairs']}, p = {c['p']:.2g}"
+            mark = " (best)" if fixed_phi_condition(phi) in best[w] else ""
+            cells += [cell + mark if c["pairs"] else "–"]
+        out += [f"| {phi:g} | " + " | ".join(cells) + " |"]
+    return out
+
+
 def tables(records: list[dict]) -> str:
     summary = stats.summarise(records)
     worlds = benchmark_worlds(records)
@@ -82,13 +112,14 @@ def tables(records: list[dict]) -> str:
         out += [f"| {LABELS[m]} | " + " | ".join(cells + norms) + " |"]
     out += ["", "### The φ sweep (HIP; φ = 0 is the Learner, φ = 1 Costmap)", ""]
     out += ["| φ | " + " | ".join(worlds.values()) + " |", "|---" * (1 + len(worlds)) + "|"]
-    for phi in (0.0, 0.25, 0.5, 0.75, 0.9, 1.0):
-        name = {0.0: "learner", 0.75: "hip", 1.0: "costmap"}.get(phi, f"hip,phi={phi:g}")
+    for phi in PHIS:
+        name = fixed_phi_condition(phi)
         out += [f"| {phi:g} | " + " | ".join(_cell(summary.get(w, {}).get(name)) for w in worlds)
                 + " |"]  # fmt: skip
     for name, label in HIP_VARIANTS.items():
         out += [f"| {label} | " + " | ".join(_cell(summary.get(w, {}).get(name)) for w in worlds)
                 + " |"]  # fmt: skip
+    out += _adaptive_against_fixed(records, summary, worlds)
     out += ["", "### HIP (φ = 0.75) against each condition on the same start/goal pairs", ""]
     out += ["Pairs where only HIP reached the goal / only the other did, and the exact sign "
             "test's two-sided p (small: the two differ beyond chance).", ""]  # fmt: skip

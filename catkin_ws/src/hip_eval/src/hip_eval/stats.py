@@ -74,13 +74,26 @@ def sign_test(wins: int, losses: int) -> float:
     return float(binomtest(wins, wins + losses, 0.5).pvalue)
 
 
-def paired(records: list[dict], world: str, a: str, b: str) -> dict:
-    """Conditions a and b on the start/goal pairs both ran (same layout and seed): pairs,
-    a_only and b_only (one succeeded, the other did not) and the sign test's p."""
+def _outcomes(records: list[dict], world: str) -> dict:
+    """condition -> {(layout, seed): success} in `world`."""
     outcome: dict = defaultdict(dict)
     for r in records:
         if r["world"] == world:
             outcome[condition_name(r)][(r.get("layout"), r.get("seed"))] = bool(r["success"])
+    return outcome
+
+
+def shared_successes(records: list[dict], world: str, conditions: list[str]) -> tuple:
+    """(pairs, {condition: successes}) on the start/goal pairs every condition ran."""
+    outcome = _outcomes(records, world)
+    shared = set.intersection(*(set(outcome[c]) for c in conditions)) if conditions else set()
+    return len(shared), {c: sum(outcome[c][k] for k in shared) for c in conditions}
+
+
+def paired(records: list[dict], world: str, a: str, b: str) -> dict:
+    """Conditions a and b on the start/goal pairs both ran (same layout and seed): pairs,
+    a_only and b_only (one succeeded, the other did not) and the sign test's p."""
+    outcome = _outcomes(records, world)
     shared = outcome[a].keys() & outcome[b].keys()
     a_only = sum(outcome[a][k] and not outcome[b][k] for k in shared)
     b_only = sum(outcome[b][k] and not outcome[a][k] for k in shared)
