@@ -87,6 +87,7 @@ def success_bars(summary: dict, out: Path, worlds: dict[str, str]) -> None:
 def phi_sweep(summary: dict, out: Path, worlds: dict[str, str]) -> None:
     """Success (raw, with intervals) against phi: 0 = learner, 0.75 = hip, 1 = costmap."""
     fig, ax = plt.subplots(figsize=(5.5, 3.6))
+    adaptive_x = adaptive_phi_ramp()["phi"] + 0.05  # it starts there and rises: just right of it
     for world, label in worlds.items():
         entries = summary.get(world, {})
         points = []
@@ -100,10 +101,9 @@ def phi_sweep(summary: dict, out: Path, worlds: dict[str, str]) -> None:
             line = ax.errorbar(p[:, 0], p[:, 1], yerr=yerr,
                                marker="o", capsize=3, label=label)  # fmt: skip
             adaptive = entries.get(ADAPTIVE_PHI)
-            if adaptive:  # phi starts at the shipped phi and rises: drawn just right of it
+            if adaptive:
                 lo, hi = adaptive["ci95"]
-                x = adaptive_phi_ramp()["phi"] + 0.05
-                ax.errorbar([x], [adaptive["rate"]], color=line[0].get_color(),
+                ax.errorbar([adaptive_x], [adaptive["rate"]], color=line[0].get_color(),
                             yerr=[[max(adaptive["rate"] - lo, 0)], [max(hi - adaptive["rate"], 0)]],
                             marker="*", markersize=10, capsize=3, linestyle="none",
                             label=f"{label}, adaptive φ")  # fmt: skip
