@@ -35,7 +35,8 @@ _RAMP = adaptive_phi_ramp()
 HIP_VARIANTS = {
     ADAPTIVE_PHI: f"adaptive φ ({_RAMP['phi']:g}, rising to {_RAMP['phi_unfamiliar']:g}"
     " on unfamiliar scenes)",
-    "hip,costmap_variant=paper,planner_variant=paper": "eq. 1 as the paper writes it (φ = 0.75)",
+    "hip,costmap_variant=paper,planner_variant=paper": "eq. 1 as the paper writes it"
+    f" (φ = {_RAMP['phi']:g})",
 }
 # The conditions HIP is compared with pair by pair.
 COMPARED = {
@@ -120,7 +121,8 @@ def tables(records: list[dict]) -> str:
         out += [f"| {label} | " + " | ".join(_cell(summary.get(w, {}).get(name)) for w in worlds)
                 + " |"]  # fmt: skip
     out += _adaptive_against_fixed(records, summary, worlds)
-    out += ["", "### HIP (φ = 0.75) against each condition on the same start/goal pairs", ""]
+    heading = f"### HIP (φ = {_RAMP['phi']:g}) against each condition on the same start/goal pairs"
+    out += ["", heading, ""]
     out += ["Pairs where only HIP reached the goal / only the other did, and the exact sign "
             "test's two-sided p (small: the two differ beyond chance).", ""]  # fmt: skip
     out += ["| against | " + " | ".join(worlds.values()) + " |", "|---" * (1 + len(worlds)) + "|"]
