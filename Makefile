@@ -1,6 +1,6 @@
 # HIP: the two commands of the README, and the pieces they are made of.
 # Every target sets up what it needs first (tools/setup.sh is idempotent).
-.PHONY: setup build test test-unit test-ros test-ray test-asan lint format demo install clean bench-sim bench-costmap bench-learner bench-planner bench-eval bench-train bench-learner-quality fuzz soak costmap-sweep pictures rviz-screenshot eval calibrate world-stats collect train library export
+.PHONY: setup build test test-unit test-ros test-ray test-asan lint format demo install clean bench-sim bench-costmap bench-learner bench-planner bench-eval bench-episode bench-train bench-learner-quality fuzz soak costmap-sweep pictures rviz-screenshot eval calibrate world-stats collect train library export
 
 setup:
 	tools/setup.sh
@@ -126,6 +126,11 @@ soak: setup
 
 bench-planner: setup
 	tools/run.sh /usr/bin/python3 bench/bench_planner.py
+
+# Where a dense episode spends its time, stage by stage (cProfile of development
+# episodes of HIP, Learner, Costmap-only, oracle) -> bench/results/episode_profile.json
+bench-episode: setup
+	tools/run.sh python bench/bench_episode.py
 
 # The harness's speed: a sample of the campaign, extrapolated -> bench/results/eval.json
 bench-eval: setup

@@ -209,6 +209,62 @@ double getParam(const CostmapParams& params, const std::string& name) {
   return *f;
 }
 
+void TraversabilityMap::LeafIndex::clear() {
+  codes_.clear();
+  nodes_.clear();
+  used_ = 0;
+}
+
+std::size_t TraversabilityMap::LeafIndex::slot(std::uint64_t code) const {
+  const std::size_t mask = codes_.size() - 1;
+  std::size_t k = static_cast<std::size_t>((code * 0x9e3779b97f4a7c15ull) >> 20) & mask;
+  while (codes_[k] != code && codes_[k] != kEmpty) k = (k + 1) & mask;
+  return k;
+}
+
+octomap::OcTreeNode* TraversabilityMap::LeafIndex::find(std::uint64_t code) const {
+  if (codes_.empty()) return nullptr;
+  const std::size_t k = slot(code);
+  return codes_[k] == code ? nodes_[k] : nullptr;
+}
+
+void TraversabilityMap::LeafIndex::insert(std::uint64_t code, octomap::OcTreeNode* node) {
+  if (2 * (used_ + 1) > codes_.size()) {  // at most half full: short probes
+    std::vector<std::uint64_t> codes = std::move(codes_);
+    std::vector<octomap::OcTreeNode*> nodes = std::move(nodes_);
+    codes_.assign(std::max<std::size_t>(1024, 2 * codes.size()), kEmpty);
+    nodes_.assign(codes_.size(), nullptr);
+    used_ = 0;
+    for (std::size_t k = 0; k < codes.size(); ++k) {
+      if (codes[k] != kEmpty) insert(codes[k], nodes[k]);
+    }
+  }
+  const std::size_t k = slot(code);
+  if (codes_[k] == kEmpty) ++used_;
+  codes_[k] = code;
+  nodes_[k] = node;
+}
+
+octomap::OcTreeNode* TraversabilityMap::updateVoxel(std::uint64_t code, bool hit) {
+  octomap::OcTree& tree = *tree_;
+  octomap::OcTreeNode* leaf = leaves_.find(code);
+  if (!leaf) {
+    leaf = tree.updateNode(keyOf(code), hit, /*lazy_eval=*/true);
+    leaves_.insert(code, leaf);
+    return leaf;
+  }
+  // What updateNode does to a leaf it finds: nothing at the clamping bound the update
+  // pushes towards, else the clamped log-odds update.
+  const float update = hit ? tree.getProbHitLog() : tree.getProbMissLog();
+  const float value = leaf->getLogOdds();
+  if ((update >= 0 && value >= tree.getClampingThresMaxLog()) ||
+      (update <= 0 && value <= tree.getClampingThresMinLog())) {
+    return leaf;
+  }
+  tree.updateNodeLogOdds(leaf, update);
+  return leaf;
+}
+
 TraversabilityMap::TraversabilityMap(const CostmapParams& params) : params_(params) {
   params_.validate();
   tree_ = makeTree();
@@ -385,6 +441,7 @@ void TraversabilityMap::keepWithin(const Eigen::Vector3d& centre, double reach) 
     }
   }
   tree_ = std::move(kept);
+  leaves_.clear();
   kept_nodes_ = tree_->size();
 }
 
@@ -400,6 +457,7 @@ std::unique_ptr<octomap::OcTree> TraversabilityMap::makeTree() const {
 
 void TraversabilityMap::clear() {
   tree_ = makeTree();
+  leaves_.clear();
   kept_nodes_ = 0;
   placed_ = false;
   centre_.setZero();
@@ -495,16 +553,17 @@ ScanStats TraversabilityMap::insertScan(const std::vector<Eigen::Vector3f>& poin
     const double z0 = (o.z() - zbase) / res, dz = d.z() / res;
     // Branch-free stepping: the x-or-y choice is unpredictable on diagonal rays.
     const int steps = std::abs(ie - i) + std::abs(je - j);
-    double t0 = 0.0;
+    // Height in levels above level 0 where the ray enters (za) and leaves (zb) each
+    // cell (positive: level 0 lies far below the robot, so casts floor); a cell's
+    // entry is the last one's exit.
+    double za = z0 + 0.0 * dz;
     for (int k = 0; k <= steps; ++k) {
       const double t1 = k == steps ? 1.0 : std::min(std::min(tx, ty), 1.0);
+      const double zb = z0 + t1 * dz;
       if (static_cast<unsigned>(i) < static_cast<unsigned>(n_) &&
           static_cast<unsigned>(j) < static_cast<unsigned>(n_)) {
         const int cell = j * n_ + i;
         known_[cell] = 1;
-        // Height in levels above level 0 where the ray enters and leaves the
-        // cell (positive: level 0 lies far below the robot, so casts floor).
-        const double za = z0 + t0 * dz, zb = z0 + t1 * dz;
         const int la = static_cast<int>(std::min(za, zb));
         if (top_[cell] != kEmptyColumn && la <= top_[cell]) {
           const int lb = static_cast<int>(std::max(za, zb));
@@ -519,7 +578,7 @@ ScanStats TraversabilityMap::insertScan(const std::vector<Eigen::Vector3f>& poin
           }
         }
       }
-      t0 = t1;
+      za = zb;
       const bool along_x = tx < ty;
       i += along_x ? si : 0;
       j += along_x ? 0 : sj;
@@ -534,17 +593,15 @@ ScanStats TraversabilityMap::insertScan(const std::vector<Eigen::Vector3f>& poin
   miss_codes.erase(std::unique(miss_codes.begin(), miss_codes.end()), miss_codes.end());
   for (const std::uint64_t code : miss_codes) {
     if (std::binary_search(hit_codes.begin(), hit_codes.end(), code)) continue;
-    const octomap::OcTreeKey key = keyOf(code);
-    octomap::OcTreeNode* node = tree.updateNode(key, false, /*lazy_eval=*/true);
+    const octomap::OcTreeNode* node = updateVoxel(code, /*hit=*/false);
     if (!tree.isNodeOccupied(node)) {
-      setBit(key, false);
+      setBit(keyOf(code), false);
       ++stats.cleared;
     }
   }
   for (const std::uint64_t code : hit_codes) {
-    const octomap::OcTreeKey key = keyOf(code);
-    octomap::OcTreeNode* node = tree.updateNode(key, true, /*lazy_eval=*/true);
-    if (tree.isNodeOccupied(node)) setBit(key, true);
+    const octomap::OcTreeNode* node = updateVoxel(code, /*hit=*/true);
+    if (tree.isNodeOccupied(node)) setBit(keyOf(code), true);
   }
   if (static_cast<double>(tree_->size()) > params_.max_octree_nodes) cropToBudget(robot);
   return stats;

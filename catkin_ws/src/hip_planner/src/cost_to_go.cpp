@@ -1,8 +1,8 @@
 #include "hip_planner/cost_to_go.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
-#include <queue>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -51,17 +51,18 @@ OccupancyGrid lethalCells(const std::vector<std::uint8_t>& raw, int width, int h
 
 CostToGo::CostToGo(const OccupancyGrid& grid, const Eigen::Vector2d& goal, double blocked_cost)
     : grid_(grid), goal_(goal), blocked_cost_(blocked_cost) {
-  if (!(blocked_cost_ >= 0)) throw std::invalid_argument("cost-to-go: blocked_cost must be >= 0");
+  if (!(blocked_cost_ >= 0) || (std::isfinite(blocked_cost_) && blocked_cost_ > kMaxBlockedCost))
+    throw std::invalid_argument("cost-to-go: blocked_cost must be in [0, 1e4] or infinite");
   const int w = grid_.width, h = grid_.height;
   distance_.assign(grid_.cells(), kInfinity);
-  using Entry = std::pair<float, std::size_t>;
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open;
+  if (grid_.cells() == 0 || !(grid_.resolution > 0)) return;
+  std::vector<std::pair<float, std::size_t>> seeds;
   auto seed = [&](int i, int j, float d) {
     if (!passable(i, j)) return;
     const std::size_t k = grid_.index(i, j);
     if (!(d < distance_[k])) return;
     distance_[k] = d;
-    open.push({d, k});
+    seeds.push_back({d, k});
   };
   int gi, gj;
   if (cellOf(goal_, gi, gj)) {
@@ -79,25 +80,64 @@ CostToGo::CostToGo(const OccupancyGrid& grid, const Eigen::Vector2d& goal, doubl
   const float r = static_cast<float>(grid_.resolution);
   const float step[8] = {
       r, r, r, r, r * std::sqrt(2.f), r * std::sqrt(2.f), r * std::sqrt(2.f), r * std::sqrt(2.f)};
-  while (!open.empty()) {
-    const auto [d, u] = open.top();
-    open.pop();
-    if (d > distance_[u]) continue;
-    int ui, uj;
-    grid_.cellOfIndex(u, ui, uj);
-    for (int n = 0; n < 8; ++n) {
-      if (!stepAllowed(ui, uj, n)) continue;
-      const std::size_t v = grid_.index(ui + kDi[n], uj + kDj[n]);
-      // Half of the step lies in each cell: a blocked one charges its half.
-      const int crossing = (grid_.data[u] != 0) + (grid_.data[v] != 0);
-      const float price =
+  // The price of step n by how many of its two cells are blocked (half of the step
+  // lies in each cell: a blocked one charges its half).
+  float price[8][3];
+  for (int n = 0; n < 8; ++n) {
+    for (int crossing = 0; crossing < 3; ++crossing) {
+      price[n][crossing] =
           crossing ? step[n] * (1.0f + 0.5f * crossing * static_cast<float>(blocked_cost_))
                    : step[n];
-      if (d + price < distance_[v]) {
-        distance_[v] = d + price;
-        open.push({distance_[v], v});
+    }
+  }
+  // Dijkstra with a bucket queue (Dial's): buckets half a cell wide, so that no step
+  // (at least a cell long) lands in the bucket it leaves, and every cell of a bucket
+  // is final when its bucket comes. The distances are Dijkstra's exactly: each is the
+  // least of its seed and of (a neighbour's distance + the step's price), whatever
+  // order the cells of one bucket are taken in. The buckets form a ring as long as
+  // the dearest step; seeds join when the ring reaches their bucket.
+  const double per_bucket = 2.0 / grid_.resolution;
+  const auto bucketOf = [per_bucket](float d) {
+    return static_cast<std::uint64_t>(static_cast<double>(d) * per_bucket);
+  };
+  float dearest = 0.f;
+  const int worst = std::isfinite(blocked_cost_) ? 2 : 0;  // (infinite: blocked never entered)
+  for (int n = 0; n < 8; ++n) dearest = std::max(dearest, price[n][worst]);
+  const std::size_t ring_size = static_cast<std::size_t>(bucketOf(dearest)) + 3;
+  std::vector<std::vector<std::uint32_t>> ring(ring_size);
+  std::sort(seeds.begin(), seeds.end());
+  std::vector<std::uint8_t> settled(grid_.cells(), 0);
+  std::size_t next_seed = 0, queued = 0;
+  std::uint64_t bucket = 0;
+  while (queued > 0 || next_seed < seeds.size()) {
+    if (queued == 0) bucket = std::max(bucket, bucketOf(seeds[next_seed].first));
+    for (; next_seed < seeds.size() && bucketOf(seeds[next_seed].first) <= bucket; ++next_seed) {
+      ring[bucket % ring_size].push_back(static_cast<std::uint32_t>(seeds[next_seed].second));
+      ++queued;
+    }
+    std::vector<std::uint32_t>& here = ring[bucket % ring_size];
+    for (std::size_t q = 0; q < here.size(); ++q) {  // (grows only into later buckets)
+      const std::size_t u = here[q];
+      --queued;
+      if (settled[u]) continue;
+      settled[u] = 1;
+      const float d = distance_[u];
+      int ui, uj;
+      grid_.cellOfIndex(u, ui, uj);
+      for (int n = 0; n < 8; ++n) {
+        if (!stepAllowed(ui, uj, n)) continue;
+        const std::size_t v = grid_.index(ui + kDi[n], uj + kDj[n]);
+        const int crossing = (grid_.data[u] != 0) + (grid_.data[v] != 0);
+        const float reached = d + price[n][crossing];
+        if (reached < distance_[v]) {
+          distance_[v] = reached;
+          ring[bucketOf(reached) % ring_size].push_back(static_cast<std::uint32_t>(v));
+          ++queued;
+        }
       }
     }
+    here.clear();
+    ++bucket;
   }
 }
 

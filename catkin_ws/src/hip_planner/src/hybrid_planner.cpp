@@ -28,9 +28,12 @@ void HybridPlannerParams::validate() const {
     throw std::invalid_argument("hybrid planner: learned_cap must be > 0, got " +
                                 std::to_string(learned_cap));
   }
-  if (!(cost_to_go_blocked_cost >= 0.0)) {
-    throw std::invalid_argument("hybrid planner: cost_to_go_blocked_cost must be >= 0, got " +
-                                std::to_string(cost_to_go_blocked_cost));
+  if (!(cost_to_go_blocked_cost >= 0.0) ||
+      (std::isfinite(cost_to_go_blocked_cost) && cost_to_go_blocked_cost > kMaxBlockedCost)) {
+    throw std::invalid_argument(
+        "hybrid planner: cost_to_go_blocked_cost must be in [0, 1e4] or "
+        "infinite, got " +
+        std::to_string(cost_to_go_blocked_cost));
   }
   if (!(phi_unfamiliar >= 0.0 && phi_unfamiliar <= 1.0)) {
     throw std::invalid_argument("hybrid planner: phi_unfamiliar must be in [0, 1], got " +

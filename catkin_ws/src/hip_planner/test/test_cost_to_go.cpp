@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <queue>
+#include <random>
 
 #include "hip_planner/cost_to_go.hpp"
 #include "hip_planner/hybrid_planner.hpp"
@@ -149,4 +151,85 @@ TEST(CostToGo, ItsTermPrefersProgressAlongIt) {
   const Plan p = HybridPlanner(params).plan(library, {0, 0, 0}, {8, 0}, free, log_q, &c);
   EXPECT_EQ(p.index, 1u);
   EXPECT_NEAR(p.costs[1].cost_to_go - p.costs[0].cost_to_go, -2.0, 0.05);
+}
+
+namespace {
+
+// Dijkstra with a binary heap, as the cost-to-go was first written: the reference.
+// Seeds: the goal's cell, or every border cell at its distance to a goal outside.
+std::vector<float> heapDijkstra(const OccupancyGrid& g, const Eigen::Vector2d& goal,
+                                float blocked) {
+  const int di[8] = {1, -1, 0, 0, 1, 1, -1, -1}, dj[8] = {0, 0, 1, -1, 1, -1, 1, -1};
+  auto passable = [&](int i, int j) {
+    return g.inside(i, j) && (std::isfinite(blocked) || !g.isBlocked(i, j));
+  };
+  std::vector<float> d(g.cells(), INFINITY);
+  using Entry = std::pair<float, std::size_t>;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open;
+  auto seed = [&](int i, int j, float value) {
+    if (!passable(i, j) || !(value < d[g.index(i, j)])) return;
+    d[g.index(i, j)] = value;
+    open.push({value, g.index(i, j)});
+  };
+  int gi, gj;
+  if (g.cellOf(goal, gi, gj)) {
+    seed(gi, gj, 0.f);
+  } else {
+    for (int j = 0; j < g.height; ++j) {
+      for (int i = 0; i < g.width; ++i) {
+        if (i == 0 || j == 0 || i == g.width - 1 || j == g.height - 1)
+          seed(i, j, static_cast<float>((g.cellCenter(i, j) - goal).norm()));
+      }
+    }
+  }
+  const float r = static_cast<float>(g.resolution);
+  while (!open.empty()) {
+    const auto [du, u] = open.top();
+    open.pop();
+    if (du > d[u]) continue;
+    int ui, uj;
+    g.cellOfIndex(u, ui, uj);
+    for (int n = 0; n < 8; ++n) {
+      const int vi = ui + di[n], vj = uj + dj[n];
+      if (!passable(vi, vj) || (n >= 4 && !(passable(vi, uj) && passable(ui, vj)))) continue;
+      const std::size_t v = g.index(vi, vj);
+      const float step = n < 4 ? r : r * std::sqrt(2.f);
+      const int crossing = (g.data[u] != 0) + (g.data[v] != 0);
+      const float price = crossing ? step * (1.0f + 0.5f * crossing * blocked) : step;
+      if (du + price < d[v]) {
+        d[v] = du + price;
+        open.push({d[v], v});
+      }
+    }
+  }
+  return d;
+}
+
+}  // namespace
+
+// The bucket queue must give the heap's distances to the last bit: the planner's
+// decisions, and so every recorded episode, rest on them.
+TEST(CostToGo, BucketQueueGivesDijkstrasDistancesExactly) {
+  std::mt19937 rng(3);
+  for (float blocked : {4.0f, 0.5f, INFINITY}) {
+    for (const Eigen::Vector2d& goal : {Eigen::Vector2d(2.05, -1.95), Eigen::Vector2d(31.0, 7.0)}) {
+      OccupancyGrid g = openField();
+      std::bernoulli_distribution wall(0.25);
+      for (auto& c : g.data) c = wall(rng);
+      g.cell(120, 80) = 0;  // the goal's cell when it is inside
+      const CostToGo c(g, goal, blocked);
+      const std::vector<float> want = heapDijkstra(g, goal, blocked);
+      int finite = 0;
+      for (std::size_t k = 0; k < want.size(); ++k) {
+        finite += std::isfinite(want[k]);
+        ASSERT_EQ(c.distances()[k], want[k]) << "cell " << k << ", blocked cost " << blocked;
+      }
+      EXPECT_GT(finite, 10000);
+    }
+  }
+}
+
+TEST(CostToGo, RefusesABlockedCostBeyondItsQueue) {
+  EXPECT_THROW(CostToGo(openField(), {0, 0}, 2e4), std::invalid_argument);
+  EXPECT_NO_THROW(CostToGo(openField(), {0, 0}, 1e4));
 }

@@ -129,23 +129,29 @@ World::World(WorldSpec spec, std::uint64_t layout_seed)
   index_w_ = static_cast<int>(std::ceil(spec_.terrain.size.x() / index_cell_)) + 1;
   index_h_ = static_cast<int>(std::ceil(spec_.terrain.size.y() / index_cell_)) + 1;
   index_.assign(static_cast<std::size_t>(index_w_) * index_h_, {});
+  blocking_index_.assign(index_.size(), {});
+  spans_.resize(primitives_.size());
   for (int k = 0; k < static_cast<int>(primitives_.size()); ++k) {
     const Primitive& p = primitives_[k];
     const double r = p.footprintRadius();
-    const int x0 = std::max(0, static_cast<int>((p.base.x() - r + half.x()) / index_cell_));
-    const int x1 =
-        std::min(index_w_ - 1, static_cast<int>((p.base.x() + r + half.x()) / index_cell_));
-    const int y0 = std::max(0, static_cast<int>((p.base.y() - r + half.y()) / index_cell_));
-    const int y1 =
-        std::min(index_h_ - 1, static_cast<int>((p.base.y() + r + half.y()) / index_cell_));
-    for (int y = y0; y <= y1; ++y) {
-      for (int x = x0; x <= x1; ++x) index_[y * index_w_ + x].push_back(k);
+    CellSpan& s = spans_[k];
+    s.x0 = std::max(0, static_cast<int>((p.base.x() - r + half.x()) / index_cell_));
+    s.x1 = std::min(index_w_ - 1, static_cast<int>((p.base.x() + r + half.x()) / index_cell_));
+    s.y0 = std::max(0, static_cast<int>((p.base.y() - r + half.y()) / index_cell_));
+    s.y1 = std::min(index_h_ - 1, static_cast<int>((p.base.y() + r + half.y()) / index_cell_));
+    const bool blocking = blocks(p);
+    for (int y = s.y0; y <= s.y1; ++y) {
+      for (int x = s.x0; x <= s.x1; ++x) {
+        index_[y * index_w_ + x].push_back(k);
+        if (blocking) blocking_index_[y * index_w_ + x].push_back(k);
+      }
     }
   }
 }
 
 template <typename F>
-void World::forPrimitivesNear(const Eigen::Vector2d& p, double radius, F&& f) const {
+void World::forPrimitivesNear(const std::vector<std::vector<int>>& index, const Eigen::Vector2d& p,
+                              double radius, F&& f) const {
   const Eigen::Vector2d half = spec_.terrain.size / 2;
   const int x0 =
       std::max(0, static_cast<int>(std::floor((p.x() - radius + half.x()) / index_cell_)));
@@ -155,13 +161,13 @@ void World::forPrimitivesNear(const Eigen::Vector2d& p, double radius, F&& f) co
       std::max(0, static_cast<int>(std::floor((p.y() - radius + half.y()) / index_cell_)));
   const int y1 = std::min(index_h_ - 1,
                           static_cast<int>(std::floor((p.y() + radius + half.y()) / index_cell_)));
-  // A primitive may sit in several cells: visit each once.
-  std::vector<int> seen;
+  // A primitive may sit in several cells: it is visited in the first of them the
+  // scan (rows, then columns) meets, which its span gives without a list of the seen.
   for (int y = y0; y <= y1; ++y) {
     for (int x = x0; x <= x1; ++x) {
-      for (int k : index_[y * index_w_ + x]) {
-        if (std::find(seen.begin(), seen.end(), k) != seen.end()) continue;
-        seen.push_back(k);
+      for (int k : index[y * index_w_ + x]) {
+        const CellSpan& s = spans_[k];
+        if (x != std::max(x0, s.x0) || y != std::max(y0, s.y0)) continue;
         f(primitives_[k]);
       }
     }
@@ -182,15 +188,15 @@ bool World::insideGeofence(const Eigen::Vector2d& p, double margin) const {
 
 double World::rigidClearance(const Eigen::Vector2d& p, double cap) const {
   double best = cap;
-  forPrimitivesNear(p, cap, [&](const Primitive& prim) {
-    if (blocks(prim)) best = std::min(best, std::max(0.0, prim.footprintDistance(p)));
+  forPrimitivesNear(blocking_index_, p, cap, [&](const Primitive& prim) {
+    best = std::min(best, std::max(0.0, prim.footprintDistance(p)));
   });
   return best;
 }
 
 double World::speedFactor(const Eigen::Vector2d& p, double radius) const {
   double factor = 1.0;
-  forPrimitivesNear(p, radius, [&](const Primitive& prim) {
+  forPrimitivesNear(index_, p, radius, [&](const Primitive& prim) {
     const ObjectClassSpec& cls = spec_.classes[prim.class_index];
     if (!cls.rigid && prim.footprintDistance(p) <= radius)
       factor = std::min(factor, cls.speed_factor);
@@ -201,7 +207,7 @@ double World::speedFactor(const Eigen::Vector2d& p, double radius) const {
 std::string World::rigidLabelNear(const Eigen::Vector2d& p, double radius) const {
   double best = radius;
   int best_class = -1;
-  forPrimitivesNear(p, radius, [&](const Primitive& prim) {
+  forPrimitivesNear(index_, p, radius, [&](const Primitive& prim) {
     if (!prim.rigid) return;
     const double d = prim.footprintDistance(p);
     if (d <= best) {

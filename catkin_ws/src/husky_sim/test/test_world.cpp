@@ -129,3 +129,30 @@ TEST(World, TheGlobalMapBlocksRigidPartsAndTheOutsideOfTheGeofence) {
   }
   EXPECT_GT(outside, 0);  // the terrain reaches beyond the geofence
 }
+
+// The spatial index finds what a scan over every primitive finds: the clearance is the
+// nearest blocking part's (capped), the speed factor the slowest overlapped passable
+// part's, the label the nearest rigid part's (the first of equals in primitive order).
+TEST(World, IndexedQueriesAgreeWithAScanOfEveryPrimitive) {
+  const World world(loadWorldSpec(std::string(HIP_WORLDS_DIR) + "/in_distribution.yaml"), 52);
+  const auto& prims = world.primitives();
+  Rng rng(11);
+  std::uniform_real_distribution<double> coord(-20.0, 20.0);
+  int near_part = 0;
+  for (int k = 0; k < 400; ++k) {
+    const Eigen::Vector2d p(coord(rng), coord(rng));
+    double clearance = 10.0, factor = 1.0;
+    for (const Primitive& prim : prims) {
+      const double ground = world.terrain().height(prim.base.x(), prim.base.y());
+      if (prim.rigid && prim.base.z() - ground < World::kOverheadClearance)
+        clearance = std::min(clearance, std::max(0.0, prim.footprintDistance(p)));
+      const ObjectClassSpec& cls = world.spec().classes[prim.class_index];
+      if (!cls.rigid && prim.footprintDistance(p) <= 0.3)
+        factor = std::min(factor, cls.speed_factor);
+    }
+    near_part += clearance < 2.0;
+    EXPECT_EQ(world.rigidClearance(p), clearance) << p.transpose();
+    EXPECT_EQ(world.speedFactor(p, 0.3), factor) << p.transpose();
+  }
+  EXPECT_GT(near_part, 20);  // the points do come near parts
+}

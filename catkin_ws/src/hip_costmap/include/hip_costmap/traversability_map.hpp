@@ -146,6 +146,27 @@ class TraversabilityMap {
   // Grid cell and level of a voxel key; false outside the grid.
   bool cellOf(const octomap::OcTreeKey& key, int& i, int& j, int& level) const;
   void setBit(const octomap::OcTreeKey& key, bool occupied);
+  // A hit or miss on the voxel of a Morton code: octomap's updateNode (lazy), which
+  // searches the tree twice, except for the leaves already in leaves_.
+  octomap::OcTreeNode* updateVoxel(std::uint64_t code, bool hit);
+
+  // The octree's leaves by the Morton code of their key (open addressing). A lazy
+  // update never prunes or deletes a node, so a leaf's address holds until the tree
+  // is rebuilt (a crop, a clear), which empties this index.
+  class LeafIndex {
+   public:
+    void clear();
+    octomap::OcTreeNode* find(std::uint64_t code) const;
+    void insert(std::uint64_t code, octomap::OcTreeNode* node);
+
+   private:
+    std::size_t slot(std::uint64_t code) const;
+    static constexpr std::uint64_t kEmpty = ~std::uint64_t{0};
+    std::vector<std::uint64_t> codes_;
+    std::vector<octomap::OcTreeNode*> nodes_;
+    std::size_t used_ = 0;
+  };
+  LeafIndex leaves_;
 
   CostmapParams params_;
   std::unique_ptr<octomap::OcTree> tree_;

@@ -13,6 +13,7 @@ the same seed (`pick_goal`): every method meets the same start/goal pairs.
 
 from __future__ import annotations
 
+import copy
 import math
 import time
 from dataclasses import asdict, dataclass
@@ -63,8 +64,9 @@ class EpisodeSpec:
     phi_unfamiliar: float | None = None
 
 
+@lru_cache(maxsize=1)
 def bringup() -> Path:
-    return Path(rospkg.RosPack().get_path("hip_bringup"))
+    return Path(rospkg.RosPack().get_path("hip_bringup"))  # (a crawl of ROS_PACKAGE_PATH)
 
 
 def models_dir() -> Path:
@@ -89,7 +91,27 @@ def world_sha256(world: str) -> str:
 
 
 def _yaml(name: str) -> dict:
-    return yaml.safe_load((bringup() / "config" / name).read_text()) or {}
+    """A config file of hip_bringup (a fresh copy: callers update it)."""
+    path = bringup() / "config" / name
+    return copy.deepcopy(_parsed(str(path), path.stat().st_mtime_ns))
+
+
+@lru_cache(maxsize=64)
+def _parsed(path: str, mtime_ns: int) -> dict:
+    return yaml.safe_load(Path(path).read_text()) or {}
+
+
+@lru_cache(maxsize=4)  # a campaign's seed visits four worlds at one layout
+def _simulator(path: str, mtime_ns: int, layout: int) -> husky_sim.Simulator:
+    return husky_sim.Simulator(path, layout)
+
+
+def simulator(world: str, layout: int) -> husky_sim.Simulator:
+    """A simulator of the world's layout, kept for the next episode of the same layout
+    (building a dense world and its ray scene costs more than a reset): a worker runs the
+    campaign's episodes seed by seed, ten seeds to a layout. Not for two at once."""
+    path = world_file(world)
+    return _simulator(str(path), path.stat().st_mtime_ns, layout)
 
 
 def planner_config() -> dict:
@@ -199,7 +221,7 @@ def run_episode(spec: EpisodeSpec, threads: int = 1, on_replan=None, trace: bool
 
     torch.set_num_threads(threads)
     wall = time.time()
-    sim, start, goal, goal_odom = start_and_goal(spec)
+    sim, start, goal, goal_odom = start_and_goal(spec, simulator(spec.world, spec.layout))
 
     library = _library(str(models_dir() / "trajectory_library.csv"))
     navigator = Navigator(navigator_params(spec, 1.0 / sim.frame_dt), library)

@@ -18,6 +18,10 @@ namespace hip_planner {
 // centre in collision; 255 (unknown) is passable.
 constexpr std::uint8_t kInscribedCost = 253;
 
+// The largest finite blocked_cost (extra metres per metre through a blocked cell): the
+// cost-to-go's bucket queue is as long as its dearest step.
+constexpr double kMaxBlockedCost = 1e4;
+
 // The cells of a C' grid (row-major, x fastest, cell (0, 0)'s corner at `origin`)
 // the robot's centre cannot enter: inscribed or lethal, unknown excluded.
 OccupancyGrid lethalCells(const std::vector<std::uint8_t>& raw, int width, int height,

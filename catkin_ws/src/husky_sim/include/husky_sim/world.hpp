@@ -71,8 +71,11 @@ class World {
 
  private:
   bool blocks(const Primitive& p) const;
+  // Calls f on each primitive of `index` whose cells meet the square of half-side
+  // `radius` around p, once each, in the order a cell-by-cell scan first meets it.
   template <typename F>
-  void forPrimitivesNear(const Eigen::Vector2d& p, double radius, F&& f) const;
+  void forPrimitivesNear(const std::vector<std::vector<int>>& index, const Eigen::Vector2d& p,
+                         double radius, F&& f) const;
 
   WorldSpec spec_;
   std::uint64_t layout_seed_;
@@ -80,10 +83,15 @@ class World {
   Terrain terrain_;
   std::vector<ObjectInstance> objects_;
   std::vector<Primitive> primitives_;
-  // Spatial index: primitives by grid cell of their footprint's bounding box.
+  // Spatial index: primitives by grid cell of their footprint's bounding box, and
+  // the same for the blocking ones only (what rigidClearance reads, once per frame).
   double index_cell_ = 2.0;
   int index_w_ = 0, index_h_ = 0;
-  std::vector<std::vector<int>> index_;
+  std::vector<std::vector<int>> index_, blocking_index_;
+  struct CellSpan {
+    int x0, x1, y0, y1;  // the index cells a primitive is listed in
+  };
+  std::vector<CellSpan> spans_;  // by primitive
 };
 
 }  // namespace husky_sim
