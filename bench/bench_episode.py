@@ -21,7 +21,9 @@ import subprocess
 import time
 from pathlib import Path
 
-from hip_eval.campaign import SINGLE_THREADED
+from hip_eval.threads import SINGLE_THREADED
+
+os.environ.update(SINGLE_THREADED)  # as the campaign's workers, before numpy and torch start
 
 ROOT = Path(__file__).resolve().parents[1]
 OUT = ROOT / "bench" / "results" / "episode_profile.json"
@@ -40,7 +42,7 @@ STAGES = {
     "navigator_update": ("hip_planner._core.update", "own"),
     "model_score": ("inference.py:score", "cumulative"),
     "model_unfamiliarity": ("inference.py:unfamiliarity", "cumulative"),
-    "sim_step": ("husky_sim._core.step", "own"),
+    "sim_step": ("'step' of 'husky_sim._core.Simulator'", "own"),
     "sim_lidar": ("husky_sim._core.lidar", "own"),
     "sim_camera": ("husky_sim._core.camera", "own"),
     "sim_rigid_clearance": ("husky_sim._core.rigid_clearance", "own"),
@@ -80,8 +82,6 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--out", type=Path, default=OUT)
     args = parser.parse_args()
-    for name, value in SINGLE_THREADED.items():
-        os.environ[name] = value  # as the campaign's workers (set before numpy's BLAS starts)
     from hip_eval.episode import EpisodeSpec, run_episode
 
     run_episode(EpisodeSpec("in_distribution", 50, 0, "hip", time_limit=5.0))  # warm-up: loads

@@ -23,6 +23,7 @@ from dataclasses import MISSING, asdict, fields
 from pathlib import Path
 
 from hip_eval.episode import EpisodeSpec, model_path, run_episode
+from hip_eval.threads import SINGLE_THREADED
 
 SPEC_KEYS = [f.name for f in fields(EpisodeSpec)]
 SPEC_DEFAULTS = {f.name: f.default for f in fields(EpisodeSpec) if f.default is not MISSING}
@@ -137,11 +138,6 @@ def _run(spec: EpisodeSpec) -> dict:
     except Exception as error:  # noqa: BLE001 - an episode's crash is a result to record
         return {**asdict(spec), "success": False, "outcome": "error", "failure": "error",
                 "message": f"{type(error).__name__}: {error}"}  # fmt: skip
-
-
-# One episode per core: a BLAS thread pool in each worker only contends for the cores
-# (OpenBLAS's threads made a 4x4 inverse take milliseconds under a full campaign).
-SINGLE_THREADED = {"OPENBLAS_NUM_THREADS": "1", "OMP_NUM_THREADS": "1", "MKL_NUM_THREADS": "1"}
 
 
 def _local(specs: list[EpisodeSpec], workers: int) -> Iterator[dict]:

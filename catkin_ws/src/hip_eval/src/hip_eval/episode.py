@@ -326,7 +326,7 @@ def run_episode(spec: EpisodeSpec, threads: int = 1, on_replan=None, trace: bool
                     break
             if not navigator.active:
                 break
-        result = sim.step(*command)
+        result = sim.step(command[0], command[1])
         frame += 1
         if result.camera_due and model is not None:
             rgb, depth, _ = sim.camera()
