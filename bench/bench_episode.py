@@ -42,7 +42,7 @@ STAGES = {
     "navigator_update": ("hip_planner._core.update", "own"),
     "model_score": ("inference.py:score", "cumulative"),
     "model_unfamiliarity": ("inference.py:unfamiliarity", "cumulative"),
-    "sim_step": ("'step' of 'husky_sim._core.Simulator'", "own"),
+    "sim_step": ("husky_sim._core.step", "own"),
     "sim_lidar": ("husky_sim._core.lidar", "own"),
     "sim_camera": ("husky_sim._core.camera", "own"),
     "sim_rigid_clearance": ("husky_sim._core.rigid_clearance", "own"),

@@ -95,6 +95,48 @@ std::vector<std::uint8_t> minFilter(const std::vector<std::uint8_t>& in, int n, 
   return result;
 }
 
+// A cell where a ray comes down to the occupied heights of its column.
+struct Crossing {
+  int i, j;       // the cell
+  double za, zb;  // heights (levels) where the ray enters and leaves it
+};
+
+// One ray's walk over the grid's columns (2D DDA) from cell (i, j), `steps` cells,
+// crossing cell borders along x at tx, tx + tdx, ... and along y at ty, ty + tdy, ...
+// (ray parameter in [0, 1]), at height z0 + t dz (levels). Marks the cells of an n x n
+// grid it passes as known and notes those where it comes down to the column's top.
+// Kept apart from insertScan, whose many live values otherwise crowd this loop out of
+// registers.
+[[gnu::noinline]] void walkRay(int i, int j, int si, int sj, double tx, double ty, double tdx,
+                               double tdy, int steps, double z0, double dz, int n,
+                               std::uint8_t* known, const std::uint8_t* top,
+                               std::vector<Crossing>& crossings) {
+  // Height in levels above level 0 where the ray enters (za) and leaves (zb) each
+  // cell (positive: level 0 lies far below the robot, so casts floor); a cell's
+  // entry is the last one's exit.
+  double za = z0 + 0.0 * dz;
+  for (int k = 0; k <= steps; ++k) {
+    const double t1 = k == steps ? 1.0 : std::min(std::min(tx, ty), 1.0);
+    const double zb = z0 + t1 * dz;
+    if (static_cast<unsigned>(i) < static_cast<unsigned>(n) &&
+        static_cast<unsigned>(j) < static_cast<unsigned>(n)) {
+      const int cell = j * n + i;
+      known[cell] = 1;
+      const int la = static_cast<int>(std::min(za, zb));
+      const std::uint8_t column_top = top[cell];
+      if (column_top != 255 && la <= column_top) crossings.push_back({i, j, za, zb});
+    }
+    za = zb;
+    // Branch-free stepping: the x-or-y choice is unpredictable on diagonal rays.
+    const bool along_x = tx < ty;
+    const double next_x = tx + tdx, next_y = ty + tdy;
+    i += along_x ? si : 0;
+    j += along_x ? 0 : sj;
+    tx = along_x ? next_x : tx;
+    ty = along_x ? ty : next_y;
+  }
+}
+
 }  // namespace
 
 void CostmapParams::validate() const {
@@ -532,6 +574,10 @@ ScanStats TraversabilityMap::insertScan(const std::vector<Eigen::Vector3f>& poin
   const double zbase = tree.keyToCoord(zbase_key_) - 0.5 * res;
   const double ceiling = robot.z() + params_.clearing_height;
   std::vector<std::uint64_t> miss_codes;  // occupied voxels some ray crossed
+  std::vector<Crossing> crossings;        // cells where a ray comes down to an occupied height
+  std::uint8_t* const known = known_.data();
+  const std::uint8_t* const top = top_.data();
+  const int n = n_;
   for (const RayEnd& ray : rays) {
     const Eigen::Vector3d o = sensor_origin;
     Eigen::Vector3d d = ray.end - sensor_origin;
@@ -551,39 +597,20 @@ ScanStats TraversabilityMap::insertScan(const std::vector<Eigen::Vector3f>& poin
     double ty =
         dy != 0 ? ((sj > 0 ? std::floor(gy) + 1 - gy : gy - std::floor(gy)) * tdy) : INFINITY;
     const double z0 = (o.z() - zbase) / res, dz = d.z() / res;
-    // Branch-free stepping: the x-or-y choice is unpredictable on diagonal rays.
     const int steps = std::abs(ie - i) + std::abs(je - j);
-    // Height in levels above level 0 where the ray enters (za) and leaves (zb) each
-    // cell (positive: level 0 lies far below the robot, so casts floor); a cell's
-    // entry is the last one's exit.
-    double za = z0 + 0.0 * dz;
-    for (int k = 0; k <= steps; ++k) {
-      const double t1 = k == steps ? 1.0 : std::min(std::min(tx, ty), 1.0);
-      const double zb = z0 + t1 * dz;
-      if (static_cast<unsigned>(i) < static_cast<unsigned>(n_) &&
-          static_cast<unsigned>(j) < static_cast<unsigned>(n_)) {
-        const int cell = j * n_ + i;
-        known_[cell] = 1;
-        const int la = static_cast<int>(std::min(za, zb));
-        if (top_[cell] != kEmptyColumn && la <= top_[cell]) {
-          const int lb = static_cast<int>(std::max(za, zb));
-          Bits crossed = columns_[tiled(i, j)] & levelMask(la, lb);
-          while (crossed) {
-            const int level = lowestLevel(crossed);
-            crossed &= crossed - 1;
-            miss_codes.push_back(
-                morton(octomap::OcTreeKey(static_cast<octomap::key_type>(origin_key_[0] + i),
-                                          static_cast<octomap::key_type>(origin_key_[1] + j),
-                                          static_cast<octomap::key_type>(zbase_key_ + level))));
-          }
-        }
-      }
-      za = zb;
-      const bool along_x = tx < ty;
-      i += along_x ? si : 0;
-      j += along_x ? 0 : sj;
-      tx += along_x ? tdx : 0.0;
-      ty += along_x ? 0.0 : tdy;
+    walkRay(i, j, si, sj, tx, ty, tdx, tdy, steps, z0, dz, n, known, top, crossings);
+  }
+  for (const Crossing& c : crossings) {
+    const int la = static_cast<int>(std::min(c.za, c.zb)),
+              lb = static_cast<int>(std::max(c.za, c.zb));
+    Bits crossed = columns_[tiled(c.i, c.j)] & levelMask(la, lb);
+    while (crossed) {
+      const int level = lowestLevel(crossed);
+      crossed &= crossed - 1;
+      miss_codes.push_back(
+          morton(octomap::OcTreeKey(static_cast<octomap::key_type>(origin_key_[0] + c.i),
+                                    static_cast<octomap::key_type>(origin_key_[1] + c.j),
+                                    static_cast<octomap::key_type>(zbase_key_ + level))));
     }
   }
 
