@@ -285,6 +285,11 @@ def run_episode(spec: EpisodeSpec, threads: int = 1, on_replan=None, trace: bool
     # methods with a geometric term (as hip_planner_node reads raw_cost).
     lethal = None
     wants_lethal = spec.method in ("hip", "costmap")
+    # The LiDAR feeds only the costmap, and Straight, Random, BC and the Oracle never read
+    # the grid (the ROS stack runs the costmap node for them all the same): for them the
+    # scans are neither rendered nor inserted, which changes no decision. A caller's
+    # on_replan may look at the costmap, so it is built then.
+    builds_costmap = spec.method in ("hip", "costmap", "learner") or on_replan is not None
 
     command = (0.0, 0.0)
     frame = 0
@@ -331,14 +336,14 @@ def run_episode(spec: EpisodeSpec, threads: int = 1, on_replan=None, trace: bool
         if result.camera_due and model is not None:
             rgb, depth, _ = sim.camera()
             frame_rgbd = (rgb, depth)
-        if result.lidar_due:
+        if result.lidar_due and builds_costmap:
             points, _, _ = sim.lidar()
             # Into the odom frame, as hip_costmap_node's tf lookup does.
             odom_base = sim.odom_to_base()
             to_odom = odom_base @ np.linalg.inv(sim.state().pose) @ sim.lidar_pose()
             world = (points @ to_odom[:3, :3].T + to_odom[:3, 3]).astype(np.float32)
             costmap.insert_scan(world, to_odom[:3, 3], odom_base)
-        if frame % grid_every == 0:
+        if builds_costmap and frame % grid_every == 0:
             costmap.update_grid()
             have_grid = True
             if wants_lethal:
