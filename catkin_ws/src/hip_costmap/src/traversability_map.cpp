@@ -124,7 +124,7 @@ struct Crossing {
       known[cell] = 1;
       const int la = static_cast<int>(std::min(za, zb));
       const std::uint8_t column_top = top[cell];
-      if (column_top != 255 && la <= column_top) crossings.push_back({i, j, za, zb});
+      if (column_top != kNoGround && la <= column_top) crossings.push_back({i, j, za, zb});
     }
     za = zb;
     // Branch-free stepping: the x-or-y choice is unpredictable on diagonal rays.

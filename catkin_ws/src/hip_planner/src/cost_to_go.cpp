@@ -51,7 +51,7 @@ OccupancyGrid lethalCells(const std::vector<std::uint8_t>& raw, int width, int h
 
 CostToGo::CostToGo(const OccupancyGrid& grid, const Eigen::Vector2d& goal, double blocked_cost)
     : grid_(grid), goal_(goal), blocked_cost_(blocked_cost) {
-  if (!(blocked_cost_ >= 0) || (std::isfinite(blocked_cost_) && blocked_cost_ > kMaxBlockedCost))
+  if (!validBlockedCost(blocked_cost_))
     throw std::invalid_argument("cost-to-go: blocked_cost must be in [0, 1e4] or infinite");
   const int w = grid_.width, h = grid_.height;
   distance_.assign(grid_.cells(), kInfinity);

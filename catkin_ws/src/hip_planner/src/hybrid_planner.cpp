@@ -28,8 +28,7 @@ void HybridPlannerParams::validate() const {
     throw std::invalid_argument("hybrid planner: learned_cap must be > 0, got " +
                                 std::to_string(learned_cap));
   }
-  if (!(cost_to_go_blocked_cost >= 0.0) ||
-      (std::isfinite(cost_to_go_blocked_cost) && cost_to_go_blocked_cost > kMaxBlockedCost)) {
+  if (!validBlockedCost(cost_to_go_blocked_cost)) {
     throw std::invalid_argument(
         "hybrid planner: cost_to_go_blocked_cost must be in [0, 1e4] or "
         "infinite, got " +

@@ -6,6 +6,7 @@
 // cost-to-go, the region turns around what the costmap has seen. docs/PLANNER.md.
 #pragma once
 #include <Eigen/Core>
+#include <cmath>
 #include <cstdint>
 #include <limits>
 #include <vector>
@@ -18,9 +19,12 @@ namespace hip_planner {
 // centre in collision; 255 (unknown) is passable.
 constexpr std::uint8_t kInscribedCost = 253;
 
-// The largest finite blocked_cost (extra metres per metre through a blocked cell): the
-// cost-to-go's bucket queue is as long as its dearest step.
-constexpr double kMaxBlockedCost = 1e4;
+// A blocked_cost (extra metres per metre through a blocked cell) the cost-to-go takes:
+// in [0, 1e4], or infinite (never crossed). Its bucket queue is as long as its dearest
+// step, so a larger finite one is refused.
+inline bool validBlockedCost(double blocked_cost) {
+  return blocked_cost >= 0 && (blocked_cost <= 1e4 || std::isinf(blocked_cost));
+}
 
 // The cells of a C' grid (row-major, x fastest, cell (0, 0)'s corner at `origin`)
 // the robot's centre cannot enter: inscribed or lethal, unknown excluded.
