@@ -23,6 +23,7 @@ import time
 from pathlib import Path
 
 import numpy as np
+from timing import measured_at
 
 import hip_costmap
 
@@ -71,6 +72,7 @@ def main() -> None:
         "points_per_scan": int(np.median([len(p) for p, _, _ in scans])),
         "params": params,
         "cores_used": 1,
+        "commit": measured_at(),
         "command": "make bench-costmap",
     }
     args.out.parent.mkdir(parents=True, exist_ok=True)

@@ -17,9 +17,10 @@ import cProfile
 import json
 import os
 import pstats
-import subprocess
 import time
 from pathlib import Path
+
+from timing import measured_at
 
 from hip_eval.threads import SINGLE_THREADED
 
@@ -70,14 +71,6 @@ def stage_times(stats: pstats.Stats) -> dict[str, dict]:
     return out
 
 
-def commit() -> str:
-    def git(*args: str) -> str:
-        return subprocess.run(["git", *args], cwd=ROOT, capture_output=True, text=True).stdout
-
-    head = git("rev-parse", "--short", "HEAD").strip() or "unknown"
-    return head + ("+changes" if git("status", "--porcelain", "--untracked-files=no") else "")
-
-
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--out", type=Path, default=OUT)
@@ -112,7 +105,7 @@ def main() -> None:
         }
     result = {
         "what": "cProfile of dense development episodes in one process, by stage",
-        "commit": commit(),
+        "commit": measured_at(),
         "episodes": [[s.world, s.layout, s.seed, s.method] for s in specs],
         "wall_s": round(wall, 2),
         "simulated_s": round(sum(r["time"] for r in records), 1),

@@ -17,6 +17,8 @@ import os
 import tempfile
 from pathlib import Path
 
+from timing import measured_at
+
 from hip_eval import campaign
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -43,6 +45,7 @@ def main() -> None:
         "mean_simulated_s": round(sum(r["time"] for r in records) / len(records), 1),
         "errors": len(errors),
         "workers": workers,
+        "commit": measured_at(),
         "command": "make bench-eval",
     }
     path = ROOT / "bench" / "results" / "eval.json"

@@ -27,6 +27,7 @@ from pathlib import Path
 
 import numpy as np
 from ros_nodes import node_pids
+from timing import measured_at
 
 ROOT = Path(__file__).resolve().parents[1]
 NODES = ["/husky_sim", "/hip_costmap", "/hip_scoring", "/hip_planner"]
@@ -261,6 +262,7 @@ def main() -> None:
         "seed": args.seed,
         "seconds": round(time.time() - started, 1),
         "target": {"node_deaths": 0, "messages_sent": ">= 10000"},
+        "commit": measured_at(),
         "command": "make fuzz",
     }
     args.out.parent.mkdir(parents=True, exist_ok=True)

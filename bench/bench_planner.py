@@ -26,6 +26,7 @@ from pathlib import Path
 
 import numpy as np
 import rospy
+from timing import measured_at
 
 from hip_eval.episode import EpisodeSpec
 from hip_eval.ros_episode import sim_launch
@@ -71,6 +72,7 @@ def main() -> None:
         "(in_distribution_sparse layout 100, seed 0), "
         "K = 200, H = 10, "
         "scoring service with 1 torch thread",
+        "commit": measured_at(),
         "command": "make bench-planner",
     }
     out = ROOT / "bench" / "results" / "planner.json"

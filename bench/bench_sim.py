@@ -25,7 +25,7 @@ import time
 from pathlib import Path
 
 import numpy as np
-from timing import median_ms
+from timing import measured_at, median_ms
 
 import husky_sim
 
@@ -191,6 +191,7 @@ def main() -> None:
             "cores_used": 1,
             "nproc": os.cpu_count(),
         },
+        "commit": measured_at(),
         "command": "make bench-sim",
     }
     args.out.parent.mkdir(parents=True, exist_ok=True)

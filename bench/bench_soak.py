@@ -29,6 +29,7 @@ from pathlib import Path
 
 import numpy as np
 from ros_nodes import node_pids
+from timing import measured_at
 
 ROOT = Path(__file__).resolve().parents[1]
 NODES = ["/husky_sim", "/hip_costmap", "/hip_scoring", "/hip_planner"]
@@ -209,6 +210,7 @@ def main() -> None:
             "node_restarts": 0,
             "error_lines": 0,
         },
+        "commit": measured_at(),
         "command": "make soak",
     }
     args.out.parent.mkdir(parents=True, exist_ok=True)

@@ -1,7 +1,10 @@
-"""Timing helper shared by the benchmarks: medians within one run, never asserted."""
+"""Helpers shared by the benchmarks: medians within one run (never asserted) and the commit
+a result was measured at."""
 
 import statistics
+import subprocess
 import time
+from pathlib import Path
 
 
 def median_ms(fn, repeats: int) -> float:
@@ -13,3 +16,15 @@ def median_ms(fn, repeats: int) -> float:
         fn()
         times.append(time.perf_counter() - start)
     return 1e3 * statistics.median(times)
+
+
+def measured_at() -> str:
+    """The commit the working tree stands at, `+changes` when tracked files differ from it:
+    what a result file says it was measured at."""
+    root = Path(__file__).resolve().parents[1]
+
+    def git(*args: str) -> str:
+        return subprocess.run(["git", *args], cwd=root, capture_output=True, text=True).stdout
+
+    head = git("rev-parse", "--short", "HEAD").strip() or "unknown"
+    return head + ("+changes" if git("status", "--porcelain", "--untracked-files=no") else "")
