@@ -673,6 +673,8 @@ void TraversabilityMap::markSlopes(const std::vector<std::uint8_t>& ground,
   const int k =
       std::max(1, static_cast<int>(std::lround(0.5 * params_.slope_baseline / params_.resolution)));
   const double limit = std::tan(params_.max_slope * M_PI / 180.0);
+  const double limit_squared_low = limit * limit * (1 - 1e-9),
+               limit_squared_high = limit * limit * (1 + 1e-9);
   auto at = [&](int i, int j) {
     return i < 0 || j < 0 || i >= n_ || j >= n_ ? kNoGround : ground[j * n_ + i];
   };
@@ -688,9 +690,12 @@ void TraversabilityMap::markSlopes(const std::vector<std::uint8_t>& ground,
   for (int j = 0; j < n_; ++j) {
     for (int i = 0; i < n_; ++i) {
       if (at(i, j) == kNoGround) continue;
-      const double gx = gradient(i, j, 1, 0), gy = gradient(i, j, 0, 1);
-      const double rise = std::hypot(std::isnan(gx) ? 0.0 : gx, std::isnan(gy) ? 0.0 : gy);
-      if (rise > limit) obstacles[j * n_ + i] = 1;
+      const double gx0 = gradient(i, j, 1, 0), gy0 = gradient(i, j, 0, 1);
+      const double gx = std::isnan(gx0) ? 0.0 : gx0, gy = std::isnan(gy0) ? 0.0 : gy0;
+      // hypot(gx, gy) > limit, with hypot (slow) only where the square is too near to tell.
+      const double squared = gx * gx + gy * gy;
+      if (squared < limit_squared_low) continue;
+      if (squared > limit_squared_high || std::hypot(gx, gy) > limit) obstacles[j * n_ + i] = 1;
     }
   }
 }

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstddef>
 #include <optional>
+#include <random>
 #include <utility>
 #include <vector>
 
@@ -89,4 +90,49 @@ TEST(StampDisc, NothingWithoutSourcesOrOnAnEmptyGrid) {
   stampDisc(
       0, 0, 1.0, 2, [](std::size_t) { return true; }, any, count);
   EXPECT_EQ(calls, 0);
+}
+
+TEST(StampDisc, ASurroundedSourceStampsItsOwnCellOnly) {
+  const int w = 5, h = 5;
+  std::vector<int> src(w * h, 0);
+  for (int j = 1; j <= 3; ++j) {
+    for (int i = 1; i <= 3; ++i) src[j * w + i] = 1;  // a 3 x 3 block around (2, 2)
+  }
+  int from_centre = 0;
+  stampDisc(
+      w, h, 1.0, 1, [&src](std::size_t k) { return src[k] != 0; },
+      [](double d) -> std::optional<double> { return 5.0 - d; },
+      [&](std::size_t k, double v) { from_centre += k == 12u && v == 5.0; });
+  EXPECT_EQ(from_centre, 1);  // (2, 2) still gets its own value
+}
+
+// With a weight that falls with the distance and the maximum kept, skipping the
+// surrounded sources changes nothing: against every source stamping its whole disc.
+TEST(StampDisc, SkippingSurroundedSourcesKeepsTheMaximum) {
+  const int w = 60, h = 50, r = 5;
+  std::mt19937 rng(7);
+  std::bernoulli_distribution blob(0.5);
+  std::vector<int> src(w * h, 0);
+  for (int j = 10; j < 40; ++j) {
+    for (int i = 5; i < 55; ++i) src[j * w + i] = blob(rng) || (i > 20 && i < 35);
+  }
+  const auto weight = [](double d) -> std::optional<int> {
+    if (d > 0.5) return std::nullopt;
+    return static_cast<int>(250 * std::exp(-6 * d));
+  };
+  std::vector<int> got(w * h, -1), want(w * h, -1);
+  stampDisc(
+      w, h, 0.1, r, [&src](std::size_t k) { return src[k] != 0; }, weight,
+      [&got](std::size_t k, int v) { got[k] = std::max(got[k], v); });
+  for (int j = 0; j < h; ++j) {
+    for (int i = 0; i < w; ++i) {
+      if (!src[j * w + i]) continue;
+      for (const auto& k : discKernel(r, 0.1, weight)) {
+        const int ti = i + k.di, tj = j + k.dj;
+        if (ti >= 0 && tj >= 0 && ti < w && tj < h)
+          want[tj * w + ti] = std::max(want[tj * w + ti], k.value);
+      }
+    }
+  }
+  EXPECT_EQ(got, want);
 }

@@ -41,7 +41,12 @@ auto discKernel(int r, double resolution, Weight weight) {
 // row-major grid (x fastest) for which source(index) holds, sources in row
 // order: combine(index, value) for each kernel cell whose target lies inside the
 // grid (clipped at its edges), index being the target's. What combining does
-// with the value (overwrite, maximum, ...) is the caller's.
+// with the value (overwrite, maximum, ...) is the caller's, with one rule: the
+// weight may not grow with the distance and a combination keeps the larger of two
+// values (a maximum, or an overwrite with a constant). Then a source whose eight
+// neighbours are all sources stamps its own cell only: every other cell of its disc
+// lies nearer to one of them (one step towards it), whose stamp gives it as much or
+// more. (Inside an obstacle, most sources are such.)
 template <typename Source, typename Weight, typename Combine>
 void stampDisc(int width, int height, double resolution, int r, Source source, Weight weight,
                Combine combine) {
@@ -49,11 +54,25 @@ void stampDisc(int width, int height, double resolution, int r, Source source, W
   // Each kernel cell's step in data, for the sources whose whole square is inside.
   std::vector<std::ptrdiff_t> step;
   step.reserve(kernel.size());
-  for (const auto& k : kernel) step.push_back(static_cast<std::ptrdiff_t>(k.dj) * width + k.di);
+  const typename decltype(kernel)::value_type* centre = nullptr;
+  for (const auto& k : kernel) {
+    step.push_back(static_cast<std::ptrdiff_t>(k.dj) * width + k.di);
+    if (k.di == 0 && k.dj == 0) centre = &k;
+  }
+  const auto surrounded = [&](int i, int j, std::size_t s) {
+    if (i < 1 || j < 1 || i + 1 >= width || j + 1 >= height) return false;
+    const std::size_t w = static_cast<std::size_t>(width);
+    return source(s - w - 1) && source(s - w) && source(s - w + 1) && source(s - 1) &&
+           source(s + 1) && source(s + w - 1) && source(s + w) && source(s + w + 1);
+  };
   for (int j = 0; j < height; ++j) {
     for (int i = 0; i < width; ++i) {
       const std::size_t s = static_cast<std::size_t>(j) * width + i;
       if (!source(s)) continue;
+      if (surrounded(i, j, s)) {
+        if (centre) combine(s, centre->value);
+        continue;
+      }
       if (i >= r && j >= r && i + r < width && j + r < height) {
         for (std::size_t n = 0; n < kernel.size(); ++n) {
           combine(static_cast<std::size_t>(static_cast<std::ptrdiff_t>(s) + step[n]),
