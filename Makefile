@@ -132,7 +132,8 @@ bench-planner: setup
 bench-episode: setup
 	tools/run.sh python bench/bench_episode.py
 
-# The harness's speed: a sample of the campaign, extrapolated -> bench/results/eval.json
+# The dense campaign's cost: a seeded sample of its records run by this code and by the
+# baseline commit (a worktree under build/, built once) -> bench/results/eval.json
 bench-eval: setup
 	tools/run.sh python bench/bench_eval.py
 

@@ -1,56 +1,139 @@
 #!/usr/bin/env python3
-"""make bench-eval: how fast the evaluation harness runs episodes on this machine.
+"""make bench-eval: what the dense campaign costs on this machine, against a baseline.
 
-Writes bench/results/eval.json. Runs the campaign file's first EPISODES episodes of
-every world and condition (the mix of the whole campaign: every method, the phi
-sweep, the ablation) with the default worker count, into a scratch file, and
-extrapolates to the whole campaign.
+Writes bench/results/eval.json. Draws a seeded sample of the campaign file's records
+(docs/results/campaign.jsonl): SEEDS episode seeds, one from each equal stretch of
+the campaign's seeds, with every world and condition of the campaign at each, so every
+group, world and method comes in proportion and the episodes run seed by seed as the
+campaign's do. The sample runs twice in this one invocation, with one worker per core
+each time: by the code as it is, and by the baseline commit (BASELINE, built once in a
+git worktree under build/ and reused), so that the ratio holds on any machine. Both
+runs' records are compared with the campaign's (the replay result).
 
-- episodes_per_hour: measured over the sample, default workers (one per core)
-- campaign_hours: the campaign file's episodes / episodes_per_hour (target <= 3)
+- campaign_hours: the campaign's episodes at the sample's wall time per episode (target <= 3)
+- speedup_vs_baseline: the baseline's wall time for the sample / the code's (target >= 3)
 """
 
 from __future__ import annotations
 
+import argparse
 import json
 import os
+import random
+import subprocess
 import tempfile
+import time
 from pathlib import Path
 
 from timing import measured_at
 
-from hip_eval import campaign
-
 ROOT = Path(__file__).resolve().parents[1]
-CONFIG = ROOT / "catkin_ws/src/hip_eval/config/campaign.yaml"
-EPISODES = 2  # per world and condition
+RECORDS = ROOT / "docs" / "results" / "campaign.jsonl"
+BASELINE = "ae63901"  # the code the dense campaign's speed was first measured at (issue 27)
+WORKTREE = ROOT / "build" / f"baseline-{BASELINE}"
+SEEDS = 3  # 3 seeds x 36 conditions = 108 episodes
+RUNNER = Path(__file__).with_name("run_specs.py")
+
+
+def sample(records: list[dict], seeds: int, seed: int) -> list[dict]:
+    """Every record of `seeds` episode seeds, one drawn (seeded) from each equal stretch
+    of the file's seeds, in the campaign's order (seed by seed)."""
+    all_seeds = sorted({r["seed"] for r in records})
+    stretch = len(all_seeds) / seeds
+    rng = random.Random(seed)
+    chosen = [all_seeds[int(k * stretch) + rng.randrange(int(stretch))] for k in range(seeds)]
+    return sorted((r for r in records if r["seed"] in chosen), key=lambda r: r["seed"])
+
+
+def clean_env() -> dict:
+    """This environment without the workspace this bench runs in (a tree's tools/run.sh
+    sources its own), with this repository's venv (the baseline has the same packages)."""
+    ours = ("PYTHONPATH", "ROS_PACKAGE_PATH", "CMAKE_PREFIX_PATH", "LD_LIBRARY_PATH",
+            "PKG_CONFIG_PATH", "HIP_MODELS_DIR", "ROSLISP_PACKAGE_DIRECTORIES")  # fmt: skip
+    env = {k: v for k, v in os.environ.items() if k not in ours}
+    return {**env, "HIP_VENV": str(ROOT / ".venv")}
+
+
+def baseline_tree() -> Path:
+    """A worktree of BASELINE with its catkin workspace built (the first time only)."""
+    if not (WORKTREE / "catkin_ws" / "devel" / "setup.bash").exists():
+        if not WORKTREE.exists():
+            subprocess.run(["git", "worktree", "add", "--detach", str(WORKTREE), BASELINE],
+                           cwd=ROOT, check=True)  # fmt: skip
+        print(f"[bench-eval] building {BASELINE} in {WORKTREE} (once)", flush=True)
+        subprocess.run([str(WORKTREE / "tools" / "build.sh")], cwd=WORKTREE, env=clean_env(),
+                       check=True)  # fmt: skip
+    return WORKTREE
+
+
+def run(tree: Path, specs: list[dict], workers: int) -> tuple[float, list[dict]]:
+    """(wall seconds, records) of the specs run by the hip_eval of `tree`."""
+    with tempfile.TemporaryDirectory() as scratch:
+        spec_file, out = Path(scratch) / "specs.json", Path(scratch) / "records.jsonl"
+        spec_file.write_text(json.dumps(specs))
+        start = time.perf_counter()
+        command = [str(tree / "tools" / "run.sh"), "python", str(RUNNER), str(spec_file),
+                   str(out), str(workers), str(tree)]  # fmt: skip
+        subprocess.run(command, env=clean_env(), check=True)
+        seconds = time.perf_counter() - start
+        return seconds, [json.loads(line) for line in out.read_text().splitlines()]
+
+
+def compare(recorded: list[dict], rerun: list[dict], keys: list[str], replayed: list[str]):
+    """How many reruns end as their recorded episode in every replayed field."""
+    by_key = {tuple(r.get(k) for k in keys): r for r in recorded}
+    differ = []
+    for r in rerun:
+        old = by_key[tuple(r.get(k) for k in keys)]
+        changed = {k: (old.get(k), r.get(k)) for k in replayed if old.get(k) != r.get(k)}
+        if changed:
+            differ.append({"spec": {k: r.get(k) for k in keys}, "changed": changed})
+    return {"replayed": len(rerun), "identical": len(rerun) - len(differ), "differ": differ}
 
 
 def main() -> None:
-    workers = os.cpu_count() or 1
-    sample = campaign.from_config(CONFIG, EPISODES)
-    total = len(campaign.from_config(CONFIG))
-    with tempfile.TemporaryDirectory() as scratch:
-        out = Path(scratch) / "sample.jsonl"
-        run = campaign.run(sample, out, workers=workers, progress=False)
-        records = [json.loads(line) for line in out.read_text().splitlines()]
-    errors = [r for r in records if r["outcome"] == "error"]
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--seeds", type=int, default=SEEDS)
+    parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--workers", type=int, default=os.cpu_count() or 1)
+    parser.add_argument("--out", type=Path, default=ROOT / "bench" / "results" / "eval.json")
+    args = parser.parse_args()
+    from hip_eval import campaign
+
+    records = campaign.read_records(RECORDS)
+    drawn = sample(records, args.seeds, args.seed)
+    specs = [{k: r[k] for k in campaign.SPEC_KEYS if k in r} for r in drawn]
+    baseline = baseline_tree()
+    print(f"[bench-eval] {len(specs)} episodes, this code", flush=True)
+    seconds, rerun = run(ROOT, specs, args.workers)
+    print(f"[bench-eval] {seconds:.0f} s; the same by {BASELINE}", flush=True)
+    baseline_seconds, baseline_rerun = run(baseline, specs, args.workers)
+    per_hour = 3600 * len(specs) / seconds
+    baseline_per_hour = 3600 * len(specs) / baseline_seconds
     result = {
-        "episodes_per_hour": run["episodes_per_hour"],
-        "campaign_episodes": total,
-        "campaign_hours": round(total / run["episodes_per_hour"], 2),
-        "target": {"campaign_hours": "<= 3"},
-        "sample_episodes": len(sample),
-        "sample_seconds": run["seconds"],
-        "mean_simulated_s": round(sum(r["time"] for r in records) / len(records), 1),
-        "errors": len(errors),
-        "workers": workers,
+        "campaign_episodes": len(records),
+        "campaign_hours": round(len(records) / per_hour, 2),
+        "baseline": BASELINE,
+        "baseline_campaign_hours": round(len(records) / baseline_per_hour, 2),
+        "speedup_vs_baseline": round(baseline_seconds / seconds, 2),
+        "episodes_per_hour": round(per_hour, 1),
+        "baseline_episodes_per_hour": round(baseline_per_hour, 1),
+        "sample_episodes": len(specs),
+        "sample_seeds": sorted({s["seed"] for s in specs}),
+        "sample_seconds": round(seconds, 1),
+        "baseline_sample_seconds": round(baseline_seconds, 1),
+        "mean_simulated_s": round(sum(r["time"] for r in rerun) / len(rerun), 1),
+        "errors": sum(r["outcome"] == "error" for r in rerun),
+        "replay": compare(drawn, rerun, campaign.SPEC_KEYS, campaign.REPLAYED),
+        "baseline_replay": compare(drawn, baseline_rerun, campaign.SPEC_KEYS, campaign.REPLAYED),
+        "target": {"campaign_hours": "<= 3", "speedup_vs_baseline": ">= 3"},
+        "workers": args.workers,
         "commit": measured_at(),
         "command": "make bench-eval",
     }
-    path = ROOT / "bench" / "results" / "eval.json"
-    path.write_text(json.dumps(result, indent=2) + "\n")
-    print(json.dumps(result))
+    args.out.write_text(json.dumps(result, indent=2) + "\n")
+    print(json.dumps({k: v for k, v in result.items() if "replay" not in k}))
+    print("replay:", {k: result["replay"][k] for k in ("replayed", "identical")})
 
 
 if __name__ == "__main__":
