@@ -314,3 +314,32 @@ def test_replaying_a_missing_results_file_is_an_error_naming_it(tmp_path, capsys
         main(["replay", str(tmp_path / "no_such.jsonl")])
     assert exit_info.value.code == 2
     assert "no_such.jsonl: no such results file" in capsys.readouterr().err
+
+
+def test_a_learner_whose_scorer_refuses_gets_the_costmap_it_falls_back_on(monkeypatch):
+    """A Learner episode builds no costmap until its scorer refuses; then it runs again
+    with one, and ends as an episode that had the costmap all along."""
+    import hashlib
+
+    from hip_learner.inference import LoadedModel
+    from hip_learner.scoring import ScoringError
+
+    score = LoadedModel.score
+    seen, refused = [], set()
+
+    def refusing(self, rgb, *args, **kwargs):  # refuses the 4th frame scored, every time
+        frame = hashlib.sha256(rgb.tobytes()).hexdigest()
+        seen.append(frame)
+        if len(seen) == 4:
+            refused.add(frame)
+        if frame in refused:
+            raise ScoringError("a refusal for the test")
+        return score(self, rgb, *args, **kwargs)
+
+    monkeypatch.setattr(LoadedModel, "score", refusing)
+    spec = EpisodeSpec(world=SPARSE, layout=100, seed=0, method="learner", time_limit=7.5)
+    fallback = run_episode(spec)  # no costmap, the refusal, then again with the costmap
+    assert len(seen) == 4 + 7, len(seen)  # 7 scored replans (the first has no image yet)
+    built = run_episode(spec, on_replan=lambda context: False)  # the costmap throughout
+    assert _without_wall(fallback) == _without_wall(built)
+    assert built["learner_missing_replans"] == 2  # no image yet, and the refusal

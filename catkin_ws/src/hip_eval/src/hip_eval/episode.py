@@ -210,17 +210,38 @@ def navigator_params(spec: EpisodeSpec, frame_rate_hz: float = 30.0) -> dict:
     return params
 
 
+class _CostmapNeeded(Exception):
+    """The Learner's scorer refused after the first frame: its planner falls back to the
+    cost grid, which an episode without a costmap does not have."""
+
+
 def run_episode(spec: EpisodeSpec, threads: int = 1, on_replan=None, trace: bool = False) -> dict:
     """Runs one episode to its end and returns its record.
 
     on_replan(context), if given, is called after every replan with a dict: sim,
     navigator, library, costmap, pose (odom x, y, yaw) and map_from_odom (3x3); it may
     return True to end the episode there (figures take their snapshots so). With
-    `trace`, the record gains "trace": the true map-frame (x, y) at every control step."""
+    `trace`, the record gains "trace": the true map-frame (x, y) at every control step.
+
+    The LiDAR feeds only the costmap, and only HIP and Costmap-only read the grid: the
+    Learner only when its scorer refuses (then costmap-only), Straight, Random, BC and
+    the Oracle never (the ROS stack runs the costmap node for them all the same). For
+    the others the scans are neither rendered nor inserted, which changes no decision; a
+    Learner episode whose scorer refuses after the first frame runs again with the
+    costmap (episodes are deterministic). A caller's on_replan may look at the costmap,
+    so it is always built then."""
+    wall = time.time()
+    builds = spec.method in ("hip", "costmap") or on_replan is not None
+    try:
+        return _episode(spec, threads, on_replan, trace, builds, wall)
+    except _CostmapNeeded:
+        return _episode(spec, threads, on_replan, trace, True, wall)
+
+
+def _episode(spec, threads, on_replan, trace, builds_costmap: bool, wall: float) -> dict:
     import torch
 
     torch.set_num_threads(threads)
-    wall = time.time()
     sim, start, goal, goal_odom = start_and_goal(spec, simulator(spec.world, spec.layout))
 
     library = _library(str(models_dir() / "trajectory_library.csv"))
@@ -261,6 +282,8 @@ def run_episode(spec: EpisodeSpec, threads: int = 1, on_replan=None, trace: bool
             rgb, depth, past = observation()
             scores = model.score(rgb, depth, past, lib.positions(), eta)
         except ScoringError as error:
+            if not builds_costmap and frame > 0:
+                raise _CostmapNeeded from error
             return f"scoring service refused: {error}"
         if model.familiarity is not None:  # as the scoring service reports it
             unfamiliarity.append(model.unfamiliarity(rgb, depth))
@@ -285,11 +308,6 @@ def run_episode(spec: EpisodeSpec, threads: int = 1, on_replan=None, trace: bool
     # methods with a geometric term (as hip_planner_node reads raw_cost).
     lethal = None
     wants_lethal = spec.method in ("hip", "costmap")
-    # The LiDAR feeds only the costmap, and Straight, Random, BC and the Oracle never read
-    # the grid (the ROS stack runs the costmap node for them all the same): for them the
-    # scans are neither rendered nor inserted, which changes no decision. A caller's
-    # on_replan may look at the costmap, so it is built then.
-    builds_costmap = spec.method in ("hip", "costmap", "learner") or on_replan is not None
 
     command = (0.0, 0.0)
     frame = 0
