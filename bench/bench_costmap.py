@@ -1,9 +1,12 @@
 #!/usr/bin/env python3
 """make bench-costmap: one costmap update against OctoMap's plain insertion.
 
-Writes bench/results/costmap.json. A drive on the in-distribution world
-(layout 0) records the simulator's default LiDAR scans; both maps take the same
-scans in the same order, with hip_bringup/config/hip_costmap.yaml's parameters:
+Writes bench/results/costmap.json. A drive on the sparse in-distribution world
+(layout 0; the figures the costmap's targets were set on) records the simulator's
+default LiDAR scans; both maps take the same scans in the same order, with
+hip_bringup/config/hip_costmap.yaml's parameters. `dense` holds the same for a drive
+on the dense in-distribution world (development layout 50), where the campaign
+spends its time (more grass returns per scan):
 
 - update_ms: hip_costmap's full update per scan (insert, project to the 2D
   grid, inflate, normalise), median over the drive.
@@ -28,21 +31,10 @@ from timing import measured_at
 import hip_costmap
 
 ROOT = Path(__file__).resolve().parents[1]
-WORLD = ROOT / "catkin_ws" / "src" / "hip_bringup" / "worlds" / "in_distribution_sparse.yaml"
+DENSE = ROOT / "catkin_ws" / "src" / "hip_bringup" / "worlds" / "in_distribution.yaml"
 
 
-def main() -> None:
-    os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
-    import costmap_band_sweep as sweep
-
-    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    parser.add_argument("--seconds", type=float, default=10.0)
-    parser.add_argument("--out", type=Path, default=ROOT / "bench" / "results" / "costmap.json")
-    args = parser.parse_args()
-    os.sched_setaffinity(0, {min(os.sched_getaffinity(0))})
-    params = sweep.load_params(sweep.CONFIG / "hip_costmap.yaml")
-    _, scans = sweep.record(layout=0, seed=1, seconds=args.seconds)
-
+def measure(params: dict, scans: list) -> dict:
     ours = hip_costmap.TraversabilityMap(params)
     plain = hip_costmap.PlainOcTree(params)
     ours_ms, plain_ms = [], []
@@ -57,19 +49,37 @@ def main() -> None:
     mine = ours.obstacles().astype(bool)
     theirs = hip_costmap.obstacles_of(ours, plain).astype(bool)
     union = mine | theirs
-    result = {
+    return {
         "update_ms": round(float(np.median(ours_ms)), 3),
         "octomap_plain_ms": round(float(np.median(plain_ms)), 3),
         "speedup_vs_octomap": round(float(np.median(plain_ms) / np.median(ours_ms)), 1),
         "grid_agreement": round(float((mine == theirs).mean()), 4),
         "obstacle_iou": round(float((mine & theirs).sum() / max(union.sum(), 1)), 3),
+        "scans": len(scans),
+        "points_per_scan": int(np.median([len(p) for p, _, _ in scans])),
+    }
+
+
+def main() -> None:
+    os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
+    import costmap_band_sweep as sweep
+
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--seconds", type=float, default=10.0)
+    parser.add_argument("--out", type=Path, default=ROOT / "bench" / "results" / "costmap.json")
+    args = parser.parse_args()
+    os.sched_setaffinity(0, {min(os.sched_getaffinity(0))})
+    params = sweep.load_params(sweep.CONFIG / "hip_costmap.yaml")
+    result = {
+        **measure(params, sweep.record(layout=0, seed=1, seconds=args.seconds)[1]),
         "targets": {
             "update_ms": "<= 10",
             "speedup_vs_octomap": ">= 10",
             "grid_agreement": ">= 0.98",
         },
-        "scans": len(scans),
-        "points_per_scan": int(np.median([len(p) for p, _, _ in scans])),
+        "dense": measure(
+            params, sweep.record(layout=50, seed=1, seconds=args.seconds, world=DENSE)[1]
+        ),
         "params": params,
         "cores_used": 1,
         "commit": measured_at(),
@@ -77,19 +87,9 @@ def main() -> None:
     }
     args.out.parent.mkdir(parents=True, exist_ok=True)
     args.out.write_text(json.dumps(result, indent=2) + "\n")
+    keys = ("update_ms", "octomap_plain_ms", "speedup_vs_octomap", "grid_agreement")
     print(
-        json.dumps(
-            {
-                k: result[k]
-                for k in (
-                    "update_ms",
-                    "octomap_plain_ms",
-                    "speedup_vs_octomap",
-                    "grid_agreement",
-                    "obstacle_iou",
-                )
-            }
-        )
+        json.dumps({k: result[k] for k in keys}), json.dumps({k: result["dense"][k] for k in keys})
     )
 
 

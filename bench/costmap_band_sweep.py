@@ -41,9 +41,9 @@ def load_params(path: Path) -> dict:
     }
 
 
-def record(layout: int, seed: int, seconds: float):
+def record(layout: int, seed: int, seconds: float, world: Path = WORLD):
     """Scans (points in the world frame, sensor origin, robot pose) of one drive."""
-    sim = husky_sim.Simulator(str(WORLD), layout)
+    sim = husky_sim.Simulator(str(world), layout)
     sim.reset(seed)
     rng = np.random.default_rng(seed)
     scans, v, w = [], 0.8, 0.0
