@@ -1,6 +1,6 @@
 # HIP: the two commands of the README, and the pieces they are made of.
 # Every target sets up what it needs first (tools/setup.sh is idempotent).
-.PHONY: setup build test test-unit test-ros test-ray test-asan lint format demo install clean bench-sim bench-costmap bench-learner bench-planner bench-eval bench-episode bench-train bench-learner-quality fuzz soak costmap-sweep pictures rviz-screenshot eval calibrate world-stats collect train library export
+.PHONY: setup build test test-unit test-ros test-ray test-asan lint format demo install clean bench-sim bench-costmap bench-learner bench-planner bench-eval bench-episode bench-ray bench-train bench-learner-quality fuzz soak costmap-sweep pictures rviz-screenshot eval calibrate world-stats collect train library export
 
 setup:
 	tools/setup.sh
@@ -131,6 +131,11 @@ bench-planner: setup
 # episodes of HIP, Learner, Costmap-only, oracle) -> bench/results/episode_profile.json
 bench-episode: setup
 	tools/run.sh python bench/bench_episode.py
+
+# A two-node Ray cluster on this machine (its own network namespace): episodes and data
+# chunks against local runs, a node without the workspace refused -> bench/results/ray_cluster.json
+bench-ray: setup
+	tools/run.sh python bench/bench_ray.py
 
 # The dense campaign's cost: a seeded sample of its records run by this code and by the
 # baseline commit (a worktree under build/, built once) -> bench/results/eval.json

@@ -150,15 +150,52 @@ def _local(specs: list[EpisodeSpec], workers: int) -> Iterator[dict]:
         yield from pool.imap_unordered(_run, specs)
 
 
-def _ray(specs: list[EpisodeSpec], address: str) -> Iterator[dict]:
-    import ray
+def _sha256(path: Path) -> str:
+    import hashlib
 
-    ray.init(address=address, ignore_reinit_error=True, runtime_env={"env_vars": SINGLE_THREADED})
-    remote = ray.remote(num_cpus=1)(_run)
-    pending = [remote.remote(s) for s in specs]
-    while pending:
-        ready, pending = ray.wait(pending, num_returns=1)
-        yield ray.get(ready[0])
+    return hashlib.sha256(Path(path).read_bytes()).hexdigest()
+
+
+def needed_files(specs: list[EpisodeSpec]) -> dict[str, str]:
+    """{'model NAME' or 'world NAME': sha256} of every file the specs read."""
+    from hip_eval.episode import models_dir, world_file
+
+    files = {f"world {s.world}": world_file(s.world) for s in specs}
+    files["model trajectory_library.csv"] = models_dir() / "trajectory_library.csv"
+    for path in {model_path(s) for s in specs} - {None}:
+        files[f"model {path.name}"] = path
+    return {name: _sha256(path) for name, path in sorted(files.items())}
+
+
+def node_check(expected: dict[str, str], version: str) -> str:
+    """Run on each Ray node before a campaign: the episode code and its C++ cores import,
+    every file the episodes read is there with the driver's contents, and the code is the
+    driver's version (records name it). Raises naming what is missing or different."""
+    from hip_eval.episode import _code_version, models_dir, world_file
+
+    here = {}
+    for name in expected:
+        kind, file = name.split(" ", 1)
+        path = world_file(file) if kind == "world" else models_dir() / file
+        if not path.is_file():
+            raise FileNotFoundError(f"no {kind} file {path}")
+        here[name] = _sha256(path)
+    differ = sorted(n for n in expected if here[n] != expected[n])
+    if differ:
+        raise ValueError(f"files differ from the driver's: {', '.join(differ)}")
+    if _code_version() != version:
+        raise ValueError(f"code version {_code_version()}, the driver's is {version}")
+    return version
+
+
+def _ray(specs: list[EpisodeSpec], address: str) -> Iterator[dict]:
+    from functools import partial
+
+    from hip_eval.episode import _code_version
+    from hip_learner.cluster import ray_map
+
+    check = partial(node_check, needed_files(specs), _code_version())
+    yield from ray_map(_run, specs, address, check, env_vars=SINGLE_THREADED)
 
 
 def run(

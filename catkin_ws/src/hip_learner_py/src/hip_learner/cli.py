@@ -38,7 +38,7 @@ def _collect(args: argparse.Namespace) -> None:
         facing_share=args.facing_share,
         **({"speed_weights": tuple(args.speed_weights)} if args.speed_weights else {}),
     )
-    print(json.dumps(collect(config)))
+    print(json.dumps(collect(config, args.ray_address)))
 
 
 def _train(args: argparse.Namespace) -> None:
@@ -264,6 +264,9 @@ def main(argv: list[str] | None = None) -> None:
     p.add_argument("--chunks-per-layout", type=int, default=50)
     p.add_argument("--examples-per-chunk", type=int, default=500)
     p.add_argument("--workers", type=int, default=2)
+    p.add_argument(
+        "--ray-address", help="collect the chunks on this Ray cluster (docs/EVALUATION.md)"
+    )
     p.add_argument(
         "--labels",
         choices=["ground_truth", "heuristics"],

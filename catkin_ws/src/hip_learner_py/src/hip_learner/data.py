@@ -251,8 +251,9 @@ def facing_objects(sim) -> np.ndarray:
     return np.array(rows, dtype=float).reshape(-1, 3)
 
 
-def collect_chunk(config: CollectorConfig, layout: int, chunk: int) -> int:
-    """Collects one chunk (deterministic in layout and chunk) and writes it; returns its size."""
+def chunk_arrays(config: CollectorConfig, layout: int, chunk: int) -> tuple[dict, dict]:
+    """One chunk's examples (arrays by field) and what it says of itself (events and
+    statistics), deterministic in layout and chunk; nothing is written."""
     import husky_sim  # the compiled core: imported in the worker process
 
     rng = np.random.default_rng(layout * 1_000_003 + chunk)
@@ -281,15 +282,23 @@ def collect_chunk(config: CollectorConfig, layout: int, chunk: int) -> int:
     stats["kept_touching"] = sum(e["future_contact"] for e in examples)
     arrays = {k: np.stack([e[k] for e in examples]) for k in examples[0]}
     arrays["layout"] = np.full(len(examples), layout, dtype=np.int32)
-    path = chunk_path(Path(config.out), layout, chunk)
-    tmp = path.with_suffix(".tmp.npz")
     stats.update(kept=len(examples), wall_s=round(time.time() - wall, 2))
     stats["sim_s"] = round(stats["sim_s"], 1)
-    np.savez_compressed(
-        tmp, **arrays, events=json.dumps({**events, "episodes": sum(events.values()), **stats})
-    )
-    os.replace(tmp, path)  # a chunk on disk is always complete
-    return len(examples)
+    return arrays, {**events, "episodes": sum(events.values()), **stats}
+
+
+def write_chunk(path: Path, arrays: dict, summary: dict) -> int:
+    """Writes a chunk atomically (a chunk on disk is always complete); returns its size."""
+    tmp = path.with_suffix(".tmp.npz")
+    np.savez_compressed(tmp, **arrays, events=json.dumps(summary))
+    os.replace(tmp, path)
+    return len(arrays["layout"])
+
+
+def collect_chunk(config: CollectorConfig, layout: int, chunk: int) -> int:
+    """Collects one chunk and writes it into config.out; returns its size."""
+    return write_chunk(chunk_path(Path(config.out), layout, chunk),
+                       *chunk_arrays(config, layout, chunk))  # fmt: skip
 
 
 def _job(args):
@@ -297,8 +306,30 @@ def _job(args):
     return collect_chunk(config, layout, chunk)
 
 
-def collect(config: CollectorConfig) -> dict:
-    """Collects every missing chunk with `config.workers` processes; resumable."""
+def _remote_job(args):
+    """On a Ray node: the chunk's contents, for the driver to write (the node's disk is
+    not the dataset's)."""
+    config, layout, chunk = args
+    return layout, chunk, chunk_arrays(config, layout, chunk)
+
+
+def node_check(world: str, action_space: str, expected: dict[str, str]) -> None:
+    """Run on each Ray node before a collection: the simulator imports and the world and
+    action-space files are at the driver's paths with the driver's contents."""
+    import hashlib
+
+    import husky_sim  # noqa: F401 - the compiled core must load there
+
+    for path in (world, action_space):
+        if not Path(path).is_file():
+            raise FileNotFoundError(f"no {path} (the workspace must be at the driver's path)")
+        if hashlib.sha256(Path(path).read_bytes()).hexdigest() != expected[path]:
+            raise ValueError(f"{path} differs from the driver's")
+
+
+def collect(config: CollectorConfig, ray_address: str | None = None) -> dict:
+    """Collects every missing chunk with `config.workers` processes, or on the Ray cluster
+    at `ray_address` (the driver writes what the nodes collect); resumable either way."""
     from multiprocessing import get_context
 
     from tqdm import tqdm
@@ -336,11 +367,27 @@ def collect(config: CollectorConfig) -> dict:
         desc="collect",
         smoothing=0.1,
     )
-    with get_context("spawn").Pool(config.workers) as pool:
-        for n in pool.imap_unordered(_job, jobs):
-            collected += n
-            bar.update(n)
-            bar.set_postfix(rate=f"{collected / (time.time() - start):.0f} ex/s")
+
+    def finished():
+        if ray_address is None:
+            with get_context("spawn").Pool(config.workers) as pool:
+                yield from pool.imap_unordered(_job, jobs)
+            return
+        import hashlib
+        from functools import partial
+
+        from hip_learner.cluster import ray_map
+
+        files = (config.world, config.action_space)
+        expected = {f: hashlib.sha256(Path(f).read_bytes()).hexdigest() for f in files}
+        check = partial(node_check, config.world, config.action_space, expected)
+        for layout, chunk, contents in ray_map(_remote_job, jobs, ray_address, check):
+            yield write_chunk(chunk_path(out, layout, chunk), *contents)
+
+    for n in finished():
+        collected += n
+        bar.update(n)
+        bar.set_postfix(rate=f"{collected / (time.time() - start):.0f} ex/s")
     bar.close()
     elapsed = time.time() - start
     return {
