@@ -25,7 +25,7 @@ import tempfile
 import time
 from pathlib import Path
 
-from timing import measured_at
+from timing import measured_at, without_workspace
 
 ROOT = Path(__file__).resolve().parents[1]
 RECORDS = ROOT / "docs" / "results" / "campaign.jsonl"
@@ -48,10 +48,7 @@ def sample(records: list[dict], seeds: int, seed: int) -> list[dict]:
 def clean_env() -> dict:
     """This environment without the workspace this bench runs in (a tree's tools/run.sh
     sources its own), with this repository's venv (the baseline has the same packages)."""
-    ours = ("PYTHONPATH", "ROS_PACKAGE_PATH", "CMAKE_PREFIX_PATH", "LD_LIBRARY_PATH",
-            "PKG_CONFIG_PATH", "HIP_MODELS_DIR", "ROSLISP_PACKAGE_DIRECTORIES")  # fmt: skip
-    env = {k: v for k, v in os.environ.items() if k not in ours}
-    return {**env, "HIP_VENV": str(ROOT / ".venv")}
+    return {**without_workspace(os.environ), "HIP_VENV": str(ROOT / ".venv")}
 
 
 def baseline_tree() -> Path:

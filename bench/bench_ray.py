@@ -28,7 +28,6 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 RAY = str(Path(sys.executable).with_name("ray"))
 HOST = "10.77.0.1"  # the namespace's test address (on its loopback device)
-WORKSPACE_VARS = ("PYTHONPATH", "ROS_PACKAGE_PATH", "CMAKE_PREFIX_PATH", "HIP_MODELS_DIR")
 COMPARED = ["success", "outcome", "failure", "time", "path_length", "distance_to_goal",
             "replans", "min_clearance", "unfamiliarity_mean", "start", "goal"]  # fmt: skip
 
@@ -62,6 +61,8 @@ def same_chunks(a: Path, b: Path) -> bool:
 
 
 def inside(args: argparse.Namespace) -> dict:
+    from timing import without_workspace
+
     from hip_eval import campaign
     from hip_learner.cli import CONFIG, WORLDS
     from hip_learner.cluster import ClusterError
@@ -110,7 +111,7 @@ def inside(args: argparse.Namespace) -> dict:
         )
         result["collect"] = {"chunks": args.chunks, "identical_to_local": same}
 
-        bare = {k: v for k, v in os.environ.items() if k not in WORKSPACE_VARS}
+        bare = without_workspace(dict(os.environ))
         ray("start", "--address", address, *node, env=bare)
         try:
             campaign.run(specs[:2], scratch / "bare.jsonl", ray_address=address, progress=False)

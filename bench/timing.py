@@ -28,3 +28,13 @@ def measured_at() -> str:
 
     head = git("rev-parse", "--short", "HEAD").strip() or "unknown"
     return head + ("+changes" if git("status", "--porcelain", "--untracked-files=no") else "")
+
+
+# What the workspace's setup.bash adds to an environment: a tree's tools/run.sh adds its
+# own, and a process without them cannot import the workspace's packages.
+WORKSPACE_VARS = ("PYTHONPATH", "ROS_PACKAGE_PATH", "CMAKE_PREFIX_PATH", "LD_LIBRARY_PATH",
+                  "PKG_CONFIG_PATH", "HIP_MODELS_DIR", "ROSLISP_PACKAGE_DIRECTORIES")  # fmt: skip
+
+
+def without_workspace(env: dict[str, str]) -> dict[str, str]:
+    return {k: v for k, v in env.items() if k not in WORKSPACE_VARS}
