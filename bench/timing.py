@@ -19,17 +19,18 @@ def median_ms(fn, repeats: int) -> float:
 
 
 def measured_at() -> str:
-    """The commit the working tree stands at, `+changes` when tracked files other than
-    results differ from it: what a result file says it was measured at."""
+    """The commit the working tree stands at, `+changes` when its code (the workspace,
+    the benches, the models, the tools) differs from it: what a result file says it was
+    measured at."""
     root = Path(__file__).resolve().parents[1]
 
     def git(*args: str) -> str:
         return subprocess.run(["git", *args], cwd=root, capture_output=True, text=True).stdout
 
     head = git("rev-parse", "--short", "HEAD").strip() or "unknown"
-    # (results being written, by this bench or another, are not a change of the code)
-    changed = git("status", "--porcelain", "--untracked-files=no", "--", ".",
-                  ":!bench/results", ":!docs/results")  # fmt: skip
+    # The code only: results being written and docs being edited change no measurement.
+    changed = git("status", "--porcelain", "--untracked-files=no", "--", "catkin_ws", "bench",
+                  "models", "tools", "Makefile", ":!bench/results")  # fmt: skip
     return head + ("+changes" if changed else "")
 
 
