@@ -6,6 +6,8 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <optional>
+
 #include "husky_sim/simulator.hpp"
 
 namespace py = pybind11;
@@ -283,11 +285,15 @@ PYBIND11_MODULE(_core, m) {
       .def("imu", &Simulator::imu, "The ImuReading of this frame.")
       .def(
           "camera",
-          [](const Simulator& s) {
+          [](const Simulator& s, const std::optional<Eigen::Matrix4d>& base_pose) {
             CameraFrame f;
             {
               py::gil_scoped_release release;
-              s.renderCamera(f);
+              if (base_pose) {
+                s.renderCamera(Eigen::Isometry3d(*base_pose), f);
+              } else {
+                s.renderCamera(f);
+              }
             }
             py::array_t<std::uint8_t> rgb({f.height, f.width, 3});
             std::copy(f.rgb.begin(), f.rgb.end(), rgb.mutable_data());
@@ -297,7 +303,9 @@ PYBIND11_MODULE(_core, m) {
             std::copy(f.primitive.begin(), f.primitive.end(), primitive.mutable_data());
             return py::make_tuple(rgb, depth, primitive);
           },
-          "(rgb uint8 HxWx3, depth float32 HxW in m, +inf beyond range, primitive int32 HxW).")
+          py::arg("base_pose") = py::none(),
+          "(rgb uint8 HxWx3, depth float32 HxW in m, +inf beyond range, primitive int32 HxW) "
+          "seen from base_pose (4x4, e.g. an earlier state().pose; default: now).")
       .def(
           "lidar",
           [](const Simulator& s) {

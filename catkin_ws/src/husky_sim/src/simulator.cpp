@@ -116,8 +116,10 @@ FrameResult Simulator::step(double v, double w) {
   return result;
 }
 
-void Simulator::renderCamera(CameraFrame& out) const {
-  camera_.render(*scene_, physics_->state().pose, out);
+void Simulator::renderCamera(CameraFrame& out) const { renderCamera(physics_->state().pose, out); }
+
+void Simulator::renderCamera(const Eigen::Isometry3d& base_pose, CameraFrame& out) const {
+  camera_.render(*scene_, base_pose, out);
 }
 
 void Simulator::scanLidar(LidarScan& out) const {

@@ -260,11 +260,18 @@ def _episode(spec, threads, on_replan, trace, builds_costmap: bool, wall: float)
     eta = float(_yaml("scoring_service.yaml").get("eta", 64.0))
     goal_distance = float(_yaml("control_service.yaml").get("goal_distance", 2.0))
     history = PoseHistory()
+    # The latest camera frame, rendered when first read: most frames are never scored,
+    # and a frame is a function of the pose it was due at alone.
     frame_rgbd: tuple[np.ndarray, np.ndarray] | None = None
+    frame_pose: np.ndarray | None = None
 
     def observation():
+        nonlocal frame_rgbd
         if frame_rgbd is None:
-            raise ScoringError("no camera image yet")
+            if frame_pose is None:
+                raise ScoringError("no camera image yet")
+            rgb, depth, _ = sim.camera(frame_pose)
+            frame_rgbd = (rgb, depth)
         return frame_rgbd[0], frame_rgbd[1], history.past(model.config.past)
 
     unfamiliarity: list[float] = []  # per scoring call
@@ -352,8 +359,7 @@ def _episode(spec, threads, on_replan, trace, builds_costmap: bool, wall: float)
         result = sim.step(command[0], command[1])
         frame += 1
         if result.camera_due and model is not None:
-            rgb, depth, _ = sim.camera()
-            frame_rgbd = (rgb, depth)
+            frame_rgbd, frame_pose = None, sim.state().pose
         if result.lidar_due and builds_costmap:
             points, _, _ = sim.lidar()
             # Into the odom frame, as hip_costmap_node's tf lookup does.

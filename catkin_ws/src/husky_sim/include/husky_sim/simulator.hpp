@@ -77,6 +77,10 @@ class Simulator {
   ImuReading imu() const { return imu_; }
 
   void renderCamera(CameraFrame& out) const;
+  // The camera as it would see the world from `base_pose` (the pose of base_link at
+  // some earlier frame): rendering depends on nothing else, so a frame can be rendered
+  // later, when it is read, than the frame it is due at.
+  void renderCamera(const Eigen::Isometry3d& base_pose, CameraFrame& out) const;
   void scanLidar(LidarScan& out) const;
 
   const World& world() const { return *world_; }

@@ -231,6 +231,7 @@ class Simulator:
     def imu(self) -> ImuReading: ...
     def camera(
         self,
+        base_pose: npt.NDArray[np.float64] | None = None,  # 4x4; default: now
     ) -> tuple[npt.NDArray[np.uint8], npt.NDArray[np.float32], npt.NDArray[np.int32]]: ...
     def lidar(
         self,
