@@ -56,13 +56,18 @@ CostToGo::CostToGo(const OccupancyGrid& grid, const Eigen::Vector2d& goal, doubl
   const int w = grid_.width, h = grid_.height;
   distance_.assign(grid_.cells(), kInfinity);
   if (grid_.cells() == 0 || !(grid_.resolution > 0)) return;
-  std::vector<std::pair<float, std::size_t>> seeds;
+  if (grid_.cells() > std::numeric_limits<std::uint32_t>::max())
+    throw std::invalid_argument("cost-to-go: the grid has too many cells");
+  open_.assign(static_cast<std::size_t>(w + 2) * (h + 2), 0);
+  for (int j = 0; j < h; ++j) {
+    for (int i = 0; i < w; ++i) open_[(j + 1) * (w + 2) + i + 1] = passable(i, j);
+  }
   auto seed = [&](int i, int j, float d) {
     if (!passable(i, j)) return;
     const std::size_t k = grid_.index(i, j);
     if (!(d < distance_[k])) return;
     distance_[k] = d;
-    seeds.push_back({d, k});
+    seeds_.push_back({d, static_cast<std::uint32_t>(k)});
   };
   int gi, gj;
   if (cellOf(goal_, gi, gj)) {
@@ -77,15 +82,15 @@ CostToGo::CostToGo(const OccupancyGrid& grid, const Eigen::Vector2d& goal, doubl
         seed(i, j, static_cast<float>((grid_.cellCenter(i, j) - goal_).norm()));
     }
   }
+  std::sort(seeds_.begin(), seeds_.end());
   const float r = static_cast<float>(grid_.resolution);
   const float step[8] = {
       r, r, r, r, r * std::sqrt(2.f), r * std::sqrt(2.f), r * std::sqrt(2.f), r * std::sqrt(2.f)};
   // The price of step n by how many of its two cells are blocked (half of the step
   // lies in each cell: a blocked one charges its half).
-  float price[8][3];
   for (int n = 0; n < 8; ++n) {
     for (int crossing = 0; crossing < 3; ++crossing) {
-      price[n][crossing] =
+      price_[n][crossing] =
           crossing ? step[n] * (1.0f + 0.5f * crossing * static_cast<float>(blocked_cost_))
                    : step[n];
     }
@@ -96,49 +101,67 @@ CostToGo::CostToGo(const OccupancyGrid& grid, const Eigen::Vector2d& goal, doubl
   // least of its seed and of (a neighbour's distance + the step's price), whatever
   // order the cells of one bucket are taken in. The buckets form a ring as long as
   // the dearest step; seeds join when the ring reaches their bucket.
-  const double per_bucket = 2.0 / grid_.resolution;
-  const auto bucketOf = [per_bucket](float d) {
-    return static_cast<std::uint64_t>(static_cast<double>(d) * per_bucket);
-  };
+  per_bucket_ = 2.0 / grid_.resolution;
   float dearest = 0.f;
   const int worst = std::isfinite(blocked_cost_) ? 2 : 0;  // (infinite: blocked never entered)
-  for (int n = 0; n < 8; ++n) dearest = std::max(dearest, price[n][worst]);
-  const std::size_t ring_size = static_cast<std::size_t>(bucketOf(dearest)) + 3;
-  std::vector<std::vector<std::uint32_t>> ring(ring_size);
-  std::sort(seeds.begin(), seeds.end());
-  std::vector<std::uint8_t> settled(grid_.cells(), 0);
-  std::size_t next_seed = 0, queued = 0;
-  std::uint64_t bucket = 0;
-  while (queued > 0 || next_seed < seeds.size()) {
-    if (queued == 0) bucket = std::max(bucket, bucketOf(seeds[next_seed].first));
-    for (; next_seed < seeds.size() && bucketOf(seeds[next_seed].first) <= bucket; ++next_seed) {
-      ring[bucket % ring_size].push_back(static_cast<std::uint32_t>(seeds[next_seed].second));
-      ++queued;
-    }
-    std::vector<std::uint32_t>& here = ring[bucket % ring_size];
-    for (std::size_t q = 0; q < here.size(); ++q) {  // (grows only into later buckets)
-      const std::size_t u = here[q];
-      --queued;
-      if (settled[u]) continue;
-      settled[u] = 1;
-      const float d = distance_[u];
-      int ui, uj;
-      grid_.cellOfIndex(u, ui, uj);
-      for (int n = 0; n < 8; ++n) {
-        if (!stepAllowed(ui, uj, n)) continue;
-        const std::size_t v = grid_.index(ui + kDi[n], uj + kDj[n]);
-        const int crossing = (grid_.data[u] != 0) + (grid_.data[v] != 0);
-        const float reached = d + price[n][crossing];
-        if (reached < distance_[v]) {
-          distance_[v] = reached;
-          ring[bucketOf(reached) % ring_size].push_back(static_cast<std::uint32_t>(v));
-          ++queued;
-        }
+  for (int n = 0; n < 8; ++n) dearest = std::max(dearest, price_[n][worst]);
+  ring_.resize(static_cast<std::size_t>(static_cast<double>(dearest) * per_bucket_) + 3);
+  settled_.assign(grid_.cells(), 0);
+}
+
+bool CostToGo::searchBucket() const {
+  if (queued_ == 0 && next_seed_ >= seeds_.size()) return false;
+  const auto bucketOf = [this](float d) {
+    return static_cast<std::uint64_t>(static_cast<double>(d) * per_bucket_);
+  };
+  const std::size_t ring_size = ring_.size();
+  if (queued_ == 0) bucket_ = std::max(bucket_, bucketOf(seeds_[next_seed_].first));
+  for (; next_seed_ < seeds_.size() && bucketOf(seeds_[next_seed_].first) <= bucket_;
+       ++next_seed_) {
+    ring_[bucket_ % ring_size].push_back(seeds_[next_seed_].second);
+    ++queued_;
+  }
+  const int w = grid_.width, row = w + 2;  // (row: of open_, which has a border)
+  std::vector<std::uint32_t>& here = ring_[bucket_ % ring_size];
+  for (std::size_t q = 0; q < here.size(); ++q) {  // (grows only into later buckets)
+    const std::uint32_t u = here[q];
+    --queued_;
+    if (settled_[u]) continue;
+    settled_[u] = 1;
+    const float d = distance_[u];
+    const int uj = static_cast<int>(u / w), ui = static_cast<int>(u - uj * w);
+    const std::uint8_t* const o = &open_[(uj + 1) * row + ui + 1];
+    const bool blocked_u = grid_.data[u] != 0;
+    for (int n = 0; n < 8; ++n) {  // stepAllowed(ui, uj, n), on the bordered grid
+      if (!o[kDj[n] * row + kDi[n]]) continue;
+      if (n >= 4 && !(o[kDi[n]] && o[kDj[n] * row])) continue;
+      const std::uint32_t v = u + kDj[n] * w + kDi[n];
+      const int crossing = blocked_u + (grid_.data[v] != 0);
+      const float reached = d + price_[n][crossing];
+      if (reached < distance_[v]) {
+        distance_[v] = reached;
+        ring_[bucketOf(reached) % ring_size].push_back(v);
+        ++queued_;
       }
     }
-    here.clear();
-    ++bucket;
   }
+  here.clear();
+  ++bucket_;
+  return true;
+}
+
+float CostToGo::distanceAt(int i, int j) const {
+  if (!passable(i, j)) return kInfinity;  // (never reached: no need to search)
+  const std::size_t k = grid_.index(i, j);
+  while (!settled_[k] && searchBucket()) {
+  }
+  return distance_[k];
+}
+
+const std::vector<float>& CostToGo::distances() const {
+  while (searchBucket()) {
+  }
+  return distance_;
 }
 
 bool CostToGo::cellOf(const Eigen::Vector2d& p, int& i, int& j) const {
@@ -148,7 +171,7 @@ bool CostToGo::cellOf(const Eigen::Vector2d& p, int& i, int& j) const {
 double CostToGo::at(const Eigen::Vector2d& p) const {
   int i, j;
   if (!cellOf(p, i, j)) return std::numeric_limits<double>::infinity();
-  return distance_[grid_.index(i, j)];
+  return distanceAt(i, j);
 }
 
 Eigen::Vector2d CostToGo::aim(const Eigen::Vector2d& from, double lookahead) const {
@@ -156,17 +179,17 @@ Eigen::Vector2d CostToGo::aim(const Eigen::Vector2d& from, double lookahead) con
   if (!cellOf(from, i, j)) return goal_;
   // Start on the nearest finite cell within 1 m.
   const auto finite = [&](int ci, int cj) {
-    return grid_.inside(ci, cj) && std::isfinite(distance_[grid_.index(ci, cj)]);
+    return grid_.inside(ci, cj) && std::isfinite(distanceAt(ci, cj));
   };
   if (!hip_grid::nearestCell(grid_, i, j, 1.0, finite)) return goal_;
   Eigen::Vector2d at = from;
   double left = lookahead;
   while (left > 0) {
     int best = -1;
-    float lowest = distance_[grid_.index(i, j)];
+    float lowest = distanceAt(i, j);
     for (int n = 0; n < 8; ++n) {
       if (!stepAllowed(i, j, n)) continue;
-      const float d = distance_[grid_.index(i + kDi[n], j + kDj[n])];
+      const float d = distanceAt(i + kDi[n], j + kDj[n]);
       if (d < lowest) {
         lowest = d;
         best = n;

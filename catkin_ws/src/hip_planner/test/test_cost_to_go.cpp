@@ -229,6 +229,35 @@ TEST(CostToGo, BucketQueueGivesDijkstrasDistancesExactly) {
   }
 }
 
+// A query searches only as far as it needs, and what it answers is final: the same
+// as the whole search's, whatever queries came before (the planner's decisions
+// depend on it as on the distances themselves).
+TEST(CostToGo, QueriesGiveTheWholeSearchsDistances) {
+  std::mt19937 rng(5);
+  for (float blocked : {4.0f, INFINITY}) {
+    for (const Eigen::Vector2d& goal : {Eigen::Vector2d(2.05, -1.95), Eigen::Vector2d(31.0, 7.0)}) {
+      OccupancyGrid g = openField();
+      std::bernoulli_distribution wall(0.2);
+      for (auto& c : g.data) c = wall(rng);
+      const std::vector<float> want = heapDijkstra(g, goal, blocked);
+      const CostToGo whole(g, goal, blocked);
+      whole.distances();
+      const CostToGo lazy(g, goal, blocked);
+      std::uniform_real_distribution<double> xy(-10.5, 10.5);
+      for (int q = 0; q < 300; ++q) {
+        const Eigen::Vector2d p(xy(rng), xy(rng));
+        int i, j;
+        const float expected = g.cellOf(p, i, j) ? want[g.index(i, j)] : INFINITY;
+        ASSERT_EQ(static_cast<float>(lazy.at(p)), expected) << "query " << q;
+        if (q % 10 == 0) {
+          ASSERT_EQ(lazy.aim(p, 3.0), whole.aim(p, 3.0)) << "query " << q;
+        }
+      }
+      EXPECT_EQ(lazy.distances(), want);
+    }
+  }
+}
+
 TEST(CostToGo, RefusesABlockedCostBeyondItsQueue) {
   EXPECT_THROW(CostToGo(openField(), {0, 0}, 2e4), std::invalid_argument);
   EXPECT_NO_THROW(CostToGo(openField(), {0, 0}, 1e4));

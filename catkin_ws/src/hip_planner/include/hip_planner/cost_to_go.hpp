@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <utility>
 #include <vector>
 
 #include "hip_planner/global_planner.hpp"
@@ -38,6 +39,12 @@ OccupancyGrid lethalCells(const std::vector<std::uint8_t>& raw, int width, int h
 // `blocked_cost` a blocked cell can be crossed, each metre through it counting as
 // 1 + blocked_cost metres: for a costmap that marks what a robot may drive through
 // (tall grass in a low height band), a wall of it is a detour, not a dead end.
+//
+// The search runs only as far as the queries need: a planner asks about cells near
+// the robot, and the cells farther from the goal than those are never settled unless
+// distances() asks for them all. Each distance is the same to the last bit as that of
+// the whole search (the search is the same, stopped between buckets). The queries
+// are const but advance the search: one CostToGo is not for concurrent threads.
 class CostToGo {
  public:
   CostToGo(const OccupancyGrid& grid, const Eigen::Vector2d& goal,
@@ -53,18 +60,30 @@ class CostToGo {
   Eigen::Vector2d aim(const Eigen::Vector2d& from, double lookahead) const;
 
   const OccupancyGrid& grid() const { return grid_; }
-  const std::vector<float>& distances() const { return distance_; }  // row-major, as the grid
+  // Every cell's distance, row-major as the grid (finishes the search).
+  const std::vector<float>& distances() const;
 
  private:
   bool cellOf(const Eigen::Vector2d& p, int& i, int& j) const;  // false also for a non-finite p
 
   bool passable(int i, int j) const;  // inside, and free or crossable
   bool stepAllowed(int i, int j, int n) const;
+  float distanceAt(int i, int j) const;  // final: searches until cell (i, j) is settled
+  bool searchBucket() const;             // settles the next bucket; false when none is left
 
   OccupancyGrid grid_;
   Eigen::Vector2d goal_;
   double blocked_cost_;
-  std::vector<float> distance_;
+  // The search's state (Dijkstra with a bucket queue, cost_to_go.cpp).
+  mutable std::vector<float> distance_;
+  mutable std::vector<std::uint8_t> settled_;
+  mutable std::vector<std::vector<std::uint32_t>> ring_;
+  mutable std::uint64_t bucket_ = 0;
+  mutable std::size_t next_seed_ = 0, queued_ = 0;
+  std::vector<std::pair<float, std::uint32_t>> seeds_;  // sorted
+  std::vector<std::uint8_t> open_;  // passable(i, j) at (j + 1) * (width + 2) + i + 1
+  float price_[8][3] = {};          // step n's length by how many of its two cells are blocked
+  double per_bucket_ = 0;
 };
 
 }  // namespace hip_planner
