@@ -86,6 +86,17 @@ def test_sensor_arrays():
     assert np.all(np.linalg.norm(points, axis=1) <= 25.0 + 1e-3)
 
 
+def test_camera_renders_a_past_pose_as_it_was_seen():
+    sim = husky_sim.Simulator(TINY)
+    sim.reset_at(0.0, 0.0, np.pi / 2)
+    then, seen = sim.state().pose, sim.camera()
+    for _ in range(30):
+        sim.step(1.0, 0.5)
+    assert not np.array_equal(sim.camera()[1], seen[1])  # it has moved
+    for now, before in zip(sim.camera(then), seen):
+        np.testing.assert_array_equal(now, before)  # exactly: episodes render frames late
+
+
 def test_obstacle_map_marks_rigid_objects_only():
     sim = husky_sim.Simulator(TINY)
     grid, origin, resolution = sim.obstacle_map(0.1)
