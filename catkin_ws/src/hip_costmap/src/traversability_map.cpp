@@ -139,6 +139,21 @@ struct Crossing {
 
 }  // namespace
 
+struct TraversabilityMap::ScanBuffers {
+  struct RayEnd {
+    Eigen::Vector3d end;
+    bool hit;
+  };
+  std::vector<RayEnd> rays;
+  std::vector<std::uint64_t> hit_codes;   // Morton codes of this scan's hit voxels
+  std::vector<std::uint64_t> miss_codes;  // occupied voxels some ray crossed
+  std::vector<Crossing> crossings;        // cells where a ray comes down to an occupied height
+};
+
+TraversabilityMap::~TraversabilityMap() = default;
+TraversabilityMap::TraversabilityMap(TraversabilityMap&&) noexcept = default;
+TraversabilityMap& TraversabilityMap::operator=(TraversabilityMap&&) noexcept = default;
+
 void CostmapParams::validate() const {
   require(resolution > 0.0 && std::isfinite(resolution), "resolution must be positive");
   require(min_range >= 0.0 && max_range > min_range, "need 0 <= min_range < max_range");
@@ -252,39 +267,40 @@ double getParam(const CostmapParams& params, const std::string& name) {
 }
 
 void TraversabilityMap::LeafIndex::clear() {
-  codes_.clear();
-  nodes_.clear();
+  entries_.clear();
   used_ = 0;
 }
 
+// The 8 voxels of a 2 x 2 x 2 block (Morton codes that differ in the lowest 3 bits)
+// take neighbouring slots, so that a scan's updates, taken in Morton order, share
+// cache lines; the blocks themselves are spread by a multiplicative hash.
 std::size_t TraversabilityMap::LeafIndex::slot(std::uint64_t code) const {
-  const std::size_t mask = codes_.size() - 1;
-  std::size_t k = static_cast<std::size_t>((code * 0x9e3779b97f4a7c15ull) >> 20) & mask;
-  while (codes_[k] != code && codes_[k] != kEmpty) k = (k + 1) & mask;
+  const std::size_t mask = entries_.size() - 1;
+  std::size_t k =
+      ((static_cast<std::size_t>(((code >> 3) * 0x9e3779b97f4a7c15ull) >> 20) << 3) | (code & 7)) &
+      mask;
+  while (entries_[k].code != code && entries_[k].code != kEmpty) k = (k + 1) & mask;
   return k;
 }
 
 octomap::OcTreeNode* TraversabilityMap::LeafIndex::find(std::uint64_t code) const {
-  if (codes_.empty()) return nullptr;
-  const std::size_t k = slot(code);
-  return codes_[k] == code ? nodes_[k] : nullptr;
+  if (entries_.empty()) return nullptr;
+  const Entry& e = entries_[slot(code)];
+  return e.code == code ? e.node : nullptr;
 }
 
 void TraversabilityMap::LeafIndex::insert(std::uint64_t code, octomap::OcTreeNode* node) {
-  if (2 * (used_ + 1) > codes_.size()) {  // at most half full: short probes
-    std::vector<std::uint64_t> codes = std::move(codes_);
-    std::vector<octomap::OcTreeNode*> nodes = std::move(nodes_);
-    codes_.assign(std::max<std::size_t>(1024, 2 * codes.size()), kEmpty);
-    nodes_.assign(codes_.size(), nullptr);
+  if (2 * (used_ + 1) > entries_.size()) {  // at most half full: short probes
+    std::vector<Entry> old = std::move(entries_);
+    entries_.assign(std::max<std::size_t>(1024, 2 * old.size()), Entry{});
     used_ = 0;
-    for (std::size_t k = 0; k < codes.size(); ++k) {
-      if (codes[k] != kEmpty) insert(codes[k], nodes[k]);
+    for (const Entry& e : old) {
+      if (e.code != kEmpty) insert(e.code, e.node);
     }
   }
-  const std::size_t k = slot(code);
-  if (codes_[k] == kEmpty) ++used_;
-  codes_[k] = code;
-  nodes_[k] = node;
+  Entry& e = entries_[slot(code)];
+  if (e.code == kEmpty) ++used_;
+  e = {code, node};
 }
 
 octomap::OcTreeNode* TraversabilityMap::updateVoxel(std::uint64_t code, bool hit) {
@@ -307,7 +323,8 @@ octomap::OcTreeNode* TraversabilityMap::updateVoxel(std::uint64_t code, bool hit
   return leaf;
 }
 
-TraversabilityMap::TraversabilityMap(const CostmapParams& params) : params_(params) {
+TraversabilityMap::TraversabilityMap(const CostmapParams& params)
+    : buffers_(std::make_unique<ScanBuffers>()), params_(params) {
   params_.validate();
   tree_ = makeTree();
   n_ = static_cast<int>(std::lround(params_.size / params_.resolution));
@@ -529,14 +546,14 @@ ScanStats TraversabilityMap::insertScan(const std::vector<Eigen::Vector3f>& poin
   }
   const Eigen::Isometry3d to_base = robot_pose.inverse();
   octomap::OcTree& tree = *tree_;
-  struct RayEnd {
-    Eigen::Vector3d end;
-    bool hit;
-  };
-  std::vector<RayEnd> rays;
-  rays.reserve(points.size());
-  std::vector<std::uint64_t> hit_codes;  // Morton codes of this scan's hit voxels
-  hit_codes.reserve(points.size());
+  std::vector<ScanBuffers::RayEnd>& rays = buffers_->rays;
+  std::vector<std::uint64_t>& hit_codes = buffers_->hit_codes;
+  std::vector<std::uint64_t>& miss_codes = buffers_->miss_codes;
+  std::vector<Crossing>& crossings = buffers_->crossings;
+  rays.clear();
+  hit_codes.clear();
+  miss_codes.clear();
+  crossings.clear();
   for (const Eigen::Vector3f& pf : points) {
     if (!pf.allFinite()) {
       ++stats.dropped_invalid;
@@ -573,12 +590,10 @@ ScanStats TraversabilityMap::insertScan(const std::vector<Eigen::Vector3f>& poin
   const Eigen::Vector2d corner = origin();
   const double zbase = tree.keyToCoord(zbase_key_) - 0.5 * res;
   const double ceiling = robot.z() + params_.clearing_height;
-  std::vector<std::uint64_t> miss_codes;  // occupied voxels some ray crossed
-  std::vector<Crossing> crossings;        // cells where a ray comes down to an occupied height
   std::uint8_t* const known = known_.data();
   const std::uint8_t* const top = top_.data();
   const int n = n_;
-  for (const RayEnd& ray : rays) {
+  for (const ScanBuffers::RayEnd& ray : rays) {
     const Eigen::Vector3d o = sensor_origin;
     Eigen::Vector3d d = ray.end - sensor_origin;
     if (o.z() >= ceiling) continue;

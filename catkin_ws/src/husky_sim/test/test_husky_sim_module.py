@@ -93,7 +93,7 @@ def test_camera_renders_a_past_pose_as_it_was_seen():
     for _ in range(30):
         sim.step(1.0, 0.5)
     assert not np.array_equal(sim.camera()[1], seen[1])  # it has moved
-    for now, before in zip(sim.camera(then), seen):
+    for now, before in zip(sim.camera(then), seen, strict=True):
         np.testing.assert_array_equal(now, before)  # exactly: episodes render frames late
 
 

@@ -87,6 +87,9 @@ struct ScanStats {
 class TraversabilityMap {
  public:
   explicit TraversabilityMap(const CostmapParams& params);
+  ~TraversabilityMap();
+  TraversabilityMap(TraversabilityMap&&) noexcept;
+  TraversabilityMap& operator=(TraversabilityMap&&) noexcept;
 
   // Inserts one cloud given in the map's frame (odom), taken from `sensor_origin`
   // by a robot at `robot_pose` (base_link in the same frame).
@@ -162,11 +165,18 @@ class TraversabilityMap {
    private:
     std::size_t slot(std::uint64_t code) const;
     static constexpr std::uint64_t kEmpty = ~std::uint64_t{0};
-    std::vector<std::uint64_t> codes_;
-    std::vector<octomap::OcTreeNode*> nodes_;
+    struct Entry {
+      std::uint64_t code = kEmpty;
+      octomap::OcTreeNode* node = nullptr;
+    };
+    std::vector<Entry> entries_;
     std::size_t used_ = 0;
   };
   LeafIndex leaves_;
+  // insertScan's working lists, kept from scan to scan so that a scan allocates
+  // nothing once they have grown (traversability_map.cpp).
+  struct ScanBuffers;
+  std::unique_ptr<ScanBuffers> buffers_;
 
   CostmapParams params_;
   std::unique_ptr<octomap::OcTree> tree_;
