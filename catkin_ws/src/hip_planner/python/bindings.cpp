@@ -248,6 +248,8 @@ PYBIND11_MODULE(_core, m) {
           "1 stuck, 2 trapped, 3 capsized (CollisionEvent codes).")
       .def_property_readonly("active", &Navigator::active)
       .def_property_readonly("replanned", &Navigator::replanned)
+      .def("replan_due", &Navigator::replanDue, py::arg("time"),
+           "Whether an update at `time` replans (unless it ends the episode first).")
       .def_property_readonly("status", &Navigator::status,
                              "The episode's NavigatorStatus now (a copy).")
       .def(

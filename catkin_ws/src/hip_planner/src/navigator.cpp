@@ -173,8 +173,7 @@ Command Navigator::update(double time, const Pose2D& pose, double dt,
       return {};
     }
   }
-  const double period = params_.method == Method::Bc ? params_.bc_period : params_.replan_period;
-  if (last_replan_ < 0 || time - last_replan_ >= period - 1e-6) replan(time, pose, perception);
+  if (replanDue(time)) replan(time, pose, perception);
   if (!active()) return {};  // the replan ended it (an unreachable goal)
   switch (params_.method) {
     case Method::Random:
@@ -184,6 +183,11 @@ Command Navigator::update(double time, const Pose2D& pose, double dt,
     default:
       return tracker_.update(time, pose, dt);
   }
+}
+
+bool Navigator::replanDue(double time) const {
+  const double period = params_.method == Method::Bc ? params_.bc_period : params_.replan_period;
+  return last_replan_ < 0 || time - last_replan_ >= period - 1e-6;
 }
 
 void Navigator::replan(double time, const Pose2D& pose, const Perception& perception) {

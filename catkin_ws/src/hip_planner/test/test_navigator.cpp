@@ -70,6 +70,25 @@ TEST(Navigator, StraightReachesTheGoalAndCountsItsReplans) {
   EXPECT_TRUE(std::isnan(s.phi));          // no eq. 1
 }
 
+// Episodes skip perception no replan reads (hip_eval's grid updates) on this answer.
+TEST(Navigator, ReplanDueSaysWhichUpdatesReplan) {
+  for (Method method : {Method::Costmap, Method::Straight}) {
+    Navigator nav(with(method), arcs());
+    nav.setGoal({20, 0}, 0.0);
+    Unicycle robot;
+    int replans = 0, steps = 0;
+    for (; steps < 150 && nav.active(); ++steps) {
+      const bool due = nav.replanDue(robot.time);
+      EXPECT_EQ(due, nav.replanDue(robot.time));  // asking changes nothing
+      robot.step(nav, {});
+      EXPECT_EQ(due, nav.replanned()) << toString(method) << " at " << robot.time;
+      replans += nav.replanned();
+    }
+    EXPECT_GT(replans, 5);
+    EXPECT_LT(replans, steps / 2);  // not at every step: the answer is not trivial
+  }
+}
+
 TEST(Navigator, HipFallsBackToTheCostmapWhileTheLearnerIsAwayAndSaysWhy) {
   Navigator nav(with(Method::Hip), arcs());
   nav.setGoal({20, 0}, 0.0);

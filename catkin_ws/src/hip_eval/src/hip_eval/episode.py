@@ -228,8 +228,10 @@ def run_episode(spec: EpisodeSpec, threads: int = 1, on_replan=None, trace: bool
     the Oracle never (the ROS stack runs the costmap node for them all the same). For
     the others the scans are neither rendered nor inserted, which changes no decision; a
     Learner episode whose scorer refuses after the first frame runs again with the
-    costmap (episodes are deterministic). A caller's on_replan may look at the costmap,
-    so it is always built then."""
+    costmap (episodes are deterministic). Of the grid's 2 Hz updates, those that no
+    replan reads before the next are skipped, and camera frames are rendered when a
+    learner first reads them: neither changes a decision. A caller's on_replan may look
+    at the costmap, so it is always built and updated then."""
     wall = time.time()
     builds = spec.method in ("hip", "costmap") or on_replan is not None
     try:
@@ -316,6 +318,16 @@ def _episode(spec, threads, on_replan, trace, builds_costmap: bool, wall: float)
     lethal = None
     wants_lethal = spec.method in ("hip", "costmap")
 
+    def _read_before_next(tick: int) -> bool:
+        # Only a replan reads the grid, and updating it changes nothing else: an update
+        # that no replan reads before the next one (half of them at 2 Hz against 1 Hz)
+        # is skipped. The control steps until then are the frames from `tick` on.
+        first = -(-tick // FRAMES_PER_CONTROL) * FRAMES_PER_CONTROL
+        return any(
+            navigator.replan_due((sim.frame + f - tick) * sim.frame_dt)
+            for f in range(first, tick + grid_every, FRAMES_PER_CONTROL)
+        )
+
     command = (0.0, 0.0)
     frame = 0
     have_grid = False
@@ -367,11 +379,15 @@ def _episode(spec, threads, on_replan, trace, builds_costmap: bool, wall: float)
             to_odom = odom_base @ np.linalg.inv(sim.state().pose) @ sim.lidar_pose()
             world = (points @ to_odom[:3, :3].T + to_odom[:3, 3]).astype(np.float32)
             costmap.insert_scan(world, to_odom[:3, 3], odom_base)
-        if builds_costmap and frame % grid_every == 0:
+        if (
+            builds_costmap
+            and frame % grid_every == 0
+            and (not have_grid or on_replan is not None or _read_before_next(frame))
+        ):
             costmap.update_grid()
-            have_grid = True
             if wants_lethal:
                 lethal = lethal_cells(costmap.raw(), costmap.origin, costmap.resolution)
+        have_grid = have_grid or (builds_costmap and frame % grid_every == 0)
         for event in result.events:
             if event.type in HEURISTIC_FAILURES:
                 navigator.fail(FAILURE_CODES[event.type], "collision heuristic fired")

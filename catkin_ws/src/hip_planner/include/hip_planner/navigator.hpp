@@ -139,6 +139,9 @@ class Navigator {
 
   bool active() const { return status_.state == EpisodeState::Active; }
   bool replanned() const { return replanned_; }  // during the last update
+  // Whether an update at `time` replans, unless it ends the episode first: what the
+  // perception a replan reads is needed for.
+  bool replanDue(double time) const;
   const NavigatorStatus& status() const { return status_; }
   const Plan& lastPlan() const { return last_plan_; }  // library methods: every term
   // The cost-to-go of the last library replan (none: not used or no grid yet).
