@@ -30,7 +30,7 @@ def measured_at() -> str:
     head = git("rev-parse", "--short", "HEAD").strip() or "unknown"
     # The code only: results being written and docs being edited change no measurement.
     changed = git("status", "--porcelain", "--untracked-files=no", "--", "catkin_ws", "bench",
-                  "models", "tools", "Makefile", ":!bench/results")  # fmt: skip
+                  "models", "tools", "Makefile", ":!bench/results", ":!*.md")  # fmt: skip
     return head + ("+changes" if changed else "")
 
 
