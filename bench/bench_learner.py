@@ -17,7 +17,7 @@ import tempfile
 from pathlib import Path
 
 import torch
-from timing import median_ms
+from timing import measured_at, median_ms
 
 from hip_learner.export import load_model, save_model
 from hip_learner.model import ImitativeModel, ModelConfig
@@ -52,6 +52,7 @@ def main() -> None:
         "target": {"score_k200_ms": "<= 20"},
         "model": source,
         "threads": 1,
+        "commit": measured_at(),
         "command": "make bench-learner",
     }
     out = ROOT / "bench" / "results" / "learner.json"

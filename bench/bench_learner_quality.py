@@ -40,6 +40,7 @@ from pathlib import Path
 import numpy as np
 import torch
 from sklearn.metrics import roc_auc_score
+from timing import measured_at
 
 ROOT = Path(__file__).resolve().parents[1]
 REGION = {"x": (1.5, 4.5), "y": 1.0}  # the directive region for a goal straight ahead
@@ -230,6 +231,7 @@ def main() -> None:
         "chosen <= random / 2": result["chosen_collision_rate"]
         <= 0.5 * result["random_collision_rate"],
     }
+    result["commit"] = measured_at()
     result["command"] = "make bench-learner-quality"
     args.out.parent.mkdir(parents=True, exist_ok=True)
     args.out.write_text(json.dumps(result, indent=2) + "\n")

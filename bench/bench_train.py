@@ -32,6 +32,7 @@ import time
 from pathlib import Path
 
 import torch
+from timing import measured_at
 
 from hip_learner import dataset
 from hip_learner.model import ImitativeModel, ModelConfig, image_tensor
@@ -134,6 +135,7 @@ def main() -> None:
         "threads": args.threads,
         "cpu_bf16": "avx512_bf16" in Path("/proc/cpuinfo").read_text(),
         "cpu_amx": "amx_bf16" in Path("/proc/cpuinfo").read_text(),
+        "commit": measured_at(),
         "command": "make bench-train",
     }
     args.out.parent.mkdir(parents=True, exist_ok=True)

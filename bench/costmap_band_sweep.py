@@ -22,6 +22,7 @@ import os
 from pathlib import Path
 
 import numpy as np
+from timing import measured_at
 
 import hip_costmap
 import husky_sim
@@ -145,6 +146,7 @@ def main() -> None:
         "best_band_min": best["band_min"],
         "layouts": args.layouts,
         "seconds_per_drive": args.seconds,
+        "commit": measured_at(),
         "command": "make costmap-sweep",
     }
     args.out.parent.mkdir(parents=True, exist_ok=True)

@@ -14,6 +14,7 @@ import json
 from pathlib import Path
 
 import numpy as np
+from timing import measured_at
 
 from hip_eval.episode import EpisodeSpec, run_episode
 
@@ -52,6 +53,7 @@ def main() -> None:
     result = {
         "grid_softmax (paper's formula, default)": measure(""),
         "alpha_per_cell (paper's stated intent)": measure("alpha_per_cell"),
+        "commit": measured_at(),
         "command": "tools/run.sh python bench/costmap_influence.py",
     }
     out = ROOT / "bench" / "results" / "costmap_influence.json"

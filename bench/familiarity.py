@@ -20,6 +20,7 @@ from collections import defaultdict
 from pathlib import Path
 
 import numpy as np
+from timing import measured_at
 
 import husky_sim
 from hip_eval.episode import world_file
@@ -106,6 +107,7 @@ def main() -> None:
     out.write_text(json.dumps({"summary": summary, "model": Path(args.model).name,
                                "statistics": Path(args.statistics).name, "layouts": [50, 59],
                                "per_class": args.per_class, "seed": args.seed,
+                               "commit": measured_at(),
                                "command": "tools/run.sh python bench/familiarity.py"},
                               indent=2) + "\n")  # fmt: skip
     print(json.dumps(summary, indent=1))

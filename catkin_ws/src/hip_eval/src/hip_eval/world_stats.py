@@ -141,9 +141,12 @@ def main(argv: list[str] | None = None) -> None:
     parser.add_argument("--per-layout", type=int, default=10)
     parser.add_argument("--out", type=Path, help="JSON file (default: print)")
     args = parser.parse_args(argv)
+    from hip_learner.export import code_version
+
     result = {
         w: world_stats(w, args.episodes, args.first_layout, args.per_layout) for w in args.worlds
     }
+    result["commit"] = code_version()  # what a result file says it was measured at
     text = json.dumps(result, indent=1)
     if args.out:
         args.out.parent.mkdir(parents=True, exist_ok=True)
