@@ -29,6 +29,7 @@ add_library(${PROJECT_NAME}_core
   src/cost_grid.cpp
   src/inflation.cpp
   src/traversability_map.cpp
+  src/voxel_store.cpp
 )
 target_include_directories(${PROJECT_NAME}_core PUBLIC include ${hip_grid_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS}
   ${OCTOMAP_INCLUDE_DIRS})
@@ -65,7 +66,7 @@ install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_conversions
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
-  foreach(name inflation cost_grid traversability_map)
+  foreach(name inflation cost_grid traversability_map voxel_store)
     catkin_add_gtest(test_${name} test/test_${name}.cpp)
     target_link_libraries(test_${name} ${PROJECT_NAME}_core GTest::gtest_main)
   endforeach()

@@ -210,15 +210,13 @@ class HipCostmapNode {
     m.color.g = 0.5f;
     m.color.b = 0.1f;
     m.color.a = 0.8f;
-    const auto& tree = map_->octree();
-    for (auto it = tree.begin_leafs(), end = tree.end_leafs(); it != end; ++it) {
-      if (!tree.isNodeOccupied(*it)) continue;
+    map_->forEachOccupied([&](const Eigen::Vector3d& c) {
       geometry_msgs::Point p;
-      p.x = it.getX();
-      p.y = it.getY();
-      p.z = it.getZ();
+      p.x = c.x();
+      p.y = c.y();
+      p.z = c.z();
       m.points.push_back(p);
-    }
+    });
     visualization_msgs::MarkerArray array;
     array.markers.push_back(m);
     voxels_pub_.publish(array);

@@ -108,10 +108,7 @@ PYBIND11_MODULE(_core, m) {
           "C_costmap at positions (..., 2) in the map frame; nearest cell, outside = unknown cost.")
       .def("occupied_voxels", [](const TraversabilityMap& m) {
         std::vector<Eigen::Vector3d> out;
-        const auto& t = m.octree();
-        for (auto it = t.begin_leafs(), end = t.end_leafs(); it != end; ++it) {
-          if (t.isNodeOccupied(*it)) out.emplace_back(it.getX(), it.getY(), it.getZ());
-        }
+        m.forEachOccupied([&](const Eigen::Vector3d& p) { out.push_back(p); });
         return out;
       });
 

@@ -41,32 +41,10 @@ int lowestLevel(Bits bits) {
   return high ? 64 + __builtin_ctzll(high) : -1;
 }
 
-// Morton (Z-order) code of a key: sorting by it makes consecutive octree
-// updates share their paths from the root, which keeps them in cache.
-std::uint64_t spreadBits(std::uint64_t v) {
-  v &= 0xffff;
-  v = (v | (v << 16)) & 0x0000ff0000ffull;
-  v = (v | (v << 8)) & 0x00f00f00f00full;
-  v = (v | (v << 4)) & 0x0c30c30c30c3ull;
-  v = (v | (v << 2)) & 0x249249249249ull;
-  return v;
-}
-std::uint64_t compactBits(std::uint64_t v) {
-  v &= 0x249249249249ull;
-  v = (v | (v >> 2)) & 0x0c30c30c30c3ull;
-  v = (v | (v >> 4)) & 0x00f00f00f00full;
-  v = (v | (v >> 8)) & 0x0000ff0000ffull;
-  v = (v | (v >> 16)) & 0xffff;
-  return v;
-}
-octomap::OcTreeKey keyOf(std::uint64_t code) {
-  return octomap::OcTreeKey(static_cast<octomap::key_type>(compactBits(code)),
-                            static_cast<octomap::key_type>(compactBits(code >> 1)),
-                            static_cast<octomap::key_type>(compactBits(code >> 2)));
-}
-std::uint64_t morton(const octomap::OcTreeKey& k) {
-  return spreadBits(k[0]) | (spreadBits(k[1]) << 1) | (spreadBits(k[2]) << 2);
-}
+// Morton (Z-order) codes of keys: sorted by them, a scan's updates go through the
+// voxel store in the order of its blocks.
+std::uint64_t morton(const octomap::OcTreeKey& k) { return VoxelStore::codeOf(k); }
+octomap::OcTreeKey keyOf(std::uint64_t code) { return VoxelStore::keyOf(code); }
 
 // Minimum over the (2r+1)^2 neighbourhood of each cell of an n x n grid, as a
 // separable filter over a copy padded by r so the inner loops vectorise.
@@ -266,63 +244,6 @@ double getParam(const CostmapParams& params, const std::string& name) {
   return *f;
 }
 
-void TraversabilityMap::LeafIndex::clear() {
-  entries_.clear();
-  used_ = 0;
-}
-
-// The 8 voxels of a 2 x 2 x 2 block (Morton codes that differ in the lowest 3 bits)
-// take neighbouring slots, so that a scan's updates, taken in Morton order, share
-// cache lines; the blocks themselves are spread by a multiplicative hash.
-std::size_t TraversabilityMap::LeafIndex::slot(std::uint64_t code) const {
-  const std::size_t mask = entries_.size() - 1;
-  std::size_t k =
-      ((static_cast<std::size_t>(((code >> 3) * 0x9e3779b97f4a7c15ull) >> 20) << 3) | (code & 7)) &
-      mask;
-  while (entries_[k].code != code && entries_[k].code != kEmpty) k = (k + 1) & mask;
-  return k;
-}
-
-octomap::OcTreeNode* TraversabilityMap::LeafIndex::find(std::uint64_t code) const {
-  if (entries_.empty()) return nullptr;
-  const Entry& e = entries_[slot(code)];
-  return e.code == code ? e.node : nullptr;
-}
-
-void TraversabilityMap::LeafIndex::insert(std::uint64_t code, octomap::OcTreeNode* node) {
-  if (2 * (used_ + 1) > entries_.size()) {  // at most half full: short probes
-    std::vector<Entry> old = std::move(entries_);
-    entries_.assign(std::max<std::size_t>(1024, 2 * old.size()), Entry{});
-    used_ = 0;
-    for (const Entry& e : old) {
-      if (e.code != kEmpty) insert(e.code, e.node);
-    }
-  }
-  Entry& e = entries_[slot(code)];
-  if (e.code == kEmpty) ++used_;
-  e = {code, node};
-}
-
-octomap::OcTreeNode* TraversabilityMap::updateVoxel(std::uint64_t code, bool hit) {
-  octomap::OcTree& tree = *tree_;
-  octomap::OcTreeNode* leaf = leaves_.find(code);
-  if (!leaf) {
-    leaf = tree.updateNode(keyOf(code), hit, /*lazy_eval=*/true);
-    leaves_.insert(code, leaf);
-    return leaf;
-  }
-  // What updateNode does to a leaf it finds: nothing at the clamping bound the update
-  // pushes towards, else the clamped log-odds update.
-  const float update = hit ? tree.getProbHitLog() : tree.getProbMissLog();
-  const float value = leaf->getLogOdds();
-  if ((update >= 0 && value >= tree.getClampingThresMaxLog()) ||
-      (update <= 0 && value <= tree.getClampingThresMinLog())) {
-    return leaf;
-  }
-  tree.updateNodeLogOdds(leaf, update);
-  return leaf;
-}
-
 TraversabilityMap::TraversabilityMap(const CostmapParams& params)
     : buffers_(std::make_unique<ScanBuffers>()), params_(params) {
   params_.validate();
@@ -418,7 +339,15 @@ void TraversabilityMap::recenter(const Eigen::Vector3d& robot) {
 }
 
 void TraversabilityMap::refreshColumns() {
-  fillColumns(*tree_, columns_);
+  // The store's occupied voxels on the grid (fillColumns' bounding box: the grid's cells
+  // and levels).
+  columns_.assign(static_cast<std::size_t>(tiles_) * tiles_ * 64, 0);
+  const octomap::OcTree& tree = *tree_;
+  voxels_.forEach([&](std::uint64_t code, const octomap::OcTreeNode& node) {
+    int i, j, level;
+    if (tree.isNodeOccupied(node) && cellOf(keyOf(code), i, j, level))
+      columns_[tiled(i, j)] |= kOne << level;
+  });
   top_.assign(static_cast<std::size_t>(n_) * n_, kEmptyColumn);
   bottom_.assign(static_cast<std::size_t>(n_) * n_, kEmptyColumn);
   for (int j = 0; j < n_; ++j) {
@@ -430,7 +359,7 @@ void TraversabilityMap::cropToWindow() {
   // Rebuilt, not pruned in place: octomap's deleteNode() frees a node without its
   // child array (an assertion in its destructor, a leak without). Rebuilding only
   // when the tree has doubled since the last crop keeps the cost amortised.
-  const std::size_t nodes = tree_->size();
+  const std::size_t nodes = voxels_.nodes();
   if (nodes <= std::max<std::size_t>(kMinCropNodes, 2 * kept_nodes_)) return;
   keepWithin(centre_, 0.5 * params_.size + params_.window_margin);
 }
@@ -440,17 +369,20 @@ void TraversabilityMap::cropToBudget(const Eigen::Vector3d& robot) {
   constexpr double kRing = 0.5;  // m
   std::vector<std::size_t> rings;
   std::size_t leaves = 0;
-  for (auto it = tree_->begin_leafs(), end = tree_->end_leafs(); it != end; ++it) {
-    const double d = std::max(std::abs(it.getX() - robot.x()), std::abs(it.getY() - robot.y()));
+  const octomap::OcTree& tree = *tree_;
+  voxels_.forEach([&](std::uint64_t code, const octomap::OcTreeNode&) {
+    const octomap::OcTreeKey k = keyOf(code);
+    const double d = std::max(std::abs(tree.keyToCoord(k[0]) - robot.x()),
+                              std::abs(tree.keyToCoord(k[1]) - robot.y()));
     const auto ring = static_cast<std::size_t>(d / kRing);
     if (ring >= rings.size()) rings.resize(ring + 1, 0);
     ++rings[ring];
     ++leaves;
-  }
+  });
   // Half the budget, in leaves at this tree's ratio of leaves to nodes: the
   // tree then grows for a while before the next crop.
   const double target = 0.5 * params_.max_octree_nodes * static_cast<double>(leaves) /
-                        static_cast<double>(std::max<std::size_t>(tree_->size(), 1));
+                        static_cast<double>(std::max<std::size_t>(voxels_.nodes(), 1));
   std::size_t kept = 0, ring = 0;
   while (ring + 1 < rings.size() && kept + rings[ring] <= target) kept += rings[ring++];
   const double reach = std::max<double>(ring, 1) * kRing;
@@ -470,38 +402,20 @@ void TraversabilityMap::cropToBudget(const Eigen::Vector3d& robot) {
 }
 
 void TraversabilityMap::keepWithin(const Eigen::Vector3d& centre, double reach) {
-  auto kept = makeTree();
-  const double res = params_.resolution;
-  for (auto it = tree_->begin_leafs(), end = tree_->end_leafs(); it != end; ++it) {
-    const double half = 0.5 * it.getSize();
-    if (std::abs(it.getX() - centre.x()) - half > reach ||
-        std::abs(it.getY() - centre.y()) - half > reach) {
-      continue;
+  // What rebuilding the octree with these leaves gives (their values as they are).
+  const octomap::OcTree& tree = *tree_;
+  const double half = 0.5 * tree.getNodeSize(tree.getTreeDepth());
+  VoxelStore kept;
+  voxels_.forEach([&](std::uint64_t code, const octomap::OcTreeNode& node) {
+    const octomap::OcTreeKey k = keyOf(code);
+    if (std::abs(tree.keyToCoord(k[0]) - centre.x()) - half > reach ||
+        std::abs(tree.keyToCoord(k[1]) - centre.y()) - half > reach) {
+      return;
     }
-    const float log_odds = it->getLogOdds();
-    if (it.getDepth() == tree_->getTreeDepth()) {
-      kept->setNodeValue(it.getKey(), log_odds, /*lazy_eval=*/true);
-      continue;
-    }
-    // A pruned leaf stands for a cube of voxels.
-    const octomap::point3d c = it.getCoordinate();
-    const double inner = half - 0.5 * res;
-    const octomap::OcTreeKey k0 = tree_->coordToKey(c - octomap::point3d(inner, inner, inner));
-    const octomap::OcTreeKey k1 = tree_->coordToKey(c + octomap::point3d(inner, inner, inner));
-    for (int kx = k0[0]; kx <= k1[0]; ++kx) {
-      for (int ky = k0[1]; ky <= k1[1]; ++ky) {
-        for (int kz = k0[2]; kz <= k1[2]; ++kz) {
-          kept->setNodeValue(octomap::OcTreeKey(static_cast<octomap::key_type>(kx),
-                                                static_cast<octomap::key_type>(ky),
-                                                static_cast<octomap::key_type>(kz)),
-                             log_odds, /*lazy_eval=*/true);
-        }
-      }
-    }
-  }
-  tree_ = std::move(kept);
-  leaves_.clear();
-  kept_nodes_ = tree_->size();
+    kept.set(tree, code, node.getLogOdds());
+  });
+  voxels_ = std::move(kept);
+  kept_nodes_ = voxels_.nodes();
 }
 
 std::unique_ptr<octomap::OcTree> TraversabilityMap::makeTree() const {
@@ -516,7 +430,7 @@ std::unique_ptr<octomap::OcTree> TraversabilityMap::makeTree() const {
 
 void TraversabilityMap::clear() {
   tree_ = makeTree();
-  leaves_.clear();
+  voxels_.clear();
   kept_nodes_ = 0;
   placed_ = false;
   centre_.setZero();
@@ -635,17 +549,17 @@ ScanStats TraversabilityMap::insertScan(const std::vector<Eigen::Vector3f>& poin
   miss_codes.erase(std::unique(miss_codes.begin(), miss_codes.end()), miss_codes.end());
   for (const std::uint64_t code : miss_codes) {
     if (std::binary_search(hit_codes.begin(), hit_codes.end(), code)) continue;
-    const octomap::OcTreeNode* node = updateVoxel(code, /*hit=*/false);
+    const octomap::OcTreeNode& node = voxels_.update(tree, code, /*hit=*/false);
     if (!tree.isNodeOccupied(node)) {
       setBit(keyOf(code), false);
       ++stats.cleared;
     }
   }
   for (const std::uint64_t code : hit_codes) {
-    const octomap::OcTreeNode* node = updateVoxel(code, /*hit=*/true);
+    const octomap::OcTreeNode& node = voxels_.update(tree, code, /*hit=*/true);
     if (tree.isNodeOccupied(node)) setBit(keyOf(code), true);
   }
-  if (static_cast<double>(tree_->size()) > params_.max_octree_nodes) cropToBudget(robot);
+  if (static_cast<double>(voxels_.nodes()) > params_.max_octree_nodes) cropToBudget(robot);
   return stats;
 }
 

@@ -21,6 +21,7 @@
 
 #include "hip_costmap/cost_grid.hpp"
 #include "hip_costmap/inflation.hpp"
+#include "hip_costmap/voxel_store.hpp"
 
 namespace hip_costmap {
 
@@ -100,9 +101,19 @@ class TraversabilityMap {
   // Forgets everything observed (a new episode: the odom frame has restarted).
   void clear();
   // Leaf voxels the octree holds now (the rolling window bounds it).
-  std::size_t voxels() const { return tree_->getNumLeafNodes(); }
+  std::size_t voxels() const { return voxels_.leaves(); }
   // Nodes of the octree, inner ones included: what max_octree_nodes bounds.
-  std::size_t octreeNodes() const { return tree_->size(); }
+  std::size_t octreeNodes() const { return voxels_.nodes(); }
+  // fn(centre) of every occupied voxel (odom frame), in no particular order.
+  template <typename Fn>
+  void forEachOccupied(Fn&& fn) const {
+    const octomap::OcTree& t = *tree_;
+    voxels_.forEach([&](std::uint64_t code, const octomap::OcTreeNode& node) {
+      if (!t.isNodeOccupied(node)) return;
+      const octomap::OcTreeKey k = VoxelStore::keyOf(code);
+      fn(Eigen::Vector3d(t.keyToCoord(k[0]), t.keyToCoord(k[1]), t.keyToCoord(k[2])));
+    });
+  }
 
   // The grid of the last updateGrid(): origin of cell (0, 0), size in cells.
   Eigen::Vector2d origin() const;
@@ -113,7 +124,6 @@ class TraversabilityMap {
   // costmap_2d values: 254 lethal, 253 inscribed, inflation, 0 free, 255 unknown.
   const std::vector<std::uint8_t>& raw() const { return raw_; }
   const CostGrid& cost() const { return cost_; }
-  const octomap::OcTree& octree() const { return *tree_; }
   const CostmapParams& params() const { return params_; }
 
   // The obstacle layer the same rule gives for any octree (e.g. one built by plain
@@ -149,37 +159,16 @@ class TraversabilityMap {
   // Grid cell and level of a voxel key; false outside the grid.
   bool cellOf(const octomap::OcTreeKey& key, int& i, int& j, int& level) const;
   void setBit(const octomap::OcTreeKey& key, bool occupied);
-  // A hit or miss on the voxel of a Morton code: octomap's updateNode (lazy), which
-  // searches the tree twice, except for the leaves already in leaves_.
-  octomap::OcTreeNode* updateVoxel(std::uint64_t code, bool hit);
-
-  // The octree's leaves by the Morton code of their key (open addressing). A lazy
-  // update never prunes or deletes a node, so a leaf's address holds until the tree
-  // is rebuilt (a crop, a clear), which empties this index.
-  class LeafIndex {
-   public:
-    void clear();
-    octomap::OcTreeNode* find(std::uint64_t code) const;
-    void insert(std::uint64_t code, octomap::OcTreeNode* node);
-
-   private:
-    std::size_t slot(std::uint64_t code) const;
-    static constexpr std::uint64_t kEmpty = ~std::uint64_t{0};
-    struct Entry {
-      std::uint64_t code = kEmpty;
-      octomap::OcTreeNode* node = nullptr;
-    };
-    std::vector<Entry> entries_;
-    std::size_t used_ = 0;
-  };
-  LeafIndex leaves_;
+  // The octree's leaves (an octree that only converts keys and coordinates and holds
+  // the probabilities: tree_).
+  VoxelStore voxels_;
   // insertScan's working lists, kept from scan to scan so that a scan allocates
   // nothing once they have grown (traversability_map.cpp).
   struct ScanBuffers;
   std::unique_ptr<ScanBuffers> buffers_;
 
   CostmapParams params_;
-  std::unique_ptr<octomap::OcTree> tree_;
+  std::unique_ptr<octomap::OcTree> tree_;               // empty: keys, coordinates, probabilities
   static constexpr std::size_t kMinCropNodes = 100000;  // below this a crop is not worth it
   std::size_t kept_nodes_ = 0;                          // tree size after the last crop
   int n_ = 0;                                           // grid side in cells
