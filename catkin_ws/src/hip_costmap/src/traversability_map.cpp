@@ -73,22 +73,21 @@ std::vector<std::uint8_t> minFilter(const std::vector<std::uint8_t>& in, int n, 
   return result;
 }
 
-// A cell where a ray comes down to the occupied heights of its column.
+// A cell where a ray comes down to the top of its column, and the levels it passes.
 struct Crossing {
-  int i, j;       // the cell
-  double za, zb;  // heights (levels) where the ray enters and leaves it
+  int i, j, la, lb;
 };
 
 // One ray's walk over the grid's columns (2D DDA) from cell (i, j), `steps` cells,
 // crossing cell borders along x at tx, tx + tdx, ... and along y at ty, ty + tdy, ...
 // (ray parameter in [0, 1]), at height z0 + t dz (levels). Marks the cells of an n x n
-// grid it passes as known and notes those where it comes down to the column's top.
-// Kept apart from insertScan, whose many live values otherwise crowd this loop out of
-// registers.
+// grid it passes as known and appends to `crossings` (room for every step) those where
+// it comes down to the column's top. Kept apart from insertScan, whose many live values otherwise
+// crowd this loop out of registers.
 [[gnu::noinline]] void walkRay(int i, int j, int si, int sj, double tx, double ty, double tdx,
                                double tdy, int steps, double z0, double dz, int n,
-                               std::uint8_t* known, const std::uint8_t* top,
-                               std::vector<Crossing>& crossings) {
+                               std::uint8_t* known, const std::uint8_t* top, Crossing* crossings,
+                               std::size_t& count) {
   // Height in levels above level 0 where the ray enters (za) and leaves (zb) each
   // cell (positive: level 0 lies far below the robot, so casts floor); a cell's
   // entry is the last one's exit.
@@ -102,7 +101,10 @@ struct Crossing {
       known[cell] = 1;
       const int la = static_cast<int>(std::min(za, zb));
       const std::uint8_t column_top = top[cell];
-      if (column_top != kNoGround && la <= column_top) crossings.push_back({i, j, za, zb});
+      // Written always, kept where the ray comes down to the top: whether it does is
+      // a coin toss on grass, and a branch on it costs more than the store.
+      crossings[count] = {i, j, la, static_cast<int>(std::max(za, zb))};
+      count += (column_top != kNoGround) & (la <= column_top);
     }
     za = zb;
     // Branch-free stepping: the x-or-y choice is unpredictable on diagonal rays.
@@ -125,7 +127,7 @@ struct TraversabilityMap::ScanBuffers {
   std::vector<RayEnd> rays;
   std::vector<std::uint64_t> hit_codes;   // Morton codes of this scan's hit voxels
   std::vector<std::uint64_t> miss_codes;  // occupied voxels some ray crossed
-  std::vector<Crossing> crossings;        // cells where a ray comes down to an occupied height
+  std::vector<Crossing> crossings;        // room for the walks' steps; the crossings first
 };
 
 TraversabilityMap::~TraversabilityMap() = default;
@@ -467,7 +469,7 @@ ScanStats TraversabilityMap::insertScan(const std::vector<Eigen::Vector3f>& poin
   rays.clear();
   hit_codes.clear();
   miss_codes.clear();
-  crossings.clear();
+  std::size_t count = 0;  // crossings
   for (const Eigen::Vector3f& pf : points) {
     if (!pf.allFinite()) {
       ++stats.dropped_invalid;
@@ -527,12 +529,12 @@ ScanStats TraversabilityMap::insertScan(const std::vector<Eigen::Vector3f>& poin
         dy != 0 ? ((sj > 0 ? std::floor(gy) + 1 - gy : gy - std::floor(gy)) * tdy) : INFINITY;
     const double z0 = (o.z() - zbase) / res, dz = d.z() / res;
     const int steps = std::abs(ie - i) + std::abs(je - j);
-    walkRay(i, j, si, sj, tx, ty, tdx, tdy, steps, z0, dz, n, known, top, crossings);
+    if (crossings.size() < count + steps + 1) crossings.resize(2 * (count + steps + 1));
+    walkRay(i, j, si, sj, tx, ty, tdx, tdy, steps, z0, dz, n, known, top, crossings.data(), count);
   }
-  for (const Crossing& c : crossings) {
-    const int la = static_cast<int>(std::min(c.za, c.zb)),
-              lb = static_cast<int>(std::max(c.za, c.zb));
-    Bits crossed = columns_[tiled(c.i, c.j)] & levelMask(la, lb);
+  for (std::size_t k = 0; k < count; ++k) {
+    const Crossing& c = crossings[k];
+    Bits crossed = columns_[tiled(c.i, c.j)] & levelMask(c.la, c.lb);
     while (crossed) {
       const int level = lowestLevel(crossed);
       crossed &= crossed - 1;
