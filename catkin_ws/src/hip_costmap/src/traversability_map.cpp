@@ -46,6 +46,33 @@ int lowestLevel(Bits bits) {
 std::uint64_t morton(const octomap::OcTreeKey& k) { return VoxelStore::codeOf(k); }
 octomap::OcTreeKey keyOf(std::uint64_t code) { return VoxelStore::keyOf(code); }
 
+// Sorts 48-bit codes (Morton codes of keys) as std::sort would, by bytes from the
+// lowest (LSD radix sort), skipping the bytes all codes share: a scan's ~10^4
+// codes lie in a few metres, so most of their high bytes are equal.
+void sortCodes(std::vector<std::uint64_t>& codes, std::vector<std::uint64_t>& scratch) {
+  constexpr int kBytes = 6;
+  if (codes.size() < 64) {
+    std::sort(codes.begin(), codes.end());
+    return;
+  }
+  std::size_t count[kBytes][256] = {};
+  for (const std::uint64_t c : codes) {
+    for (int b = 0; b < kBytes; ++b) ++count[b][(c >> (8 * b)) & 0xff];
+  }
+  scratch.resize(codes.size());
+  for (int b = 0; b < kBytes; ++b) {
+    if (count[b][(codes[0] >> (8 * b)) & 0xff] == codes.size()) continue;  // all equal
+    std::size_t offset[256];
+    std::size_t sum = 0;
+    for (int d = 0; d < 256; ++d) {
+      offset[d] = sum;
+      sum += count[b][d];
+    }
+    for (const std::uint64_t c : codes) scratch[offset[(c >> (8 * b)) & 0xff]++] = c;
+    codes.swap(scratch);
+  }
+}
+
 // Minimum over the (2r+1)^2 neighbourhood of each cell of an n x n grid, as a
 // separable filter over a copy padded by r so the inner loops vectorise.
 std::vector<std::uint8_t> minFilter(const std::vector<std::uint8_t>& in, int n, int r) {
@@ -128,6 +155,7 @@ struct TraversabilityMap::ScanBuffers {
   std::vector<std::uint64_t> hit_codes;   // Morton codes of this scan's hit voxels
   std::vector<std::uint64_t> miss_codes;  // occupied voxels some ray crossed
   std::vector<Crossing> crossings;        // room for the walks' steps; the crossings first
+  std::vector<std::uint64_t> scratch;     // for sorting codes
 };
 
 TraversabilityMap::~TraversabilityMap() = default;
@@ -497,7 +525,7 @@ ScanStats TraversabilityMap::insertScan(const std::vector<Eigen::Vector3f>& poin
       ++stats.hits;
     }
   }
-  std::sort(hit_codes.begin(), hit_codes.end());
+  sortCodes(hit_codes, buffers_->scratch);
   hit_codes.erase(std::unique(hit_codes.begin(), hit_codes.end()), hit_codes.end());
 
   // Misses: walk each ray over the grid's columns (2D DDA); where the ray passes
@@ -547,7 +575,7 @@ ScanStats TraversabilityMap::insertScan(const std::vector<Eigen::Vector3f>& poin
 
   // One miss per crossed voxel per scan, and none where this scan also hit: the
   // rules of octomap's computeUpdate().
-  std::sort(miss_codes.begin(), miss_codes.end());
+  sortCodes(miss_codes, buffers_->scratch);
   miss_codes.erase(std::unique(miss_codes.begin(), miss_codes.end()), miss_codes.end());
   for (const std::uint64_t code : miss_codes) {
     if (std::binary_search(hit_codes.begin(), hit_codes.end(), code)) continue;
