@@ -373,9 +373,9 @@ void TraversabilityMap::refreshColumns() {
   // and levels).
   columns_.assign(static_cast<std::size_t>(tiles_) * tiles_ * 64, 0);
   const octomap::OcTree& tree = *tree_;
-  voxels_.forEach([&](std::uint64_t code, const octomap::OcTreeNode& node) {
+  voxels_.forEach([&](std::uint64_t code, float log_odds) {
     int i, j, level;
-    if (tree.isNodeOccupied(node) && cellOf(keyOf(code), i, j, level))
+    if (log_odds >= tree.getOccupancyThresLog() && cellOf(keyOf(code), i, j, level))
       columns_[tiled(i, j)] |= kOne << level;
   });
   top_.assign(static_cast<std::size_t>(n_) * n_, kEmptyColumn);
@@ -400,7 +400,7 @@ void TraversabilityMap::cropToBudget(const Eigen::Vector3d& robot) {
   std::vector<std::size_t> rings;
   std::size_t leaves = 0;
   const octomap::OcTree& tree = *tree_;
-  voxels_.forEach([&](std::uint64_t code, const octomap::OcTreeNode&) {
+  voxels_.forEach([&](std::uint64_t code, float) {
     const octomap::OcTreeKey k = keyOf(code);
     const double d = std::max(std::abs(tree.keyToCoord(k[0]) - robot.x()),
                               std::abs(tree.keyToCoord(k[1]) - robot.y()));
@@ -436,13 +436,13 @@ void TraversabilityMap::keepWithin(const Eigen::Vector3d& centre, double reach) 
   const octomap::OcTree& tree = *tree_;
   const double half = 0.5 * tree.getNodeSize(tree.getTreeDepth());
   VoxelStore kept;
-  voxels_.forEach([&](std::uint64_t code, const octomap::OcTreeNode& node) {
+  voxels_.forEach([&](std::uint64_t code, float log_odds) {
     const octomap::OcTreeKey k = keyOf(code);
     if (std::abs(tree.keyToCoord(k[0]) - centre.x()) - half > reach ||
         std::abs(tree.keyToCoord(k[1]) - centre.y()) - half > reach) {
       return;
     }
-    kept.set(tree, code, node.getLogOdds());
+    kept.set(tree, code, log_odds);
   });
   voxels_ = std::move(kept);
   kept_nodes_ = voxels_.nodes();
@@ -579,15 +579,16 @@ ScanStats TraversabilityMap::insertScan(const std::vector<Eigen::Vector3f>& poin
   miss_codes.erase(std::unique(miss_codes.begin(), miss_codes.end()), miss_codes.end());
   for (const std::uint64_t code : miss_codes) {
     if (std::binary_search(hit_codes.begin(), hit_codes.end(), code)) continue;
-    const octomap::OcTreeNode& node = voxels_.update(tree, code, /*hit=*/false);
-    if (!tree.isNodeOccupied(node)) {
+    // isNodeOccupied(), on the log-odds
+    if (voxels_.update(tree, code, /*hit=*/false) < tree.getOccupancyThresLog()) {
       setBit(keyOf(code), false);
       ++stats.cleared;
     }
   }
   for (const std::uint64_t code : hit_codes) {
-    const octomap::OcTreeNode& node = voxels_.update(tree, code, /*hit=*/true);
-    if (tree.isNodeOccupied(node)) setBit(keyOf(code), true);
+    if (voxels_.update(tree, code, /*hit=*/true) >= tree.getOccupancyThresLog()) {
+      setBit(keyOf(code), true);
+    }
   }
   if (static_cast<double>(voxels_.nodes()) > params_.max_octree_nodes) cropToBudget(robot);
   return stats;

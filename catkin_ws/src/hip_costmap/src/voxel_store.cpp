@@ -58,10 +58,10 @@ std::size_t VoxelStore::slot(std::uint64_t code) const {
   return k;
 }
 
-const octomap::OcTreeNode* VoxelStore::find(std::uint64_t code) const {
+const float* VoxelStore::find(std::uint64_t code) const {
   if (entries_.empty()) return nullptr;
   const Entry& e = entries_[slot(code)];
-  return e.code == code ? &e.node : nullptr;
+  return e.code == code ? &e.log_odds : nullptr;
 }
 
 VoxelStore::Entry& VoxelStore::insert(std::uint64_t code) {
@@ -74,7 +74,7 @@ VoxelStore::Entry& VoxelStore::insert(std::uint64_t code) {
   }
   Entry& e = entries_[slot(code)];
   e.code = code;
-  e.node.setLogOdds(0.0f);  // as octomap creates a node
+  e.log_odds = 0.0f;  // as octomap creates a node
   ++leaves_;
   addInner(code);
   return e;
@@ -107,29 +107,31 @@ void VoxelStore::addInner(std::uint64_t code) {
   }
 }
 
-const octomap::OcTreeNode& VoxelStore::update(const octomap::OcTree& tree, std::uint64_t code,
-                                              bool hit) {
+float VoxelStore::update(const octomap::OcTree& tree, std::uint64_t code, bool hit) {
   const float change = hit ? tree.getProbHitLog() : tree.getProbMissLog();
   Entry* e = entries_.empty() ? nullptr : &entries_[slot(code)];
   if (!e || e->code != code) {
     e = &insert(code);
   } else {
     // updateNode's early return: nothing at the clamping bound the update pushes towards.
-    const float value = e->node.getLogOdds();
+    const float value = e->log_odds;
     if ((change >= 0 && value >= tree.getClampingThresMaxLog()) ||
         (change <= 0 && value <= tree.getClampingThresMinLog())) {
-      return e->node;
+      return value;
     }
   }
-  tree.updateNodeLogOdds(&e->node, change);
-  return e->node;
+  octomap::OcTreeNode node;
+  node.setLogOdds(e->log_odds);
+  tree.updateNodeLogOdds(&node, change);
+  e->log_odds = node.getLogOdds();
+  return e->log_odds;
 }
 
 void VoxelStore::set(const octomap::OcTree& tree, std::uint64_t code, float log_odds) {
   Entry* e = entries_.empty() ? nullptr : &entries_[slot(code)];
   if (!e || e->code != code) e = &insert(code);
-  e->node.setLogOdds(
-      std::min(std::max(log_odds, tree.getClampingThresMinLog()), tree.getClampingThresMaxLog()));
+  e->log_odds =
+      std::min(std::max(log_odds, tree.getClampingThresMinLog()), tree.getClampingThresMaxLog());
 }
 
 }  // namespace hip_costmap

@@ -49,17 +49,17 @@ TEST(VoxelStore, IsTheLazilyUpdatedOctree) {
     const octomap::OcTreeKey key = randomKey(rng);
     const bool h = hit(rng);
     const octomap::OcTreeNode* want = reference.updateNode(key, h, /*lazy_eval=*/true);
-    const octomap::OcTreeNode& got = store.update(params, VoxelStore::codeOf(key), h);
-    ASSERT_EQ(got.getLogOdds(), want->getLogOdds()) << "update " << k;
+    const float got = store.update(params, VoxelStore::codeOf(key), h);
+    ASSERT_EQ(got, want->getLogOdds()) << "update " << k;
   }
   EXPECT_EQ(store.leaves(), reference.getNumLeafNodes());
   EXPECT_EQ(store.nodes(), reference.size());
   EXPECT_GT(store.nodes(), store.leaves());
   std::size_t seen = 0;
   for (auto it = reference.begin_leafs(), end = reference.end_leafs(); it != end; ++it) {
-    const octomap::OcTreeNode* node = store.find(VoxelStore::codeOf(it.getKey()));
-    ASSERT_NE(node, nullptr);
-    EXPECT_EQ(node->getLogOdds(), it->getLogOdds());
+    const float* log_odds = store.find(VoxelStore::codeOf(it.getKey()));
+    ASSERT_NE(log_odds, nullptr);
+    EXPECT_EQ(*log_odds, it->getLogOdds());
     ++seen;
   }
   EXPECT_EQ(seen, store.leaves());
@@ -74,7 +74,7 @@ TEST(VoxelStore, SetClampsAsTheTreeDoes) {
   for (const float v : {0.4f, 9.0f, -9.0f}) {
     reference.setNodeValue(a, v, /*lazy_eval=*/true);
     store.set(params, VoxelStore::codeOf(a), v);
-    EXPECT_EQ(store.find(VoxelStore::codeOf(a))->getLogOdds(), reference.search(a)->getLogOdds());
+    EXPECT_EQ(*store.find(VoxelStore::codeOf(a)), reference.search(a)->getLogOdds());
   }
   reference.setNodeValue(b, 1.0f, true);
   store.set(params, VoxelStore::codeOf(b), 1.0f);

@@ -108,8 +108,8 @@ class TraversabilityMap {
   template <typename Fn>
   void forEachOccupied(Fn&& fn) const {
     const octomap::OcTree& t = *tree_;
-    voxels_.forEach([&](std::uint64_t code, const octomap::OcTreeNode& node) {
-      if (!t.isNodeOccupied(node)) return;
+    voxels_.forEach([&](std::uint64_t code, float log_odds) {
+      if (log_odds < t.getOccupancyThresLog()) return;  // !isNodeOccupied()
       const octomap::OcTreeKey k = VoxelStore::keyOf(code);
       fn(Eigen::Vector3d(t.keyToCoord(k[0]), t.keyToCoord(k[1]), t.keyToCoord(k[2])));
     });

@@ -4,7 +4,9 @@
 // Such a tree holds a leaf for every voxel ever updated and an inner node for every
 // distinct prefix of their keys, so that its size() (the costmap's memory budget) is
 // known without the tree; each update is the tree's (octomap's updateNodeLogOdds,
-// the same early return at the clamping bounds), on an octomap::OcTreeNode of its own.
+// the same early return at the clamping bounds), on a node holding the voxel's
+// log-odds. A voxel is its code and log-odds alone (16 bytes): the store is larger than
+// the caches, and a voxel's 2 x 2 x 2 block then takes two cache lines, not three.
 // What the octree would cost is a walk from the root per update, two for a new leaf.
 #pragma once
 
@@ -23,24 +25,24 @@ class VoxelStore {
   static octomap::OcTreeKey keyOf(std::uint64_t code);
 
   // A hit or a miss (the tree's probabilities and clamping) on the voxel of `code`,
-  // created at log-odds 0 when new: what tree.updateNode(key, hit, lazy) does. The
-  // node is valid until the next update or clear.
-  const octomap::OcTreeNode& update(const octomap::OcTree& tree, std::uint64_t code, bool hit);
+  // created at log-odds 0 when new: what tree.updateNode(key, hit, lazy) does. Returns
+  // the voxel's log-odds after it.
+  float update(const octomap::OcTree& tree, std::uint64_t code, bool hit);
   // The voxel at `log_odds` clamped as the tree clamps (new or not): setNodeValue's.
   void set(const octomap::OcTree& tree, std::uint64_t code, float log_odds);
-  // The voxel's node, or null.
-  const octomap::OcTreeNode* find(std::uint64_t code) const;
+  // The voxel's log-odds, or null.
+  const float* find(std::uint64_t code) const;
   void clear();
 
   // As the octree's getNumLeafNodes() and size().
   std::size_t leaves() const { return leaves_; }
   std::size_t nodes() const { return leaves_ + inner_used_; }
 
-  // fn(code, node) for every voxel, in no particular order.
+  // fn(code, log_odds) for every voxel, in no particular order.
   template <typename Fn>
   void forEach(Fn&& fn) const {
     for (const Entry& e : entries_) {
-      if (e.code != kEmpty) fn(e.code, e.node);
+      if (e.code != kEmpty) fn(e.code, e.log_odds);
     }
   }
 
@@ -48,7 +50,7 @@ class VoxelStore {
   static constexpr std::uint64_t kEmpty = ~std::uint64_t{0};
   struct Entry {
     std::uint64_t code = kEmpty;
-    octomap::OcTreeNode node;
+    float log_odds = 0.0f;
   };
   std::size_t slot(std::uint64_t code) const;
   Entry& insert(std::uint64_t code);  // a new voxel at log-odds 0
