@@ -316,8 +316,9 @@ PYBIND11_MODULE(_core, m) {
             }
             const auto n = static_cast<py::ssize_t>(scan.points.size());
             py::array_t<float> points({n, static_cast<py::ssize_t>(3)});
+            float* out = points.mutable_data();
             for (py::ssize_t i = 0; i < n; ++i) {
-              for (int k = 0; k < 3; ++k) points.mutable_at(i, k) = scan.points[i][k];
+              for (int k = 0; k < 3; ++k) out[3 * i + k] = scan.points[i][k];
             }
             py::array_t<int> primitive(n);
             std::copy(scan.primitive.begin(), scan.primitive.end(), primitive.mutable_data());
