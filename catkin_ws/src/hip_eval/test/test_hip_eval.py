@@ -145,6 +145,29 @@ def test_a_campaign_appends_and_resumes(tmp_path):
     assert seeds == [0, 1]
 
 
+def test_a_free_worker_takes_a_world_it_holds_else_one_nobody_holds():
+    def spec(world, layout):
+        return EpisodeSpec(world, layout, 0, "straight")
+
+    pending = [spec("a", 1), spec("b", 1), spec("c", 1), spec("b", 2)]
+    assert campaign._pick(pending, mine=[("b", 2)], others={("a", 1)}) == 3
+    assert campaign._pick(pending, mine=[], others={("a", 1)}) == 1
+    assert campaign._pick(pending, mine=[], others={("a", 1), ("b", 1), ("c", 1), ("b", 2)}) == 0
+    far = [spec("a", 1)] * campaign.LOOKAHEAD + [spec("b", 2)]
+    assert campaign._pick(far, mine=[("b", 2)], others=set()) == 0  # beyond the lookahead
+
+
+def test_two_local_workers_record_what_one_does():
+    specs = campaign.episodes([SPARSE], ["straight", "random"], 3)
+    one = {campaign.key_of(r): r for r in campaign._local(specs, 1)}
+    two = {campaign.key_of(r): r for r in campaign._local(specs, 2)}
+    assert one.keys() == two.keys() and len(one) == len(specs)
+    for key, record in one.items():
+        assert {k: record[k] for k in campaign.REPLAYED} == {
+            k: two[key][k] for k in campaign.REPLAYED
+        }
+
+
 def test_a_replay_reproduces_recorded_episodes_and_names_what_differs(tmp_path):
     out = tmp_path / "results.jsonl"
     campaign.run(campaign.episodes([SPARSE], ["straight"], 2), out, 1, progress=False)

@@ -17,6 +17,7 @@ from __future__ import annotations
 import json
 import multiprocessing
 import os
+import queue
 import time
 from collections.abc import Iterable, Iterator
 from dataclasses import MISSING, asdict, fields
@@ -132,22 +133,105 @@ def done_keys(path: Path) -> set[tuple]:
     return {key_of(r) for r in read_records(path)}
 
 
+def _error(spec: EpisodeSpec, message: str) -> dict:
+    """The record of an episode that could not run to its end."""
+    return {**asdict(spec), "success": False, "outcome": "error", "failure": "error",
+            "message": message}  # fmt: skip
+
+
 def _run(spec: EpisodeSpec) -> dict:
     try:
         return run_episode(spec)
     except Exception as error:  # noqa: BLE001 - an episode's crash is a result to record
-        return {**asdict(spec), "success": False, "outcome": "error", "failure": "error",
-                "message": f"{type(error).__name__}: {error}"}  # fmt: skip
+        return _error(spec, f"{type(error).__name__}: {error}")
+
+
+def _serve(tasks, results) -> None:
+    """A local worker: runs the specs it is sent until it is sent None."""
+    while (task := tasks.get()) is not None:
+        index, spec = task
+        results.put((index, _run(spec)))
+
+
+LOOKAHEAD = 32  # pending specs a free worker may pick from
+
+
+def _pick(pending: list[EpisodeSpec], mine: list[tuple], others: set[tuple]) -> int:
+    """Which pending spec a free worker runs: among the next LOOKAHEAD, the first of a
+    world it holds (`mine`: its simulators' (world, layout)), else the first of a
+    world no worker holds (`others`), else the next."""
+    window = [(s.world, s.layout) for s in pending[:LOOKAHEAD]]
+    for wanted in (lambda w: w in mine, lambda w: w not in others):
+        for k, world in enumerate(window):
+            if wanted(world):
+                return k
+    return 0
 
 
 def _local(specs: list[EpisodeSpec], workers: int) -> Iterator[dict]:
+    """Records of the specs run by `workers` processes, as they finish. Building a dense
+    world costs more than an episode on it, and a worker keeps the last SIMULATORS_KEPT
+    it built (hip_eval.episode.simulator): each free worker is given a spec of a world
+    it holds where the next few have one. A worker that dies (a crash in C++) records
+    its episode as an error and is replaced."""
+    from hip_eval.episode import SIMULATORS_KEPT
+
     if workers <= 1:
         yield from map(_run, specs)
         return
     for name, value in SINGLE_THREADED.items():
         os.environ.setdefault(name, value)  # inherited by the spawned workers
-    with multiprocessing.get_context("spawn").Pool(workers) as pool:
-        yield from pool.imap_unordered(_run, specs)
+    context = multiprocessing.get_context("spawn")
+    results = context.Queue()
+    pending = list(specs)
+    held: list[list[tuple]] = [[] for _ in range(workers)]  # most recent last
+    running: list[EpisodeSpec | None] = [None] * workers
+    procs, queues = [None] * workers, [None] * workers
+
+    def start(w: int) -> None:
+        queues[w] = context.Queue()
+        procs[w] = context.Process(target=_serve, args=(queues[w], results), daemon=True)
+        procs[w].start()
+        held[w] = []
+
+    def give(w: int) -> None:
+        if not pending:
+            running[w] = None
+            return
+        if not procs[w].is_alive():  # it sent its last record and died
+            start(w)
+        others = {world for v in range(workers) if v != w for world in held[v]}
+        spec = pending.pop(_pick(pending, held[w], others))
+        world = (spec.world, spec.layout)
+        held[w] = ([x for x in held[w] if x != world] + [world])[-SIMULATORS_KEPT:]
+        running[w] = spec
+        queues[w].put((w, spec))
+
+    try:
+        for w in range(workers):
+            start(w)
+            give(w)
+        while any(s is not None for s in running):
+            try:
+                w, record = results.get(timeout=1.0)
+            except queue.Empty:
+                for w, proc in enumerate(procs):
+                    if running[w] is not None and not proc.is_alive():
+                        yield _error(running[w], f"the worker died (exit code {proc.exitcode})")
+                        start(w)
+                        give(w)
+                continue
+            yield record
+            give(w)
+    finally:
+        for w, proc in enumerate(procs):
+            if proc is not None and proc.is_alive():
+                queues[w].put(None)
+        for proc in procs:
+            if proc is not None:
+                proc.join(timeout=5)
+                if proc.is_alive():
+                    proc.terminate()
 
 
 def _sha256(path: Path) -> str:

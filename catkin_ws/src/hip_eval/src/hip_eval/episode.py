@@ -101,7 +101,10 @@ def _parsed(path: str, mtime_ns: int) -> dict:
     return yaml.safe_load(Path(path).read_text()) or {}
 
 
-@lru_cache(maxsize=4)  # a campaign's seed visits four worlds at one layout
+SIMULATORS_KEPT = 4  # a campaign's seed visits four worlds at one layout
+
+
+@lru_cache(maxsize=SIMULATORS_KEPT)
 def _simulator(path: str, mtime_ns: int, layout: int) -> husky_sim.Simulator:
     return husky_sim.Simulator(path, layout)
 
