@@ -308,11 +308,15 @@ PYBIND11_MODULE(_core, m) {
           "seen from base_pose (4x4, e.g. an earlier state().pose; default: now).")
       .def(
           "lidar",
-          [](const Simulator& s) {
+          [](const Simulator& s, const std::optional<Eigen::Matrix4d>& base_pose) {
             LidarScan scan;
             {
               py::gil_scoped_release release;
-              s.scanLidar(scan);
+              if (base_pose) {
+                s.scanLidar(Eigen::Isometry3d(*base_pose), scan);
+              } else {
+                s.scanLidar(scan);
+              }
             }
             const auto n = static_cast<py::ssize_t>(scan.points.size());
             py::array_t<float> points({n, static_cast<py::ssize_t>(3)});
@@ -326,7 +330,9 @@ PYBIND11_MODULE(_core, m) {
             std::copy(scan.ring.begin(), scan.ring.end(), ring.mutable_data());
             return py::make_tuple(points, primitive, ring);
           },
-          "(points float32 Nx3 in the LiDAR frame, primitive int32 N, ring uint16 N).")
+          py::arg("base_pose") = py::none(),
+          "(points float32 Nx3 in the LiDAR frame, primitive int32 N, ring uint16 N) "
+          "scanned from base_pose (4x4, e.g. an earlier state().pose; default: now).")
       .def(
           "obstacle_map",
           [](const Simulator& s, double resolution) {

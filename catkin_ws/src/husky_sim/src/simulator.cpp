@@ -122,8 +122,10 @@ void Simulator::renderCamera(const Eigen::Isometry3d& base_pose, CameraFrame& ou
   camera_.render(*scene_, base_pose, out);
 }
 
-void Simulator::scanLidar(LidarScan& out) const {
-  lidar_.scan(*scene_, physics_->state().pose, out);
+void Simulator::scanLidar(LidarScan& out) const { scanLidar(physics_->state().pose, out); }
+
+void Simulator::scanLidar(const Eigen::Isometry3d& base_pose, LidarScan& out) const {
+  lidar_.scan(*scene_, base_pose, out);
 }
 
 Eigen::Isometry3d Simulator::odomToBase() const {

@@ -97,6 +97,17 @@ def test_camera_renders_a_past_pose_as_it_was_seen():
         np.testing.assert_array_equal(now, before)  # exactly: episodes render frames late
 
 
+def test_lidar_scans_a_past_pose_as_it_was_scanned():
+    sim = husky_sim.Simulator(TINY)
+    sim.reset_at(0.0, 0.0, 0.0)
+    then, scanned = sim.state().pose, sim.lidar()
+    for _ in range(30):
+        sim.step(1.0, 0.5)
+    assert not np.array_equal(sim.lidar()[0], scanned[0])  # it has moved
+    for now, before in zip(sim.lidar(then), scanned, strict=True):
+        np.testing.assert_array_equal(now, before)  # exactly: episodes insert scans late
+
+
 def test_obstacle_map_marks_rigid_objects_only():
     sim = husky_sim.Simulator(TINY)
     grid, origin, resolution = sim.obstacle_map(0.1)

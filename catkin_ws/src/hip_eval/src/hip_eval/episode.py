@@ -232,9 +232,10 @@ def run_episode(spec: EpisodeSpec, threads: int = 1, on_replan=None, trace: bool
     the others the scans are neither rendered nor inserted, which changes no decision; a
     Learner episode whose scorer refuses after the first frame runs again with the
     costmap (episodes are deterministic). Of the grid's 2 Hz updates, those that no
-    replan reads before the next are skipped, and camera frames are rendered when a
-    learner first reads them: neither changes a decision. A caller's on_replan may look
-    at the costmap, so it is always built and updated then."""
+    replan reads before the next are skipped, camera frames are rendered when a learner
+    first reads them, and LiDAR scans are taken and inserted when the grid is next
+    updated (none after its last update): none of this changes a decision. A caller's
+    on_replan may look at the costmap, so it is always built and updated then."""
     wall = time.time()
     builds = spec.method in ("hip", "costmap") or on_replan is not None
     try:
@@ -321,6 +322,19 @@ def _episode(spec, threads, on_replan, trace, builds_costmap: bool, wall: float)
     lethal = None
     wants_lethal = spec.method in ("hip", "costmap")
 
+    # The LiDAR scans due since the grid was last updated, (base pose, LiDAR -> odom,
+    # odom -> base) each: taken and inserted, in order, when the grid is next read, so
+    # that those after the last read of an episode are never taken (a scan is a
+    # function of the pose it was due at alone, and only updates read the map).
+    scans: list[tuple[np.ndarray, np.ndarray, np.ndarray]] = []
+
+    def insert_scans() -> None:
+        for base_pose, to_odom, odom_base in scans:
+            points, _, _ = sim.lidar(base_pose)
+            world = (points @ to_odom[:3, :3].T + to_odom[:3, 3]).astype(np.float32)
+            costmap.insert_scan(world, to_odom[:3, 3], odom_base)
+        scans.clear()
+
     def _read_before_next(tick: int) -> bool:
         # Only a replan reads the grid, and updating it changes nothing else: an update
         # that no replan reads before the next one (half of them at 2 Hz against 1 Hz)
@@ -364,6 +378,7 @@ def _episode(spec, threads, on_replan, trace, builds_costmap: bool, wall: float)
             if navigator.replanned and not navigator.status.learner_available:
                 learner_missing += 1
             if navigator.replanned and on_replan is not None:
+                insert_scans()
                 context = {"sim": sim, "navigator": navigator, "library": library,
                            "costmap": costmap, "pose": (odom.x, odom.y, odom.yaw),
                            "map_from_odom": map_odom}  # fmt: skip
@@ -376,17 +391,16 @@ def _episode(spec, threads, on_replan, trace, builds_costmap: bool, wall: float)
         if result.camera_due and model is not None:
             frame_rgbd, frame_pose = None, sim.state().pose
         if result.lidar_due and builds_costmap:
-            points, _, _ = sim.lidar()
             # Into the odom frame, as hip_costmap_node's tf lookup does.
             odom_base = sim.odom_to_base()
             to_odom = odom_base @ np.linalg.inv(sim.state().pose) @ sim.lidar_pose()
-            world = (points @ to_odom[:3, :3].T + to_odom[:3, 3]).astype(np.float32)
-            costmap.insert_scan(world, to_odom[:3, 3], odom_base)
+            scans.append((sim.state().pose, to_odom, odom_base))
         if (
             builds_costmap
             and frame % grid_every == 0
             and (not have_grid or on_replan is not None or _read_before_next(frame))
         ):
+            insert_scans()
             costmap.update_grid()
             if wants_lethal:
                 lethal = lethal_cells(costmap.raw(), costmap.origin, costmap.resolution)

@@ -82,6 +82,8 @@ class Simulator {
   // later, when it is read, than the frame it is due at.
   void renderCamera(const Eigen::Isometry3d& base_pose, CameraFrame& out) const;
   void scanLidar(LidarScan& out) const;
+  // The LiDAR's scan from `base_pose`, as renderCamera's: a scan too can be taken later.
+  void scanLidar(const Eigen::Isometry3d& base_pose, LidarScan& out) const;
 
   const World& world() const { return *world_; }
   const RayScene& scene() const { return *scene_; }
