@@ -5,6 +5,10 @@
 #include <stdexcept>
 #include <string>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace hip_costmap {
 
 namespace {
@@ -100,6 +104,47 @@ std::vector<std::uint8_t> minFilter(const std::vector<std::uint8_t>& in, int n, 
   return result;
 }
 
+// A 2D DDA's borders: along x at tx, tx + tdx, ..., along y at ty, ty + tdy, ...
+// next() is the nearer, std::min(std::min(tx, ty), 1.0); step() moves past it and says
+// whether it was along x (tx < ty). Which one is nearer is a coin toss on diagonal
+// rays that a branch predictor loses, so with SSE2 the choice is a mask, not a branch:
+// the same IEEE operations on the same values (tx + 0 is tx, as tx >= +0).
+class BorderCrossings {
+ public:
+  BorderCrossings(double tx, double ty, double tdx, double tdy)
+#if defined(__SSE2__)
+      : tx_(_mm_set_sd(tx)), ty_(_mm_set_sd(ty)), tdx_(_mm_set_sd(tdx)), tdy_(_mm_set_sd(tdy)) {
+  }
+  // std::min(a, b) is b < a ? b : a, which is _mm_min_sd(b, a).
+  double next() const { return _mm_cvtsd_f64(_mm_min_sd(_mm_set_sd(1.0), _mm_min_sd(ty_, tx_))); }
+  int step() {
+    const __m128d along_x = _mm_cmplt_sd(tx_, ty_);
+    tx_ = _mm_add_sd(tx_, _mm_and_pd(along_x, tdx_));
+    ty_ = _mm_add_sd(ty_, _mm_andnot_pd(along_x, tdy_));
+    return _mm_movemask_pd(along_x) & 1;
+  }
+
+ private:
+  __m128d tx_, ty_, tdx_, tdy_;
+#else
+      : tx_(tx), ty_(ty), tdx_(tdx), tdy_(tdy) {
+  }
+  double next() const { return std::min(std::min(tx_, ty_), 1.0); }
+  int step() {
+    const bool along_x = tx_ < ty_;
+    if (along_x) {
+      tx_ += tdx_;
+    } else {
+      ty_ += tdy_;
+    }
+    return along_x;
+  }
+
+ private:
+  double tx_, ty_, tdx_, tdy_;
+#endif
+};
+
 // A cell where a ray comes down to the top of its column, and the levels it passes.
 struct Crossing {
   int i, j, la, lb;
@@ -119,8 +164,9 @@ struct Crossing {
   // cell (positive: level 0 lies far below the robot, so casts floor); a cell's
   // entry is the last one's exit.
   double za = z0 + 0.0 * dz;
+  BorderCrossings border(tx, ty, tdx, tdy);
   for (int k = 0; k <= steps; ++k) {
-    const double t1 = k == steps ? 1.0 : std::min(std::min(tx, ty), 1.0);
+    const double t1 = k == steps ? 1.0 : border.next();
     const double zb = z0 + t1 * dz;
     if (static_cast<unsigned>(i) < static_cast<unsigned>(n) &&
         static_cast<unsigned>(j) < static_cast<unsigned>(n)) {
@@ -134,13 +180,9 @@ struct Crossing {
       count += (column_top != kNoGround) & (la <= column_top);
     }
     za = zb;
-    // Branch-free stepping: the x-or-y choice is unpredictable on diagonal rays.
-    const bool along_x = tx < ty;
-    const double next_x = tx + tdx, next_y = ty + tdy;
-    i += along_x ? si : 0;
-    j += along_x ? 0 : sj;
-    tx = along_x ? next_x : tx;
-    ty = along_x ? ty : next_y;
+    const int along_x = border.step();
+    i += si & -along_x;
+    j += sj & (along_x - 1);
   }
 }
 
