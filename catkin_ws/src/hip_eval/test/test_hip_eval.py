@@ -303,13 +303,16 @@ def test_the_report_tables_hold_every_method_and_the_paper_numbers(tmp_path):
     assert "| Learner (φ = 0) | 1 / 0 of 1, p = 1 |" in text  # HIP's pair against it
     assert "| 0.75 | 0 / 1 of 1, p = 1 (best) |" in text  # adaptive phi against HIP
     assert "| 0 | 0 / 0 of 1, p = 1 |" in text  # ... and against the Learner
+    # the families of tests the prose corrects (Holm); a family only of the tests run
+    assert "| HIP against its two parts | HIP / Learner | in distribution | 1 / 0 | 1 | 1 |" in text
+    assert "HIP / Costmap-only" not in text
     doc = tmp_path / "R.md"
     doc.write_text("intro\n<!-- tables -->\nold\n<!-- /tables -->\nprose\n")
     results = tmp_path / "r.jsonl"
     results.write_text("\n".join(json.dumps(r) for r in records))
     report.main([str(results), "--doc", str(doc), "--images", str(tmp_path)])
     new = doc.read_text()
-    assert new.startswith("intro\n") and new.endswith("prose\n") and "old" not in new
+    assert new.startswith("intro\n") and new.endswith("prose\n") and "\nold\n" not in new
     assert (tmp_path / "results_success.png").exists()
     assert (tmp_path / "results_unfamiliarity.png").exists()
     # a second campaign's tables in the same document, between their own markers
@@ -366,3 +369,10 @@ def test_a_learner_whose_scorer_refuses_gets_the_costmap_it_falls_back_on(monkey
     built = run_episode(spec, on_replan=lambda context: False)  # the costmap throughout
     assert _without_wall(fallback) == _without_wall(built)
     assert built["learner_missing_replans"] == 2  # no image yet, and the refusal
+
+
+def test_holm_adjusts_a_family_step_down_and_keeps_the_order():
+    adjusted = stats.holm({"a": 0.01, "b": 0.04, "c": 0.03, "d": 0.005})
+    assert adjusted == pytest.approx({"a": 0.03, "b": 0.06, "c": 0.06, "d": 0.02})
+    assert stats.holm({"x": 0.6, "y": 0.7}) == {"x": 1.0, "y": 1.0}  # capped at 1
+    assert stats.holm({}) == {}

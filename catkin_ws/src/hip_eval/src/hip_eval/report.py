@@ -30,13 +30,13 @@ from hip_eval.figures import (
 
 # What the paper reports (normalised by its oracle, whose raw success was 0.72).
 PAPER_ABLATION = {"dim_rgbd.pt": 0.76, "dim_rgb.pt": 0.60, "dim_depth.pt": 0.65}
+PAPER_FORM = "hip,costmap_variant=paper,planner_variant=paper"  # eq. 1 as the paper has it
 # HIP beyond the fixed-phi sweep: campaign.yaml's condition names (stats.condition_name).
 _RAMP = adaptive_phi_ramp()
 HIP_VARIANTS = {
     ADAPTIVE_PHI: f"adaptive φ ({_RAMP['phi']:g}, rising to {_RAMP['phi_unfamiliar']:g}"
     " on unfamiliar scenes)",
-    "hip,costmap_variant=paper,planner_variant=paper": "eq. 1 as the paper writes it"
-    f" (φ = {_RAMP['phi']:g})",
+    PAPER_FORM: f"eq. 1 as the paper writes it (φ = {_RAMP['phi']:g})",
 }
 # The conditions HIP is compared with pair by pair.
 COMPARED = {
@@ -52,6 +52,17 @@ COMPARED = {
     "oracle": "Oracle",
 }
 FAILURES = ["stuck", "trapped", "capsized", "timeout", "unreachable", "error"]
+# The families of paired tests that docs/RESULTS.md reads together, each corrected as a
+# whole (Holm): (title, [(label, a, b)]), each test run in every benchmark world.
+PARTS = (("Learner", "learner"), ("Costmap-only", "costmap"))
+FAMILIES = (
+    ("HIP against its two parts", [(f"HIP / {n}", "hip", c) for n, c in PARTS]),
+    ("every interior φ against both parts",
+     [(f"φ {phi:g} / {n}", fixed_phi_condition(phi), c)
+      for phi in PHIS if 0 < phi < 1 for n, c in PARTS]),
+    ("eq. 1 as the paper writes it against both parts",
+     [(f"paper form / {n}", PAPER_FORM, c) for n, c in PARTS]),
+)  # fmt: skip
 
 
 def _cell(e: dict | None) -> str:
@@ -99,6 +110,28 @@ def _adaptive_against_fixed(records: list[dict], summary: dict, worlds: dict) ->
     return out
 
 
+def _families(records: list[dict], worlds: dict) -> list[str]:
+    """Each family of FAMILIES with every test's p and its Holm-adjusted p."""
+    out = ["", "### Families of tests, corrected as a whole (Holm)", ""]
+    out += ["Pairs where only the first reached the goal / only the second did, the sign "
+            "test's p, and its p adjusted for the tests of its family (Holm's step-down): "
+            "a test holds at 0.05 for its whole family when the adjusted p is below it.",
+            ""]  # fmt: skip
+    out += ["| family | test | world | pairs | p | adjusted p |", "|---|---|---|---|---|---|"]
+    for title, tests in FAMILIES:
+        found = {}
+        for label, a, b in tests:
+            for w, wname in worlds.items():
+                c = stats.paired(records, w, a, b)
+                if c["pairs"]:
+                    found[(label, wname)] = c
+        adjusted = stats.holm({k: c["p"] for k, c in found.items()})
+        for (label, wname), c in found.items():
+            out += [f"| {title} | {label} | {wname} | {c['a_only']} / {c['b_only']} "
+                    f"| {c['p']:.2g} | {adjusted[(label, wname)]:.2g} |"]  # fmt: skip
+    return out
+
+
 def tables(records: list[dict]) -> str:
     summary = stats.summarise(records)
     worlds = benchmark_worlds(records)
@@ -133,6 +166,7 @@ def tables(records: list[dict]) -> str:
             cells += [f"{c['a_only']} / {c['b_only']} of {c['pairs']}, p = {c['p']:.2g}"
                       if c["pairs"] else "–"]  # fmt: skip
         out += [f"| {label} | " + " | ".join(cells) + " |"]
+    out += _families(records, worlds)
     out += ["", "### Time to goal (successful episodes: mean time, mean path length)", ""]
     out += ["| method | " + " | ".join(worlds.values()) + " |", "|---" * (1 + len(worlds)) + "|"]
     for m in METHODS:

@@ -74,6 +74,19 @@ def sign_test(wins: int, losses: int) -> float:
     return float(binomtest(wins, wins + losses, 0.5).pvalue)
 
 
+def holm(pvalues: dict) -> dict:
+    """Holm's step-down adjustment of a family of tests' p-values ({test: p} -> {test:
+    adjusted p}): the i-th smallest of m times (m - i + 1), never below a smaller one's,
+    at most 1. A test holds at level alpha for the whole family when its adjusted p is
+    below alpha."""
+    adjusted, running = {}, 0.0
+    order = sorted(pvalues, key=pvalues.get)
+    for i, test in enumerate(order):
+        running = max(running, min(1.0, (len(order) - i) * pvalues[test]))
+        adjusted[test] = running
+    return adjusted
+
+
 def _outcomes(records: list[dict], world: str) -> dict:
     """condition -> {(layout, seed): success} in `world`."""
     outcome: dict = defaultdict(dict)
