@@ -52,12 +52,17 @@ def setup(tmp_path_factory):
     return LoadedModel(str(model_path), "dim"), Familiarity.load(tmp / "fam.npz"), card, tmp
 
 
-def test_the_fit_scales_held_out_training_frames_to_about_one(setup):
-    _, familiarity, card, tmp = setup
+def test_the_fit_scales_new_training_like_frames_to_about_one(setup):
+    model, familiarity, card, tmp = setup
     assert card["frames_fitted"] == 100 and card["frames_for_scale"] == 100
-    assert card["held_out_unfamiliarity_percentiles"]["95"] == pytest.approx(1.0)
     assert Path(tmp / "fam.json").is_file()
     assert familiarity.components.shape[0] == 8 and familiarity.layer == "pooled"
+    # Frames of the training kind that neither the fit nor the scale saw: their 95th
+    # percentile is about 1 (the scale is a percentile of 100 frames, so within some
+    # tenths). A scale taken from the fitted frames instead gives 0.84 here.
+    fresh = familiarity.unfamiliarity(image_features(model.module, *green_frames(
+        np.random.default_rng(2), 200), model.config))  # fmt: skip
+    assert 0.9 < np.percentile(fresh, 95) < 1.2
 
 
 def test_a_novel_object_is_less_familiar_than_new_frames_of_the_training_kind(setup):
