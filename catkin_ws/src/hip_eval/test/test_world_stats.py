@@ -2,7 +2,6 @@
 
 import hashlib
 import json
-from types import SimpleNamespace
 
 import numpy as np
 import pytest
@@ -36,12 +35,19 @@ def test_a_line_crosses_what_its_swept_width_touches(tiny, start, goal, crossed)
     assert {group for group, hit in result.items() if hit} == crossed
 
 
-def test_box_footprints_match_the_simulators():
-    # A stand-in for a husky_sim.Primitive (which only the simulator makes).
-    box = SimpleNamespace(shape="box", base=np.array([1.0, 2.0, 0.0]), yaw=np.pi / 2,
-                          radius=0.0, length=4.0, width=0.2)  # fmt: skip
-    d = world_stats.footprint_distance(np.array([[1.0, 2.0], [1.0, 5.0], [2.0, 2.0]]), [box])
-    np.testing.assert_allclose(d[0], [-0.1, 1.0, 0.9], atol=1e-9)
+def test_footprints_match_the_simulators():
+    # The simulator's rigid clearance is the distance to the nearest rigid footprint
+    # (0 inside, at most 10 m): tiny.yaml's bush, tree and wall, round ones and a box.
+    sim = husky_sim.Simulator(str(bringup() / "worlds" / "tiny.yaml"), 0)
+    info = sim.world_info()
+    rigid = [p for p in info.primitives if p.rigid]
+    assert {p.shape for p in rigid} >= {"box", "cylinder"}
+    xs, ys = np.meshgrid(np.linspace(-8, 10, 37), np.linspace(-4, 9, 27))
+    points = np.stack([xs.ravel(), ys.ravel()], axis=1)
+    ours = np.clip(world_stats.footprint_distance(points, rigid).min(axis=0), 0.0, 10.0)
+    theirs = np.array([sim.rigid_clearance(x, y) for x, y in points])
+    np.testing.assert_allclose(ours, theirs, atol=1e-9)
+    assert (theirs == 0).any() and (theirs > 0).any()  # inside some and clear of them
 
 
 def test_the_statistics_cover_the_requested_pairs_and_name_the_world_file(tmp_path):
