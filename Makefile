@@ -142,7 +142,7 @@ bench-ray: setup
 bench-eval: setup
 	tools/run.sh python bench/bench_eval.py
 
-# The evaluation campaign (issue 7; resumable): every method, the phi sweep, the ablation.
+# The evaluation campaign (resumable): every method, the phi sweep, the ablation.
 # EPISODES=20 for a shorter run, GROUPS=1 for the file's first group only (the main
 # comparison; the rest resumes later); per-episode records in docs/results/campaign.jsonl.
 EPISODES ?=
@@ -153,7 +153,7 @@ eval: setup
 	  --out docs/results/campaign.jsonl --workers $(WORKERS) $(if $(EPISODES),--episodes $(EPISODES)) \
 	  $(if $(GROUPS),--groups $(GROUPS))
 
-# The benchmark worlds' crossing statistics on development layouts 50-59 (issue 12)
+# The benchmark worlds' crossing statistics on development layouts 50-59 (their calibration)
 # -> bench/results/world_stats.json
 world-stats: setup
 	tools/run.sh python -m hip_eval.world_stats --out bench/results/world_stats.json

@@ -29,7 +29,7 @@ from timing import measured_at, without_workspace
 
 ROOT = Path(__file__).resolve().parents[1]
 RECORDS = ROOT / "docs" / "results" / "campaign.jsonl"
-BASELINE = "ae63901"  # the code the dense campaign's speed was first measured at (issue 27)
+BASELINE = "ae63901"  # the code that recorded the dense campaign, whose speed this measures against
 WORKTREE = ROOT / "build" / f"baseline-{BASELINE}"
 SEEDS = 3  # 3 seeds x 36 conditions = 108 episodes
 RUNNER = Path(__file__).with_name("run_specs.py")

@@ -17,9 +17,9 @@ Writes bench/results/learner_quality.json for one model (default models/dim_rgbd
   collides (the directive region with the goal straight ahead: ends 1.5-4.5 m
   ahead, within 1 m of the heading line); random_collision_rate: a random
   in-region pick's (gate: chosen <= random / 2).
-- the speed prior (issue 13 item 5), among the in-region trajectories that do not
-  collide: logq_per_metre_free, the mean over poses of the least-squares slope of
-  log q against the trajectory's length (nats per metre; negative: the model
+- the speed prior (the density's preference for slow futures), among the in-region
+  trajectories that do not collide: logq_per_metre_free, the mean over poses of the
+  least-squares slope of log q against the trajectory's length (nats per metre; negative: the model
   prefers slow futures among equally safe ones), and chosen_speed / region_speed
   (m/s, the model's pick against the median in-region trajectory); with the
   length weight that undoes the slope (length_weight = -logq_per_metre_free, the

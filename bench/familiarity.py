@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Does the learner's unfamiliarity rise in front of what it never saw? (issue 14, part 2)
+"""Does the learner's unfamiliarity rise in front of what it never saw?
 
 On development layouts 50-59 of both dense worlds the robot is placed facing one
 object of each class, 1.5-3.5 m from its footprint (the collector's facing starts),

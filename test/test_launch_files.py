@@ -1,8 +1,12 @@
 """The launch files refuse bad arguments before starting anything."""
 
 import subprocess
+import xml.etree.ElementTree as ET
 
 import pytest
+
+from hip_eval.episode import bringup
+from hip_planner import METHODS
 
 
 def roslaunch_nodes(*args: str) -> subprocess.CompletedProcess:
@@ -22,11 +26,20 @@ def test_an_unknown_method_fails_with_its_name(launch):
     assert "unknown_method_expected_one_of_hip_costmap_learner" in result.stdout + result.stderr
 
 
-@pytest.mark.parametrize("method", ["hip", "costmap", "learner", "straight", "random", "bc"])
+@pytest.mark.parametrize("method", METHODS)
 def test_every_method_parses(method):
     result = roslaunch_nodes("sim.launch", f"method:={method}")
     assert result.returncode == 0, result.stdout + result.stderr
     assert "/hip_planner" in result.stdout
+
+
+def test_the_launch_files_know_the_planners_methods():
+    # planner.launch checks `method` against its own list (XML cannot ask the planner).
+    launch = ET.parse(bringup() / "launch" / "planner.launch").getroot()
+    known = next(a.get("value") for a in launch.iter("arg") if a.get("name") == "known_methods")
+    assert known.split() == list(METHODS)
+    expected = "unknown_method_expected_one_of_" + "_".join(METHODS)
+    assert expected in ET.tostring(launch, encoding="unicode")
 
 
 def roslaunch_params(*args: str) -> str:

@@ -6,8 +6,8 @@ set -euo pipefail
 HYBRID_SCENE=${HYBRID_SCENE:-"out_of_distribution 52 23"}  # world, layout, seed
 ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 missing=()
-[ -f "$ROOT/models/dim_rgbd.pt" ] || missing+=("models/dim_rgbd.pt, the trained imitative model (issue #5)")
-[ -f "$ROOT/models/trajectory_library.csv" ] || missing+=("models/trajectory_library.csv (issue #5)")
+[ -f "$ROOT/models/dim_rgbd.pt" ] || missing+=("models/dim_rgbd.pt, the trained imitative model")
+[ -f "$ROOT/models/trajectory_library.csv" ] || missing+=("models/trajectory_library.csv")
 if [ ${#missing[@]} -gt 0 ]; then
   echo "[demo] the main job cannot run yet; missing:"
   printf '  - %s\n' "${missing[@]}"

@@ -7,10 +7,10 @@ control_rate: 10.0       # Hz of cmd_vel (in lockstep the simulator advances on 
 # Directive cost: delta when a trajectory ends outside a rectangle along the
 # robot-to-goal axis, centred `offset` ahead (or at the goal when nearer), of
 # `width` across and `length` along (paper: 2 m wide, 3 m ahead; the rest open).
-directive_width: 4.0     # m (paper: 2; ours since issue 14, docs/PLANNER.md)
+directive_width: 4.0     # m (paper: 2; ours, docs/PLANNER.md)
 directive_offset: 3.0    # m
 directive_length: 3.0    # m: ends 1.5..4.5 m ahead count: 2 s at >= 0.75 m/s (see directive_cost.hpp)
-directive_delta: 16.0    # cost outside (paper: open; ours, issue 14: below phi x the costmap term)
+directive_delta: 16.0    # cost outside (paper: open; ours: below phi x the costmap term)
 directive_near_goal_radius: 1.0  # m: nearer than the offset, ends must lie this near the goal
 directive_distance_weight: 16.0  # per m outside the region, on top of delta (ours: orders the
                                  # trajectories that all miss it; 0 gives the paper's flat delta)

@@ -1,5 +1,5 @@
 // Every malformed PointCloud2 a topic can carry is refused by name, never read out of
-// bounds (these clouds crashed or exhausted the node before: issue 15 item 2).
+// bounds (these clouds once crashed or exhausted the node).
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,4 +1,4 @@
-# Calibration of the dense benchmark worlds (issue 12), on baselines only and on
+# Calibration of the dense benchmark worlds, on baselines only and on
 # development layouts 50-59 only: Random, Straight and the global-map Oracle, never
 # a learned or hybrid method, never an evaluation layout (>= 100). `make calibrate`
 # runs it (resumable) into docs/results/calibration.jsonl; every record carries its

@@ -1,4 +1,4 @@
-# The first campaign (issue 7), on the sparse benchmark worlds: every method in and
+# The first campaign, on the sparse benchmark worlds: every method in and
 # out of distribution, the phi sweep, the Learner's modality ablation. Its records are
 # docs/results/campaign_sparse.jsonl (docs/RESULTS.md); rerun (resumable) with
 # python -m hip_eval campaign catkin_ws/src/hip_eval/config/campaign_sparse.yaml \

@@ -1,4 +1,4 @@
-# Issue 14 on development layouts 50-59 only (never the evaluation layouts), the shipped
+# On development layouts 50-59 only (never the evaluation layouts), the shipped
 # models, the geometry of development_rocks.yaml (costmap variants rocks, alpha_per_cell,
 # slopes; planner variants footprint, lookahead). There HIP was level with both the
 # Learner and, now, Costmap-only: among the trajectories in the directive region the

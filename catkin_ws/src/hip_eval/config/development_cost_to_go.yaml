@@ -1,4 +1,4 @@
-# Issue 14, part 1 on development layouts 50-59 only (never the evaluation layouts),
+# On development layouts 50-59 only (never the evaluation layouts),
 # the shipped models: Costmap-only and HIP with the directive region aimed along the
 # costmap's cost-to-go (cost_to_go_lookahead, m; hip_planner/cost_to_go.hpp), and HIP
 # with its progress term as well (cost_to_go_weight). The Learner, Costmap and HIP

@@ -1,4 +1,4 @@
-# Issue 14, development layouts 50-59 only: with the shipped configuration, at the replans
+# Development layouts 50-59 only: with the shipped configuration, at the replans
 # before HIP's out-of-distribution "stuck" failures there were trajectories clear of every
 # lethal cell, but all of them ended outside the directive region: its step (delta = eta =
 # 64) outweighs phi x the costmap term (at most phi x alpha x H = 48), so the planner drove

@@ -1,4 +1,4 @@
-# Issue 14, a first measurement on development layouts 50-59 only (never the
+# A first measurement on development layouts 50-59 only (never the
 # evaluation layouts), with the shipped models and the code of development_hard.yaml:
 # does a costmap priced on the learned term's scale (a lethal cell costs alpha =
 # eta/H = 6.4, hip_costmap_alpha_per_cell.yaml) make HIP differ from the Learner in

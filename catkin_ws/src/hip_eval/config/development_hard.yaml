@@ -1,4 +1,4 @@
-# Issue 13 item 7 again, on development layouts 50-59 only (never the evaluation
+# On development layouts 50-59 only (never the evaluation
 # layouts), with the RGB-D model fine-tuned with hard negatives (models/dim_rgbd.md):
 # the Learner against Straight, HIP, Costmap and BC beside them, and the privileged
 # diagnostic (the Learner's upper bound), 100 episodes per world, every condition run

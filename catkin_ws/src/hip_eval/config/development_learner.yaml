@@ -1,4 +1,4 @@
-# Issue 13 item 7, on development layouts 50-59 only (never the evaluation layouts):
+# On development layouts 50-59 only (never the evaluation layouts):
 # does the retrained imitative model drive? The Learner against Straight (the bar it
 # must clear), with HIP and Costmap beside them, 100 episodes per world.
 # python -m hip_eval campaign catkin_ws/src/hip_eval/config/development_learner.yaml \

@@ -1,4 +1,4 @@
-# Issue 14 on development layouts 50-59 only (never the evaluation layouts), the shipped
+# On development layouts 50-59 only (never the evaluation layouts), the shipped
 # models. The Learner's failures in the dense worlds end at rocks, rock piles, bushes and
 # thickets (0.35-0.85 m tall), which the default height band (1.0-1.2 m) never marks: a
 # geometric term that could help must see them, and a band that sees them sees the tall

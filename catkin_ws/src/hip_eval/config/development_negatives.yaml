@@ -1,4 +1,4 @@
-# Issue 13 item 7, on development layouts 50-59 only (never the evaluation layouts): the
+# On development layouts 50-59 only (never the evaluation layouts): the
 # RGB-D model fine-tuned with counterfactual negatives (models/dim_rgbd.md). The Learner
 # against Straight, HIP and Costmap beside them, and the privileged diagnostic (the
 # Learner's upper bound), 100 episodes per world. Straight's and Costmap's episodes do

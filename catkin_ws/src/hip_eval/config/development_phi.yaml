@@ -1,4 +1,4 @@
-# Issue 14: phi on the shipped configuration (development_shipped.yaml: HIP at phi 0.75,
+# Phi on the shipped configuration (development_shipped.yaml: HIP at phi 0.75,
 # the Learner = phi 0, Costmap-only = phi 1), on development layouts 50-59 only: the
 # fixed phi 0.5 and 0.9, and adaptive phi (0.75 rising to 0.95 with the learner's
 # unfamiliarity), on the same start/goal pairs.

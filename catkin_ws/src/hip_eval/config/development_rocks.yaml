@@ -1,4 +1,4 @@
-# Issue 14 on development layouts 50-59 only (never the evaluation layouts), the shipped
+# On development layouts 50-59 only (never the evaluation layouts), the shipped
 # models. HIP with a costmap that marks rocks and bushes still decided as the Learner
 # (development_low_band.jsonl): where every trajectory ending in the paper's directive
 # region runs into marked cells, the region's delta keeps the robot pushing into them.

@@ -1,4 +1,4 @@
-# Issue 14: the shipped configuration (hip_costmap.yaml and hip_planner.yaml as committed
+# The shipped configuration (hip_costmap.yaml and hip_planner.yaml as committed
 # with this file: the band from 0.15 m, lethal cells at alpha, slopes, the footprint, the
 # cost-to-go's aim, -log q capped at eta, phi 0.75), on development layouts 50-59 only,
 # the shipped models: HIP, the Learner and Costmap-only on the same start/goal pairs.

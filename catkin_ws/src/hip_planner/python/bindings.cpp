@@ -65,6 +65,7 @@ PYBIND11_MODULE(_core, m) {
     failure_codes[toString(static_cast<Failure>(code))] = code;
   m.attr("FAILURE_CODES") = failure_codes;
   m.attr("NAVIGATOR_KEYS") = navigatorParamNames();
+  m.attr("METHODS") = methodNames();  // the `method` parameter's values
 
   py::class_<NavigatorStatus>(m, "NavigatorStatus",
                               "What hip_msgs/EpisodeStatus carries, for the in-process path.")

@@ -22,6 +22,12 @@ Method parseMethod(const std::string& name) {
   throw std::invalid_argument("method '" + name + "' is not one of " + known);
 }
 
+std::vector<std::string> methodNames() {
+  std::vector<std::string> names;
+  for (const auto& [n, m] : kNames) names.emplace_back(n);
+  return names;
+}
+
 const char* toString(Method method) {
   for (const auto& [n, m] : kNames) {
     if (m == method) return n;

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <set>
 
 #include "husky_sim/sensors.hpp"
 
@@ -106,11 +107,18 @@ TEST(Lidar, BeamGeometryFollowsTheSpec) {
   const Lidar lidar(spec);
   LidarScan scan;
   lidar.scan(s.scene, poseAt(s.world, -8.0, 8.0, 0.0), scan);
+  // Down to the ground, the lower beams return all around; the upper ones where they
+  // meet the tree or the wall.
+  ASSERT_GT(scan.points.size(), static_cast<std::size_t>(spec.horizontal_samples));
+  std::set<int> rings;
   for (std::size_t k = 0; k < scan.points.size(); ++k) {
     const double elevation = std::asin(scan.points[k].z() / scan.points[k].norm()) * 180 / M_PI;
     const double expected = spec.vfov_min_deg + scan.ring[k] *
                                                     (spec.vfov_max_deg - spec.vfov_min_deg) /
                                                     (spec.beams - 1);
     ASSERT_NEAR(elevation, expected, 1e-3);
+    rings.insert(scan.ring[k]);
   }
+  EXPECT_EQ(*rings.begin(), 0);  // the lowest beam
+  EXPECT_GE(rings.size(), static_cast<std::size_t>(spec.beams / 2));
 }

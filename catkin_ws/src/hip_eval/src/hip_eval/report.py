@@ -83,7 +83,7 @@ def _times(e: dict | None) -> str:
 
 
 def _adaptive_against_fixed(records: list[dict], summary: dict, worlds: dict) -> list[str]:
-    """Issue 14 asks adaptive phi to be at least as good as the best fixed phi: the paired
+    """Adaptive phi should be at least as good as the best fixed phi: the paired
     test against every fixed phi, the best of them on their shared pairs marked."""
     if not any(ADAPTIVE_PHI in summary.get(w, {}) for w in worlds):
         return []

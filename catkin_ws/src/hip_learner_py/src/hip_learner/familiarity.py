@@ -1,4 +1,4 @@
-"""How familiar a camera frame is to the learner (issue 14; beyond the paper).
+"""How familiar a camera frame is to the learner (ours; beyond the paper).
 
 The imitative model was trained on one world's classes; in front of something it
 never saw (a painted wall, a blue box) its log-likelihoods mean little. We measure

@@ -23,7 +23,7 @@ struct HybridPlannerParams {
   // density prefers slow futures among equally safe ones (a slow future is a
   // denser one; bench-learner-quality's logq_per_metre_free measures by how much):
   // this undoes that preference for the Learner and HIP alike, inside the learned
-  // term, so it keeps that term's weight (1 - phi). Issue 13 item 5, docs/PLANNER.md.
+  // term, so it keeps that term's weight (1 - phi); docs/PLANNER.md.
   double length_weight = 0.0;
   // nats: -log q above this counts as this (ours; infinite: the paper's). The service
   // clamps log q at eta from above; far below, the density's verdicts on futures unlike
@@ -42,7 +42,7 @@ struct HybridPlannerParams {
   // (for a costmap that marks only what stops the robot), finite: a price (for one
   // that marks tall grass too).
   double cost_to_go_blocked_cost = std::numeric_limits<double>::infinity();
-  // Adaptive phi (ours, issue 14): with the learner's unfamiliarity u of the scene
+  // Adaptive phi (ours): with the learner's unfamiliarity u of the scene
   // (hip_learner.familiarity: 1 = its training frames' 95th percentile), phi rises
   // linearly from `phi` at u <= unfamiliarity_low to phi_unfamiliar at u >=
   // unfamiliarity_high: geometry weighs more where the learner has not been.

@@ -25,6 +25,7 @@ enum class Method {
 // std::invalid_argument listing them for anything else.
 Method parseMethod(const std::string& name);
 const char* toString(Method method);
+std::vector<std::string> methodNames();  // as above, in that order
 // The phi of eq. 1 a library-scoring method uses (the parameter's for Hip).
 double phiOf(Method method, double phi);
 bool scoresLibrary(Method method);  // Hip, Costmap, Learner

@@ -1,6 +1,6 @@
 // One robot driving to one goal with one method: every decision hip_planner_node
 // makes, without ROS, so that the node and the in-process evaluation
-// (hip_planner._core, issue 7) drive the same way. The caller brings time, pose and
+// (hip_planner._core) drive the same way. The caller brings time, pose and
 // perception (costmap lookup, learner calls, the Oracle's map placement); the
 // navigator replans when due, tracks the plan with the PID and ends the episode.
 #pragma once

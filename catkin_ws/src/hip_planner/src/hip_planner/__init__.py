@@ -9,6 +9,7 @@ __path__ = extend_path(__path__, __name__)
 
 from hip_planner._core import (
     FAILURE_CODES,
+    METHODS,
     NAVIGATOR_KEYS,
     Navigator,
     OccupancyGrid,
@@ -19,6 +20,7 @@ from hip_planner._core import (
 
 __all__ = [
     "FAILURE_CODES",
+    "METHODS",
     "NAVIGATOR_KEYS",
     "Navigator",
     "OccupancyGrid",
