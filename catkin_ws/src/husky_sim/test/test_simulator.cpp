@@ -184,13 +184,18 @@ TEST(Simulator, SensorsFireAtTheirRates) {
   EXPECT_EQ(lidar, 30);   // 10 Hz
 }
 
-TEST(Simulator, MapToOdomTimesOdomToBaseIsTheTruePose) {
+TEST(Simulator, TheOdomFrameIsLevelAndOdomToBaseFollowsOdometry) {
+  // map -> odom is a turn about z and a shift in the plane, even with the robot tilted
+  // on the knoll (odom -> base carries the true roll, pitch and height).
   Simulator sim(tiny(), 0);
-  sim.reset(Eigen::Vector2d(-1.0, 0.5), 0.3, 7);
-  for (int k = 0; k < 90; ++k) sim.step(0.8, 0.4);  // odometry drifts from the truth
-  const Eigen::Isometry3d odom_base = sim.odomToBase();
+  sim.reset(Eigen::Vector2d(3.0, -7.0), 0.0, 7);  // heading up the knoll at (7, -7)
+  for (int k = 0; k < 60; ++k) sim.step(0.6, 0.1);
+  ASSERT_GT(std::abs(sim.state().pitch), 0.05);  // on the slope
+  const Eigen::Isometry3d odom_base = sim.odomToBase(), map_odom = sim.mapToOdom();
   EXPECT_NEAR(odom_base.translation().x(), sim.odometry().x, 1e-12);
+  EXPECT_NEAR(odom_base.translation().y(), sim.odometry().y, 1e-12);
   EXPECT_NEAR(odom_base.translation().z(), sim.state().pose.translation().z(), 1e-12);
-  const Eigen::Matrix4d composed = (sim.mapToOdom() * odom_base).matrix();
-  EXPECT_TRUE(composed.isApprox(sim.state().pose.matrix(), 1e-9));
+  EXPECT_NEAR(map_odom.linear()(2, 2), 1.0, 1e-9);
+  EXPECT_NEAR(map_odom.translation().z(), 0.0, 1e-9);
+  EXPECT_TRUE((map_odom * odom_base).matrix().isApprox(sim.state().pose.matrix(), 1e-9));
 }
