@@ -7,6 +7,7 @@ import numpy.typing as npt
 
 FAILURE_CODES: dict[str, int]  # hip_msgs/EpisodeStatus failure codes by name
 NAVIGATOR_KEYS: list[str]  # the keys Navigator(params) takes (navigator_params.hpp)
+METHODS: list[str]  # the `method` parameter's values (methods.hpp)
 
 class NavigatorStatus:
     """What hip_msgs/EpisodeStatus carries; read-only."""

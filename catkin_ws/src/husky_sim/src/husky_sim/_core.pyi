@@ -235,6 +235,7 @@ class Simulator:
     ) -> tuple[npt.NDArray[np.uint8], npt.NDArray[np.float32], npt.NDArray[np.int32]]: ...
     def lidar(
         self,
+        base_pose: npt.NDArray[np.float64] | None = None,  # 4x4; default: now
     ) -> tuple[npt.NDArray[np.float32], npt.NDArray[np.int32], npt.NDArray[np.uint16]]: ...
     def obstacle_map(
         self, resolution: float = 0.1
