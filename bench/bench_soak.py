@@ -70,6 +70,7 @@ def main() -> None:
     parser.add_argument("--reset-every", type=int, default=5)
     parser.add_argument("--out", type=Path, default=ROOT / "bench" / "results" / "soak.json")
     args = parser.parse_args()
+    commit = measured_at()  # the code the stack starts with (the tree may move on meanwhile)
 
     import roslaunch
     import rospy
@@ -210,7 +211,7 @@ def main() -> None:
             "node_restarts": 0,
             "error_lines": 0,
         },
-        "commit": measured_at(),
+        "commit": commit,
         "command": "make soak",
     }
     args.out.parent.mkdir(parents=True, exist_ok=True)
