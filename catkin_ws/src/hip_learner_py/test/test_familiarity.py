@@ -10,7 +10,7 @@ import torch
 from hip_learner.export import save_model
 from hip_learner.familiarity import Familiarity, FamiliarityConfig, fit, image_features
 from hip_learner.inference import LoadedModel, familiarity_path
-from hip_learner.model import ImitativeModel, ModelConfig
+from hip_learner.model import ImitativeModel, ModelConfig, image_tensor
 
 torch.set_num_threads(1)
 
@@ -33,11 +33,25 @@ def magenta_wall(rng, n):
     return rgb, depth
 
 
+def calibrate_batch_norm(model, rgb, depth):
+    """Batch-norm statistics of one batch of frames, then eval mode: a random encoder's
+    default statistics shrink its features to ~1e-10, too small to tell anything apart."""
+    for m in model.modules():
+        if isinstance(m, torch.nn.BatchNorm2d):
+            m.momentum = 1.0
+    model.train()
+    with torch.no_grad():
+        model.encoder(image_tensor(torch.from_numpy(rgb), torch.from_numpy(depth), ModelConfig()))
+    model.eval()
+
+
 @pytest.fixture(scope="module")
 def setup(tmp_path_factory):
     tmp = tmp_path_factory.mktemp("familiarity")
     torch.manual_seed(0)
-    model = ImitativeModel(ModelConfig(horizon=10, past=10)).eval()
+    # A 64-px encoder, as shipped: the 100-px frames are resized before its convolutions.
+    model = ImitativeModel(ModelConfig(horizon=10, past=10, encoder_input=64))
+    calibrate_batch_norm(model, *green_frames(np.random.default_rng(9), 32))
     meta = {"kind": "dim", "modality": "rgbd", "H": 10, "H_past": 10, "sigma": 0.01, "eta": 64.0}
     model_path = save_model(model, tmp / "dim.pt", meta)
     rng = np.random.default_rng(0)
@@ -48,8 +62,9 @@ def setup(tmp_path_factory):
     config = FamiliarityConfig(model=str(model_path), data=str(tmp / "train"),
                                out=str(tmp / "fam.npz"), frames=200, per_chunk=50,
                                components=8)  # fmt: skip
-    card = fit(config)
-    return LoadedModel(str(model_path), "dim"), Familiarity.load(tmp / "fam.npz"), card, tmp
+    loaded = LoadedModel(str(model_path), "dim")
+    card = fit(config, loaded)
+    return loaded, Familiarity.load(tmp / "fam.npz"), card, tmp
 
 
 def test_the_fit_scales_new_training_like_frames_to_about_one(setup):
@@ -74,6 +89,20 @@ def test_a_novel_object_is_less_familiar_than_new_frames_of_the_training_kind(se
                                                      model.config))  # fmt: skip
     assert np.median(same) < 1.5
     assert np.min(novel) > np.percentile(same, 95)
+
+
+def test_pooled_features_are_those_the_encoder_projects(setup):
+    # The measure is of what the model itself sees: the image resized to its encoder's
+    # input, so projecting the pooled features gives the flow's feature exactly.
+    model, _, _, _ = setup
+    rgb, depth = green_frames(np.random.default_rng(5), 3)
+    pooled = image_features(model.module, rgb, depth, model.config)
+    image = image_tensor(torch.from_numpy(rgb), torch.from_numpy(depth), model.config)
+    with torch.no_grad():
+        projected = model.module.encoder.project(torch.from_numpy(pooled))
+        assert torch.allclose(projected, model.module.encoder(image), atol=1e-5)
+    projection = image_features(model.module, rgb, depth, model.config, "projection")
+    assert np.allclose(projection, model.module.encoder(image).detach().numpy(), atol=1e-6)
 
 
 def test_statistics_round_trip_and_bad_files_are_named(setup, tmp_path):

@@ -238,12 +238,13 @@ def model_card(path: Path, meta: dict, rows: list[dict], config) -> str:
 
 def _familiarity(args: argparse.Namespace) -> None:
     from hip_learner.familiarity import FamiliarityConfig, fit
+    from hip_learner.inference import LoadedModel
 
     config = FamiliarityConfig(
         model=str(args.model), data=str(args.data), out=str(args.out), frames=args.frames,
         seed=args.seed, layer=args.layer,
     )  # fmt: skip
-    print(json.dumps(fit(config), indent=2))
+    print(json.dumps(fit(config, LoadedModel(config.model, "dim")), indent=2))
 
 
 def main(argv: list[str] | None = None) -> None:

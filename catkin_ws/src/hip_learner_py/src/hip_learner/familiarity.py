@@ -23,7 +23,7 @@ import numpy as np
 import torch
 
 from hip_learner.dataset import chunk_files, load_chunk
-from hip_learner.model import ModelConfig, image_tensor
+from hip_learner.model import ModelConfig, image_tensor, pooled_features
 
 
 @dataclass(frozen=True)
@@ -114,8 +114,7 @@ def image_features(
         return encoder(image).numpy()
     if layer != "pooled":
         raise ValueError(f"feature layer {layer!r}: one of {LAYERS}")
-    x = (image - encoder.mean) / encoder.std  # as ImageEncoder.forward (100 x 100 inputs)
-    return encoder.features(x).mean(dim=(2, 3)).numpy()
+    return pooled_features(encoder, image).numpy()
 
 
 def sample_frames(folder: str | Path, frames: int, per_chunk: int, seed: int):
@@ -132,13 +131,12 @@ def sample_frames(folder: str | Path, frames: int, per_chunk: int, seed: int):
     return np.concatenate(rgb)[:frames], np.concatenate(depth)[:frames]
 
 
-def fit(config: FamiliarityConfig) -> dict:
-    """Fits the statistics on training frames and writes them with their card."""
+def fit(config: FamiliarityConfig, model) -> dict:
+    """Fits the statistics on training frames and writes them with their card. `model`
+    is config.model loaded (a hip_learner.inference.LoadedModel: its module, config
+    and id)."""
     from sklearn.decomposition import PCA
 
-    from hip_learner.inference import LoadedModel
-
-    model = LoadedModel(config.model, "dim")
     rgb, depth = sample_frames(config.data, config.frames, config.per_chunk, config.seed)
     features = np.concatenate(
         [

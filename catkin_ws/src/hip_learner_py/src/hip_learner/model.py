@@ -95,11 +95,26 @@ class ImageEncoder(nn.Module):
         self.std.copy_(torch.tensor(std).view_as(self.std))
 
     def forward(self, image: torch.Tensor) -> torch.Tensor:
-        x = (image - self.mean) / self.std
-        if x.shape[-1] != self.size or x.shape[-2] != self.size:  # area resize: an average
-            x = nn.functional.adaptive_avg_pool2d(x, [self.size, self.size])
-        x = self.features(x)
+        x = self.features(encoder_input(image, self.mean, self.std, self.size))
         return self.project(x.mean(dim=(2, 3)))
+
+
+def encoder_input(
+    image: torch.Tensor, mean: torch.Tensor, std: torch.Tensor, size: int
+) -> torch.Tensor:
+    """What ImageEncoder's convolutions see: the [0, 1] image standardised, then
+    area-resized (an average) to size x size."""
+    x = (image - mean) / std
+    if x.shape[-1] != size or x.shape[-2] != size:
+        x = nn.functional.adaptive_avg_pool2d(x, [size, size])
+    return x
+
+
+def pooled_features(encoder, image: torch.Tensor) -> torch.Tensor:
+    """An ImageEncoder's (or its TorchScript copy's) convolutional features averaged over
+    the image, (B, F): what its projection maps to the flow's feature."""
+    x = encoder.features(encoder_input(image, encoder.mean, encoder.std, encoder.size))
+    return x.mean(dim=(2, 3))
 
 
 class ImitativeModel(nn.Module):
