@@ -72,7 +72,8 @@ def development_poses(world: str, count: int, seed: int = 0) -> list[dict]:
     development layouts 50-59, one every 2 s of driving."""
     import husky_sim
     from hip_eval.episode import world_file
-    from hip_learner.data import H_PAST, ActionSpace, CollectorConfig, run_episode, to_robot_frame
+    from hip_learner.data import H_PAST, ActionSpace, CollectorConfig, run_episode
+    from hip_learner.frames import compose, pose_of, to_robot_frame
 
     space_file = ROOT / "catkin_ws/src/hip_bringup/config/action_space.yaml"
     config = CollectorConfig(world=str(world_file(world)), action_space=str(space_file), out="")
@@ -84,12 +85,7 @@ def development_poses(world: str, count: int, seed: int = 0) -> list[dict]:
         sim = husky_sim.Simulator(config.world, layout)
         for _ in range(3):  # episodes per layout visit
             samples, keep, _ = run_episode(sim, rng, space, config)
-            # Odometry is noise-free here: map <- odom from the last true pose.
-            state, odom = sim.state(), sim.odometry()
-            dyaw = state.yaw - odom.yaw
-            c, s = math.cos(dyaw), math.sin(dyaw)
-            ox = state.x - (c * odom.x - s * odom.y)
-            oy = state.y - (s * odom.x + c * odom.y)
+            map_odom = pose_of(sim.map_to_odom())  # noise-free odometry: one for the episode
             odom_xy = np.array([smp["pose"][:2] for smp in samples])
             for k in range(H_PAST, len(samples), 10):
                 x, y, yaw = samples[k]["pose"]
@@ -97,7 +93,7 @@ def development_poses(world: str, count: int, seed: int = 0) -> list[dict]:
                     "rgb": samples[k]["rgb"],
                     "depth": samples[k]["depth"].astype(np.float32),
                     "past": to_robot_frame(odom_xy[k - H_PAST : k], (x, y, yaw)),
-                    "pose": (ox + c * x - s * y, oy + s * x + c * y, yaw + dyaw),
+                    "pose": compose(map_odom, (x, y, yaw)),
                     "layout": layout,
                     "sim": sim,
                 })  # fmt: skip

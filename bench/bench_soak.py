@@ -33,7 +33,6 @@ from timing import measured_at
 
 ROOT = Path(__file__).resolve().parents[1]
 NODES = ["/husky_sim", "/hip_costmap", "/hip_scoring", "/hip_planner"]
-FAILURES = {1: "stuck", 2: "trapped", 3: "capsized", 4: "contact", 5: "timeout", 6: "unreachable"}
 REPORT = re.compile(r"insert ([0-9.]+) ms\).*?(\d+) voxels")
 
 
@@ -82,6 +81,9 @@ def main() -> None:
     from hip_eval.episode import bringup, world_file
     from hip_msgs.msg import EpisodeStatus
     from hip_msgs.srv import ResetEpisode
+    from hip_planner import FAILURE_CODES
+
+    failure_names = {code: name for name, code in FAILURE_CODES.items()}
 
     world = "in_distribution"
     sim = husky_sim.Simulator(str(world_file(world)), args.layout)  # for goals only
@@ -150,7 +152,7 @@ def main() -> None:
                 if last.state == EpisodeStatus.SUCCEEDED:
                     goals["reached"] += 1
                 else:
-                    reason = FAILURES.get(last.failure, "other")
+                    reason = failure_names.get(last.failure, "other")
                     goals["failed"][reason] = goals["failed"].get(reason, 0) + 1
                 active_since = None
             if active_since is None:

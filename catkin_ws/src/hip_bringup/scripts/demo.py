@@ -28,6 +28,7 @@ from nav_msgs.msg import OccupancyGrid, Odometry
 from visualization_msgs.msg import MarkerArray
 
 from hip_eval import episode, ros_episode
+from hip_learner.frames import to_world_frame
 from hip_msgs.msg import EpisodeStatus
 
 
@@ -78,7 +79,7 @@ class Recorder:
                 self.library = msg
 
 
-def draw(out: Path, sim, start, goal, recorder: Recorder, status: EpisodeStatus, map_odom):
+def draw(out: Path, sim, start, goal, recorder: Recorder, status: EpisodeStatus):
     import matplotlib
 
     matplotlib.use("Agg")
@@ -88,7 +89,7 @@ def draw(out: Path, sim, start, goal, recorder: Recorder, status: EpisodeStatus,
 
     fig, ax = plt.subplots(figsize=(8, 8), dpi=120)
     draw_world(ax, sim.world_info())
-    to_map = lambda x, y: map_odom(x, y)  # noqa: E731
+    odom_in_map = (start.x, start.y, start.yaw)  # the odom frame starts at the start pose
     if recorder.grid is not None:
         g = recorder.grid
         data = np.array(g.data, dtype=float).reshape(g.info.height, g.info.width)
@@ -115,7 +116,7 @@ def draw(out: Path, sim, start, goal, recorder: Recorder, status: EpisodeStatus,
         for m in recorder.library.markers:
             if m.ns != "library":  # the total; the other namespaces colour by one term
                 continue
-            pts = np.array([to_map(p.x, p.y) for p in m.points])
+            pts = to_world_frame(np.array([(p.x, p.y) for p in m.points]), odom_in_map)
             ax.plot(
                 pts[:, 0],
                 pts[:, 1],
@@ -173,9 +174,6 @@ def main() -> None:
         args.world, args.layout, args.seed, args.method, min_goal_distance=args.min_distance
     )
     with ros_episode.sim_launch(spec) as (sim, start, goal, goal_odom):
-        # The odom frame starts at the robot's start pose.
-        c, s = math.cos(start.yaw), math.sin(start.yaw)
-        map_odom = lambda x, y: (start.x + c * x - s * y, start.y + s * x + c * y)  # noqa: E731
         print(
             f"[demo] {args.world} layout {args.layout}, seed {args.seed}: start "
             f"({start.x:.1f}, {start.y:.1f}), goal ({goal[0]:.1f}, {goal[1]:.1f}), "
@@ -195,7 +193,7 @@ def main() -> None:
                 break
             time.sleep(0.2)
         status = recorder.status or EpisodeStatus()
-        draw(args.out, sim, start, goal, recorder, status, map_odom)
+        draw(args.out, sim, start, goal, recorder, status)
         if status.state == EpisodeStatus.SUCCEEDED:
             print(
                 f"[demo] goal reached in {status.elapsed:.1f} s (simulated), "

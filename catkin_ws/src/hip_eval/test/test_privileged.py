@@ -9,6 +9,7 @@ import husky_sim
 from hip_eval import campaign, stats
 from hip_eval.episode import EpisodeSpec, bringup, run_episode
 from hip_eval.privileged import PENALTY, privileged_scores
+from hip_learner.frames import to_world_frame
 from husky_sim.clearance import RADIUS, ClearanceMap, colliding
 
 
@@ -36,10 +37,13 @@ def test_trajectories_through_or_beside_a_bush_are_told_apart(tiny):
     positions = np.stack([ahead, beside])
     # From (2, 0) facing +x the bush at (4, 0) (radius 0.5) is in the way of `ahead`; the
     # line 1.2 m to the left passes 0.7 m from its surface.
-    hit = colliding(clearance, positions, (2.0, 0.0, 0.0))
+    hit = colliding(clearance, to_world_frame(positions, (2.0, 0.0, 0.0)))
     assert hit.tolist() == [True, False]
     # Turned to face -x, neither trajectory goes near it.
-    assert colliding(clearance, positions, (2.0, 0.0, np.pi)).tolist() == [False, False]
+    assert colliding(clearance, to_world_frame(positions, (2.0, 0.0, np.pi))).tolist() == [
+        False,
+        False,
+    ]
     scores = privileged_scores(np.array([-3.0, -5.0]), clearance, positions, (2.0, 0.0, 0.0))
     np.testing.assert_allclose(scores, [-3.0 - PENALTY, -5.0])
     assert 0.3 < RADIUS < 0.6

@@ -20,17 +20,10 @@ from hip_learner.data import (
     facing_start,
     future_contacts,
     run_episode,
-    to_robot_frame,
 )
 
 BRINGUP = Path(__file__).resolve().parents[2] / "hip_bringup"
 TINY = str(BRINGUP / "worlds" / "tiny.yaml")
-
-
-def test_robot_frame():
-    xy = np.array([[1.0, 1.0], [1.0, 2.0]])
-    local = to_robot_frame(xy, (1.0, 1.0, np.pi / 2))  # facing +y
-    np.testing.assert_allclose(local, [[0, 0], [1, 0]], atol=1e-12)
 
 
 def test_action_space_file_is_strict(tmp_path):

@@ -42,3 +42,17 @@ def test_status_codes_agree_between_messages():
         assert getattr(CollisionEvent, name) == getattr(EpisodeStatus, name)
     status = roundtrip(EpisodeStatus(state=EpisodeStatus.FAILED, failure=EpisodeStatus.TIMEOUT))
     assert status.state == EpisodeStatus.FAILED and status.failure == EpisodeStatus.TIMEOUT
+
+
+def test_the_cores_name_tables_are_the_messages_codes():
+    # The Python side names codes only through these tables (bound from the C++ enums).
+    import husky_sim
+    from hip_planner import FAILURE_CODES, STATE_CODES
+
+    assert STATE_CODES == {n.lower(): getattr(EpisodeStatus, n)
+                           for n in ("IDLE", "ACTIVE", "SUCCEEDED", "FAILED")}  # fmt: skip
+    assert FAILURE_CODES == {n.lower(): getattr(EpisodeStatus, n) for n in (
+        "NONE", "STUCK", "TRAPPED", "CAPSIZED", "CONTACT", "TIMEOUT", "UNREACHABLE")}  # fmt: skip
+    events = ("STUCK", "TRAPPED", "CAPSIZED", "CONTACT")
+    assert husky_sim.EVENT_CODES == {n.lower(): getattr(CollisionEvent, n) for n in events}
+    assert husky_sim.HEURISTIC_EVENTS == ("stuck", "trapped", "capsized")

@@ -64,6 +64,11 @@ PYBIND11_MODULE(_core, m) {
   for (int code = 0; code < kFailureCount; ++code)
     failure_codes[toString(static_cast<Failure>(code))] = code;
   m.attr("FAILURE_CODES") = failure_codes;
+  py::dict state_codes;
+  for (auto state :
+       {EpisodeState::Idle, EpisodeState::Active, EpisodeState::Succeeded, EpisodeState::Failed})
+    state_codes[toString(state)] = static_cast<int>(state);
+  m.attr("STATE_CODES") = state_codes;  // hip_msgs/EpisodeStatus states by name
   m.attr("NAVIGATOR_KEYS") = navigatorParamNames();
   m.attr("METHODS") = methodNames();  // the `method` parameter's values
 

@@ -121,6 +121,13 @@ PYBIND11_MODULE(_core, m) {
       .def_property_readonly("linear_acceleration", copyOf(&ImuReading::linear_acceleration),
                              "m/s^2 in base_link, gravity included.");
 
+  py::dict event_codes;  // hip_msgs/CollisionEvent.type by name
+  for (EventType type : kEventTypes) event_codes[toString(type)] = static_cast<int>(type);
+  m.attr("EVENT_CODES") = event_codes;
+  py::list heuristics;
+  for (EventType type : kHeuristicEvents) heuristics.append(toString(type));
+  m.attr("HEURISTIC_EVENTS") = py::tuple(heuristics);
+
   py::class_<Event>(m, "Event",
                     "A collision heuristic that fired (stuck, trapped, capsized) or a rigid "
                     "part first touched (contact). Read-only.")

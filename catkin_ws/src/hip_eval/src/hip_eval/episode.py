@@ -26,6 +26,7 @@ import yaml
 
 import husky_sim
 from hip_costmap import TraversabilityMap, param_names
+from hip_learner.frames import pose_of, to_robot_frame
 from hip_learner.inference import LoadedModel
 from hip_learner.scoring import PoseHistory, ScoringError
 from hip_planner import FAILURE_CODES, NAVIGATOR_KEYS, Navigator, TrajectoryLibrary, lethal_cells
@@ -34,7 +35,6 @@ FRAMES_PER_CONTROL = 3  # 30 Hz frames per 10 Hz control step (husky_sim.yaml lo
 GLOBAL_MAP_RESOLUTION = 0.25  # m, husky_sim_node's global_map_resolution
 # The simulator's collision heuristics that end an episode (contact events do not:
 # touching grass is driving); their event names are the planner's failure names.
-HEURISTIC_FAILURES = ("stuck", "trapped", "capsized")
 
 
 @dataclass(frozen=True)
@@ -148,14 +148,8 @@ def start_and_goal(spec: EpisodeSpec, sim: husky_sim.Simulator | None = None):
     sim.reset(spec.seed)
     start = sim.state()
     goal = pick_goal(sim, spec.seed, spec.min_goal_distance)
-    odom_from_map = np.linalg.inv(_pose2(start.x, start.y, start.yaw))
-    goal_odom = odom_from_map @ np.array([goal[0], goal[1], 1.0])
+    goal_odom = to_robot_frame(np.array(goal[:2]), (start.x, start.y, start.yaw))
     return sim, start, goal, (float(goal_odom[0]), float(goal_odom[1]))
-
-
-def _pose2(x: float, y: float, yaw: float) -> np.ndarray:
-    c, s = math.cos(yaw), math.sin(yaw)
-    return np.array([[c, -s, x], [s, c, y], [0, 0, 1.0]])
 
 
 def model_path(spec: EpisodeSpec) -> Path | None:
@@ -222,7 +216,7 @@ def run_episode(spec: EpisodeSpec, threads: int = 1, on_replan=None, trace: bool
     """Runs one episode to its end and returns its record.
 
     on_replan(context), if given, is called after every replan with a dict: sim,
-    navigator, library, costmap, pose (odom x, y, yaw) and map_from_odom (3x3); it may
+    navigator, library, costmap, pose (odom x, y, yaw) and map_from_odom (x, y, yaw); it may
     return True to end the episode there (figures take their snapshots so). With
     `trace`, the record gains "trace": the true map-frame (x, y) at every control step.
 
@@ -358,9 +352,7 @@ def _episode(spec, threads, on_replan, trace, builds_costmap: bool, wall: float)
         history.add(sim.time, odom.x, odom.y, odom.yaw)
         min_clearance = min(min_clearance, sim.rigid_clearance(state.x, state.y))
         if frame % FRAMES_PER_CONTROL == 0:
-            map_odom = _pose2(state.x, state.y, state.yaw) @ np.linalg.inv(
-                _pose2(odom.x, odom.y, odom.yaw)
-            )
+            map_odom = pose_of(sim.map_to_odom())
             command = navigator.update(
                 sim.time,
                 (odom.x, odom.y, odom.yaw),
@@ -368,11 +360,7 @@ def _episode(spec, threads, on_replan, trace, builds_costmap: bool, wall: float)
                 costmap=costs if have_grid else None,
                 score=score,
                 control=control,
-                map_from_odom=(
-                    map_odom[0, 2],
-                    map_odom[1, 2],
-                    math.atan2(map_odom[1, 0], map_odom[0, 0]),
-                ),
+                map_from_odom=map_odom,
                 lethal=lethal,
             )
             if navigator.replanned and not navigator.status.learner_available:
@@ -406,7 +394,7 @@ def _episode(spec, threads, on_replan, trace, builds_costmap: bool, wall: float)
                 lethal = lethal_cells(costmap.raw(), costmap.origin, costmap.resolution)
         have_grid = have_grid or (builds_costmap and frame % grid_every == 0)
         for event in result.events:
-            if event.type in HEURISTIC_FAILURES:
+            if event.type in husky_sim.HEURISTIC_EVENTS:
                 navigator.fail(FAILURE_CODES[event.type], "collision heuristic fired")
     status = navigator.status
     extra = {"trace": path} if trace else {}

@@ -18,6 +18,7 @@ import numpy as np  # noqa: E402
 
 from hip_eval import stats  # noqa: E402
 from hip_eval.episode import EpisodeSpec, planner_config, run_episode  # noqa: E402
+from hip_learner.frames import to_world_frame  # noqa: E402
 
 METHODS = ["random", "straight", "bc", "costmap", "learner", "hip", "oracle"]
 LABELS = {"random": "Random", "straight": "Straight", "bc": "BC", "costmap": "Costmap",
@@ -150,18 +151,14 @@ def _snapshot(world: str, layout: int, seed: int, replan: int) -> dict:
         if nav.status.replans < replan:
             return False
         costs, index = nav.last_costs()
-        x, y, yaw = ctx["pose"]
-        local = ctx["library"].positions()  # (K, H, 2) robot frame
-        c, s = math.cos(yaw), math.sin(yaw)
-        odom = np.stack([x + c * local[..., 0] - s * local[..., 1],
-                         y + s * local[..., 0] + c * local[..., 1]], -1)  # fmt: skip
-        odom = np.concatenate([np.broadcast_to([x, y], (len(odom), 1, 2)), odom], 1)
-        t = ctx["map_from_odom"]
+        pose = ctx["pose"]
+        paths = to_world_frame(ctx["library"].positions(), pose)  # (K, H, 2) odom frame
+        paths = np.concatenate([np.broadcast_to(pose[:2], (len(paths), 1, 2)), paths], 1)
         snap.update(
             costs=costs,
             index=index,
-            paths=odom @ t[:2, :2].T + t[:2, 2],
-            robot=(t @ [x, y, 1.0])[:2],
+            paths=to_world_frame(paths, ctx["map_from_odom"]),
+            robot=to_world_frame(np.array(pose[:2]), ctx["map_from_odom"]),
             info=ctx["sim"].world_info(),
             camera=ctx["sim"].camera()[0],
         )

@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from hip_learner.frames import to_world_frame
 from husky_sim.clearance import ClearanceMap, colliding
 
 PENALTY = 1000.0  # nats off log q: below every trajectory that collides with nothing
@@ -17,5 +18,7 @@ PENALTY = 1000.0  # nats off log q: below every trajectory that collides with no
 
 def privileged_scores(scores: np.ndarray, clearance: ClearanceMap, positions: np.ndarray,
                       pose: tuple) -> np.ndarray:  # fmt: skip
-    """log q with PENALTY taken off each colliding trajectory."""
-    return np.asarray(scores, dtype=np.float64) - PENALTY * colliding(clearance, positions, pose)
+    """log q with PENALTY taken off each colliding trajectory of the (K, H, 2) robot-frame
+    library placed at the map-frame pose (x, y, yaw)."""
+    hit = colliding(clearance, to_world_frame(positions, pose))
+    return np.asarray(scores, dtype=np.float64) - PENALTY * hit

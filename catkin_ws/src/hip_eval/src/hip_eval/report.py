@@ -27,6 +27,7 @@ from hip_eval.figures import (
     success_bars,
     unfamiliarity_histogram,
 )
+from hip_planner import FAILURE_CODES
 
 # What the paper reports (normalised by its oracle, whose raw success was 0.72).
 PAPER_ABLATION = {"dim_rgbd.pt": 0.76, "dim_rgb.pt": 0.60, "dim_depth.pt": 0.65}
@@ -51,7 +52,9 @@ COMPARED = {
     "random": "Random",
     "oracle": "Oracle",
 }
-FAILURES = ["stuck", "trapped", "capsized", "timeout", "unreachable", "error"]
+# How an episode can fail, in code order: the navigator's failures but contact (the
+# simulator's ground truth never ends an episode), then a record that raised.
+FAILURES = [f for f in FAILURE_CODES if f not in ("none", "contact")] + ["error"]
 # The families of paired tests that docs/RESULTS.md reads together, each corrected as a
 # whole (Holm): (title, [(label, a, b)]), each test run in every benchmark world.
 PARTS = (("Learner", "learner"), ("Costmap-only", "costmap"))

@@ -15,7 +15,7 @@ from contextlib import contextmanager
 from dataclasses import asdict
 
 from hip_eval.episode import OVERRIDES, EpisodeSpec, bringup, run_episode, start_and_goal
-from hip_planner import FAILURE_CODES
+from hip_planner import FAILURE_CODES, STATE_CODES
 
 
 def launch_args(spec: EpisodeSpec, goal_odom: tuple[float, float], extra=()) -> list[str]:
@@ -82,10 +82,11 @@ def run_ros_episode(spec: EpisodeSpec, wall_timeout: float = 600.0) -> dict:
             time.sleep(0.1)
     s = last[-1] if last else EpisodeStatus()
     failures = {code: name for name, code in FAILURE_CODES.items()}
+    outcomes = {STATE_CODES["succeeded"]: "succeeded", STATE_CODES["failed"]: "failed"}
     return {
         **asdict(spec),
         "success": s.state == EpisodeStatus.SUCCEEDED,
-        "outcome": {2: "succeeded", 3: "failed"}.get(s.state, "no outcome"),
+        "outcome": outcomes.get(s.state, "no outcome"),
         "failure": failures.get(s.failure, "none"),
         "message": s.message,
         "time": round(s.elapsed, 3),

@@ -145,6 +145,8 @@ def run_episode(
     Returns (samples, keep, end): the 5 Hz samples, how many of them survive the
     removal of the sequence that led into an event, and why the episode ended.
     """
+    from husky_sim import HEURISTIC_EVENTS
+
     actions = space.actions()
     weights = action_weights(space, config)
     episode_seed = int(rng.integers(1 << 62))
@@ -186,7 +188,7 @@ def run_episode(
                 # make (its future within them) then ends a margin before the touch.
                 drop_after = samples[-1]["time"] - config.contact_margin + 1e-6
         for event in result.events:
-            if end is None and event.type in ("stuck", "trapped", "capsized"):
+            if end is None and event.type in HEURISTIC_EVENTS:
                 end = event.type
                 if not (ground_truth and end == "trapped"):
                     drop_after = event.time - getattr(config, f"drop_before_{end}")
@@ -251,6 +253,14 @@ def facing_objects(sim) -> np.ndarray:
     return np.array(rows, dtype=float).reshape(-1, 3)
 
 
+def episode_ends() -> tuple[str, ...]:
+    """How a collection episode can end, in the order chunks count them: a rigid contact,
+    one of the simulator's collision heuristics, leaving the geofence, or the time limit."""
+    from husky_sim import HEURISTIC_EVENTS
+
+    return ("contact", *HEURISTIC_EVENTS, "geofence", "timeout")
+
+
 def chunk_arrays(config: CollectorConfig, layout: int, chunk: int) -> tuple[dict, dict]:
     """One chunk's examples (arrays by field) and what it says of itself (events and
     statistics), deterministic in layout and chunk; nothing is written."""
@@ -262,7 +272,7 @@ def chunk_arrays(config: CollectorConfig, layout: int, chunk: int) -> tuple[dict
     sim = husky_sim.Simulator(config.world, layout)
     objects = facing_objects(sim)
     examples: list[dict] = []
-    events = {k: 0 for k in ("contact", "stuck", "trapped", "capsized", "geofence", "timeout")}
+    events = {k: 0 for k in episode_ends()}
     stats = {"candidates": 0, "kept_touching": 0, "sim_s": 0.0, "facing_starts": 0}
     while len(examples) < config.examples_per_chunk:
         start = None
@@ -413,9 +423,8 @@ def dataset_stats(folder: str | Path) -> dict:
     kept = totals.get("kept", 0)
     if not kept:  # chunks from before these counts were kept
         return {"ends": {k: v for k, v in totals.items() if k != "episodes"}}
-    ends = ("contact", "stuck", "trapped", "capsized", "geofence", "timeout")
     return {
-        "ends": {k: int(totals.get(k, 0)) for k in ends},
+        "ends": {k: int(totals.get(k, 0)) for k in episode_ends()},
         "episodes": int(totals["episodes"]),
         "facing_starts": int(totals["facing_starts"]),
         "kept_touching_fraction": round(totals["kept_touching"] / kept, 4),

@@ -31,6 +31,7 @@ import numpy as np
 import torch
 
 from hip_learner.dataset import chunk_files
+from hip_learner.frames import to_world_frame
 
 
 def world_of(folder: str | Path) -> str:
@@ -68,7 +69,7 @@ class CounterfactualLabels:
 
         return np.stack(
             [
-                colliding(self.clearance(int(layout)), self.library, tuple(pose))
+                colliding(self.clearance(int(layout)), to_world_frame(self.library, tuple(pose)))
                 for layout, pose in zip(layouts, poses, strict=True)
             ]
         )

@@ -6,6 +6,7 @@ import numpy as np
 import numpy.typing as npt
 
 FAILURE_CODES: dict[str, int]  # hip_msgs/EpisodeStatus failure codes by name
+STATE_CODES: dict[str, int]  # hip_msgs/EpisodeStatus state codes by name
 NAVIGATOR_KEYS: list[str]  # the keys Navigator(params) takes (navigator_params.hpp)
 METHODS: list[str]  # the `method` parameter's values (methods.hpp)
 

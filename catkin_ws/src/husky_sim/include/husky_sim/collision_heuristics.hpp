@@ -12,6 +12,13 @@ namespace husky_sim {
 // Values match hip_msgs/CollisionEvent.type.
 enum class EventType : int { Stuck = 1, Trapped = 2, Capsized = 3, Contact = 4 };
 
+// The heuristics a real robot has (odometry and IMU); Contact is the simulator's
+// ground truth.
+constexpr EventType kHeuristicEvents[] = {EventType::Stuck, EventType::Trapped,
+                                          EventType::Capsized};
+constexpr EventType kEventTypes[] = {EventType::Stuck, EventType::Trapped, EventType::Capsized,
+                                     EventType::Contact};
+
 const char* toString(EventType type);
 
 struct Event {

@@ -13,6 +13,8 @@ from pkgutil import extend_path
 __path__ = extend_path(__path__, __name__)
 
 from husky_sim._core import (
+    EVENT_CODES,
+    HEURISTIC_EVENTS,
     CameraIntrinsics,
     CameraSpec,
     Event,
@@ -31,6 +33,8 @@ from husky_sim._core import (
 )
 
 __all__ = [
+    "EVENT_CODES",
+    "HEURISTIC_EVENTS",
     "CameraIntrinsics",
     "CameraSpec",
     "Event",

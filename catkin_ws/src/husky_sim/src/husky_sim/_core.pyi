@@ -3,6 +3,9 @@
 import numpy as np
 import numpy.typing as npt
 
+EVENT_CODES: dict[str, int]  # hip_msgs/CollisionEvent types by name
+HEURISTIC_EVENTS: tuple[str, ...]  # the collision heuristics (a real robot's): not contact
+
 class WorldFileError(ValueError): ...
 
 class SimulatorOptions:

@@ -8,8 +8,6 @@ library trajectory placed at a pose would pass too close to a rigid part.
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
 from scipy import ndimage
 
@@ -48,13 +46,7 @@ class ClearanceMap:
         return np.maximum(d, 0.0)
 
 
-def colliding(clearance: ClearanceMap, positions: np.ndarray, pose: tuple) -> np.ndarray:
-    """(K,) whether each of (K, H, 2) robot-frame trajectories, placed at the map-frame
-    pose (x, y, yaw), passes within RADIUS of a rigid part."""
-    x, y, yaw = pose
-    c, s = math.cos(yaw), math.sin(yaw)
-    world = np.stack(
-        [x + c * positions[..., 0] - s * positions[..., 1],
-         y + s * positions[..., 0] + c * positions[..., 1]], -1
-    )  # fmt: skip
+def colliding(clearance: ClearanceMap, world: np.ndarray) -> np.ndarray:
+    """(K,) whether each of (K, H, 2) map-frame trajectories (a library placed at a pose:
+    hip_learner.frames.to_world_frame) passes within RADIUS of a rigid part."""
     return (clearance.clearance(world) < RADIUS).any(axis=1)
