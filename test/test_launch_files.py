@@ -6,7 +6,7 @@ import xml.etree.ElementTree as ET
 import pytest
 
 from hip_eval.episode import bringup
-from hip_planner import METHODS
+from hip_planner import DEFAULT_PHI, METHODS, NAVIGATOR_KEYS, NODE_KEYS
 
 
 def roslaunch_nodes(*args: str) -> subprocess.CompletedProcess:
@@ -66,7 +66,7 @@ def test_the_paper_variants_restore_the_papers_form():
     assert paper["/hip_planner/cost_to_go_lookahead"] == 0
     assert paper["/hip_planner/footprint_length"] == 0
     assert paper["/hip_planner/learned_cap"] == 0
-    assert paper["/hip_planner/phi"] == 0.75
+    assert paper["/hip_planner/phi"] == DEFAULT_PHI
     assert paper["/hip_costmap/grid_softmax"] == 1
     assert paper["/hip_costmap/band_min"] == 1.0
     # An explicit phi still wins over the variant's.
@@ -76,3 +76,22 @@ def test_the_paper_variants_restore_the_papers_form():
         ]
         == 0.5
     )
+
+
+def test_every_planner_key_the_launch_tree_sets_is_read_by_the_node():
+    # What hip_planner.yaml, action_space.yaml, every variant and the launch file set
+    # under ~ is either the Navigator's (navigator_params.hpp) or the node's
+    # (node_params.hpp): nothing is warned of and ignored.
+    import yaml
+
+    config = bringup() / "config"
+    for variant in [""] + [
+        f.stem[len("hip_planner_") :] for f in config.glob("hip_planner_*.yaml")
+    ]:
+        params = yaml.safe_load(roslaunch_params("sim.launch", f"planner_variant:={variant}"))
+        keys = {k.split("/")[2] for k in params if k.startswith("/hip_planner/")}
+        assert keys, variant
+        assert keys <= set(NAVIGATOR_KEYS) | set(NODE_KEYS), (variant, sorted(keys))
+    # hip_planner.yaml states HIP's phi as the planner's default has it.
+    shipped = yaml.safe_load((config / "hip_planner.yaml").read_text())
+    assert shipped["phi"] == DEFAULT_PHI

@@ -32,6 +32,7 @@ add_library(${PROJECT_NAME}_core
   src/methods.cpp
   src/navigator.cpp
   src/navigator_params.cpp
+  src/node_params.cpp
   src/pid_tracker.cpp
   src/trajectory_library.cpp
 )

@@ -7,6 +7,7 @@ import numpy as np
 import pytest
 import torch
 
+from hip_learner.data import chunk_path
 from hip_learner.export import save_model
 from hip_learner.familiarity import Familiarity, FamiliarityConfig, fit, image_features
 from hip_learner.inference import LoadedModel, familiarity_path
@@ -58,7 +59,7 @@ def setup(tmp_path_factory):
     (tmp / "train").mkdir()
     for chunk in range(4):
         rgb, depth = green_frames(rng, 60)
-        np.savez(tmp / "train" / f"layout0000-chunk{chunk:04d}.npz", rgb=rgb, depth=depth)
+        np.savez(chunk_path(tmp / "train", 0, chunk), rgb=rgb, depth=depth)
     config = FamiliarityConfig(model=str(model_path), data=str(tmp / "train"),
                                out=str(tmp / "fam.npz"), frames=200, per_chunk=50,
                                components=8)  # fmt: skip

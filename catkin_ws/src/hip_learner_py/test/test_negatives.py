@@ -7,6 +7,7 @@ from pathlib import Path
 import numpy as np
 import torch
 
+from hip_learner.data import chunk_path
 from hip_learner.library import save_library
 from hip_learner.model import image_tensor
 from hip_learner.negatives import CounterfactualLabels, pick, ranking_loss
@@ -70,7 +71,7 @@ def write_scene_chunk(folder: Path, n: int, seed: int) -> None:
     future = np.stack([BESIDE, RIGHT, AHEAD])[choice]
     past = np.where(facing[:, None, None], PAST[True], PAST[False])
     np.savez_compressed(
-        folder / "layout0000-chunk0000.npz",
+        chunk_path(folder, 0, 0),
         rgb=rng.integers(0, 256, (n, 100, 100, 3), dtype=np.uint8),
         depth=np.full((n, 100, 100), 10.0, np.float16),
         past=past.astype(np.float32),

@@ -7,6 +7,7 @@ import pytest
 import torch
 
 from hip_learner import dataset
+from hip_learner.data import chunk_path
 from hip_learner.library import fit_library, forward_futures, load_library, save_library
 from hip_learner.train import (
     TrainConfig,
@@ -20,7 +21,7 @@ from hip_learner.train import (
 )
 
 
-def write_chunks(folder: Path, n: int, seed: int, name="layout0000-chunk0000.npz") -> None:
+def write_chunks(folder: Path, n: int, seed: int, chunk: int = 0) -> None:
     """Synthetic examples: straight futures whose speed shows in the image's brightness."""
     rng = np.random.default_rng(seed)
     folder.mkdir(parents=True, exist_ok=True)
@@ -30,7 +31,7 @@ def write_chunks(folder: Path, n: int, seed: int, name="layout0000-chunk0000.npz
     past = -future[:, ::-1]
     rgb = np.repeat((255 * speed)[:, None, None, None], 3, axis=-1) * np.ones((n, 100, 100, 3))
     np.savez_compressed(
-        folder / name,
+        chunk_path(folder, 0, chunk),
         rgb=rgb.astype(np.uint8),
         depth=np.full((n, 100, 100), 10.0, np.float16),
         past=past,
@@ -92,10 +93,10 @@ def test_validation_prices_the_image_by_giving_each_example_another_ones(tmp_pat
         assert shuffled.item() == loss_of(model, neighbours, config, perturb=False).item()
     same = tmp_path / "same"  # every image alike: another example's image is the same image
     write_chunks(same, 100, seed=1)
-    with np.load(same / "layout0000-chunk0000.npz") as f:
+    with np.load(chunk_path(same, 0, 0)) as f:
         arrays = dict(f)
     arrays["rgb"][:] = 128
-    np.savez_compressed(same / "layout0000-chunk0000.npz", **arrays)
+    np.savez_compressed(chunk_path(same, 0, 0), **arrays)
     real, shuffled = validate(model, TrainConfig(**{**config.__dict__, "val": str(same)}), None)
     assert shuffled == pytest.approx(real, abs=1e-5)
 
@@ -123,7 +124,7 @@ def test_image_statistics_are_the_models_own_buffers_saved_with_it(tmp_path):
 
 def test_resuming_inside_an_epoch_gives_the_batches_it_would_have_given(tmp_path):
     for k in range(5):
-        write_chunks(tmp_path, 100, seed=k, name=f"layout0000-chunk{k:04d}.npz")
+        write_chunks(tmp_path, 100, seed=k, chunk=k)
     whole = [b["future"] for b in dataset.batches(tmp_path, 16, seed=7, chunks_at_once=2)]
     resumed = [
         b["future"] for b in dataset.batches(tmp_path, 16, seed=7, chunks_at_once=2, skip=15)

@@ -46,6 +46,7 @@
 #include "hip_planner/conversions.hpp"
 #include "hip_planner/navigator.hpp"
 #include "hip_planner/navigator_params.hpp"
+#include "hip_planner/node_params.hpp"
 
 namespace {
 
@@ -77,17 +78,18 @@ double msSince(Clock::time_point start) {
   return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
 }
 
-// The node's own keys (wiring and timing); the Navigator's come from navigator_params.hpp.
-const std::vector<std::string> kNodeKeys = {
-    "odom_frame",   "map_frame",    "library_file",     "scoring_service", "bc_service",
-    "cost_topic",   "events_topic", "global_map_topic", "geofence_param",  "frame_rate_param",
-    "goal_x",       "goal_y",       "control_rate",     "learner_timeout", "learner_wall_timeout",
-    "learner_wait", "marker_height"};
+// The node's own keys (node_params.hpp), each read once, its default the struct's.
+NodeParams nodeParams(ros::NodeHandle& pnh) {
+  NodeParams p;
+  for (const auto& [key, member] : nodeTextKeys()) pnh.param(key, p.*member, p.*member);
+  for (const auto& [key, member] : nodeNumberKeys()) pnh.param(key, p.*member, p.*member);
+  return p;
+}
 
 // The Navigator's parameters from ~ (hip_planner.yaml, action_space.yaml, the launch
 // file's); every other key under ~ that neither the table nor the node knows is
 // reported, since a misspelt key would otherwise silently keep its default.
-NavigatorParams navigatorParams(ros::NodeHandle& pnh) {
+NavigatorParams navigatorParams(ros::NodeHandle& pnh, const std::string& rate_param) {
   std::map<std::string, ParamValue> values;
   const auto& names = navigatorParamNames();
   for (const std::string& name : names) {
@@ -106,14 +108,14 @@ NavigatorParams navigatorParams(ros::NodeHandle& pnh) {
     const std::string key = full.substr(prefix.size());
     const std::string top = key.substr(0, key.find('/'));
     if (std::find(names.begin(), names.end(), top) == names.end() &&
-        std::find(kNodeKeys.begin(), kNodeKeys.end(), top) == kNodeKeys.end()) {
+        std::find(nodeParamNames().begin(), nodeParamNames().end(), top) ==
+            nodeParamNames().end()) {
       ROS_WARN("hip_planner: unknown parameter '%s' (ignored)", full.c_str());
     }
   }
   // hold_frames count the world's frames: its rate comes from the simulator's
   // parameter that ~frame_rate_param names (waited for a few seconds: the nodes start
   // together), unless ~frame_rate_hz gives it.
-  const std::string rate_param = pnh.param<std::string>("frame_rate_param", "");
   if (!values.count("frame_rate_hz") && !rate_param.empty()) {
     double rate = 0;
     const ros::WallTime until = ros::WallTime::now() + ros::WallDuration(5.0);
@@ -135,19 +137,17 @@ class HipPlannerNode {
   // tf without Nagle too (see the subscribers below).
   HipPlannerNode(ros::NodeHandle& nh, ros::NodeHandle& pnh)
       : tf_listener_(tf_, nh, true, ros::TransportHints().tcpNoDelay()) {
-    const NavigatorParams params = navigatorParams(pnh);
+    const NodeParams node = nodeParams(pnh);
+    const NavigatorParams params = navigatorParams(pnh, node.frame_rate_param);
     method_ = params.method;
-    navigator_ = std::make_unique<Navigator>(
-        params, TrajectoryLibrary::load(pnh.param<std::string>("library_file", "")));
-    odom_frame_ = pnh.param<std::string>("odom_frame", "odom");
-    map_frame_ = pnh.param<std::string>("map_frame", "map");
-    learner_timeout_ = pnh.param("learner_timeout", 0.5);
-    learner_wall_timeout_ = pnh.param("learner_wall_timeout", 3.0);
-    marker_height_ = pnh.param("marker_height", 1.2);
-    scoring_ = nh.serviceClient<hip_msgs::ScoreTrajectories>(
-        pnh.param<std::string>("scoring_service", "/hip_scoring/score_trajectories"), true);
-    bc_ = nh.serviceClient<hip_msgs::PredictControl>(
-        pnh.param<std::string>("bc_service", "/hip_control/predict_control"), true);
+    navigator_ = std::make_unique<Navigator>(params, TrajectoryLibrary::load(node.library_file));
+    odom_frame_ = node.odom_frame;
+    map_frame_ = node.map_frame;
+    learner_timeout_ = node.learner_timeout;
+    learner_wall_timeout_ = node.learner_wall_timeout;
+    marker_height_ = node.marker_height;
+    scoring_ = nh.serviceClient<hip_msgs::ScoreTrajectories>(node.scoring_service, true);
+    bc_ = nh.serviceClient<hip_msgs::PredictControl>(node.bc_service, true);
 
     cmd_pub_ = nh.advertise<geometry_msgs::Twist>("cmd_vel", 1);
     path_pub_ = pnh.advertise<nav_msgs::Path>("plan", 1);
@@ -159,15 +159,11 @@ class HipPlannerNode {
     // lockstep (the pose froze while simulated time ran on and the robot crawled).
     const ros::TransportHints fast = ros::TransportHints().tcpNoDelay();
     odom_sub_ = nh.subscribe("odom", 10, &HipPlannerNode::onOdom, this, fast);
-    cost_sub_ = nh.subscribe(pnh.param<std::string>("cost_topic", "/hip_costmap/cost"), 1,
-                             &HipPlannerNode::onCost, this, fast);
+    cost_sub_ = nh.subscribe(node.cost_topic, 1, &HipPlannerNode::onCost, this, fast);
     goal_sub_ = nh.subscribe("/move_base_simple/goal", 1, &HipPlannerNode::onGoal, this);
-    events_sub_ =
-        nh.subscribe(pnh.param<std::string>("events_topic", "/husky_sim/collision_events"), 10,
-                     &HipPlannerNode::onEvent, this, fast);
+    events_sub_ = nh.subscribe(node.events_topic, 10, &HipPlannerNode::onEvent, this, fast);
     if (method_ == Method::Oracle) {
-      map_sub_ = nh.subscribe(pnh.param<std::string>("global_map_topic", "/husky_sim/global_map"),
-                              1, &HipPlannerNode::onGlobalMap, this);
+      map_sub_ = nh.subscribe(node.global_map_topic, 1, &HipPlannerNode::onGlobalMap, this);
     }
     if (needsLearner(method_) || method_ == Method::Bc) {
       // The learner (torch) starts slower than the rest: hold the first cmd_vel (in
@@ -175,7 +171,7 @@ class HipPlannerNode {
       // most learner_wait wall seconds. Asked of the master alone, so nothing blocks.
       waiting_for_learner_ = true;
       const std::string service = method_ == Method::Bc ? bc_.getService() : scoring_.getService();
-      const double wait = pnh.param("learner_wait", 60.0);
+      const double wait = node.learner_wait;
       const ros::WallTime until = ros::WallTime::now() + ros::WallDuration(wait);
       ROS_INFO("hip_planner: waiting up to %.0f s for %s", wait, service.c_str());
       wait_timer_ = nh.createWallTimer(
@@ -191,9 +187,8 @@ class HipPlannerNode {
             cmd_pub_.publish(geometry_msgs::Twist());  // lets a lockstep simulator move again
           });
     }
-    const std::string fence = pnh.param<std::string>("geofence_param", "geofence");
-    geofence_param_ = fence.empty() ? "" : pnh.resolveName(fence);
-    control_period_ = 1.0 / pnh.param("control_rate", 10.0);
+    geofence_param_ = node.geofence_param.empty() ? "" : pnh.resolveName(node.geofence_param);
+    control_period_ = 1.0 / node.control_rate;
     control_timer_ = nh.createTimer(ros::Duration(control_period_), &HipPlannerNode::control, this);
     // A lockstep simulator advances only on cmd_vel, and this node's control timer only
     // as simulated time advances: if the simulator ran its first frames before the timer
@@ -541,8 +536,8 @@ class HipPlannerNode {
   std::optional<std::pair<ros::Time, double>> deferred_;  // a tick waiting for its odometry
   bool waiting_for_learner_ = false, have_pose_ = false;
   std::string odom_frame_, map_frame_;
-  double learner_timeout_ = 0.5, learner_wall_timeout_ = 3.0, marker_height_ = 1.2,
-         control_period_ = 0.1;
+  double learner_timeout_ = 0, learner_wall_timeout_ = 0, marker_height_ = 0,
+         control_period_ = 0;  // from NodeParams
   Pose2D pose_;
 };
 

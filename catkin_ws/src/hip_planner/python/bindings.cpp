@@ -14,6 +14,7 @@
 #include "hip_planner/cost_to_go.hpp"
 #include "hip_planner/navigator.hpp"
 #include "hip_planner/navigator_params.hpp"
+#include "hip_planner/node_params.hpp"
 
 namespace py = pybind11;
 using namespace hip_planner;
@@ -70,7 +71,9 @@ PYBIND11_MODULE(_core, m) {
     state_codes[toString(state)] = static_cast<int>(state);
   m.attr("STATE_CODES") = state_codes;  // hip_msgs/EpisodeStatus states by name
   m.attr("NAVIGATOR_KEYS") = navigatorParamNames();
-  m.attr("METHODS") = methodNames();  // the `method` parameter's values
+  m.attr("NODE_KEYS") = nodeParamNames();             // hip_planner_node's own keys
+  m.attr("DEFAULT_PHI") = HybridPlannerParams{}.phi;  // the paper's phi*
+  m.attr("METHODS") = methodNames();                  // the `method` parameter's values
 
   py::class_<NavigatorStatus>(m, "NavigatorStatus",
                               "What hip_msgs/EpisodeStatus carries, for the in-process path.")

@@ -121,7 +121,9 @@ NavigatorParams navigatorParamsFrom(const std::map<std::string, ParamValue>& val
   }
   std::vector<double> hold{15, 60};  // frames (action_space.yaml)
   if (const auto it = values.find("hold_frames"); it != values.end()) {
-    if (it->second.size() != 2) refuse("hold_frames", "must be [min, max] frames");
+    // The rule hip_learner.data.ActionSpace applies to the same file.
+    if (it->second.size() != 2 || !(0 < it->second[0] && it->second[0] <= it->second[1]))
+      refuse("hold_frames", "must be [min, max] frames with 0 < min <= max");
     hold = it->second;
   }
   p.hold_min = hold[0] / rate;

@@ -375,6 +375,8 @@ TEST(NavigatorParams, UnknownKeysAndWrongShapesAreRefusedByName) {
             std::string::npos);
   EXPECT_NE(message({{"phi", {0.5, 0.6}}}).find("'phi'"), std::string::npos);
   EXPECT_NE(message({{"hold_frames", {15}}}).find("'hold_frames'"), std::string::npos);
+  EXPECT_NE(message({{"hold_frames", {60, 15}}}).find("0 < min <= max"), std::string::npos);
+  EXPECT_NE(message({{"hold_frames", {0, 15}}}).find("0 < min <= max"), std::string::npos);
   EXPECT_NE(message({{"replan_rate", {0.0}}}).find("'replan_rate'"), std::string::npos);
   // Every name the table lists is one it accepts (method aside: it is given by name).
   for (const std::string& name : navigatorParamNames()) {

@@ -13,6 +13,7 @@ from stack_watch import StackWatch
 from std_srvs.srv import SetBool
 
 from hip_msgs.msg import EpisodeStatus
+from hip_planner import DEFAULT_PHI
 
 
 class HipStackCheck(unittest.TestCase):
@@ -44,7 +45,7 @@ class HipStackCheck(unittest.TestCase):
         missed = [(s.replans, s.message) for s in early if not s.learner_available]
         self.assertFalse(missed, "replans without the learner")
         self.assertEqual(active.method, "hip")
-        self.assertAlmostEqual(active.phi, 0.75, places=5)
+        self.assertAlmostEqual(active.phi, DEFAULT_PHI, places=5)  # hip_planner.yaml's
         self.assertLess(abs(active.goal.x - 11.0), 0.1)  # in odom, which starts at the start
         # Replans at 1 Hz of simulated time.
         self.assertGreaterEqual(len(plans), 3)

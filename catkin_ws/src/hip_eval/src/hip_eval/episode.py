@@ -26,10 +26,19 @@ import yaml
 
 import husky_sim
 from hip_costmap import TraversabilityMap, param_names
+from hip_learner.data import ActionSpace
 from hip_learner.frames import pose_of, to_robot_frame
 from hip_learner.inference import LoadedModel
 from hip_learner.scoring import PoseHistory, ScoringError
-from hip_planner import FAILURE_CODES, NAVIGATOR_KEYS, Navigator, TrajectoryLibrary, lethal_cells
+from hip_planner import (
+    DEFAULT_PHI,
+    FAILURE_CODES,
+    NAVIGATOR_KEYS,
+    NODE_KEYS,
+    Navigator,
+    TrajectoryLibrary,
+    lethal_cells,
+)
 
 FRAMES_PER_CONTROL = 3  # 30 Hz frames per 10 Hz control step (husky_sim.yaml lockstep_frames)
 GLOBAL_MAP_RESOLUTION = 0.25  # m, husky_sim_node's global_map_resolution
@@ -43,7 +52,7 @@ class EpisodeSpec:
     layout: int  # layout seed (evaluation layouts are >= 100)
     seed: int  # episode seed: start pose and goal
     method: str  # hip | costmap | learner | straight | random | bc | oracle
-    phi: float = 0.75
+    phi: float = DEFAULT_PHI  # HIP's (the paper's phi*); hip_planner.yaml states it too
     model: str = "dim_rgbd.pt"  # in the models folder
     bc_model: str = "bc_rgbd.pt"
     # '' | grass_lethal | grass_passable | alpha_per_cell, or several joined by '+'
@@ -196,10 +205,19 @@ def navigator_params(spec: EpisodeSpec, frame_rate_hz: float = 30.0) -> dict:
     """hip_planner.yaml's and action_space.yaml's Navigator keys with the spec's method,
     phi, seed and time limit; hold_frames count frames of the world's frame_rate_hz."""
     planner = planner_config()
+    files = ["hip_planner.yaml"]
     for name in filter(None, spec.planner_variant.split("+")):
         planner.update(_yaml(f"hip_planner_{name}.yaml"))
+        files.append(f"hip_planner_{name}.yaml")
+    # As hip_planner_node warns of them: a misspelt key would silently keep its default.
+    unknown = sorted(set(planner) - set(NAVIGATOR_KEYS) - set(NODE_KEYS))
+    if unknown:
+        raise ValueError(f"{' + '.join(files)}: unknown keys {unknown}: neither the Navigator's "
+                         "nor hip_planner_node's")  # fmt: skip
     params = {k: v for k, v in planner.items() if k in NAVIGATOR_KEYS}
-    params.update({k: v for k, v in _yaml("action_space.yaml").items() if k in NAVIGATOR_KEYS})
+    space = ActionSpace.load(bringup() / "config" / "action_space.yaml")
+    params.update(speeds=list(space.speeds), yaw_rates=list(space.yaw_rates),
+                  hold_frames=list(space.hold_frames))  # fmt: skip
     params.update(method=spec.method, phi=spec.phi, seed=spec.seed, frame_rate_hz=frame_rate_hz)
     for key in OVERRIDES:
         if getattr(spec, key) is not None:

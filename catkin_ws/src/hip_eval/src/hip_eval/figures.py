@@ -19,17 +19,18 @@ import numpy as np  # noqa: E402
 from hip_eval import stats  # noqa: E402
 from hip_eval.episode import EpisodeSpec, planner_config, run_episode  # noqa: E402
 from hip_learner.frames import to_world_frame  # noqa: E402
+from hip_planner import DEFAULT_PHI  # noqa: E402
 
 METHODS = ["random", "straight", "bc", "costmap", "learner", "hip", "oracle"]
 LABELS = {"random": "Random", "straight": "Straight", "bc": "BC", "costmap": "Costmap",
           "learner": "Learner", "hip": "HIP", "oracle": "Oracle"}  # fmt: skip
 ADAPTIVE_PHI = "hip,adaptive_phi=1"  # campaign.yaml's condition (stats.condition_name)
-PHIS = (0.0, 0.25, 0.5, 0.75, 0.9, 1.0)  # the sweep: 0 is the Learner, 1 Costmap-only
+PHIS = tuple(sorted({0.0, 0.25, 0.5, DEFAULT_PHI, 0.9, 1.0}))  # 0 the Learner, 1 Costmap-only
 
 
 def fixed_phi_condition(phi: float) -> str:
     """The campaign condition that ran HIP's equation with this fixed phi."""
-    return {0.0: "learner", 0.75: "hip", 1.0: "costmap"}.get(phi, f"hip,phi={phi:g}")
+    return {0.0: "learner", DEFAULT_PHI: "hip", 1.0: "costmap"}.get(phi, f"hip,phi={phi:g}")
 
 
 def adaptive_phi_ramp() -> dict[str, float]:
@@ -86,7 +87,7 @@ def success_bars(summary: dict, out: Path, worlds: dict[str, str]) -> None:
 
 
 def phi_sweep(summary: dict, out: Path, worlds: dict[str, str]) -> None:
-    """Success (raw, with intervals) against phi: 0 = learner, 0.75 = hip, 1 = costmap."""
+    """Success (raw, with intervals) against phi: 0 = learner, DEFAULT_PHI = hip, 1 = costmap."""
     fig, ax = plt.subplots(figsize=(5.5, 3.6))
     adaptive_x = adaptive_phi_ramp()["phi"] + 0.05  # it starts there and rises: just right of it
     for world, label in worlds.items():

@@ -6,6 +6,8 @@ from collections import Counter, defaultdict
 
 from scipy.stats import binomtest
 
+from hip_planner import DEFAULT_PHI
+
 
 def wilson(successes: int, n: int, confidence: float = 0.95) -> tuple[float, float]:
     """The Wilson score interval of a binomial proportion (0, 1 when n is 0)."""
@@ -18,7 +20,7 @@ def wilson(successes: int, n: int, confidence: float = 0.95) -> tuple[float, flo
 def condition_name(record: dict) -> str:
     """'hip', 'hip,phi=0.5', 'learner,model=dim_rgb.pt': the defaults are left out."""
     name = record["method"]
-    if record["method"] in ("hip",) and record.get("phi", 0.75) != 0.75:
+    if record["method"] in ("hip",) and record.get("phi", DEFAULT_PHI) != DEFAULT_PHI:
         name += f",phi={record['phi']:g}"
     if (
         record["method"] in ("hip", "learner")

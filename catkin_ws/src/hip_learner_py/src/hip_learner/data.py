@@ -44,8 +44,7 @@ from hip_learner.frames import to_robot_frame
 
 H = 10  # future positions (2 s at 5 Hz)
 H_PAST = 10  # past positions
-FRAMES_PER_STEP = 6  # 30 Hz simulator frames per 5 Hz example step
-STEP_S = FRAMES_PER_STEP / 30.0  # s between samples
+STEP_S = 0.2  # s between samples: 5 Hz, so H futures span the 2 s horizon
 
 
 @dataclass(frozen=True)
@@ -108,8 +107,21 @@ class CollectorConfig:
     workers: int = field(default_factory=lambda: max(1, len(os.sched_getaffinity(0))))
 
 
+CHUNK_GLOB = "layout*-chunk*.npz"  # a dataset folder's chunks (and chunk_path's names)
+
+
 def chunk_path(out: Path, layout: int, chunk: int) -> Path:
-    return out / f"layout{layout:04d}-chunk{chunk:04d}.npz"
+    """Where a dataset folder keeps a layout's chunk (hip_learner.dataset reads them)."""
+    return Path(out) / f"layout{layout:04d}-chunk{chunk:04d}.npz"
+
+
+def chunk_files(folder: str | Path) -> list[Path]:
+    """A dataset folder's finished chunks, in name order (a .tmp.npz is being written)."""
+    files = sorted(Path(folder).glob(CHUNK_GLOB))
+    files = [f for f in files if not f.name.endswith(".tmp.npz")]
+    if not files:
+        raise FileNotFoundError(f"no chunks ({CHUNK_GLOB}) in {folder}: run `make collect`")
+    return files
 
 
 def episode_examples(samples: list[dict], keep: int) -> list[dict]:
@@ -147,6 +159,10 @@ def run_episode(
     """
     from husky_sim import HEURISTIC_EVENTS
 
+    frames_per_step = round(STEP_S / sim.frame_dt)  # the world's frames (30 Hz: 6)
+    if abs(frames_per_step * sim.frame_dt - STEP_S) > 1e-9:
+        raise ValueError(f"the world's frame rate {1 / sim.frame_dt:g} Hz has no frame every "
+                         f"{STEP_S} s")  # fmt: skip
     actions = space.actions()
     weights = action_weights(space, config)
     episode_seed = int(rng.integers(1 << 62))
@@ -162,7 +178,7 @@ def run_episode(
         if hold == 0:
             index = int(rng.choice(len(actions), p=weights))
             hold = int(rng.integers(space.hold_frames[0], space.hold_frames[1] + 1))
-        if frame % FRAMES_PER_STEP == 0:
+        if frame % frames_per_step == 0:
             odom, state = sim.odometry(), sim.state()
             rgb, depth, _ = sim.camera()
             samples.append(
@@ -358,7 +374,7 @@ def collect(config: CollectorConfig, ray_address: str | None = None) -> dict:
             )
     manifest.write_text(
         json.dumps(
-            {"config": asdict(config), "H": H, "H_past": H_PAST, "step_s": FRAMES_PER_STEP / 30.0},
+            {"config": asdict(config), "H": H, "H_past": H_PAST, "step_s": STEP_S},
             indent=2,
         )
     )
@@ -414,9 +430,7 @@ def dataset_stats(folder: str | Path) -> dict:
     that touch a rigid part (ground truth), how many candidate examples survive, and the
     kept examples per hour of one worker's collection."""
     totals: dict[str, float] = {}
-    for path in sorted(Path(folder).glob("layout*-chunk*.npz")):
-        if path.name.endswith(".tmp.npz"):
-            continue
+    for path in chunk_files(folder):
         with np.load(path) as data:
             for key, value in json.loads(str(data["events"])).items():
                 totals[key] = totals.get(key, 0) + value

@@ -14,17 +14,11 @@ from pathlib import Path
 import numpy as np
 import torch
 
+from hip_learner.data import chunk_files  # noqa: F401 - where the chunks are, for readers
+
 KEYS = ("rgb", "depth", "past", "future", "action_index")
 # What counterfactual labels need besides (hip_learner.negatives): never a model input.
 LABEL_KEYS = ("layout", "map_pose")
-
-
-def chunk_files(folder: str | Path) -> list[Path]:
-    files = sorted(Path(folder).glob("layout*-chunk*.npz"))
-    files = [f for f in files if not f.name.endswith(".tmp.npz")]
-    if not files:
-        raise FileNotFoundError(f"no chunks (layout*-chunk*.npz) in {folder}: run `make collect`")
-    return files
 
 
 def load_chunk(path: Path, keys: tuple[str, ...] = KEYS) -> dict[str, np.ndarray]:

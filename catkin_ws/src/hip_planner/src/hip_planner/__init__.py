@@ -8,9 +8,11 @@ from pkgutil import extend_path
 __path__ = extend_path(__path__, __name__)
 
 from hip_planner._core import (
+    DEFAULT_PHI,
     FAILURE_CODES,
     METHODS,
     NAVIGATOR_KEYS,
+    NODE_KEYS,
     STATE_CODES,
     Navigator,
     OccupancyGrid,
@@ -20,9 +22,11 @@ from hip_planner._core import (
 )
 
 __all__ = [
+    "DEFAULT_PHI",
     "FAILURE_CODES",
     "METHODS",
     "NAVIGATOR_KEYS",
+    "NODE_KEYS",
     "STATE_CODES",
     "Navigator",
     "OccupancyGrid",
