@@ -19,7 +19,7 @@ find_package(octomap REQUIRED)
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES ${PROJECT_NAME}_core
+  LIBRARIES ${PROJECT_NAME}_core ${PROJECT_NAME}_conversions
   CATKIN_DEPENDS ${_ros_deps}
   DEPENDS EIGEN3 OCTOMAP
 )
@@ -38,7 +38,7 @@ target_link_libraries(${PROJECT_NAME}_core PUBLIC ${OCTOMAP_LIBRARIES})
 # Message <-> core conversions (message types only: testable without a master).
 add_library(${PROJECT_NAME}_conversions src/conversions.cpp)
 target_include_directories(${PROJECT_NAME}_conversions PUBLIC include ${catkin_INCLUDE_DIRS})
-target_link_libraries(${PROJECT_NAME}_conversions PUBLIC ${PROJECT_NAME}_core)
+target_link_libraries(${PROJECT_NAME}_conversions PUBLIC ${PROJECT_NAME}_core ${catkin_LIBRARIES})
 add_dependencies(${PROJECT_NAME}_conversions ${catkin_EXPORTED_TARGETS})
 
 # The ROS node: wiring and timing over the core.

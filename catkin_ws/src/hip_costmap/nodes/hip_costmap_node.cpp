@@ -168,33 +168,10 @@ class HipCostmapNode {
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     ++grids_;
     dirty_ = false;
-    const int n = map_->cells();
-    const Eigen::Vector2d origin = map_->origin();
-    nav_msgs::MapMetaData info;
-    info.map_load_time = stamp_;
-    info.resolution = static_cast<float>(map_->resolution());
-    info.width = info.height = n;
-    info.origin.position.x = origin.x();
-    info.origin.position.y = origin.y();
-    info.origin.orientation.w = 1.0;
     if (grid_pub_.getNumSubscribers()) {
-      nav_msgs::OccupancyGrid grid;
-      grid.header.stamp = stamp_;
-      grid.header.frame_id = odom_frame_;
-      grid.info = info;
-      grid.data.resize(map_->raw().size());
-      for (std::size_t k = 0; k < grid.data.size(); ++k) grid.data[k] = occupancyOf(map_->raw()[k]);
-      grid_pub_.publish(grid);
+      grid_pub_.publish(occupancyGridMsg(map_->cost(), map_->raw(), stamp_, odom_frame_));
     }
-    hip_msgs::CostGrid cost;
-    cost.header.stamp = stamp_;
-    cost.header.frame_id = odom_frame_;
-    cost.info = info;
-    cost.data = map_->cost().data;
-    cost.max_cost = map_->cost().max_cost;
-    cost.unknown_cost = map_->cost().outside_cost;
-    cost.raw_cost = map_->raw();
-    cost_pub_.publish(cost);
+    cost_pub_.publish(costGridMsg(map_->cost(), map_->raw(), stamp_, odom_frame_));
   }
 
   void publishVoxels(const ros::TimerEvent&) {

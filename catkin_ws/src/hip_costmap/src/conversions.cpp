@@ -3,6 +3,7 @@
 #include <sensor_msgs/PointField.h>
 
 #include <array>
+#include <cmath>
 #include <cstring>
 #include <limits>
 
@@ -94,6 +95,80 @@ std::int8_t occupancyOf(std::uint8_t c) {
   if (c == kLethalCost) return 100;
   if (c == kInscribedCost) return 99;
   return static_cast<std::int8_t>(c * 98 / 252);
+}
+
+void checkLayout(const nav_msgs::MapMetaData& info, std::size_t cells, const std::string& what) {
+  const std::size_t expected = static_cast<std::size_t>(info.width) * info.height;
+  if (expected != cells) {
+    throw MalformedGrid(what + ": " + std::to_string(info.width) + " x " +
+                        std::to_string(info.height) + " cells but " + std::to_string(cells) +
+                        " values");
+  }
+  if (!(info.resolution > 0.0f) || !std::isfinite(info.resolution)) {
+    throw MalformedGrid(what + ": resolution must be positive");
+  }
+  if (!std::isfinite(info.origin.position.x) || !std::isfinite(info.origin.position.y)) {
+    throw MalformedGrid(what + ": origin is not finite");
+  }
+}
+
+namespace {
+
+nav_msgs::MapMetaData infoOf(const CostGrid& grid, const ros::Time& stamp) {
+  nav_msgs::MapMetaData info;
+  info.map_load_time = stamp;
+  info.resolution = static_cast<float>(grid.resolution);
+  info.width = grid.width;
+  info.height = grid.height;
+  info.origin.position.x = grid.origin.x();
+  info.origin.position.y = grid.origin.y();
+  info.origin.orientation.w = 1.0;
+  return info;
+}
+
+}  // namespace
+
+hip_msgs::CostGrid costGridMsg(const CostGrid& cost, const std::vector<std::uint8_t>& raw,
+                               const ros::Time& stamp, const std::string& frame) {
+  hip_msgs::CostGrid msg;
+  msg.header.stamp = stamp;
+  msg.header.frame_id = frame;
+  msg.info = infoOf(cost, stamp);
+  msg.data = cost.data;
+  msg.max_cost = cost.max_cost;
+  msg.unknown_cost = cost.outside_cost;
+  msg.raw_cost = raw;
+  return msg;
+}
+
+CostGrid costGridOf(const hip_msgs::CostGrid& msg) {
+  checkLayout(msg.info, msg.data.size(), "cost grid");
+  CostGrid grid;
+  grid.origin = Eigen::Vector2d(msg.info.origin.position.x, msg.info.origin.position.y);
+  grid.resolution = msg.info.resolution;
+  grid.width = static_cast<int>(msg.info.width);
+  grid.height = static_cast<int>(msg.info.height);
+  grid.data = msg.data;
+  grid.max_cost = msg.max_cost;
+  grid.outside_cost = msg.unknown_cost;
+  return grid;
+}
+
+const std::vector<std::uint8_t>& rawCostOf(const hip_msgs::CostGrid& msg) {
+  if (!msg.raw_cost.empty()) checkLayout(msg.info, msg.raw_cost.size(), "cost grid's raw_cost");
+  return msg.raw_cost;
+}
+
+nav_msgs::OccupancyGrid occupancyGridMsg(const CostGrid& layout,
+                                         const std::vector<std::uint8_t>& raw,
+                                         const ros::Time& stamp, const std::string& frame) {
+  nav_msgs::OccupancyGrid grid;
+  grid.header.stamp = stamp;
+  grid.header.frame_id = frame;
+  grid.info = infoOf(layout, stamp);
+  grid.data.resize(raw.size());
+  for (std::size_t k = 0; k < raw.size(); ++k) grid.data[k] = occupancyOf(raw[k]);
+  return grid;
 }
 
 }  // namespace hip_costmap

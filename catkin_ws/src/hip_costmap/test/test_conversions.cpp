@@ -133,3 +133,72 @@ TEST(CheckCloud, ShortRowStepIsRefused) {
   c.row_step = 8;  // rows would overlap
   expectRefused(c, "row_step");
 }
+
+namespace {
+
+hip_costmap::CostGrid costGrid(int width, int height) {
+  hip_costmap::CostGrid grid;
+  grid.width = width;
+  grid.height = height;
+  grid.resolution = 0.1;
+  grid.origin = Eigen::Vector2d(-2.0, 1.0);
+  grid.data.assign(static_cast<std::size_t>(width) * height, 0.5f);
+  grid.max_cost = 6.4f;
+  grid.outside_cost = 0.25f;
+  return grid;
+}
+
+}  // namespace
+
+TEST(CostGridMsg, WhatTheCostmapWritesThePlannerReadsBack) {
+  hip_costmap::CostGrid grid = costGrid(4, 3);
+  grid.data[1 * 4 + 2] = 6.4f;  // cell (2, 1)
+  std::vector<std::uint8_t> raw(12, 0);
+  raw[1 * 4 + 2] = 254;
+  const hip_msgs::CostGrid msg = hip_costmap::costGridMsg(grid, raw, ros::Time(12.5), "odom");
+  EXPECT_EQ(msg.header.frame_id, "odom");
+  EXPECT_EQ(msg.header.stamp, ros::Time(12.5));
+  const hip_costmap::CostGrid back = hip_costmap::costGridOf(msg);
+  EXPECT_EQ(back.width, 4);
+  EXPECT_EQ(back.height, 3);
+  EXPECT_DOUBLE_EQ(back.origin.x(), -2.0);
+  EXPECT_NEAR(back.resolution, 0.1, 1e-7);  // float in the message
+  EXPECT_EQ(back.data, grid.data);
+  EXPECT_FLOAT_EQ(back.max_cost, 6.4f);
+  EXPECT_FLOAT_EQ(back.at(-2.0 + 0.25, 1.0 + 0.15), 6.4f);
+  EXPECT_FLOAT_EQ(back.at(-2.0 + 0.05, 1.0 + 0.05), 0.5f);
+  EXPECT_FLOAT_EQ(back.at(10.0, 10.0), 0.25f);  // outside: the unknown cost
+  EXPECT_EQ(hip_costmap::rawCostOf(msg), raw);
+  // Without raw costs, none are read.
+  EXPECT_TRUE(
+      hip_costmap::rawCostOf(hip_costmap::costGridMsg(grid, {}, ros::Time(1), "odom")).empty());
+}
+
+TEST(CostGridMsg, AGridWhoseDataDoesNotMatchItsLayoutIsRefused) {
+  using hip_costmap::costGridOf;
+  using hip_costmap::MalformedGrid;
+  const hip_costmap::CostGrid grid = costGrid(4, 3);
+  hip_msgs::CostGrid bad = hip_costmap::costGridMsg(grid, {}, ros::Time(1), "odom");
+  bad.data.pop_back();
+  EXPECT_THROW(costGridOf(bad), MalformedGrid);
+  bad = hip_costmap::costGridMsg(grid, {}, ros::Time(1), "odom");
+  bad.info.width = bad.info.height = 100000;
+  EXPECT_THROW(costGridOf(bad), MalformedGrid);
+  bad = hip_costmap::costGridMsg(grid, {}, ros::Time(1), "odom");
+  bad.info.resolution = 0.0f;
+  EXPECT_THROW(costGridOf(bad), MalformedGrid);
+  bad = hip_costmap::costGridMsg(grid, {}, ros::Time(1), "odom");
+  bad.info.origin.position.x = NAN;
+  EXPECT_THROW(costGridOf(bad), MalformedGrid);
+  bad = hip_costmap::costGridMsg(grid, std::vector<std::uint8_t>(11, 0), ros::Time(1), "odom");
+  EXPECT_THROW(hip_costmap::rawCostOf(bad), MalformedGrid);
+}
+
+TEST(OccupancyGridMsg, ShowsCPrimeOnTheCostGridsLayout) {
+  const hip_costmap::CostGrid grid = costGrid(2, 2);
+  const nav_msgs::OccupancyGrid msg =
+      hip_costmap::occupancyGridMsg(grid, {0, 254, 253, 255}, ros::Time(3), "odom");
+  EXPECT_EQ(msg.info.width, 2u);
+  EXPECT_DOUBLE_EQ(msg.info.origin.position.y, 1.0);
+  EXPECT_EQ(msg.data, (std::vector<std::int8_t>{0, 100, 99, -1}));
+}

@@ -227,7 +227,7 @@ class HipPlannerNode {
     }
     try {
       auto lethal = lethalCellsOf(msg);  // both or neither
-      cost_ = costGridOf(msg);
+      cost_ = hip_costmap::costGridOf(msg);
       lethal_ = std::move(lethal);
     } catch (const MalformedGrid& e) {
       ROS_ERROR_THROTTLE(10.0, "hip_planner: cost grid refused: %s", e.what());

@@ -8,22 +8,6 @@ namespace hip_planner {
 
 namespace {
 
-template <typename Info>
-void checkLayout(const Info& info, std::size_t cells, const char* what) {
-  const std::size_t expected = static_cast<std::size_t>(info.width) * info.height;
-  if (expected != cells) {
-    throw MalformedGrid(std::string(what) + ": " + std::to_string(info.width) + " x " +
-                        std::to_string(info.height) + " cells but " + std::to_string(cells) +
-                        " values");
-  }
-  if (!(info.resolution > 0.0f) || !std::isfinite(info.resolution)) {
-    throw MalformedGrid(std::string(what) + ": resolution must be positive");
-  }
-  if (!std::isfinite(info.origin.position.x) || !std::isfinite(info.origin.position.y)) {
-    throw MalformedGrid(std::string(what) + ": origin is not finite");
-  }
-}
-
 bool number(const XmlRpc::XmlRpcValue& x, double& d) {
   auto& v = const_cast<XmlRpc::XmlRpcValue&>(x);  // XmlRpc's conversions are not const
   if (v.getType() == XmlRpc::XmlRpcValue::TypeDouble) {
@@ -47,30 +31,17 @@ Pose2D poseOf(const nav_msgs::Odometry& odom) {
                 yawOf(odom.pose.pose.orientation)};
 }
 
-hip_costmap::CostGrid costGridOf(const hip_msgs::CostGrid& msg) {
-  checkLayout(msg.info, msg.data.size(), "cost grid");
-  hip_costmap::CostGrid grid;
-  grid.origin = Eigen::Vector2d(msg.info.origin.position.x, msg.info.origin.position.y);
-  grid.resolution = msg.info.resolution;
-  grid.width = static_cast<int>(msg.info.width);
-  grid.height = static_cast<int>(msg.info.height);
-  grid.data = msg.data;
-  grid.max_cost = msg.max_cost;
-  grid.outside_cost = msg.unknown_cost;
-  return grid;
-}
-
 std::shared_ptr<const OccupancyGrid> lethalCellsOf(const hip_msgs::CostGrid& msg) {
-  if (msg.raw_cost.empty()) return nullptr;
-  checkLayout(msg.info, msg.raw_cost.size(), "cost grid's raw_cost");
+  const std::vector<std::uint8_t>& raw = hip_costmap::rawCostOf(msg);
+  if (raw.empty()) return nullptr;
   return std::make_shared<const OccupancyGrid>(
-      lethalCells(msg.raw_cost, static_cast<int>(msg.info.width), static_cast<int>(msg.info.height),
+      lethalCells(raw, static_cast<int>(msg.info.width), static_cast<int>(msg.info.height),
                   Eigen::Vector2d(msg.info.origin.position.x, msg.info.origin.position.y),
                   msg.info.resolution));
 }
 
 OccupancyGrid occupancyGridOf(const nav_msgs::OccupancyGrid& msg) {
-  checkLayout(msg.info, msg.data.size(), "global map");
+  hip_costmap::checkLayout(msg.info, msg.data.size(), "global map");
   OccupancyGrid grid;
   grid.origin = Eigen::Vector2d(msg.info.origin.position.x, msg.info.origin.position.y);
   grid.resolution = msg.info.resolution;

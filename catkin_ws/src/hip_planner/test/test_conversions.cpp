@@ -49,26 +49,7 @@ TEST(Conversions, OdometryGivesThePlanarPose) {
   EXPECT_NEAR(p.yaw, 0.7, 1e-9);
 }
 
-TEST(Conversions, ACostGridKeepsItsLayoutAndLooksUpTheSameCells) {
-  hip_msgs::CostGrid msg = costGrid(4, 3, 12);
-  msg.data[1 * 4 + 2] = 6.4f;  // cell (2, 1)
-  const hip_costmap::CostGrid grid = costGridOf(msg);
-  EXPECT_EQ(grid.width, 4);
-  EXPECT_EQ(grid.height, 3);
-  EXPECT_FLOAT_EQ(grid.at(-2.0 + 0.25, 1.0 + 0.15), 6.4f);
-  EXPECT_FLOAT_EQ(grid.at(-2.0 + 0.05, 1.0 + 0.05), 0.5f);
-  EXPECT_FLOAT_EQ(grid.at(10.0, 10.0), 0.25f);  // outside: the unknown cost
-}
-
-TEST(Conversions, AGridWhoseDataDoesNotMatchItsSizeIsRefused) {
-  EXPECT_THROW(costGridOf(costGrid(4, 3, 11)), MalformedGrid);
-  EXPECT_THROW(costGridOf(costGrid(100000, 100000, 12)), MalformedGrid);
-  hip_msgs::CostGrid bad = costGrid(4, 3, 12);
-  bad.info.resolution = 0.0f;
-  EXPECT_THROW(costGridOf(bad), MalformedGrid);
-  bad = costGrid(4, 3, 12);
-  bad.info.origin.position.x = NAN;
-  EXPECT_THROW(costGridOf(bad), MalformedGrid);
+TEST(Conversions, AGlobalMapWhoseDataDoesNotMatchItsSizeIsRefused) {
   nav_msgs::OccupancyGrid map;
   map.info.width = 2;
   map.info.height = 2;

@@ -17,31 +17,26 @@
 #include <stdexcept>
 #include <string>
 
+#include "hip_costmap/conversions.hpp"
 #include "hip_costmap/cost_grid.hpp"
 #include "hip_planner/navigator.hpp"
 #include "hip_planner/navigator_params.hpp"
 
 namespace hip_planner {
 
-// A grid message that cannot be read as it says it is laid out.
-class MalformedGrid : public std::invalid_argument {
- public:
-  using std::invalid_argument::invalid_argument;
-};
+// A grid message that cannot be read as it says it is laid out (hip_costmap's, which
+// also reads and writes the CostGrid message: hip_costmap::costGridOf).
+using hip_costmap::MalformedGrid;
 
 double yawOf(const geometry_msgs::Quaternion& q);
 Pose2D poseOf(const nav_msgs::Odometry& odom);  // the planar pose of odom's pose
-
-// The costmap's grid. Throws MalformedGrid unless width * height == data.size(), the
-// resolution is positive and finite and the origin finite.
-hip_costmap::CostGrid costGridOf(const hip_msgs::CostGrid& msg);
 
 // The cells of the message's raw_cost the robot cannot enter (cost_to_go.hpp's
 // lethalCells); null when the message carries no raw_cost. Throws MalformedGrid
 // when raw_cost does not fit the layout.
 std::shared_ptr<const OccupancyGrid> lethalCellsOf(const hip_msgs::CostGrid& msg);
 // The Oracle's global map: blocked where the occupancy is >= 50 (unknown, -1, is free).
-// Throws MalformedGrid as costGridOf.
+// Throws MalformedGrid as hip_costmap::checkLayout.
 OccupancyGrid occupancyGridOf(const nav_msgs::OccupancyGrid& msg);
 
 // A parameter as navigator_params.hpp takes it: a number or a list of numbers;
