@@ -275,24 +275,13 @@ class HipPlannerNode {
   std::optional<hip_planner::Geofence> readGeofence() const {
     XmlRpc::XmlRpcValue v;
     if (geofence_param_.empty() || !ros::param::get(geofence_param_, v)) return std::nullopt;
-    bool ok = v.getType() == XmlRpc::XmlRpcValue::TypeArray && v.size() == 4;
-    double b[4] = {0, 0, 0, 0};
-    for (int i = 0; ok && i < 4; ++i) {
-      if (v[i].getType() == XmlRpc::XmlRpcValue::TypeDouble) {
-        b[i] = static_cast<double>(v[i]);
-      } else if (v[i].getType() == XmlRpc::XmlRpcValue::TypeInt) {
-        b[i] = static_cast<int>(v[i]);
-      } else {
-        ok = false;
-      }
-    }
-    if (!ok || !(b[0] < b[1] && b[2] < b[3])) {
+    const std::optional<Geofence> fence = geofenceOf(v);
+    if (!fence) {
       ROS_WARN_THROTTLE(10.0,
                         "hip_planner: %s is not [x_min, x_max, y_min, y_max]: no geofence check",
                         geofence_param_.c_str());
-      return std::nullopt;
     }
-    return hip_planner::Geofence{b[0], b[1], b[2], b[3]};
+    return fence;
   }
 
   void setGoal(const Eigen::Vector2d& goal) {
@@ -368,18 +357,7 @@ class HipPlannerNode {
 
   LearnerScores score(const TrajectoryLibrary& library) {
     auto call = std::make_shared<hip_msgs::ScoreTrajectories>();
-    hip_msgs::ScoreTrajectories::Request& r = call->request;
-    r.header.stamp = ros::Time::now();
-    r.header.frame_id = "base_link";
-    r.num_trajectories = library.size();
-    r.horizon = library.horizon();
-    r.positions.reserve(library.size() * library.horizon() * 2);
-    for (const Trajectory& t : library.trajectories()) {
-      for (const Eigen::Vector2d& p : t.positions) {
-        r.positions.push_back(static_cast<float>(p.x()));
-        r.positions.push_back(static_cast<float>(p.y()));
-      }
-    }
+    call->request = scoreRequest(library, ros::Time::now());
     LearnerScores out;
     const Clock::time_point start = Clock::now();
     const std::optional<std::string> why = callWithin(scoring_, call, "scoring service");
@@ -389,18 +367,14 @@ class HipPlannerNode {
       ROS_WARN_THROTTLE(5.0, "hip_planner: costmap only: %s", why->c_str());
       return out;
     }
-    const auto& ll = call->response.log_likelihoods;
-    out.log_likelihoods = std::vector<double>(ll.begin(), ll.end());
-    out.unfamiliarity = call->response.unfamiliarity;
-    return out;
+    LearnerScores scores = scoresOf(call->response);
+    scores.call_ms = out.call_ms;
+    return scores;
   }
 
   LearnerControl control(const Eigen::Vector2d& goal_in_robot) {
     auto call = std::make_shared<hip_msgs::PredictControl>();
-    call->request.header.stamp = ros::Time::now();
-    call->request.header.frame_id = "base_link";
-    call->request.goal_x = goal_in_robot.x();
-    call->request.goal_y = goal_in_robot.y();
+    call->request = controlRequest(goal_in_robot, ros::Time::now());
     LearnerControl out;
     const Clock::time_point start = Clock::now();
     const std::optional<std::string> why = callWithin(bc_, call, "control service");
@@ -410,18 +384,13 @@ class HipPlannerNode {
       ROS_WARN_THROTTLE(5.0, "hip_planner: BC stands still: %s", why->c_str());
       return out;
     }
-    out.command = Command{call->response.linear, call->response.angular};
+    out.command = commandOf(call->response);
     return out;
   }
 
   std::optional<Eigen::Isometry2d> mapFromOdom() {
     try {
-      const geometry_msgs::TransformStamped t =
-          tf_.lookupTransform(map_frame_, odom_frame_, ros::Time(0));
-      Eigen::Isometry2d m = Eigen::Isometry2d::Identity();
-      m.translation() << t.transform.translation.x, t.transform.translation.y;
-      m.linear() = Eigen::Rotation2Dd(yawOf(t.transform.rotation)).toRotationMatrix();
-      return m;
+      return planarOf(tf_.lookupTransform(map_frame_, odom_frame_, ros::Time(0)).transform);
     } catch (const tf2::TransformException&) {
       return std::nullopt;
     }

@@ -26,6 +26,64 @@ double yawOf(const geometry_msgs::Quaternion& q) {
   return std::atan2(2 * (q.w * q.z + q.x * q.y), 1 - 2 * (q.y * q.y + q.z * q.z));
 }
 
+Eigen::Isometry2d planarOf(const geometry_msgs::Transform& t) {
+  Eigen::Isometry2d m = Eigen::Isometry2d::Identity();
+  m.translation() << t.translation.x, t.translation.y;
+  m.linear() = Eigen::Rotation2Dd(yawOf(t.rotation)).toRotationMatrix();
+  return m;
+}
+
+std::optional<Geofence> geofenceOf(const XmlRpc::XmlRpcValue& value) {
+  if (value.getType() != XmlRpc::XmlRpcValue::TypeArray) return std::nullopt;
+  auto& list = const_cast<XmlRpc::XmlRpcValue&>(value);  // XmlRpc's access is not const
+  if (list.size() != 4) return std::nullopt;
+  double b[4];
+  for (int i = 0; i < 4; ++i) {
+    if (!number(list[i], b[i])) return std::nullopt;
+  }
+  if (!(b[0] < b[1] && b[2] < b[3])) return std::nullopt;
+  return Geofence{b[0], b[1], b[2], b[3]};
+}
+
+hip_msgs::ScoreTrajectories::Request scoreRequest(const TrajectoryLibrary& library,
+                                                  const ros::Time& stamp) {
+  hip_msgs::ScoreTrajectories::Request r;
+  r.header.stamp = stamp;
+  r.header.frame_id = "base_link";
+  r.num_trajectories = library.size();
+  r.horizon = library.horizon();
+  r.positions.reserve(library.size() * library.horizon() * 2);
+  for (const Trajectory& t : library.trajectories()) {
+    for (const Eigen::Vector2d& p : t.positions) {
+      r.positions.push_back(static_cast<float>(p.x()));
+      r.positions.push_back(static_cast<float>(p.y()));
+    }
+  }
+  return r;
+}
+
+LearnerScores scoresOf(const hip_msgs::ScoreTrajectories::Response& response) {
+  LearnerScores out;
+  out.log_likelihoods =
+      std::vector<double>(response.log_likelihoods.begin(), response.log_likelihoods.end());
+  out.unfamiliarity = response.unfamiliarity;
+  return out;
+}
+
+hip_msgs::PredictControl::Request controlRequest(const Eigen::Vector2d& goal_in_robot,
+                                                 const ros::Time& stamp) {
+  hip_msgs::PredictControl::Request r;
+  r.header.stamp = stamp;
+  r.header.frame_id = "base_link";
+  r.goal_x = goal_in_robot.x();
+  r.goal_y = goal_in_robot.y();
+  return r;
+}
+
+Command commandOf(const hip_msgs::PredictControl::Response& response) {
+  return Command{response.linear, response.angular};
+}
+
 Pose2D poseOf(const nav_msgs::Odometry& odom) {
   return Pose2D{odom.pose.pose.position.x, odom.pose.pose.position.y,
                 yawOf(odom.pose.pose.orientation)};

@@ -174,3 +174,68 @@ TEST(Conversions, TheStatusCarriesTheNavigatorsState) {
   EXPECT_EQ(s.header.frame_id, "odom");
   EXPECT_FALSE(s.message.empty());
 }
+
+TEST(Conversions, ATransformSeenFromAboveKeepsItsHeadingAndDropsItsTilt) {
+  geometry_msgs::Transform t;
+  t.translation.x = 3.0;
+  t.translation.y = -1.0;
+  t.translation.z = 7.0;
+  tf2::Quaternion q;
+  q.setRPY(0.2, 0.1, 1.2);
+  t.rotation.x = q.x();
+  t.rotation.y = q.y();
+  t.rotation.z = q.z();
+  t.rotation.w = q.w();
+  const Eigen::Isometry2d m = planarOf(t);
+  EXPECT_DOUBLE_EQ(m.translation().x(), 3.0);
+  EXPECT_NEAR(Eigen::Rotation2Dd(m.linear()).angle(), 1.2, 1e-9);
+}
+
+TEST(Conversions, AGeofenceIsFourOrderedNumbersOrNone) {
+  XmlRpc::XmlRpcValue v;
+  v[0] = -10.0;
+  v[1] = 10;  // an int is a number too
+  v[2] = -5.0;
+  v[3] = 5.0;
+  const std::optional<Geofence> fence = geofenceOf(v);
+  ASSERT_TRUE(fence);
+  EXPECT_DOUBLE_EQ(fence->x_max, 10.0);
+  EXPECT_TRUE(fence->contains(Eigen::Vector2d(9.0, -4.0)));
+  XmlRpc::XmlRpcValue reversed = v;
+  reversed[0] = 20.0;  // x_min > x_max
+  EXPECT_FALSE(geofenceOf(reversed));
+  XmlRpc::XmlRpcValue text = v;
+  text[2] = std::string("south");
+  EXPECT_FALSE(geofenceOf(text));
+  XmlRpc::XmlRpcValue three;
+  three[0] = 0.0;
+  three[1] = 1.0;
+  three[2] = 2.0;
+  EXPECT_FALSE(geofenceOf(three));
+  EXPECT_FALSE(geofenceOf(XmlRpc::XmlRpcValue(4.0)));
+}
+
+TEST(Conversions, TheScoreRequestListsEachTrajectorysPositionsInTurn) {
+  const TrajectoryLibrary library = twoLines();
+  const auto r = scoreRequest(library, ros::Time(5.0));
+  EXPECT_EQ(r.header.frame_id, "base_link");
+  EXPECT_EQ(r.num_trajectories, 2u);
+  EXPECT_EQ(r.horizon, 10u);
+  ASSERT_EQ(r.positions.size(), 2u * 10 * 2);
+  EXPECT_FLOAT_EQ(r.positions[2 * 3], 0.2f * 4);       // ahead, 4th position: x
+  EXPECT_FLOAT_EQ(r.positions[20 + 2 * 3 + 1], 0.8f);  // left, 4th position: y
+  hip_msgs::ScoreTrajectories::Response answer;
+  answer.success = true;
+  answer.log_likelihoods = {-1.5f, 2.0f};
+  answer.unfamiliarity = 1.25f;
+  const LearnerScores scores = scoresOf(answer);
+  ASSERT_TRUE(scores.log_likelihoods);
+  EXPECT_EQ(*scores.log_likelihoods, (std::vector<double>{-1.5, 2.0}));
+  EXPECT_DOUBLE_EQ(scores.unfamiliarity, 1.25);
+  const auto c = controlRequest(Eigen::Vector2d(1.5, -0.5), ros::Time(5.0));
+  EXPECT_DOUBLE_EQ(c.goal_y, -0.5);
+  hip_msgs::PredictControl::Response control;
+  control.linear = 0.75;
+  control.angular = -1.5;
+  EXPECT_DOUBLE_EQ(commandOf(control).w, -1.5);
+}

@@ -169,4 +169,77 @@ nav_msgs::OccupancyGrid occupancyGrid(const ObstacleMap& map, const Stamp& stamp
   return grid;
 }
 
+hip_msgs::CollisionEvent collisionEventMsg(const Event& event, const Stamp& stamp) {
+  hip_msgs::CollisionEvent msg;
+  msg.header.stamp = stamp.time;
+  msg.header.frame_id = stamp.frame;
+  msg.type = static_cast<std::uint8_t>(event.type);
+  msg.position.x = event.position.x();
+  msg.position.y = event.position.y();
+  msg.value = static_cast<float>(event.value);
+  msg.object_label = event.label;
+  return msg;
+}
+
+visualization_msgs::MarkerArray worldMarkers(const World& world, const std::string& frame) {
+  visualization_msgs::MarkerArray array;
+  visualization_msgs::Marker terrain;
+  terrain.header.frame_id = frame;
+  terrain.ns = "terrain";
+  terrain.type = visualization_msgs::Marker::TRIANGLE_LIST;
+  terrain.pose.orientation.w = 1.0;
+  terrain.frame_locked = true;
+  terrain.scale.x = terrain.scale.y = terrain.scale.z = 1.0;
+  terrain.color = toColor(world.spec().terrain.color);
+  // Every other vertex keeps the marker small; the shape of the hills survives.
+  const Terrain& t = world.terrain();
+  const int stride = 2;
+  auto vertex = [&](int i, int j) {
+    geometry_msgs::Point p;
+    p.x = t.origin().x() + i * t.resolution();
+    p.y = t.origin().y() + j * t.resolution();
+    p.z = t.heights()[j * t.samplesX() + i];
+    return p;
+  };
+  for (int j = 0; j + stride < t.samplesY(); j += stride) {
+    for (int i = 0; i + stride < t.samplesX(); i += stride) {
+      const auto a = vertex(i, j), b = vertex(i + stride, j), c = vertex(i, j + stride),
+                 d = vertex(i + stride, j + stride);
+      terrain.points.insert(terrain.points.end(), {a, b, c, b, d, c});
+    }
+  }
+  array.markers.push_back(terrain);
+  int id = 0;
+  for (const Primitive& p : world.primitives()) {
+    const auto& cls = world.spec().classes[p.class_index];
+    visualization_msgs::Marker m;
+    m.header.frame_id = frame;
+    m.ns = cls.name;
+    m.id = id++;
+    m.frame_locked = true;  // re-placed as tf changes (map -> odom moves at resets)
+    m.color = toColor(cls.parts[p.part_index].color);
+    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+    pose.linear() = Eigen::AngleAxisd(p.yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    pose.translation() = p.base + Eigen::Vector3d(0, 0, 0.5 * p.height);
+    m.pose = toPose(pose);
+    switch (p.shape) {
+      case Shape::Box:
+        m.type = visualization_msgs::Marker::CUBE;
+        m.scale.x = p.length;
+        m.scale.y = p.width;
+        break;
+      case Shape::Sphere:
+        m.type = visualization_msgs::Marker::SPHERE;
+        m.scale.x = m.scale.y = 2 * p.radius;
+        break;
+      default:  // rviz has no cone: a cylinder of the cone's mean width stands in
+        m.type = visualization_msgs::Marker::CYLINDER;
+        m.scale.x = m.scale.y = p.shape == Shape::Cone ? p.radius : 2 * p.radius;
+    }
+    m.scale.z = p.height;
+    array.markers.push_back(m);
+  }
+  return array;
+}
+
 }  // namespace husky_sim

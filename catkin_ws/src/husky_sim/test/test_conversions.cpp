@@ -88,3 +88,41 @@ TEST(Conversions, OdometryIsTheWheelEstimateAndTruthTheTruePose) {
   EXPECT_NEAR(truth.twist.twist.linear.x, 0.5, 0.1);  // forward in base_link
   EXPECT_EQ(truth.header.frame_id, "map");
 }
+
+TEST(Conversions, ACollisionEventCarriesItsTypeCodePlaceAndLabel) {
+  Event e{EventType::Contact, 4.5, Eigen::Vector2d(1.5, -2.0), 0.0, "rock"};
+  const hip_msgs::CollisionEvent msg = collisionEventMsg(e, Stamp{ros::Time(4.5), "map"});
+  EXPECT_EQ(msg.type, hip_msgs::CollisionEvent::CONTACT);
+  EXPECT_EQ(msg.header.frame_id, "map");
+  EXPECT_DOUBLE_EQ(msg.position.y, -2.0);
+  EXPECT_EQ(msg.object_label, "rock");
+  e = Event{EventType::Trapped, 12.0, Eigen::Vector2d(0, 0), 2.5};
+  EXPECT_EQ(collisionEventMsg(e, Stamp{ros::Time(12.0), "map"}).type,
+            hip_msgs::CollisionEvent::TRAPPED);
+  EXPECT_FLOAT_EQ(collisionEventMsg(e, Stamp{ros::Time(12.0), "map"}).value, 2.5f);
+}
+
+TEST(Conversions, TheWorldMarkersAreTheTerrainAndOnePerPrimitiveWhereItStands) {
+  const Simulator sim(tiny(), 0);
+  const World& world = sim.world();
+  ASSERT_FALSE(world.primitives().empty());
+  const visualization_msgs::MarkerArray array = worldMarkers(world, "map");
+  ASSERT_EQ(array.markers.size(), 1 + world.primitives().size());
+  const visualization_msgs::Marker& terrain = array.markers[0];
+  EXPECT_EQ(terrain.ns, "terrain");
+  EXPECT_EQ(terrain.type, visualization_msgs::Marker::TRIANGLE_LIST);
+  EXPECT_FALSE(terrain.points.empty());
+  EXPECT_EQ(terrain.points.size() % 6, 0u);  // two triangles a quad
+  for (std::size_t k = 0; k < world.primitives().size(); ++k) {
+    const Primitive& p = world.primitives()[k];
+    const visualization_msgs::Marker& m = array.markers[k + 1];
+    EXPECT_EQ(m.header.frame_id, "map");
+    EXPECT_EQ(m.ns, world.spec().classes[p.class_index].name);
+    EXPECT_DOUBLE_EQ(m.pose.position.x, p.base.x());
+    EXPECT_DOUBLE_EQ(m.pose.position.z, p.base.z() + 0.5 * p.height);  // a marker's centre
+    EXPECT_DOUBLE_EQ(m.scale.z, p.height);
+    if (p.shape == Shape::Sphere) {
+      EXPECT_DOUBLE_EQ(m.scale.x, 2 * p.radius);
+    }
+  }
+}

@@ -4,8 +4,11 @@
 
 #include <XmlRpcValue.h>
 #include <geometry_msgs/Quaternion.h>
+#include <geometry_msgs/Transform.h>
 #include <hip_msgs/CostGrid.h>
 #include <hip_msgs/EpisodeStatus.h>
+#include <hip_msgs/PredictControl.h>
+#include <hip_msgs/ScoreTrajectories.h>
 #include <nav_msgs/OccupancyGrid.h>
 #include <nav_msgs/Odometry.h>
 #include <nav_msgs/Path.h>
@@ -13,7 +16,9 @@
 #include <std_msgs/ColorRGBA.h>
 #include <visualization_msgs/MarkerArray.h>
 
+#include <Eigen/Geometry>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -30,6 +35,22 @@ using hip_costmap::MalformedGrid;
 
 double yawOf(const geometry_msgs::Quaternion& q);
 Pose2D poseOf(const nav_msgs::Odometry& odom);  // the planar pose of odom's pose
+// A transform seen from above: its translation's x, y and its heading (tilt dropped).
+Eigen::Isometry2d planarOf(const geometry_msgs::Transform& t);
+
+// A geofence parameter, [x_min, x_max, y_min, y_max] (numbers, min < max); nullopt for
+// anything else.
+std::optional<Geofence> geofenceOf(const XmlRpc::XmlRpcValue& value);
+
+// The learner's services. The library in the robot frame ("base_link"), x, y of each
+// position, trajectory after trajectory (as hip_learner.scoring reads them).
+hip_msgs::ScoreTrajectories::Request scoreRequest(const TrajectoryLibrary& library,
+                                                  const ros::Time& stamp);
+// A successful answer's log-likelihoods and unfamiliarity (call_ms is the caller's).
+LearnerScores scoresOf(const hip_msgs::ScoreTrajectories::Response& response);
+hip_msgs::PredictControl::Request controlRequest(const Eigen::Vector2d& goal_in_robot,
+                                                 const ros::Time& stamp);
+Command commandOf(const hip_msgs::PredictControl::Response& response);
 
 // The cells of the message's raw_cost the robot cannot enter (cost_to_go.hpp's
 // lethalCells); null when the message carries no raw_cost. Throws MalformedGrid

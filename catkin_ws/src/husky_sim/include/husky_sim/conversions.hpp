@@ -4,6 +4,7 @@
 
 #include <geometry_msgs/Pose.h>
 #include <geometry_msgs/Transform.h>
+#include <hip_msgs/CollisionEvent.h>
 #include <nav_msgs/OccupancyGrid.h>
 #include <nav_msgs/Odometry.h>
 #include <ros/time.h>
@@ -12,6 +13,7 @@
 #include <sensor_msgs/Imu.h>
 #include <sensor_msgs/PointCloud2.h>
 #include <std_msgs/ColorRGBA.h>
+#include <visualization_msgs/MarkerArray.h>
 
 #include <Eigen/Geometry>
 #include <string>
@@ -49,5 +51,14 @@ sensor_msgs::PointCloud2 lidarCloud(const LidarScan& scan, const Stamp& stamp);
 
 // 100 where the map is blocked, 0 elsewhere (the map frame's origin and cells).
 nav_msgs::OccupancyGrid occupancyGrid(const ObstacleMap& map, const Stamp& stamp);
+
+// A heuristic that fired or a contact, in the map frame (types as CollisionEvent's).
+hip_msgs::CollisionEvent collisionEventMsg(const Event& event, const Stamp& stamp);
+
+// The world for rviz, in `frame` (the map), frame-locked: the terrain as one triangle
+// list (every other height sample; ns "terrain") and one marker per primitive in its
+// part's colour (ns its class's name; a cone shows as a cylinder of its mean width:
+// rviz has none). Unstamped (time 0: the latest transform).
+visualization_msgs::MarkerArray worldMarkers(const World& world, const std::string& frame);
 
 }  // namespace husky_sim
