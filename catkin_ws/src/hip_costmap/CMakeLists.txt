@@ -28,6 +28,9 @@ catkin_package(
 add_library(${PROJECT_NAME}_core
   src/cost_grid.cpp
   src/inflation.cpp
+  src/costmap_params.cpp
+  src/min_filter.cpp
+  src/obstacle_layer.cpp
   src/traversability_map.cpp
   src/voxel_store.cpp
 )

@@ -5,186 +5,17 @@
 #include <stdexcept>
 #include <string>
 
-#if defined(__SSE2__)
-#include <emmintrin.h>
-#endif
+#include "hip_costmap/obstacle_layer.hpp"
+#include "hip_costmap/ray_walk.hpp"
 
 namespace hip_costmap {
 
 namespace {
 
-constexpr std::uint8_t kNoGround = 255;  // == TraversabilityMap::kEmptyColumn
-
-void require(bool ok, const std::string& what) {
-  if (!ok) throw std::invalid_argument("costmap parameters: " + what);
-}
-
-using Bits = unsigned __int128;
-constexpr Bits kOne = 1;
-
-// Bits [a, b] (inclusive, clamped to 0..127); empty when a > b.
-Bits levelMask(int a, int b) {
-  a = std::max(a, 0);
-  b = std::min(b, 127);
-  if (a > b) return 0;
-  const Bits ones = b - a == 127 ? ~Bits(0) : ((kOne << (b - a + 1)) - 1);
-  return ones << a;
-}
-
-int highestLevel(Bits bits) {
-  const auto high = static_cast<std::uint64_t>(bits >> 64);
-  if (high) return 127 - __builtin_clzll(high);
-  const auto low = static_cast<std::uint64_t>(bits);
-  return low ? 63 - __builtin_clzll(low) : -1;
-}
-
-int lowestLevel(Bits bits) {
-  const auto low = static_cast<std::uint64_t>(bits);
-  if (low) return __builtin_ctzll(low);
-  const auto high = static_cast<std::uint64_t>(bits >> 64);
-  return high ? 64 + __builtin_ctzll(high) : -1;
-}
-
 // Morton (Z-order) codes of keys: sorted by them, a scan's updates go through the
 // voxel store in the order of its blocks.
 std::uint64_t morton(const octomap::OcTreeKey& k) { return VoxelStore::codeOf(k); }
 octomap::OcTreeKey keyOf(std::uint64_t code) { return VoxelStore::keyOf(code); }
-
-// Sorts 48-bit codes (Morton codes of keys) as std::sort would, by bytes from the
-// lowest (LSD radix sort), skipping the bytes all codes share: a scan's ~10^4
-// codes lie in a few metres, so most of their high bytes are equal.
-void sortCodes(std::vector<std::uint64_t>& codes, std::vector<std::uint64_t>& scratch) {
-  constexpr int kBytes = 6;
-  if (codes.size() < 64) {
-    std::sort(codes.begin(), codes.end());
-    return;
-  }
-  std::size_t count[kBytes][256] = {};
-  for (const std::uint64_t c : codes) {
-    for (int b = 0; b < kBytes; ++b) ++count[b][(c >> (8 * b)) & 0xff];
-  }
-  scratch.resize(codes.size());
-  for (int b = 0; b < kBytes; ++b) {
-    if (count[b][(codes[0] >> (8 * b)) & 0xff] == codes.size()) continue;  // all equal
-    std::size_t offset[256];
-    std::size_t sum = 0;
-    for (int d = 0; d < 256; ++d) {
-      offset[d] = sum;
-      sum += count[b][d];
-    }
-    for (const std::uint64_t c : codes) scratch[offset[(c >> (8 * b)) & 0xff]++] = c;
-    codes.swap(scratch);
-  }
-}
-
-// Minimum over the (2r+1)^2 neighbourhood of each cell of an n x n grid, as a
-// separable filter over a copy padded by r so the inner loops vectorise.
-std::vector<std::uint8_t> minFilter(const std::vector<std::uint8_t>& in, int n, int r) {
-  const int w = n + 2 * r;
-  std::vector<std::uint8_t> padded(static_cast<std::size_t>(w) * w, kNoGround);
-  for (int j = 0; j < n; ++j) std::copy_n(&in[j * n], n, &padded[(j + r) * w + r]);
-  std::vector<std::uint8_t> rows(static_cast<std::size_t>(w) * n);  // w rows of n
-  for (int j = 0; j < w; ++j) {
-    const std::uint8_t* src = &padded[j * w];
-    std::uint8_t* out = &rows[j * n];
-    std::copy_n(src, n, out);
-    for (int k = 1; k <= 2 * r; ++k) {
-      for (int i = 0; i < n; ++i) out[i] = std::min(out[i], src[i + k]);
-    }
-  }
-  std::vector<std::uint8_t> result(static_cast<std::size_t>(n) * n);
-  for (int j = 0; j < n; ++j) {
-    std::uint8_t* out = &result[j * n];
-    std::copy_n(&rows[j * n], n, out);
-    for (int k = 1; k <= 2 * r; ++k) {
-      const std::uint8_t* src = &rows[(j + k) * n];
-      for (int i = 0; i < n; ++i) out[i] = std::min(out[i], src[i]);
-    }
-  }
-  return result;
-}
-
-// A 2D DDA's borders: along x at tx, tx + tdx, ..., along y at ty, ty + tdy, ...
-// next() is the nearer, std::min(std::min(tx, ty), 1.0); step() moves past it and says
-// whether it was along x (tx < ty). Which one is nearer is a coin toss on diagonal
-// rays that a branch predictor loses, so with SSE2 the choice is a mask, not a branch:
-// the same IEEE operations on the same values (tx + 0 is tx, as tx >= +0).
-class BorderCrossings {
- public:
-  BorderCrossings(double tx, double ty, double tdx, double tdy)
-#if defined(__SSE2__)
-      : tx_(_mm_set_sd(tx)), ty_(_mm_set_sd(ty)), tdx_(_mm_set_sd(tdx)), tdy_(_mm_set_sd(tdy)) {
-  }
-  // std::min(a, b) is b < a ? b : a, which is _mm_min_sd(b, a).
-  double next() const { return _mm_cvtsd_f64(_mm_min_sd(_mm_set_sd(1.0), _mm_min_sd(ty_, tx_))); }
-  int step() {
-    const __m128d along_x = _mm_cmplt_sd(tx_, ty_);
-    tx_ = _mm_add_sd(tx_, _mm_and_pd(along_x, tdx_));
-    ty_ = _mm_add_sd(ty_, _mm_andnot_pd(along_x, tdy_));
-    return _mm_movemask_pd(along_x) & 1;
-  }
-
- private:
-  __m128d tx_, ty_, tdx_, tdy_;
-#else
-      : tx_(tx), ty_(ty), tdx_(tdx), tdy_(tdy) {
-  }
-  double next() const { return std::min(std::min(tx_, ty_), 1.0); }
-  int step() {
-    const bool along_x = tx_ < ty_;
-    if (along_x) {
-      tx_ += tdx_;
-    } else {
-      ty_ += tdy_;
-    }
-    return along_x;
-  }
-
- private:
-  double tx_, ty_, tdx_, tdy_;
-#endif
-};
-
-// A cell where a ray comes down to the top of its column, and the levels it passes.
-struct Crossing {
-  int i, j, la, lb;
-};
-
-// One ray's walk over the grid's columns (2D DDA) from cell (i, j), `steps` cells,
-// crossing cell borders along x at tx, tx + tdx, ... and along y at ty, ty + tdy, ...
-// (ray parameter in [0, 1]), at height z0 + t dz (levels). Marks the cells of an n x n
-// grid it passes as known and appends to `crossings` (room for every step) those where
-// it comes down to the column's top. Kept apart from insertScan, whose many live values otherwise
-// crowd this loop out of registers.
-[[gnu::noinline]] void walkRay(int i, int j, int si, int sj, double tx, double ty, double tdx,
-                               double tdy, int steps, double z0, double dz, int n,
-                               std::uint8_t* known, const std::uint8_t* top, Crossing* crossings,
-                               std::size_t& count) {
-  // Height in levels above level 0 where the ray enters (za) and leaves (zb) each
-  // cell (positive: level 0 lies far below the robot, so casts floor); a cell's
-  // entry is the last one's exit.
-  double za = z0 + 0.0 * dz;
-  BorderCrossings border(tx, ty, tdx, tdy);
-  for (int k = 0; k <= steps; ++k) {
-    const double t1 = k == steps ? 1.0 : border.next();
-    const double zb = z0 + t1 * dz;
-    if (static_cast<unsigned>(i) < static_cast<unsigned>(n) &&
-        static_cast<unsigned>(j) < static_cast<unsigned>(n)) {
-      const int cell = j * n + i;
-      known[cell] = 1;
-      const int la = static_cast<int>(std::min(za, zb));
-      const std::uint8_t column_top = top[cell];
-      // Written always, kept where the ray comes down to the top: whether it does is
-      // a coin toss on grass, and a branch on it costs more than the store.
-      crossings[count] = {i, j, la, static_cast<int>(std::max(za, zb))};
-      count += (column_top != kNoGround) & (la <= column_top);
-    }
-    za = zb;
-    const int along_x = border.step();
-    i += si & -along_x;
-    j += sj & (along_x - 1);
-  }
-}
 
 }  // namespace
 
@@ -203,118 +34,6 @@ struct TraversabilityMap::ScanBuffers {
 TraversabilityMap::~TraversabilityMap() = default;
 TraversabilityMap::TraversabilityMap(TraversabilityMap&&) noexcept = default;
 TraversabilityMap& TraversabilityMap::operator=(TraversabilityMap&&) noexcept = default;
-
-void CostmapParams::validate() const {
-  require(resolution > 0.0 && std::isfinite(resolution), "resolution must be positive");
-  require(min_range >= 0.0 && max_range > min_range, "need 0 <= min_range < max_range");
-  require(clearing_height > 0.0, "clearing_height must be positive");
-  require(prob_hit > 0.5 && prob_hit < 1.0, "prob_hit must be in (0.5, 1)");
-  require(prob_miss > 0.0 && prob_miss < 0.5, "prob_miss must be in (0, 0.5)");
-  require(clamp_min > 0.0 && clamp_min < occupancy_threshold && occupancy_threshold < clamp_max &&
-              clamp_max < 1.0,
-          "need 0 < clamp_min < occupancy_threshold < clamp_max < 1");
-  require(footprint_x >= 0 && footprint_y >= 0 && footprint_z_min <= footprint_z_max,
-          "footprint box is empty or negative");
-  require(size >= 4 * resolution && size / resolution <= 4000, "size must span 4..4000 cells");
-  require(recenter_distance >= 0 && recenter_distance < size / 4,
-          "recenter_distance must be in [0, size/4)");
-  require(window_margin >= recenter_distance && std::isfinite(window_margin),
-          "window_margin must be finite and at least recenter_distance");
-  require(max_octree_nodes >= 1000 && std::isfinite(max_octree_nodes),
-          "max_octree_nodes must be at least 1000");
-  require(band_min >= 0 && band_min < band_max, "need 0 <= band_min < band_max");
-  require(band_max < 0.5 * 128 * resolution, "band_max must be below 64 voxels");
-  require(ground_window >= 0 && ground_window < size / 4, "ground_window must be in [0, size/4)");
-  require(overhang_window >= ground_window && overhang_window < size / 4,
-          "overhang_window must be in [ground_window, size/4)");
-  require(overhang_step > band_max, "overhang_step must exceed band_max");
-  require(max_slope >= 0 && max_slope < 90, "max_slope must be in [0, 90) degrees");
-  require(slope_baseline >= 2 * resolution && slope_baseline < size / 4,
-          "slope_baseline must be in [2 * resolution, size/4)");
-  inflation.validate();
-  normalization.validate();
-}
-
-namespace {
-
-// Every numeric parameter, by name: the one table the node and the Python module share.
-std::vector<std::pair<std::string, double CostmapParams::*>> plainFields() {
-  return {{"resolution", &CostmapParams::resolution},
-          {"max_range", &CostmapParams::max_range},
-          {"min_range", &CostmapParams::min_range},
-          {"clearing_height", &CostmapParams::clearing_height},
-          {"prob_hit", &CostmapParams::prob_hit},
-          {"prob_miss", &CostmapParams::prob_miss},
-          {"clamp_min", &CostmapParams::clamp_min},
-          {"clamp_max", &CostmapParams::clamp_max},
-          {"occupancy_threshold", &CostmapParams::occupancy_threshold},
-          {"footprint_x", &CostmapParams::footprint_x},
-          {"footprint_y", &CostmapParams::footprint_y},
-          {"footprint_z_min", &CostmapParams::footprint_z_min},
-          {"footprint_z_max", &CostmapParams::footprint_z_max},
-          {"size", &CostmapParams::size},
-          {"recenter_distance", &CostmapParams::recenter_distance},
-          {"window_margin", &CostmapParams::window_margin},
-          {"max_octree_nodes", &CostmapParams::max_octree_nodes},
-          {"band_min", &CostmapParams::band_min},
-          {"band_max", &CostmapParams::band_max},
-          {"ground_window", &CostmapParams::ground_window},
-          {"overhang_window", &CostmapParams::overhang_window},
-          {"overhang_step", &CostmapParams::overhang_step},
-          {"max_slope", &CostmapParams::max_slope},
-          {"slope_baseline", &CostmapParams::slope_baseline}};
-}
-
-double* field(CostmapParams& p, const std::string& name) {
-  for (const auto& [n, member] : plainFields()) {
-    if (n == name) return &(p.*member);
-  }
-  if (name == "inscribed_radius") return &p.inflation.inscribed_radius;
-  if (name == "inflation_radius") return &p.inflation.inflation_radius;
-  if (name == "cost_scaling_factor") return &p.inflation.cost_scaling_factor;
-  if (name == "alpha") return &p.normalization.alpha;
-  if (name == "temperature") return &p.normalization.temperature;
-  return nullptr;
-}
-
-}  // namespace
-
-const std::vector<std::string>& paramNames() {
-  static const std::vector<std::string> names = [] {
-    std::vector<std::string> n;
-    for (const auto& f : plainFields()) n.push_back(f.first);
-    for (const char* extra : {"inscribed_radius", "inflation_radius", "cost_scaling_factor",
-                              "alpha", "temperature", "unknown_value", "grid_softmax"}) {
-      n.emplace_back(extra);
-    }
-    return n;
-  }();
-  return names;
-}
-
-void setParam(CostmapParams& params, const std::string& name, double value) {
-  if (name == "unknown_value") {
-    params.normalization.unknown_value = static_cast<int>(std::lround(value));
-    return;
-  }
-  if (name == "grid_softmax") {
-    if (value != 0.0 && value != 1.0)
-      throw std::invalid_argument("costmap parameters: grid_softmax must be 0 or 1");
-    params.normalization.grid_softmax = value != 0.0;
-    return;
-  }
-  double* f = field(params, name);
-  if (!f) throw std::invalid_argument("costmap parameters: unknown parameter '" + name + "'");
-  *f = value;
-}
-
-double getParam(const CostmapParams& params, const std::string& name) {
-  if (name == "unknown_value") return params.normalization.unknown_value;
-  if (name == "grid_softmax") return params.normalization.grid_softmax ? 1.0 : 0.0;
-  const double* f = field(const_cast<CostmapParams&>(params), name);
-  if (!f) throw std::invalid_argument("costmap parameters: unknown parameter '" + name + "'");
-  return *f;
-}
 
 TraversabilityMap::TraversabilityMap(const CostmapParams& params)
     : buffers_(std::make_unique<ScanBuffers>()), params_(params) {
@@ -335,34 +54,35 @@ bool TraversabilityMap::cellOf(const octomap::OcTreeKey& key, int& i, int& j, in
   i = static_cast<int>(key[0]) - origin_key_[0];
   j = static_cast<int>(key[1]) - origin_key_[1];
   level = static_cast<int>(key[2]) - zbase_key_;
-  return i >= 0 && j >= 0 && i < n_ && j < n_ && level >= 0 && level < kLevels;
+  return i >= 0 && j >= 0 && i < n_ && j < n_ && level >= 0 && level < kColumnLevels;
 }
 
 void TraversabilityMap::markColumn(int i, int j) {
-  const Bits column = columns_[tiled(i, j)];
-  top_[j * n_ + i] = column ? static_cast<std::uint8_t>(highestLevel(column)) : kEmptyColumn;
-  bottom_[j * n_ + i] = column ? static_cast<std::uint8_t>(lowestLevel(column)) : kEmptyColumn;
+  const ColumnBits column = columns_[tiled(i, j)];
+  top_[j * n_ + i] = column ? static_cast<std::uint8_t>(highestLevel(column)) : kNoLevel;
+  bottom_[j * n_ + i] = column ? static_cast<std::uint8_t>(lowestLevel(column)) : kNoLevel;
 }
 
 void TraversabilityMap::setBit(const octomap::OcTreeKey& key, bool occupied) {
   int i, j, level;
   if (!cellOf(key, i, j, level)) return;
-  Bits& column = columns_[tiled(i, j)];
+  ColumnBits& column = columns_[tiled(i, j)];
   if (occupied) {
-    column |= kOne << level;
+    column |= ColumnBits(1) << level;
   } else {
-    column &= ~(kOne << level);
+    column &= ~(ColumnBits(1) << level);
   }
   markColumn(i, j);
 }
 
-void TraversabilityMap::fillColumns(const octomap::OcTree& tree, std::vector<Bits>& columns) const {
+void TraversabilityMap::fillColumns(const octomap::OcTree& tree,
+                                    std::vector<ColumnBits>& columns) const {
   columns.assign(static_cast<std::size_t>(tiles_) * tiles_ * 64, 0);
   const double res = params_.resolution;
   const octomap::point3d lo(tree.keyToCoord(origin_key_[0]), tree.keyToCoord(origin_key_[1]),
                             tree.keyToCoord(zbase_key_));
   const octomap::point3d hi(lo.x() + (n_ - 1) * res, lo.y() + (n_ - 1) * res,
-                            lo.z() + (kLevels - 1) * res);
+                            lo.z() + (kColumnLevels - 1) * res);
   for (auto it = tree.begin_leafs_bbx(lo, hi), end = tree.end_leafs_bbx(); it != end; ++it) {
     if (!tree.isNodeOccupied(*it)) continue;
     // A pruned leaf stands for a cube of voxels.
@@ -374,8 +94,8 @@ void TraversabilityMap::fillColumns(const octomap::OcTree& tree, std::vector<Bit
       for (int ky = k0[1]; ky <= k1[1]; ++ky) {
         for (int kz = k0[2]; kz <= k1[2]; ++kz) {
           const int i = kx - origin_key_[0], j = ky - origin_key_[1], level = kz - zbase_key_;
-          if (i < 0 || j < 0 || i >= n_ || j >= n_ || level < 0 || level >= kLevels) continue;
-          columns[tiled(i, j)] |= kOne << level;
+          if (i < 0 || j < 0 || i >= n_ || j >= n_ || level < 0 || level >= kColumnLevels) continue;
+          columns[tiled(i, j)] |= ColumnBits(1) << level;
         }
       }
     }
@@ -386,7 +106,7 @@ void TraversabilityMap::recenter(const Eigen::Vector3d& robot) {
   const auto& t = *tree_;
   const double half = 0.5 * n_ * params_.resolution;
   const octomap::OcTreeKey corner = t.coordToKey(octomap::point3d(
-      robot.x() - half, robot.y() - half, robot.z() - 0.5 * kLevels * params_.resolution));
+      robot.x() - half, robot.y() - half, robot.z() - 0.5 * kColumnLevels * params_.resolution));
   const std::array<int, 2> key{corner[0], corner[1]};
   // Keep what was observed where old and new grids overlap.
   std::vector<std::uint8_t> known(static_cast<std::size_t>(n_) * n_, 0);
@@ -418,10 +138,10 @@ void TraversabilityMap::refreshColumns() {
   voxels_.forEach([&](std::uint64_t code, float log_odds) {
     int i, j, level;
     if (log_odds >= tree.getOccupancyThresLog() && cellOf(keyOf(code), i, j, level))
-      columns_[tiled(i, j)] |= kOne << level;
+      columns_[tiled(i, j)] |= ColumnBits(1) << level;
   });
-  top_.assign(static_cast<std::size_t>(n_) * n_, kEmptyColumn);
-  bottom_.assign(static_cast<std::size_t>(n_) * n_, kEmptyColumn);
+  top_.assign(static_cast<std::size_t>(n_) * n_, kNoLevel);
+  bottom_.assign(static_cast<std::size_t>(n_) * n_, kNoLevel);
   for (int j = 0; j < n_; ++j) {
     for (int i = 0; i < n_; ++i) markColumn(i, j);
   }
@@ -604,7 +324,7 @@ ScanStats TraversabilityMap::insertScan(const std::vector<Eigen::Vector3f>& poin
   }
   for (std::size_t k = 0; k < count; ++k) {
     const Crossing& c = crossings[k];
-    Bits crossed = columns_[tiled(c.i, c.j)] & levelMask(c.la, c.lb);
+    ColumnBits crossed = columns_[tiled(c.i, c.j)] & levelMask(c.la, c.lb);
     while (crossed) {
       const int level = lowestLevel(crossed);
       crossed &= crossed - 1;
@@ -636,90 +356,24 @@ ScanStats TraversabilityMap::insertScan(const std::vector<Eigen::Vector3f>& poin
   return stats;
 }
 
-std::vector<std::uint8_t> TraversabilityMap::obstaclesFrom(
-    const std::vector<Bits>& columns, const std::vector<std::uint8_t>& lowest,
-    const std::vector<std::uint8_t>& top) const {
-  const std::size_t cells = static_cast<std::size_t>(n_) * n_;
-  // Local ground: the lowest level within ground_window. Where that is far above
-  // the lowest level within overhang_window, the column sees only an overhang (a
-  // canopy whose ground the LiDAR did not reach) and the wider ground counts.
-  const double res = params_.resolution;
-  const std::vector<std::uint8_t> near =
-      minFilter(lowest, n_, static_cast<int>(std::lround(params_.ground_window / res)));
-  const std::vector<std::uint8_t> wide =
-      minFilter(lowest, n_, static_cast<int>(std::lround(params_.overhang_window / res)));
-  const int step = static_cast<int>(std::lround(params_.overhang_step / res));
-  std::vector<std::uint8_t> ground(cells);
-  for (std::size_t c = 0; c < cells; ++c) {
-    ground[c] = (near[c] != kNoGround && wide[c] != kNoGround && near[c] - wide[c] > step)
-                    ? wide[c]
-                    : near[c];
-  }
-  const int lo = static_cast<int>(std::ceil(params_.band_min / params_.resolution - 1e-9));
-  const int hi = static_cast<int>(std::floor(params_.band_max / params_.resolution + 1e-9));
-  std::vector<std::uint8_t> obstacles(cells, 0);
-  for (int j = 0; j < n_; ++j) {
-    for (int i = 0; i < n_; ++i) {
-      const int c = j * n_ + i;
-      // Only columns reaching into the band are loaded.
-      if (ground[c] == kNoGround || top[c] == kEmptyColumn || top[c] < ground[c] + lo) continue;
-      obstacles[c] = (columns[tiled(i, j)] & levelMask(ground[c] + lo, ground[c] + hi)) ? 1 : 0;
-    }
-  }
-  if (params_.max_slope > 0) markSlopes(ground, obstacles);
-  return obstacles;
-}
-
-void TraversabilityMap::markSlopes(const std::vector<std::uint8_t>& ground,
-                                   std::vector<std::uint8_t>& obstacles) const {
-  const int k =
-      std::max(1, static_cast<int>(std::lround(0.5 * params_.slope_baseline / params_.resolution)));
-  const double limit = std::tan(params_.max_slope * M_PI / 180.0);
-  const double limit_squared_low = limit * limit * (1 - 1e-9),
-               limit_squared_high = limit * limit * (1 + 1e-9);
-  auto at = [&](int i, int j) {
-    return i < 0 || j < 0 || i >= n_ || j >= n_ ? kNoGround : ground[j * n_ + i];
-  };
-  // Rise per cell along one axis: a central difference where both sides have ground,
-  // else the one-sided one; NaN where neither has.
-  auto gradient = [&](int i, int j, int di, int dj) {
-    const int c = at(i, j), a = at(i - di * k, j - dj * k), b = at(i + di * k, j + dj * k);
-    if (a != kNoGround && b != kNoGround) return (b - a) / (2.0 * k);
-    if (b != kNoGround) return (b - c) / static_cast<double>(k);
-    if (a != kNoGround) return (c - a) / static_cast<double>(k);
-    return static_cast<double>(NAN);
-  };
-  for (int j = 0; j < n_; ++j) {
-    for (int i = 0; i < n_; ++i) {
-      if (at(i, j) == kNoGround) continue;
-      const double gx0 = gradient(i, j, 1, 0), gy0 = gradient(i, j, 0, 1);
-      const double gx = std::isnan(gx0) ? 0.0 : gx0, gy = std::isnan(gy0) ? 0.0 : gy0;
-      // hypot(gx, gy) > limit, with hypot (slow) only where the square is too near to tell.
-      const double squared = gx * gx + gy * gy;
-      if (squared < limit_squared_low) continue;
-      if (squared > limit_squared_high || std::hypot(gx, gy) > limit) obstacles[j * n_ + i] = 1;
-    }
-  }
-}
-
 std::vector<std::uint8_t> TraversabilityMap::obstaclesOf(const octomap::OcTree& tree) const {
-  std::vector<Bits> columns;
+  std::vector<ColumnBits> columns;
   fillColumns(tree, columns);
-  std::vector<std::uint8_t> lowest(columns.size(), kEmptyColumn), top(columns.size(), kEmptyColumn);
+  std::vector<std::uint8_t> lowest(columns.size(), kNoLevel), top(columns.size(), kNoLevel);
   for (int j = 0; j < n_; ++j) {
     for (int i = 0; i < n_; ++i) {
-      const Bits column = columns[tiled(i, j)];
+      const ColumnBits column = columns[tiled(i, j)];
       if (!column) continue;
       lowest[j * n_ + i] = static_cast<std::uint8_t>(lowestLevel(column));
       top[j * n_ + i] = static_cast<std::uint8_t>(highestLevel(column));
     }
   }
-  return obstaclesFrom(columns, lowest, top);
+  return obstacleLayer(columns, lowest, top, n_, params_);
 }
 
 void TraversabilityMap::updateGrid() {
   if (!placed_) recenter(Eigen::Vector3d::Zero());
-  obstacles_ = obstaclesFrom(columns_, bottom_, top_);
+  obstacles_ = obstacleLayer(columns_, bottom_, top_, n_, params_);
   std::vector<std::uint8_t> marks(obstacles_.size());
   for (std::size_t c = 0; c < marks.size(); ++c) {
     marks[c] = obstacles_[c] ? kLethalCost : (known_[c] ? kFreeCost : kUnknownCost);

@@ -134,4 +134,28 @@ void VoxelStore::set(const octomap::OcTree& tree, std::uint64_t code, float log_
       std::min(std::max(log_odds, tree.getClampingThresMinLog()), tree.getClampingThresMaxLog());
 }
 
+void sortCodes(std::vector<std::uint64_t>& codes, std::vector<std::uint64_t>& scratch) {
+  constexpr int kBytes = 6;
+  if (codes.size() < 64) {
+    std::sort(codes.begin(), codes.end());
+    return;
+  }
+  std::size_t count[kBytes][256] = {};
+  for (const std::uint64_t c : codes) {
+    for (int b = 0; b < kBytes; ++b) ++count[b][(c >> (8 * b)) & 0xff];
+  }
+  scratch.resize(codes.size());
+  for (int b = 0; b < kBytes; ++b) {
+    if (count[b][(codes[0] >> (8 * b)) & 0xff] == codes.size()) continue;  // all equal
+    std::size_t offset[256];
+    std::size_t sum = 0;
+    for (int d = 0; d < 256; ++d) {
+      offset[d] = sum;
+      sum += count[b][d];
+    }
+    for (const std::uint64_t c : codes) scratch[offset[(c >> (8 * b)) & 0xff]++] = c;
+    codes.swap(scratch);
+  }
+}
+
 }  // namespace hip_costmap

@@ -63,4 +63,10 @@ class VoxelStore {
   std::size_t inner_used_ = 0;
 };
 
+// Sorts 48-bit codes (Morton codes of keys) as std::sort would, by bytes from the
+// lowest (LSD radix sort), skipping the bytes all codes share: a scan's ~10^4
+// codes lie in a few metres, so most of their high bytes are equal. `scratch` is
+// working space, kept by the caller so that repeated sorts allocate nothing.
+void sortCodes(std::vector<std::uint64_t>& codes, std::vector<std::uint64_t>& scratch);
+
 }  // namespace hip_costmap
