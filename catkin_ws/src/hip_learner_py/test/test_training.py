@@ -1,7 +1,5 @@
 """A few training steps on tiny generated data lower the NLL; the library is k-means."""
 
-from pathlib import Path
-
 import numpy as np
 import pytest
 import torch
@@ -21,27 +19,8 @@ from hip_learner.train import (
 )
 
 
-def write_chunks(folder: Path, n: int, seed: int, chunk: int = 0) -> None:
-    """Synthetic examples: straight futures whose speed shows in the image's brightness."""
-    rng = np.random.default_rng(seed)
-    folder.mkdir(parents=True, exist_ok=True)
-    speed = rng.uniform(0.2, 1.0, n).astype(np.float32)
-    steps = 0.2 * np.arange(1, 11, dtype=np.float32)
-    future = np.stack([speed[:, None] * steps, np.zeros((n, 10), np.float32)], axis=-1)
-    past = -future[:, ::-1]
-    rgb = np.repeat((255 * speed)[:, None, None, None], 3, axis=-1) * np.ones((n, 100, 100, 3))
-    np.savez_compressed(
-        chunk_path(folder, 0, chunk),
-        rgb=rgb.astype(np.uint8),
-        depth=np.full((n, 100, 100), 10.0, np.float16),
-        past=past,
-        future=future,
-        action_index=np.zeros(n, np.int16),
-    )
-
-
 @pytest.mark.parametrize("kind", ["dim", "bc"])
-def test_a_few_steps_lower_the_validation_loss(tmp_path, kind):
+def test_a_few_steps_lower_the_validation_loss(tmp_path, kind, write_chunks):
     write_chunks(tmp_path / "train", 256, seed=0)
     write_chunks(tmp_path / "val", 64, seed=1)
     config = TrainConfig(
@@ -66,7 +45,7 @@ def test_a_few_steps_lower_the_validation_loss(tmp_path, kind):
     assert (tmp_path / "run" / "checkpoint.pt").exists()
 
 
-def test_validation_prices_the_image_by_giving_each_example_another_ones(tmp_path):
+def test_validation_prices_the_image_by_giving_each_example_another_ones(tmp_path, write_chunks):
     write_chunks(tmp_path / "train", 64, seed=0)
     write_chunks(tmp_path / "val", 100, seed=1)  # brightness differs between examples
     config = TrainConfig(
@@ -101,7 +80,7 @@ def test_validation_prices_the_image_by_giving_each_example_another_ones(tmp_pat
     assert shuffled == pytest.approx(real, abs=1e-5)
 
 
-def test_image_statistics_are_the_models_own_buffers_saved_with_it(tmp_path):
+def test_image_statistics_are_the_models_own_buffers_saved_with_it(tmp_path, write_chunks):
     write_chunks(tmp_path / "train", 64, seed=0)
     write_chunks(tmp_path / "val", 32, seed=1)
     config = TrainConfig(
@@ -122,7 +101,7 @@ def test_image_statistics_are_the_models_own_buffers_saved_with_it(tmp_path):
     assert 0.2 < mean[0] < 0.8 and std[0] > 0.05  # brightness 255 * U(0.2, 1)
 
 
-def test_resuming_inside_an_epoch_gives_the_batches_it_would_have_given(tmp_path):
+def test_resuming_inside_an_epoch_gives_the_batches_it_would_have_given(tmp_path, write_chunks):
     for k in range(5):
         write_chunks(tmp_path, 100, seed=k, chunk=k)
     whole = [b["future"] for b in dataset.batches(tmp_path, 16, seed=7, chunks_at_once=2)]

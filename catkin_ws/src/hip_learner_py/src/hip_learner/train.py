@@ -203,14 +203,42 @@ def save_checkpoint(path: Path, model: nn.Module, optimiser, state: dict) -> Non
     )
 
 
+@dataclass(frozen=True)
+class RunFolder:
+    """A training run's folder: what `train` writes and `release.export_run` reads."""
+
+    path: Path
+
+    @property
+    def config(self) -> Path:  # the TrainConfig, as JSON
+        return self.path / "config.json"
+
+    @property
+    def log(self) -> Path:  # one row per log point
+        return self.path / "log.csv"
+
+    @property
+    def checkpoint(self) -> Path:  # model, optimiser and progress: where a resume starts
+        return self.path / "checkpoint.pt"
+
+    @property
+    def best(self) -> Path:  # the best epoch's weights
+        return self.path / "best.pt"
+
+    @property
+    def code_version(self) -> Path:  # of the code that trained it (kept on resume)
+        return self.path / "code_version.txt"
+
+
 def train(config: TrainConfig) -> dict:
     from tqdm import tqdm
 
     torch.set_num_threads(config.threads)
     out = Path(config.out)
+    run = RunFolder(out)
     out.mkdir(parents=True, exist_ok=True)
-    (out / "config.json").write_text(json.dumps(asdict(config), indent=2))
-    version = out / "code_version.txt"  # of the code that trained it (kept on resume)
+    run.config.write_text(json.dumps(asdict(config), indent=2))
+    version = run.code_version
     if not version.exists():
         from hip_learner.export import code_version
 
@@ -240,7 +268,7 @@ def train(config: TrainConfig) -> dict:
         model.encoder.to(memory_format=torch.channels_last)
     optimiser = torch.optim.Adam(model.parameters(), lr=config.lr)
     state = {"epoch": 0, "step": 0, "seconds": 0.0, "epoch_val": [], "stopped": None}
-    checkpoint = out / "checkpoint.pt"
+    checkpoint = run.checkpoint
     if checkpoint.exists():
         saved = torch.load(checkpoint, weights_only=False)
         model.load_state_dict(saved["model"])
@@ -248,7 +276,7 @@ def train(config: TrainConfig) -> dict:
         state = {**state, **saved["state"]}
         torch.set_rng_state(saved["torch_rng"])
         print(f"resuming {out} at epoch {state['epoch']}, step {state['step']}")
-    log_path = out / "log.csv"
+    log_path = run.log
     new_log = not log_path.exists()
     examples = dataset.count_examples(config.train)
     steps_per_epoch = examples // config.batch_size
@@ -324,7 +352,7 @@ def train(config: TrainConfig) -> dict:
                 val, _ = log_point(None)  # the whole validation set, for the plateau rule
                 history = state["epoch_val"]
                 if not history or val < min(history):
-                    torch.save(model.state_dict(), out / "best.pt")
+                    torch.save(model.state_dict(), run.best)
                 history.append(val)
                 if plateaued(history, config):
                     state["stopped"] = f"plateau after epoch {state['epoch']}"
