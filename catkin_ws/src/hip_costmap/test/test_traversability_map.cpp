@@ -116,6 +116,8 @@ TEST(TraversabilityMap, AHillIsNotAnObstacle) {
   }
   map.insertScan(pts, kSensor, robotAt(0, 0));
   map.updateGrid();
+  // Every cell of the grid was judged (the loop below sees them all), none an obstacle.
+  ASSERT_EQ(map.obstacles().size(), static_cast<std::size_t>(map.cells()) * map.cells());
   int count = 0;
   for (std::uint8_t o : map.obstacles()) count += o;
   EXPECT_EQ(count, 0);
@@ -192,6 +194,7 @@ TEST(TraversabilityMap, EmptyAndNanCloudsAreHandled) {
   EXPECT_EQ(s.dropped_invalid, 3u);
   EXPECT_EQ(s.hits, 0u);
   map.updateGrid();
+  ASSERT_EQ(map.cost().data.size(), static_cast<std::size_t>(map.cells()) * map.cells());
   for (float c : map.cost().data) ASSERT_TRUE(std::isfinite(c));
   // A NaN sensor origin drops the whole cloud instead of corrupting the map.
   s = map.insertScan({{1, 0, 0}}, Eigen::Vector3d(nan, 0, 0), robotAt(0, 0));

@@ -20,7 +20,7 @@ def test_step_drives_and_reports_events():
         types += [e.type for e in sim.step(1.0, 0.0).events]
     assert types[:2] == ["contact", "stuck"]
     assert sim.state().x == pytest.approx(3.0, abs=0.1)
-    assert sim.time == pytest.approx(200 / 30)
+    assert sim.time == pytest.approx(200 * sim.frame_dt)
 
 
 def test_results_are_read_only_structs_of_plain_values():
@@ -42,12 +42,21 @@ def test_results_are_read_only_structs_of_plain_values():
     for obj, field in [(state, "x"), (state, "pose"), (odom, "yaw"), (contact, "type")]:
         with pytest.raises(AttributeError):
             setattr(obj, field, 0.0)
+    # The configuration read back is the one the sensors run with.
     config, k = sim.sensor_config(), sim.camera_intrinsics()
-    assert (k.width, k.height) == (config.camera.width, config.camera.height) == (100, 100)
+    assert (k.width, k.height) == (config.camera.width, config.camera.height)
+    assert sim.camera()[0].shape == (config.camera.height, config.camera.width, 3)
     as_dict = config.to_dict()
-    assert as_dict["lidar"]["vfov_deg"] == config.lidar.vfov_deg == (-15.0, 15.0)
+    assert as_dict["lidar"]["vfov_deg"] == config.lidar.vfov_deg
+    elevation = np.degrees(np.arcsin(sim.lidar()[0][:, 2] / np.linalg.norm(sim.lidar()[0], axis=1)))
+    assert (
+        config.lidar.vfov_deg[0] - 1
+        <= elevation.min()
+        < elevation.max()
+        <= config.lidar.vfov_deg[1] + 1
+    )
     np.testing.assert_array_equal(as_dict["camera"]["mount"], config.camera.mount)
-    assert as_dict["frame_rate_hz"] == config.frame_rate_hz == 30.0
+    assert as_dict["frame_rate_hz"] == config.frame_rate_hz == pytest.approx(1 / sim.frame_dt)
     info = sim.world_info()
     assert info.primitives is info.primitives  # built once: indexing it in a loop is cheap
     assert info.heights.dtype == np.float32 and len(info.geofence) == 4
@@ -86,26 +95,18 @@ def test_sensor_arrays():
     assert np.all(np.linalg.norm(points, axis=1) <= 25.0 + 1e-3)
 
 
-def test_camera_renders_a_past_pose_as_it_was_seen():
+@pytest.mark.parametrize("sensor", ["camera", "lidar"])
+def test_a_sensor_renders_a_past_pose_as_it_was_then(sensor):
+    # Exactly: episodes render camera frames and insert LiDAR scans late.
     sim = husky_sim.Simulator(TINY)
     sim.reset_at(0.0, 0.0, np.pi / 2)
-    then, seen = sim.state().pose, sim.camera()
+    take = getattr(sim, sensor)
+    then, before = sim.state().pose, take()
     for _ in range(30):
         sim.step(1.0, 0.5)
-    assert not np.array_equal(sim.camera()[1], seen[1])  # it has moved
-    for now, before in zip(sim.camera(then), seen, strict=True):
-        np.testing.assert_array_equal(now, before)  # exactly: episodes render frames late
-
-
-def test_lidar_scans_a_past_pose_as_it_was_scanned():
-    sim = husky_sim.Simulator(TINY)
-    sim.reset_at(0.0, 0.0, 0.0)
-    then, scanned = sim.state().pose, sim.lidar()
-    for _ in range(30):
-        sim.step(1.0, 0.5)
-    assert not np.array_equal(sim.lidar()[0], scanned[0])  # it has moved
-    for now, before in zip(sim.lidar(then), scanned, strict=True):
-        np.testing.assert_array_equal(now, before)  # exactly: episodes insert scans late
+    assert not np.array_equal(take()[1], before[1])  # it has moved
+    for now, was in zip(take(then), before, strict=True):
+        np.testing.assert_array_equal(now, was)
 
 
 def test_obstacle_map_marks_rigid_objects_only():
