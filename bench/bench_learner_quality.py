@@ -198,6 +198,12 @@ def write_gates(card: Path, result: dict, out: Path) -> None:
     card.write_text(text + "\n".join(lines) + "\n")
 
 
+def repository_path(path: Path) -> str:
+    """A path as the result file records it: relative to the repository when inside it."""
+    path = path.resolve()
+    return str(path.relative_to(ROOT)) if path.is_relative_to(ROOT) else str(path)
+
+
 def main() -> None:
     from hip_learner.inference import LoadedModel
     from hip_planner import TrajectoryLibrary
@@ -215,10 +221,10 @@ def main() -> None:
     torch.set_num_threads(2)
     model = LoadedModel(str(args.model), "dim")
     library = np.asarray(TrajectoryLibrary.load(str(args.library)).positions(), dtype=np.float32)
-    result = {"model": str(args.model.relative_to(ROOT)) if args.model.is_relative_to(ROOT)
-              else str(args.model), "world": args.world}  # fmt: skip
+    result = {"model": repository_path(args.model), "world": args.world}
     if args.val.exists():
-        result.update(image_nll_gain(model, args.val, args.val_examples), val=str(args.val))
+        result.update(image_nll_gain(model, args.val, args.val_examples),
+                      val=repository_path(args.val))  # fmt: skip
     result.update(collision_figures(model, library, development_poses(args.world, args.poses)))
     result["privileged_fraction"] = privileged_fraction(args.records)
     result["gates"] = {

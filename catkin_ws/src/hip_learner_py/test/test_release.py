@@ -57,3 +57,20 @@ def test_an_exported_run_loads_and_its_card_reproduces_the_config(tmp_path, writ
     argv = shlex.split(command)[4:]  # after "python -m hip_learner train"
     argv[argv.index("<run>")] = config.out
     assert parse(argv) == config
+
+
+def test_a_card_names_the_run_it_started_from_in_words(tmp_path, write_chunks):
+    write_chunks(tmp_path / "train", 64, seed=0)
+    write_chunks(tmp_path / "val", 32, seed=1)
+    common = dict(train=str(tmp_path / "train"), val=str(tmp_path / "val"), modality="rgb",
+                  batch_size=16, threads=1, val_examples=32, max_steps=2)  # fmt: skip
+    torch.manual_seed(0)
+    train(TrainConfig(out=str(tmp_path / "first"), **common))
+    first = RunFolder(tmp_path / "first")
+    torch.save(torch.load(first.checkpoint, weights_only=False)["model"], first.best)
+    train(TrainConfig(out=str(tmp_path / "second"), init=str(first.best), **common))
+    _, card = export_run(tmp_path / "second", tmp_path / "dim_rgb.pt", ACTIONS)
+    text = card.read_text()
+    assert str(tmp_path) not in text.replace(common["train"], "").replace(common["val"], "")
+    assert "training run `first` (not in the repository)" in text
+    assert "--init '<run first>/best.pt'" in text

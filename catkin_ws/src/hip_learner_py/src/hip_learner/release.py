@@ -4,6 +4,7 @@ model card beside it (`python -m hip_learner export --run RUN --out models/NAME.
 from __future__ import annotations
 
 import csv
+import dataclasses
 import json
 from pathlib import Path
 
@@ -76,6 +77,30 @@ def run_metadata(run: RunFolder, config: TrainConfig, model, state: dict, rows: 
     }
 
 
+def _run_of(init: str) -> Path | None:
+    """The run folder whose best.pt `init` is, if it is one (runs stay out of the
+    repository, so a card names them in words)."""
+    path = Path(init)
+    return (
+        path.parent if path.name == "best.pt" and (path.parent / "config.json").exists() else None
+    )
+
+
+def _init_words(init: str) -> str:
+    run = _run_of(init)
+    if run is None:
+        return f"the weights `{init}`"
+    return f"the best weights of the training run `{run.name}` (not in the repository)"
+
+
+def _shown(config: TrainConfig) -> TrainConfig:
+    """The config as a card's command shows it: a run's weights by the run's name."""
+    run = _run_of(config.init) if config.init else None
+    if run is None:
+        return config
+    return dataclasses.replace(config, init=f"'<run {run.name}>/best.pt'")
+
+
 def model_card(path: Path, meta: dict, rows: list[dict], config: TrainConfig) -> str:
     """The model card beside an exported model: how it was made, from its run's records."""
     import os
@@ -121,7 +146,7 @@ def model_card(path: Path, meta: dict, rows: list[dict], config: TrainConfig) ->
             if config.negatives
             else []
         ),
-        *([f"- started from the weights `{config.init}`"] if config.init else []),
+        *([f"- started from {_init_words(config.init)}"] if config.init else []),
         f"- {loss}: last train {last.get('train_loss', 'n/a')}, validation {meta['val_loss']}",
         f"- validation loss with another example's image at the last log point: "
         f"{last.get('val_shuffled_loss', 'n/a')} (its own image: {last.get('val_loss', 'n/a')})",
@@ -136,7 +161,7 @@ def model_card(path: Path, meta: dict, rows: list[dict], config: TrainConfig) ->
         " ".join(
             [
                 "python -m hip_learner train",
-                *flags_of(config, always=("kind", "modality"), skip=("out", "max_steps")),
+                *flags_of(_shown(config), always=("kind", "modality"), skip=("out", "max_steps")),
                 "--out <run> --max-steps",
                 str(meta["steps"]),
             ]
