@@ -5,6 +5,8 @@ import xml.etree.ElementTree as ET
 
 import pytest
 
+from hip_costmap import NODE_KEYS as COSTMAP_NODE_KEYS
+from hip_costmap import param_names
 from hip_eval.episode import bringup
 from hip_planner import DEFAULT_PHI, METHODS, NAVIGATOR_KEYS, NODE_KEYS
 
@@ -95,3 +97,16 @@ def test_every_planner_key_the_launch_tree_sets_is_read_by_the_node():
     # hip_planner.yaml states HIP's phi as the planner's default has it.
     shipped = yaml.safe_load((config / "hip_planner.yaml").read_text())
     assert shipped["phi"] == DEFAULT_PHI
+
+
+def test_every_costmap_key_the_launch_tree_sets_is_read_by_the_node():
+    import yaml
+
+    config = bringup() / "config"
+    for variant in [""] + [
+        f.stem[len("hip_costmap_") :] for f in config.glob("hip_costmap_*.yaml")
+    ]:
+        params = yaml.safe_load(roslaunch_params("sim.launch", f"costmap_variant:={variant}"))
+        keys = {k.split("/")[2] for k in params if k.startswith("/hip_costmap/")}
+        assert keys, variant
+        assert keys <= set(param_names()) | set(COSTMAP_NODE_KEYS), (variant, sorted(keys))

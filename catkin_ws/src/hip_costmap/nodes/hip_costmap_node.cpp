@@ -33,8 +33,9 @@ using hip_costmap::CostmapParams;
 using hip_costmap::TraversabilityMap;
 
 using hip_costmap::cloudPoints;
+using hip_costmap::costGridMsg;
 using hip_costmap::MalformedCloud;
-using hip_costmap::occupancyOf;
+using hip_costmap::occupancyGridMsg;
 using hip_costmap::toEigen;
 
 class HipCostmapNode {
@@ -43,8 +44,13 @@ class HipCostmapNode {
   HipCostmapNode(ros::NodeHandle& nh, ros::NodeHandle& pnh)
       : tf_listener_(tf_, nh, true, ros::TransportHints().tcpNoDelay()) {
     CostmapParams params;
-    std::set<std::string> known{"odom_frame", "base_frame",       "publish_rate", "marker_rate",
-                                "tf_timeout", "reset_jump_speed", "reset_topic"};
+    hip_costmap::CostmapNodeParams node;
+    for (const auto& [key, member] : hip_costmap::nodeTextKeys())
+      pnh.param(key, node.*member, node.*member);
+    for (const auto& [key, member] : hip_costmap::nodeNumberKeys())
+      pnh.param(key, node.*member, node.*member);
+    std::set<std::string> known(hip_costmap::nodeParamNames().begin(),
+                                hip_costmap::nodeParamNames().end());
     for (const std::string& name : hip_costmap::paramNames()) {
       known.insert(name);
       double value;
@@ -66,25 +72,23 @@ class HipCostmapNode {
       }
     }
     map_ = std::make_unique<TraversabilityMap>(params);  // validates
-    odom_frame_ = pnh.param<std::string>("odom_frame", "odom");
-    base_frame_ = pnh.param<std::string>("base_frame", "base_link");
-    tf_timeout_ = pnh.param("tf_timeout", 0.5);
-    reset_jump_speed_ = pnh.param("reset_jump_speed", 5.0);
+    odom_frame_ = node.odom_frame;
+    base_frame_ = node.base_frame;
+    tf_timeout_ = node.tf_timeout;
+    reset_jump_speed_ = node.reset_jump_speed;
     reset_srv_ = pnh.advertiseService("reset", &HipCostmapNode::onReset, this);
-    const std::string reset_topic =
-        pnh.param<std::string>("reset_topic", "/husky_sim/episode_start");
-    if (!reset_topic.empty()) {
-      reset_sub_ = nh.subscribe(reset_topic, 1, &HipCostmapNode::onEpisodeStart, this);
+    if (!node.reset_topic.empty()) {
+      reset_sub_ = nh.subscribe(node.reset_topic, 1, &HipCostmapNode::onEpisodeStart, this);
     }
     grid_pub_ = pnh.advertise<nav_msgs::OccupancyGrid>("grid", 1);
     cost_pub_ = pnh.advertise<hip_msgs::CostGrid>("cost", 1);
     voxels_pub_ = pnh.advertise<visualization_msgs::MarkerArray>("occupied_voxels", 1);
     cloud_sub_ = nh.subscribe("lidar/points", 2, &HipCostmapNode::onCloud, this,
                               ros::TransportHints().tcpNoDelay());
-    publish_timer_ = nh.createTimer(ros::Duration(1.0 / pnh.param("publish_rate", 2.0)),
-                                    &HipCostmapNode::publishGrid, this);
-    marker_timer_ = nh.createTimer(ros::Duration(1.0 / pnh.param("marker_rate", 0.5)),
-                                   &HipCostmapNode::publishVoxels, this);
+    publish_timer_ =
+        nh.createTimer(ros::Duration(1.0 / node.publish_rate), &HipCostmapNode::publishGrid, this);
+    marker_timer_ =
+        nh.createTimer(ros::Duration(1.0 / node.marker_rate), &HipCostmapNode::publishVoxels, this);
     report_timer_ = nh.createWallTimer(ros::WallDuration(10.0), &HipCostmapNode::report, this);
     ROS_INFO("hip_costmap: %.0f m grid at %.2f m, height band [%.2f, %.2f] m, alpha %.2f",
              params.size, params.resolution, params.band_min, params.band_max,

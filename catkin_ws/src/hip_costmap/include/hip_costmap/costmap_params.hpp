@@ -3,6 +3,7 @@
 #pragma once
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "hip_costmap/cost_grid.hpp"
@@ -60,5 +61,21 @@ struct CostmapParams {
 void setParam(CostmapParams& params, const std::string& name, double value);
 double getParam(const CostmapParams& params, const std::string& name);
 const std::vector<std::string>& paramNames();
+
+// hip_costmap_node's own parameters (frames, topics, rates) with their defaults: the
+// one table the node reads and the Python module lists (NODE_KEYS, node_defaults), so
+// that the in-process evaluation refuses a key nobody reads, as the node warns of it.
+struct CostmapNodeParams {
+  std::string odom_frame = "odom";
+  std::string base_frame = "base_link";
+  std::string reset_topic = "/husky_sim/episode_start";  // "" none
+  double tf_timeout = 0.5;                               // s a cloud waits for its transform
+  double reset_jump_speed = 5.0;  // m/s: a faster jump of the robot clears the map
+  double publish_rate = 2.0;      // Hz of the grid and cost
+  double marker_rate = 0.5;       // Hz of the occupied-voxel markers
+};
+const std::vector<std::pair<std::string, std::string CostmapNodeParams::*>>& nodeTextKeys();
+const std::vector<std::pair<std::string, double CostmapNodeParams::*>>& nodeNumberKeys();
+const std::vector<std::string>& nodeParamNames();
 
 }  // namespace hip_costmap

@@ -8,11 +8,21 @@ from pkgutil import extend_path
 __path__ = extend_path(__path__, __name__)
 
 from hip_costmap._core import (
+    NODE_KEYS,
     PlainOcTree,
     TraversabilityMap,
     default_params,
+    node_defaults,
     obstacles_of,
     param_names,
 )
 
-__all__ = ["PlainOcTree", "TraversabilityMap", "default_params", "obstacles_of", "param_names"]
+__all__ = [
+    "NODE_KEYS",
+    "PlainOcTree",
+    "TraversabilityMap",
+    "default_params",
+    "node_defaults",
+    "obstacles_of",
+    "param_names",
+]

@@ -5,7 +5,10 @@ from collections.abc import Sequence
 import numpy as np
 import numpy.typing as npt
 
+NODE_KEYS: list[str]  # hip_costmap_node's own keys (CostmapNodeParams)
+
 def param_names() -> list[str]: ...
+def node_defaults() -> dict[str, float | str]: ...
 def default_params() -> dict[str, float]: ...
 
 class ScanStats:

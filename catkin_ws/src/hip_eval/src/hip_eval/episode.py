@@ -25,7 +25,8 @@ import rospkg
 import yaml
 
 import husky_sim
-from hip_costmap import TraversabilityMap, param_names
+from hip_costmap import NODE_KEYS as COSTMAP_NODE_KEYS
+from hip_costmap import TraversabilityMap, node_defaults, param_names
 from hip_learner.data import ActionSpace
 from hip_learner.frames import pose_of, to_robot_frame
 from hip_learner.inference import LoadedModel
@@ -190,8 +191,15 @@ def _library(path: str) -> TrajectoryLibrary:
 def costmap_params(variant: str) -> dict:
     """hip_costmap.yaml with a variant's file over it; "a+b" applies a's, then b's."""
     params = _yaml("hip_costmap.yaml")
+    files = ["hip_costmap.yaml"]
     for name in filter(None, variant.split("+")):
         params.update(_yaml(f"hip_costmap_{name}.yaml"))
+        files.append(f"hip_costmap_{name}.yaml")
+    # As hip_costmap_node warns of them: a misspelt key would silently keep its default.
+    unknown = sorted(set(params) - set(param_names()) - set(COSTMAP_NODE_KEYS))
+    if unknown:
+        raise ValueError(f"{' + '.join(files)}: unknown keys {unknown}: neither the costmap's "
+                         "nor hip_costmap_node's")  # fmt: skip
     return {k: float(v) for k, v in params.items() if k in param_names()}
 
 
@@ -266,7 +274,8 @@ def _episode(spec, threads, on_replan, trace, builds_costmap: bool, wall: float)
     navigator = Navigator(navigator_params(spec, 1.0 / sim.frame_dt), library)
     navigator.set_goal(goal_odom[0], goal_odom[1], sim.time)
     costmap = TraversabilityMap(costmap_params(spec.costmap_variant))
-    grid_every = round(1.0 / _yaml("hip_costmap.yaml").get("publish_rate", 2.0) / sim.frame_dt)
+    publish_rate = _yaml("hip_costmap.yaml").get("publish_rate", node_defaults()["publish_rate"])
+    grid_every = round(1.0 / publish_rate / sim.frame_dt)
     if spec.method == "oracle":
         navigator.set_global_map(*sim.global_map(GLOBAL_MAP_RESOLUTION))
 
