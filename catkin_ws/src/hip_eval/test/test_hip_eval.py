@@ -49,6 +49,31 @@ def test_planner_and_costmap_settings_parse_and_name_their_condition():
     assert "planner_variant=paper" in stats.condition_name(asdict(paper))
 
 
+def test_a_misspelt_key_in_a_parameter_file_is_refused_by_name(monkeypatch):
+    # The nodes warn of a key they do not read; an evaluation refuses it, naming the file.
+    from hip_eval import episode
+
+    read = episode._yaml
+
+    def with_typo(name):
+        params = read(name)
+        if name in ("hip_planner_paper.yaml", "hip_costmap_grass_lethal.yaml"):
+            params["directive_widht" if "planner" in name else "band_mni"] = 1.0
+        return params
+
+    monkeypatch.setattr(episode, "_yaml", with_typo)
+    paper = EpisodeSpec(world=SPARSE, layout=100, seed=0, method="hip", planner_variant="paper")
+    with pytest.raises(
+        ValueError, match=r"hip_planner_paper.yaml: unknown keys \['directive_widht'\]"
+    ):
+        navigator_params(paper)
+    with pytest.raises(ValueError, match=r"grass_lethal.yaml: unknown keys \['band_mni'\]"):
+        costmap_params("grass_lethal")
+    # The shipped files alone pass (their node keys included).
+    assert navigator_params(EpisodeSpec(world=SPARSE, layout=100, seed=0, method="hip"))
+    assert costmap_params("")
+
+
 def test_ros_episodes_take_one_variant_file_each_and_refuse_in_process_overrides():
     from hip_eval.ros_episode import launch_args
 
