@@ -5,6 +5,7 @@ from __future__ import annotations
 import argparse
 import json
 import os
+import statistics
 import sys
 from pathlib import Path
 
@@ -42,6 +43,11 @@ def main(argv: list[str] | None = None) -> int | None:
     rep.add_argument("--workers", type=int, default=os.cpu_count() or 1)
     summary = sub.add_parser("summary", help="success rates, Wilson intervals, normalised")
     summary.add_argument("results", type=Path, nargs="+")
+    summary.add_argument(
+        "--against",
+        help="a condition: every other one is compared with it on the pairs both ran "
+        "(only one / only the other succeeded, exact sign test)",
+    )
     args = parser.parse_args(argv)
     # Reading a results file skips one that is absent (a campaign about to start);
     # a file to replay or summarise must be there.
@@ -83,6 +89,16 @@ def main(argv: list[str] | None = None) -> int | None:
                     f"  {name:32s} {e['successes']:4d}/{e['n']:<4d} {e['rate']:.2f} "
                     f"[{lo:.2f}, {hi:.2f}]  normalised {norm}  {e['failures']}"
                 )
+                u = stats.unfamiliarity(records, world, name)
+                if u:
+                    median = statistics.median(m for m, _ in u)
+                    print(f"  {'':32s} median per-episode mean unfamiliarity {median:.2f} "
+                          f"({len(u)} episodes)")  # fmt: skip
+            if args.against in conditions:
+                for name in sorted(set(conditions) - {args.against}):
+                    c = stats.paired(records, world, name, args.against)
+                    print(f"  {name} / {args.against}: {c['a_only']} / {c['b_only']} of "
+                          f"{c['pairs']} pairs, p = {c['p']:.2g}")  # fmt: skip
 
 
 if __name__ == "__main__":
