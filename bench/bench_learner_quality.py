@@ -102,6 +102,7 @@ def development_poses(world: str, count: int, seed: int = 0) -> list[dict]:
 
 
 def collision_figures(model, library: np.ndarray, poses: list[dict]) -> dict:
+    from hip_learner.frames import to_world_frame
     from husky_sim.clearance import ClearanceMap, colliding
 
     maps: dict[int, ClearanceMap] = {}
@@ -115,7 +116,7 @@ def collision_figures(model, library: np.ndarray, poses: list[dict]) -> dict:
     for k, p in enumerate(poses):
         if p["layout"] not in maps:
             maps[p["layout"]] = ClearanceMap(p["sim"])
-        hit = colliding(maps[p["layout"]], library, p["pose"])
+        hit = colliding(maps[p["layout"]], to_world_frame(library, p["pose"]))
         other = poses[(k + 1) % len(poses)]
         log_q = model.score(p["rgb"], p["depth"], p["past"], library)
         log_q_other = model.score(other["rgb"], other["depth"], p["past"], library)
