@@ -35,6 +35,7 @@ from __future__ import annotations
 import argparse
 import json
 import math
+import sys
 from pathlib import Path
 
 import numpy as np
@@ -235,7 +236,9 @@ def main() -> None:
         <= 0.5 * result["random_collision_rate"],
     }
     result["commit"] = measured_at()
-    result["command"] = "make bench-learner-quality"
+    result["command"] = "tools/run.sh python bench/bench_learner_quality.py " + " ".join(
+        repository_path(Path(a)) if Path(a).exists() else a for a in sys.argv[1:]
+    )
     args.out.parent.mkdir(parents=True, exist_ok=True)
     args.out.write_text(json.dumps(result, indent=2) + "\n")
     card = args.model.with_suffix(".md")
