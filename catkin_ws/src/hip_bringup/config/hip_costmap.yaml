@@ -40,7 +40,8 @@ max_slope: 20.0          # 0: off
 slope_baseline: 1.0      # m
 # costmap_2d inflation: 254 lethal, 253 within the inscribed radius, then
 # 252 * exp(-w (d - r_inscribed)) out to the inflation radius
-inscribed_radius: 0.33   # m, the Husky's half width
+inscribed_radius: 0.0    # m: none, the planner's footprint holds the body (its half width
+                         # is 0.335 m); 0.33 counted it twice (hip_costmap_inscribed.yaml)
 inflation_radius: 0.55   # m (costmap_2d default)
 cost_scaling_factor: 10.0
 # The normalisation: the paper's stated intent, a lethal cell costs alpha = eta / H

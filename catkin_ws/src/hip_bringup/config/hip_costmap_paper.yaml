@@ -4,3 +4,4 @@
 grid_softmax: 1
 max_slope: 0.0
 band_min: 1.0
+inscribed_radius: 0.33   # the Husky's half width: the paper's planner has no footprint

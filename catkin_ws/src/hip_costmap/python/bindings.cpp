@@ -45,6 +45,7 @@ PYBIND11_MODULE(_core, m) {
   m.doc() = "hip_costmap: LiDAR -> OctoMap -> traversability grid -> normalised cost (C++ core)";
   m.def("param_names", &paramNames);
   m.attr("NODE_KEYS") = nodeParamNames();  // hip_costmap_node's own keys
+  m.attr("LETHAL_COST") = kLethalCost;     // C' of a cell that holds an obstacle
   m.def(
       "node_defaults",
       [] {

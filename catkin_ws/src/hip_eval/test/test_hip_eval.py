@@ -401,3 +401,29 @@ def test_holm_adjusts_a_family_step_down_and_keeps_the_order():
     assert adjusted == pytest.approx({"a": 0.03, "b": 0.06, "c": 0.06, "d": 0.02})
     assert stats.holm({"x": 0.6, "y": 0.7}) == {"x": 1.0, "y": 1.0}  # capped at 1
     assert stats.holm({}) == {}
+
+
+def test_a_contact_is_mapped_when_the_touched_part_was_lethal_in_the_grid():
+    import numpy as np
+
+    import husky_sim
+    from hip_costmap import LETHAL_COST
+    from hip_eval.episode import touched_part_was_lethal, world_file
+
+    info = husky_sim.Simulator(str(world_file("tiny")), 0).world_info()
+    # A 10 x 4 m grid (0.1 m) from (0, -2) in an odom frame that is the map frame.
+    raw = np.zeros((40, 100), np.uint8)
+    centre = lambda i, j: (0.05 + 0.1 * i, -1.95 + 0.1 * j)  # noqa: E731
+    bush = next(p for p in info.primitives if p.rigid and abs(p.base[0] - 4.0) < 0.1)
+    for j in range(40):
+        for i in range(100):
+            x, y = centre(i, j)
+            if np.hypot(x - bush.base[0], y - bush.base[1]) < bush.radius:
+                raw[j, i] = LETHAL_COST
+    grid = (raw, np.array([0.0, -2.0]), 0.1)
+    touching = (bush.base[0] - bush.radius - 0.45, bush.base[1])  # the robot's centre
+    assert touched_part_was_lethal(info, touching, grid, (0.0, 0.0, 0.0))
+    # The same lethal cells, 1 m aside in the odom frame: not where the bush is.
+    assert not touched_part_was_lethal(info, touching, grid, (0.0, 1.0, 0.0))
+    assert not touched_part_was_lethal(info, touching, (np.zeros_like(raw), grid[1], 0.1),
+                                       (0.0, 0.0, 0.0))  # fmt: skip

@@ -44,6 +44,14 @@ void HybridPlannerParams::validate() const {
         "hybrid planner: need 0 <= unfamiliarity_low < unfamiliarity_high, got " +
         std::to_string(unfamiliarity_low) + " and " + std::to_string(unfamiliarity_high));
   }
+  if (!(cost_to_go_inflation >= 0.0) || !std::isfinite(cost_to_go_inflation)) {
+    throw std::invalid_argument("hybrid planner: cost_to_go_inflation must be >= 0 m, got " +
+                                std::to_string(cost_to_go_inflation));
+  }
+  if (!(admissible_quantile >= 0.0 && admissible_quantile <= 1.0)) {
+    throw std::invalid_argument("hybrid planner: admissible_quantile must be in [0, 1], got " +
+                                std::to_string(admissible_quantile));
+  }
   if (!(footprint_length >= 0.0 && footprint_width >= 0.0) || !std::isfinite(footprint_length) ||
       !std::isfinite(footprint_width)) {
     throw std::invalid_argument("hybrid planner: the footprint must be >= 0 m, got " +
@@ -67,7 +75,8 @@ HybridPlanner::HybridPlanner(const HybridPlannerParams& params) : params_(params
 Plan HybridPlanner::plan(const TrajectoryLibrary& library, const Pose2D& robot,
                          const Eigen::Vector2d& goal, const CostmapLookup& costmap,
                          const std::optional<std::vector<double>>& log_likelihoods,
-                         const CostToGo* cost_to_go, double unfamiliarity) const {
+                         const CostToGo* cost_to_go, double unfamiliarity,
+                         const OccupancyGrid* lethal) const {
   const std::size_t k = library.size();
   const std::size_t h = static_cast<std::size_t>(library.horizon());
   if (log_likelihoods && log_likelihoods->size() != k) {
@@ -118,6 +127,14 @@ Plan HybridPlanner::plan(const TrajectoryLibrary& library, const Pose2D& robot,
     for (std::size_t s = 0; s < per; ++s)
       per_position[n] = std::max(per_position[n], looked_up[n * per + s]);
   }
+  // Footprint samples on lethal cells, per trajectory (outside the grid: not lethal).
+  std::vector<int> lethal_samples(k, 0);
+  if (lethal) {
+    for (std::size_t n = 0; n < all.size(); ++n) {
+      int ci, cj;
+      if (lethal->cellOf(all[n], ci, cj) && lethal->cell(ci, cj) != 0) ++lethal_samples[n / (h * per)];
+    }
+  }
 
   const Eigen::Vector2d here(robot.x, robot.y);
   plan.aim = cost_to_go && params_.cost_to_go_lookahead > 0
@@ -152,13 +169,34 @@ Plan HybridPlanner::plan(const TrajectoryLibrary& library, const Pose2D& robot,
     c.total = c.directive + plan.phi * (c.costmap + c.cost_to_go) +
               (plan.learner_used ? (1 - plan.phi) * c.learned : 0);
   }
+  // The rule (admissible_quantile): lethal trajectories the learner likes less than the
+  // quantile of the clear ones are left out, while a clear one exists.
+  std::vector<double> clear_scores;
+  for (std::size_t i = 0; i < k; ++i) {
+    plan.costs[i].lethal = lethal_samples[i];
+    if (lethal_samples[i] == 0 && plan.learner_used) clear_scores.push_back((*log_likelihoods)[i]);
+  }
+  plan.clear = std::any_of(lethal_samples.begin(), lethal_samples.end(), [](int n) { return n == 0; });
+  if (params_.admissible_quantile > 0 && lethal && plan.learner_used && !clear_scores.empty()) {
+    const std::size_t q = static_cast<std::size_t>(
+        std::floor(params_.admissible_quantile * static_cast<double>(clear_scores.size() - 1)));
+    std::nth_element(clear_scores.begin(), clear_scores.begin() + q, clear_scores.end());
+    const double reference = clear_scores[q];
+    for (std::size_t i = 0; i < k; ++i) {
+      plan.costs[i].admissible = lethal_samples[i] == 0 || (*log_likelihoods)[i] >= reference;
+    }
+  }
+  plan.admissible = static_cast<std::size_t>(std::count_if(
+      plan.costs.begin(), plan.costs.end(), [](const TrajectoryCost& c) { return c.admissible; }));
+  auto better = [&](std::size_t i, std::size_t j) {
+    if (plan.costs[i].admissible != plan.costs[j].admissible) return plan.costs[i].admissible;
+    const double a = plan.costs[i].total, b = plan.costs[j].total;
+    return a < b || (a == b && (placed[i].positions.back() - goal).norm() <
+                                   (placed[j].positions.back() - goal).norm());
+  };
   std::size_t best = 0;
   for (std::size_t i = 1; i < k; ++i) {
-    const double a = plan.costs[i].total, b = plan.costs[best].total;
-    if (a < b || (a == b && (placed[i].positions.back() - goal).norm() <
-                                (placed[best].positions.back() - goal).norm())) {
-      best = i;
-    }
+    if (better(i, best)) best = i;
   }
   plan.index = best;
   plan.trajectory = placed[best];

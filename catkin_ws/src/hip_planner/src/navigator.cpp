@@ -268,11 +268,27 @@ void Navigator::replan(double time, const Pose2D& pose, const Perception& percep
     last_cost_to_go_.reset();
     if (method != Method::Learner && perception.lethal &&
         (pp.cost_to_go_lookahead > 0 || pp.cost_to_go_weight > 0)) {
-      last_cost_to_go_.emplace(*perception.lethal, goal_, pp.cost_to_go_blocked_cost);
+      // Where the robot's centre cannot be: the lethal cells grown by
+      // cost_to_go_inflation (a costmap with an inscribed radius has grown them itself).
+      if (pp.cost_to_go_inflation > 0) {
+        last_cost_to_go_.emplace(inflateObstacles(*perception.lethal, pp.cost_to_go_inflation),
+                                 goal_, pp.cost_to_go_blocked_cost);
+      } else {
+        last_cost_to_go_.emplace(*perception.lethal, goal_, pp.cost_to_go_blocked_cost);
+      }
     }
     last_plan_ = planner_.plan(library_, pose, goal_,
                                perception.costmap ? perception.costmap : nothing_known, scores,
-                               last_cost_to_go_ ? &*last_cost_to_go_ : nullptr, unfamiliarity);
+                               last_cost_to_go_ ? &*last_cost_to_go_ : nullptr, unfamiliarity,
+                               method == Method::Hip ? perception.lethal.get() : nullptr);
+    if (!last_plan_.clear) {
+      if (!status_.message.empty()) status_.message += "; ";
+      status_.message += "no trajectory clear of lethal cells";
+    } else if (last_plan_.admissible < library_.size()) {
+      if (!status_.message.empty()) status_.message += "; ";
+      status_.message += std::to_string(library_.size() - last_plan_.admissible) +
+                         " trajectories through lethal cells left out";
+    }
     plan_ = last_plan_.trajectory;
     status_.phi = last_plan_.phi;
     status_.unfamiliarity = last_plan_.unfamiliarity;

@@ -214,3 +214,87 @@ TEST(HybridPlanner, ALearnedCapLetsTheCostmapOverruleAVeryUnlikelyVerdict) {
   params.learned_cap = 0.0;
   EXPECT_THROW(params.validate(), std::invalid_argument);
 }
+
+namespace {
+
+// Lethal cells (0.1 m) on a 6 x 6 m grid around the robot: a bush 1.2-1.6 m ahead
+// across y in [-0.2, 0.2] (in the straight trajectory's way).
+OccupancyGrid bushAhead() {
+  OccupancyGrid g;
+  g.resolution = 0.1;
+  g.origin = Eigen::Vector2d(-3, -3);
+  g.width = g.height = 60;
+  g.data.assign(60 * 60, 0);
+  for (int j = 0; j < 60; ++j) {
+    for (int i = 0; i < 60; ++i) {
+      const Eigen::Vector2d c = g.cellCenter(i, j);
+      if (c.x() > 1.2 && c.x() < 1.6 && std::abs(c.y()) < 0.2) g.cell(i, j) = 1;
+    }
+  }
+  return g;
+}
+
+// What the lethal cells cost in the grid: 6.4 on them, 0 elsewhere.
+CostmapLookup costOf(const OccupancyGrid& g) {
+  return [&g](const std::vector<Eigen::Vector2d>& p, std::vector<float>& out) {
+    out.resize(p.size());
+    for (std::size_t n = 0; n < p.size(); ++n) {
+      int i, j;
+      out[n] = g.cellOf(p[n], i, j) && g.cell(i, j) ? 6.4f : 0.f;
+    }
+  };
+}
+
+}  // namespace
+
+TEST(HybridPlanner, DirectionNeverBuysACollisionBothTermsSee) {
+  // The goal straight ahead, a region 2 m wide: the straight trajectory (through the bush)
+  // ends inside it, the two 30-degree ones outside. The learner too finds the straight one
+  // unlikely: below both clear ones.
+  HybridPlannerParams params;
+  params.directive.delta = 16.0;
+  params.directive.width = 1.0;  // |y| <= 0.5: the 30-degree ends (y = 1) lie outside
+  const OccupancyGrid lethal = bushAhead();
+  const std::vector<double> log_q{-30.0, -5.0, -6.0};
+  const Plan before = HybridPlanner(params).plan(fan(), {0, 0, 0}, {20, 0}, costOf(lethal), log_q,
+                                                 nullptr, NAN, &lethal);
+  EXPECT_EQ(before.index, 0u);  // the rule off (the paper's): the region's pull wins
+  EXPECT_GT(before.costs[0].lethal, 0);
+  EXPECT_EQ(before.costs[1].lethal, 0);
+  EXPECT_EQ(before.admissible, 3u);
+  params.admissible_quantile = 0.5;
+  const Plan after = HybridPlanner(params).plan(fan(), {0, 0, 0}, {20, 0}, costOf(lethal), log_q,
+                                                nullptr, NAN, &lethal);
+  EXPECT_FALSE(after.costs[0].admissible);
+  EXPECT_EQ(after.admissible, 2u);
+  EXPECT_EQ(after.index, 1u);  // the likelier clear one
+  EXPECT_TRUE(after.clear);
+}
+
+TEST(HybridPlanner, LethalCellsTheLearnerFindsPassableStayAdmissible) {
+  // Tall grass is lethal in the LiDAR grid; the learner, which has driven through it,
+  // likes the straight trajectory through it as well as the clear ones: it stays
+  // admissible, and the region's pull still chooses it.
+  HybridPlannerParams params;
+  params.directive.delta = 16.0;
+  params.directive.width = 1.0;  // |y| <= 0.5: the 30-degree ends (y = 1) lie outside
+  params.admissible_quantile = 0.5;
+  const OccupancyGrid lethal = bushAhead();
+  const std::vector<double> log_q{-5.0, -5.5, -6.0};
+  const Plan plan = HybridPlanner(params).plan(fan(), {0, 0, 0}, {20, 0}, costOf(lethal), log_q,
+                                               nullptr, NAN, &lethal);
+  EXPECT_TRUE(plan.costs[0].admissible);
+  EXPECT_EQ(plan.index, 0u);
+  // Without the learner (costmap only) the rule has no second term: all stay admissible.
+  const Plan alone = HybridPlanner(params).plan(fan(), {0, 0, 0}, {20, 0}, costOf(lethal),
+                                                std::nullopt, nullptr, NAN, &lethal);
+  EXPECT_EQ(alone.admissible, 3u);
+  // Every trajectory through lethal cells: nothing to compare with, all admissible, and
+  // the plan says no trajectory is clear.
+  OccupancyGrid everywhere = lethal;
+  everywhere.data.assign(everywhere.data.size(), 1);
+  const Plan boxed = HybridPlanner(params).plan(fan(), {0, 0, 0}, {20, 0}, costOf(everywhere),
+                                                log_q, nullptr, NAN, &everywhere);
+  EXPECT_FALSE(boxed.clear);
+  EXPECT_EQ(boxed.admissible, 3u);
+}

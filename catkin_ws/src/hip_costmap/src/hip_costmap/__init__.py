@@ -8,6 +8,7 @@ from pkgutil import extend_path
 __path__ = extend_path(__path__, __name__)
 
 from hip_costmap._core import (
+    LETHAL_COST,
     NODE_KEYS,
     PlainOcTree,
     TraversabilityMap,
@@ -18,6 +19,7 @@ from hip_costmap._core import (
 )
 
 __all__ = [
+    "LETHAL_COST",
     "NODE_KEYS",
     "PlainOcTree",
     "TraversabilityMap",

@@ -6,6 +6,7 @@ import numpy as np
 import numpy.typing as npt
 
 NODE_KEYS: list[str]  # hip_costmap_node's own keys (CostmapNodeParams)
+LETHAL_COST: int  # costmap_2d's C' of a cell that holds an obstacle (254)
 
 def param_names() -> list[str]: ...
 def node_defaults() -> dict[str, float | str]: ...

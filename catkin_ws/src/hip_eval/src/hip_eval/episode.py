@@ -26,9 +26,9 @@ import yaml
 
 import husky_sim
 from hip_costmap import NODE_KEYS as COSTMAP_NODE_KEYS
-from hip_costmap import TraversabilityMap, node_defaults, param_names
+from hip_costmap import LETHAL_COST, TraversabilityMap, node_defaults, param_names
 from hip_learner.data import ActionSpace
-from hip_learner.frames import pose_of, to_robot_frame
+from hip_learner.frames import pose_of, to_robot_frame, to_world_frame
 from hip_learner.inference import LoadedModel
 from hip_learner.scoring import PoseHistory, ScoringError
 from hip_planner import (
@@ -160,6 +160,25 @@ def start_and_goal(spec: EpisodeSpec, sim: husky_sim.Simulator | None = None):
     goal = pick_goal(sim, spec.seed, spec.min_goal_distance)
     goal_odom = to_robot_frame(np.array(goal[:2]), (start.x, start.y, start.yaw))
     return sim, start, goal, (float(goal_odom[0]), float(goal_odom[1]))
+
+
+def touched_part_was_lethal(info, robot_xy, raw_grid, map_odom) -> bool:
+    """Whether the rigid part nearest the robot (map frame `robot_xy`, where a contact
+    was reported) had a lethal cell of `raw_grid` (C', its origin and resolution, in
+    the odom frame placed at `map_odom`) within half a cell of its footprint."""
+    from hip_eval.world_stats import footprint_distance
+
+    rigid = [p for p in info.primitives if p.rigid]
+    if not rigid:
+        return False
+    here = np.asarray(robot_xy, dtype=float)[None]
+    touched = rigid[int(np.argmin(footprint_distance(here, rigid)[:, 0]))]
+    raw, origin, resolution = raw_grid
+    rows, cols = np.nonzero(raw == LETHAL_COST)
+    if not len(rows):
+        return False
+    cells = origin + resolution * (np.stack([cols, rows], 1) + 0.5)
+    return bool((footprint_distance(to_world_frame(cells, map_odom), [touched]) <= 0.5 * resolution).any())
 
 
 def model_path(spec: EpisodeSpec) -> Path | None:
@@ -366,6 +385,11 @@ def _episode(spec, threads, on_replan, trace, builds_costmap: bool, wall: float)
             for f in range(first, tick + grid_every, FRAMES_PER_CONTROL)
         )
 
+    # The grid's C' at its last update and at the last replan (what that replan saw):
+    # a contact with a rigid part that was lethal there is a mapped collision.
+    grid_raw = raw_at_replan = None
+    contacts = mapped_collisions = 0
+    info = sim.world_info()
     command = (0.0, 0.0)
     frame = 0
     have_grid = False
@@ -392,6 +416,8 @@ def _episode(spec, threads, on_replan, trace, builds_costmap: bool, wall: float)
             )
             if navigator.replanned and not navigator.status.learner_available:
                 learner_missing += 1
+            if navigator.replanned:
+                raw_at_replan = grid_raw
             if navigator.replanned and on_replan is not None:
                 insert_scans()
                 context = {"sim": sim, "navigator": navigator, "library": library,
@@ -417,10 +443,15 @@ def _episode(spec, threads, on_replan, trace, builds_costmap: bool, wall: float)
         ):
             insert_scans()
             costmap.update_grid()
+            grid_raw = (costmap.raw(), np.asarray(costmap.origin), costmap.resolution)
             if wants_lethal:
                 lethal = lethal_cells(costmap.raw(), costmap.origin, costmap.resolution)
         have_grid = have_grid or (builds_costmap and frame % grid_every == 0)
         for event in result.events:
+            if event.type == "contact":
+                contacts += 1
+                mapped_collisions += raw_at_replan is not None and touched_part_was_lethal(
+                    info, (event.x, event.y), raw_at_replan, pose_of(sim.map_to_odom()))
             if event.type in husky_sim.HEURISTIC_EVENTS:
                 navigator.fail(FAILURE_CODES[event.type], "collision heuristic fired")
     status = navigator.status
@@ -438,6 +469,10 @@ def _episode(spec, threads, on_replan, trace, builds_costmap: bool, wall: float)
         "min_clearance": round(float(min_clearance), 3),
         "replans": status.replans,
         "learner_missing_replans": learner_missing,
+        # rigid parts touched, and of them those lethal in the grid of the last replan
+        # before the touch (None: the episode built no costmap)
+        "contacts": contacts,
+        "mapped_collisions": mapped_collisions if builds_costmap else None,
         # the learner's unfamiliarity over the episode's replans (None: not measured)
         "unfamiliarity_mean": round(float(np.mean(unfamiliarity)), 3) if unfamiliarity else None,
         "unfamiliarity_max": round(float(np.max(unfamiliarity)), 3) if unfamiliarity else None,

@@ -42,6 +42,10 @@ struct HybridPlannerParams {
   // (for a costmap that marks only what stops the robot), finite: a price (for one
   // that marks tall grass too).
   double cost_to_go_blocked_cost = std::numeric_limits<double>::infinity();
+  // m the lethal cells are grown by for the cost-to-go: where the robot's centre cannot
+  // be. 0 for a costmap whose inscribed radius already grows them; the robot's half
+  // width for one that leaves the body to the footprint (the body then counts once).
+  double cost_to_go_inflation = 0.0;
   // Adaptive phi (ours): with the learner's unfamiliarity u of the scene
   // (hip_learner.familiarity: 1 = its training frames' 95th percentile), phi rises
   // linearly from `phi` at u <= unfamiliarity_low to phi_unfamiliar at u >=
@@ -54,6 +58,15 @@ struct HybridPlannerParams {
   // points: corners, edge midpoints, centre), as ROS's local planners check a
   // footprint; a point misses the Husky's corners brushing a rock beside its path.
   double footprint_length = 0.0, footprint_width = 0.0;  // m
+  // Direction never buys a collision (ours; 0: off, the paper's). A trajectory is
+  // inadmissible when both terms judge it colliding: its footprint (or its centre
+  // line, without one) passes a lethal cell of the grid given to plan(), and the
+  // learner scores it below the `admissible_quantile` quantile of the log q it gives
+  // the clear trajectories (those passing none): not as passable as a typical clear
+  // one. Tall grass, lethal in the LiDAR grid but likely to the learner, stays
+  // admissible. The argmin is taken over the admissible trajectories; when every
+  // trajectory passes a lethal cell there is nothing to compare with, and all are.
+  double admissible_quantile = 0.0;
   DirectiveCostParams directive;
   // The phi for unfamiliarity u (NaN: unknown, the fixed phi).
   double phiFor(double unfamiliarity) const;
@@ -65,6 +78,8 @@ struct TrajectoryCost {
   // learned: -log q - length_weight * length, as it enters the total
   // cost_to_go: cost_to_go_weight * (metres to go from the end - from the robot)
   double directive = 0, learned = 0, costmap = 0, cost_to_go = 0, total = 0;
+  int lethal = 0;           // footprint samples on lethal cells (0 without a grid)
+  bool admissible = true;   // see HybridPlannerParams::admissible_quantile
 };
 
 struct Plan {
@@ -75,6 +90,8 @@ struct Plan {
   double phi = 0;                     // the phi actually applied
   double unfamiliarity = NAN;         // the learner's, as given (NaN: none)
   Eigen::Vector2d aim = Eigen::Vector2d::Zero();  // where the directive region points
+  std::size_t admissible = 0;  // trajectories the rule left (all of them when it is off)
+  bool clear = true;           // whether some trajectory passes no lethal cell
 };
 
 // Costmap cost of world positions (hip_costmap's batched lookup, or any stand-in).
@@ -88,12 +105,14 @@ class HybridPlanner {
   // trajectory, already clamped at eta) may be absent: then the learner's term is
   // dropped and phi is taken as 1 (costmap-only), as when the learner is down.
   // `cost_to_go` (may be null: the paper's planner) turns the directive region
-  // towards it and adds its term; `unfamiliarity` sets phi when adaptive_phi. Ties of the total go
+  // towards it and adds its term; `unfamiliarity` sets phi when adaptive_phi; `lethal`
+  // (may be null: no rule) holds the grid's lethal cells for admissible_quantile. Ties of the total go
   // to the trajectory whose end is nearest the goal, then to the lowest index, so the choice is
   // deterministic.
   Plan plan(const TrajectoryLibrary& library, const Pose2D& robot, const Eigen::Vector2d& goal,
             const CostmapLookup& costmap, const std::optional<std::vector<double>>& log_likelihoods,
-            const CostToGo* cost_to_go = nullptr, double unfamiliarity = NAN) const;
+            const CostToGo* cost_to_go = nullptr, double unfamiliarity = NAN,
+            const OccupancyGrid* lethal = nullptr) const;
 
   const HybridPlannerParams& params() const { return params_; }
 
