@@ -132,7 +132,8 @@ Plan HybridPlanner::plan(const TrajectoryLibrary& library, const Pose2D& robot,
   if (lethal) {
     for (std::size_t n = 0; n < all.size(); ++n) {
       int ci, cj;
-      if (lethal->cellOf(all[n], ci, cj) && lethal->cell(ci, cj) != 0) ++lethal_samples[n / (h * per)];
+      if (lethal->cellOf(all[n], ci, cj) && lethal->cell(ci, cj) != 0)
+        ++lethal_samples[n / (h * per)];
     }
   }
 
@@ -176,7 +177,8 @@ Plan HybridPlanner::plan(const TrajectoryLibrary& library, const Pose2D& robot,
     plan.costs[i].lethal = lethal_samples[i];
     if (lethal_samples[i] == 0 && plan.learner_used) clear_scores.push_back((*log_likelihoods)[i]);
   }
-  plan.clear = std::any_of(lethal_samples.begin(), lethal_samples.end(), [](int n) { return n == 0; });
+  plan.clear =
+      std::any_of(lethal_samples.begin(), lethal_samples.end(), [](int n) { return n == 0; });
   if (params_.admissible_quantile > 0 && lethal && plan.learner_used && !clear_scores.empty()) {
     const std::size_t q = static_cast<std::size_t>(
         std::floor(params_.admissible_quantile * static_cast<double>(clear_scores.size() - 1)));

@@ -25,8 +25,8 @@ import rospkg
 import yaml
 
 import husky_sim
-from hip_costmap import NODE_KEYS as COSTMAP_NODE_KEYS
 from hip_costmap import LETHAL_COST, TraversabilityMap, node_defaults, param_names
+from hip_costmap import NODE_KEYS as COSTMAP_NODE_KEYS
 from hip_learner.data import ActionSpace
 from hip_learner.frames import pose_of, to_robot_frame, to_world_frame
 from hip_learner.inference import LoadedModel
@@ -178,7 +178,9 @@ def touched_part_was_lethal(info, robot_xy, raw_grid, map_odom) -> bool:
     if not len(rows):
         return False
     cells = origin + resolution * (np.stack([cols, rows], 1) + 0.5)
-    return bool((footprint_distance(to_world_frame(cells, map_odom), [touched]) <= 0.5 * resolution).any())
+    return bool(
+        (footprint_distance(to_world_frame(cells, map_odom), [touched]) <= 0.5 * resolution).any()
+    )
 
 
 def model_path(spec: EpisodeSpec) -> Path | None:
@@ -451,7 +453,8 @@ def _episode(spec, threads, on_replan, trace, builds_costmap: bool, wall: float)
             if event.type == "contact":
                 contacts += 1
                 mapped_collisions += raw_at_replan is not None and touched_part_was_lethal(
-                    info, (event.x, event.y), raw_at_replan, pose_of(sim.map_to_odom()))
+                    info, (event.x, event.y), raw_at_replan, pose_of(sim.map_to_odom())
+                )
             if event.type in husky_sim.HEURISTIC_EVENTS:
                 navigator.fail(FAILURE_CODES[event.type], "collision heuristic fired")
     status = navigator.status

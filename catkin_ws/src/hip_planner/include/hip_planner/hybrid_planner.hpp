@@ -78,8 +78,8 @@ struct TrajectoryCost {
   // learned: -log q - length_weight * length, as it enters the total
   // cost_to_go: cost_to_go_weight * (metres to go from the end - from the robot)
   double directive = 0, learned = 0, costmap = 0, cost_to_go = 0, total = 0;
-  int lethal = 0;           // footprint samples on lethal cells (0 without a grid)
-  bool admissible = true;   // see HybridPlannerParams::admissible_quantile
+  int lethal = 0;          // footprint samples on lethal cells (0 without a grid)
+  bool admissible = true;  // see HybridPlannerParams::admissible_quantile
 };
 
 struct Plan {
@@ -106,8 +106,8 @@ class HybridPlanner {
   // dropped and phi is taken as 1 (costmap-only), as when the learner is down.
   // `cost_to_go` (may be null: the paper's planner) turns the directive region
   // towards it and adds its term; `unfamiliarity` sets phi when adaptive_phi; `lethal`
-  // (may be null: no rule) holds the grid's lethal cells for admissible_quantile. Ties of the total go
-  // to the trajectory whose end is nearest the goal, then to the lowest index, so the choice is
+  // (may be null: no rule) holds the grid's lethal cells for admissible_quantile. Ties of the total
+  // go to the trajectory whose end is nearest the goal, then to the lowest index, so the choice is
   // deterministic.
   Plan plan(const TrajectoryLibrary& library, const Pose2D& robot, const Eigen::Vector2d& goal,
             const CostmapLookup& costmap, const std::optional<std::vector<double>>& log_likelihoods,
