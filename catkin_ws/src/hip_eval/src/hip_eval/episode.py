@@ -391,6 +391,7 @@ def _episode(spec, threads, on_replan, trace, builds_costmap: bool, wall: float)
     # a contact with a rigid part that was lethal there is a mapped collision.
     grid_raw = raw_at_replan = None
     contacts = mapped_collisions = 0
+    stuck_on_mapped = None  # a stuck failure: against a part lethal at the last replan?
     info = sim.world_info()
     command = (0.0, 0.0)
     frame = 0
@@ -455,6 +456,10 @@ def _episode(spec, threads, on_replan, trace, builds_costmap: bool, wall: float)
                 mapped_collisions += raw_at_replan is not None and touched_part_was_lethal(
                     info, (event.x, event.y), raw_at_replan, pose_of(sim.map_to_odom())
                 )
+            if event.type == "stuck" and navigator.active and builds_costmap:
+                stuck_on_mapped = raw_at_replan is not None and touched_part_was_lethal(
+                    info, (event.x, event.y), raw_at_replan, pose_of(sim.map_to_odom())
+                )
             if event.type in husky_sim.HEURISTIC_EVENTS:
                 navigator.fail(FAILURE_CODES[event.type], "collision heuristic fired")
     status = navigator.status
@@ -476,6 +481,7 @@ def _episode(spec, threads, on_replan, trace, builds_costmap: bool, wall: float)
         # before the touch (None: the episode built no costmap)
         "contacts": contacts,
         "mapped_collisions": mapped_collisions if builds_costmap else None,
+        "stuck_on_mapped": stuck_on_mapped,
         # the learner's unfamiliarity over the episode's replans (None: not measured)
         "unfamiliarity_mean": round(float(np.mean(unfamiliarity)), 3) if unfamiliarity else None,
         "unfamiliarity_max": round(float(np.max(unfamiliarity)), 3) if unfamiliarity else None,
