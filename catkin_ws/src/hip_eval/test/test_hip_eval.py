@@ -427,3 +427,16 @@ def test_a_contact_is_mapped_when_the_touched_part_was_lethal_in_the_grid():
     assert not touched_part_was_lethal(info, touching, grid, (0.0, 1.0, 0.0))
     assert not touched_part_was_lethal(info, touching, (np.zeros_like(raw), grid[1], 0.1),
                                        (0.0, 0.0, 0.0))  # fmt: skip
+
+
+def test_mapped_collisions_are_counted_per_condition_and_world():
+    base = {"world": "w", "method": "hip", "success": False}
+    records = [
+        {**base, "mapped_collisions": 2, "contacts": 3, "stuck_on_mapped": True},
+        {**base, "mapped_collisions": 0, "contacts": 1, "stuck_on_mapped": None},
+        {**base, "method": "learner", "mapped_collisions": None},  # no costmap built
+        {**base, "world": "other", "mapped_collisions": 5, "contacts": 5},
+    ]
+    assert stats.mapped_collisions(records, "w", "hip") == {
+        "of": 2, "episodes": 1, "mapped": 2, "contacts": 4, "stuck_on_mapped": 1}  # fmt: skip
+    assert stats.mapped_collisions(records, "w", "learner") is None

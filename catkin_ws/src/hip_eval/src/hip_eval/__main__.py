@@ -89,6 +89,11 @@ def main(argv: list[str] | None = None) -> int | None:
                     f"  {name:32s} {e['successes']:4d}/{e['n']:<4d} {e['rate']:.2f} "
                     f"[{lo:.2f}, {hi:.2f}]  normalised {norm}  {e['failures']}"
                 )
+                hits = stats.mapped_collisions(records, world, name)
+                if hits:
+                    print(f"  {'':32s} mapped collisions in {hits['episodes']} of "
+                          f"{hits['of']} episodes ({hits['mapped']} of {hits['contacts']} "
+                          f"contacts); stuck against one {hits['stuck_on_mapped']}")  # fmt: skip
                 u = stats.unfamiliarity(records, world, name)
                 if u:
                     median = statistics.median(m for m, _ in u)

@@ -122,3 +122,20 @@ def unfamiliarity(records: list[dict], world: str, condition: str = "hip") -> li
     return [(r["unfamiliarity_mean"], r["unfamiliarity_max"]) for r in records
             if r["world"] == world and condition_name(r) == condition
             and r.get("unfamiliarity_max") is not None]  # fmt: skip
+
+
+def mapped_collisions(records: list[dict], world: str, condition: str) -> dict | None:
+    """Of `condition`'s episodes in `world` that recorded them (a costmap was built):
+    how many touched a rigid part that was lethal in the last replan's grid, those
+    contacts among all, and the stuck failures against such a part."""
+    rs = [r for r in records if r["world"] == world and condition_name(r) == condition
+          and r.get("mapped_collisions") is not None]  # fmt: skip
+    if not rs:
+        return None
+    return {
+        "of": len(rs),
+        "episodes": sum(r["mapped_collisions"] > 0 for r in rs),
+        "mapped": sum(r["mapped_collisions"] for r in rs),
+        "contacts": sum(r.get("contacts", 0) for r in rs),
+        "stuck_on_mapped": sum(bool(r.get("stuck_on_mapped")) for r in rs),
+    }
