@@ -21,10 +21,13 @@ learned_cap: 64.0        # nats: -log q above it counts as it (ours); 0: no cap 
 cost_to_go_lookahead: 4.5  # m along it the directive region aims at; 0: at the goal (the paper's)
 cost_to_go_weight: 0.0     # per m of cost-to-go gained by a trajectory's end, times phi; 0: none
 cost_to_go_blocked_cost: 4.0  # extra m per m through a cell the robot cannot enter; 0: never crossed
-cost_to_go_inflation: 0.335  # m the lethal cells grow by for it: the Husky's half width (the
-                             # costmap's inscribed radius is 0: the footprint holds the body)
-footprint_length: 0.99     # m: a trajectory position costs the dearest cell under this footprint
-footprint_width: 0.67      # along its heading (ours; the Husky); 0 x 0: the cell under its centre (the paper's)
+cost_to_go_inflation: 0.435  # m the lethal cells grow by for it: half the padded footprint's
+                             # width (the costmap's inscribed radius is 0: the footprint holds the body)
+# m: a trajectory position costs the dearest cell under this footprint along its heading
+# (ours): the Husky's 0.99 x 0.67 m padded by 0.1 m a side (move_base's footprint_padding),
+# for a robot that tracks its plan imperfectly; 0 x 0: the cell under its centre (the paper's)
+footprint_length: 1.19
+footprint_width: 0.87
 # Direction never buys a collision (ours; HIP only; 0: off, the paper's): a trajectory whose
 # footprint passes a lethal cell is left out, while a clear one exists, when the learner
 # scores it below this quantile of its scores of the clear ones (hybrid_planner.hpp).
