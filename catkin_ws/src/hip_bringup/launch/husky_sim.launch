@@ -5,6 +5,7 @@
   <arg name="seed" default="0" doc="episode seed: start pose and odometry noise"/>
   <arg name="lockstep" default="false"/>
   <arg name="real_time_factor" default="1.0"/>
+  <arg name="oracle_max_slope" default="0" doc="degrees: ~global_map also blocks steeper ground (the strong oracle); 0: the paper's map"/>
 
   <node pkg="husky_sim" type="husky_sim_node" name="husky_sim" output="screen" required="true">
     <rosparam command="load" file="$(find hip_bringup)/config/husky_sim.yaml"/>
@@ -13,5 +14,6 @@
     <param name="episode_seed" value="$(arg seed)"/>
     <param name="lockstep" value="$(arg lockstep)"/>
     <param name="real_time_factor" value="$(arg real_time_factor)"/>
+    <param name="global_map_max_slope" value="$(arg oracle_max_slope)"/>
   </node>
 </launch>

@@ -18,6 +18,7 @@
   <arg name="lockstep" default="true"/>
   <arg name="rviz" default="false"/>
   <arg name="headless" default="true" doc="false: rviz unless rviz is set otherwise"/>
+  <arg name="oracle_max_slope" default="0" doc="degrees: the oracle's map also blocks steeper ground (the strong oracle); 0: the paper's"/>
 
   <param name="/use_sim_time" value="true"/>
   <include file="$(find hip_bringup)/launch/husky_sim.launch">
@@ -25,6 +26,7 @@
     <arg name="layout_seed" value="$(arg layout_seed)"/>
     <arg name="seed" value="$(arg seed)"/>
     <arg name="lockstep" value="$(arg lockstep)"/>
+    <arg name="oracle_max_slope" value="$(arg oracle_max_slope)"/>
   </include>
   <include file="$(find hip_bringup)/launch/costmap.launch">
     <arg name="variant" value="$(arg costmap_variant)"/>

@@ -114,7 +114,8 @@ class HuskySimNode {
     }
     credits_ = lockstep_frames_;  // the first frames make the clock valid
     publishStaticFrames();
-    publishGlobalMap(pnh.param("global_map_resolution", 0.25));
+    publishGlobalMap(pnh.param("global_map_resolution", 0.25),
+                     pnh.param("global_map_max_slope", 0.0));
     const auto s = sim_->state();
     ROS_INFO("husky_sim: world '%s' (layout %d, %zu objects), start (%.2f, %.2f), %s",
              sim_->world().spec().name.c_str(), layout_seed, sim_->world().objects().size(),
@@ -299,8 +300,9 @@ class HuskySimNode {
     static_tf_.sendTransform(tfs);
   }
 
-  void publishGlobalMap(double resolution) {
-    global_map_pub_.publish(husky_sim::occupancyGrid(sim_->world().globalMap(resolution),
+  // max_slope: degrees of ground steeper than which is blocked too (the strong oracle).
+  void publishGlobalMap(double resolution, double max_slope) {
+    global_map_pub_.publish(husky_sim::occupancyGrid(sim_->world().globalMap(resolution, max_slope),
                                                      Stamp{ros::Time::now(), map_frame_}));
   }
 

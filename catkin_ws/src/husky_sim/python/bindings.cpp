@@ -352,13 +352,13 @@ PYBIND11_MODULE(_core, m) {
           "Ground truth (grid uint8 HxW, rows along y; origin (x, y) of cell (0, 0); resolution).")
       .def(
           "global_map",
-          [](const Simulator& s, double resolution) {
-            const ObstacleMap map = s.world().globalMap(resolution);
+          [](const Simulator& s, double resolution, double max_slope_deg) {
+            const ObstacleMap map = s.world().globalMap(resolution, max_slope_deg);
             py::array_t<std::uint8_t> grid({map.height, map.width});
             std::copy(map.data.begin(), map.data.end(), grid.mutable_data());
             return py::make_tuple(grid, Eigen::Vector2d(map.origin), map.resolution);
           },
-          py::arg("resolution") = 0.25,
+          py::arg("resolution") = 0.25, py::arg("max_slope_deg") = 0.0,
           "The Oracle's map as husky_sim_node publishes it: obstacle_map with the outside "
           "of the geofence blocked.")
       .def(

@@ -262,11 +262,14 @@ bool World::sampleFreePosition(Rng& rng, double clearance, double max_slope, Eig
   return false;
 }
 
-ObstacleMap World::globalMap(double resolution) const {
+ObstacleMap World::globalMap(double resolution, double max_slope_deg) const {
   ObstacleMap map = obstacleMap(resolution);
+  const double max_slope = max_slope_deg * M_PI / 180.0;
   for (int j = 0; j < map.height; ++j) {
     for (int i = 0; i < map.width; ++i) {
-      if (!insideGeofence(map.cellCenter(i, j))) map.cell(i, j) = 1;
+      const Eigen::Vector2d c = map.cellCenter(i, j);
+      if (!insideGeofence(c) || (max_slope > 0 && terrain_.slope(c.x(), c.y()) > max_slope))
+        map.cell(i, j) = 1;
     }
   }
   return map;

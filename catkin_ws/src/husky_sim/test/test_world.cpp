@@ -130,6 +130,23 @@ TEST(World, TheGlobalMapBlocksRigidPartsAndTheOutsideOfTheGeofence) {
   EXPECT_GT(outside, 0);  // the terrain reaches beyond the geofence
 }
 
+TEST(World, TheStrongOraclesMapAlsoBlocksGroundSteeperThanItsLimit) {
+  const World world(loadWorldSpec(std::string(HIP_WORLDS_DIR) + "/in_distribution.yaml"), 50);
+  const ObstacleMap plain = world.globalMap(0.25), strong = world.globalMap(0.25, 20.0);
+  ASSERT_EQ(strong.data.size(), plain.data.size());
+  int steep = 0;
+  for (int j = 0; j < strong.height; ++j) {
+    for (int i = 0; i < strong.width; ++i) {
+      const std::size_t k = static_cast<std::size_t>(j) * strong.width + i;
+      const Eigen::Vector2d c = strong.origin + 0.25 * Eigen::Vector2d(i + 0.5, j + 0.5);
+      const bool too_steep = world.terrain().slope(c.x(), c.y()) > 20.0 * M_PI / 180.0;
+      EXPECT_EQ(strong.data[k], plain.data[k] || too_steep ? 1 : 0) << i << " " << j;
+      steep += too_steep && !plain.data[k];
+    }
+  }
+  EXPECT_GT(steep, 0);  // the world's knolls reach 27-50 degrees
+}
+
 // The spatial index finds what a scan over every primitive finds: the clearance is the
 // nearest blocking part's (capped), the speed factor the slowest overlapped passable
 // part's, the label the nearest rigid part's (the first of equals in primitive order).

@@ -40,6 +40,7 @@ SETTINGS = {
     "cost_to_go_weight": float,
     "adaptive_phi": lambda v: bool(int(v)),
     "phi_unfamiliar": float,
+    "oracle_max_slope": float,
 }
 
 

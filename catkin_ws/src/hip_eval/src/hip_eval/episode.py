@@ -72,6 +72,9 @@ class EpisodeSpec:
     # Adaptive phi from the learner's unfamiliarity (HybridPlannerParams); None: yaml's.
     adaptive_phi: bool | None = None
     phi_unfamiliar: float | None = None
+    # The strong oracle (method oracle): its global map also blocks ground steeper than
+    # this many degrees (husky_sim's globalMap); None: the paper's map.
+    oracle_max_slope: float | None = None
 
 
 @lru_cache(maxsize=1)
@@ -298,7 +301,9 @@ def _episode(spec, threads, on_replan, trace, builds_costmap: bool, wall: float)
     publish_rate = _yaml("hip_costmap.yaml").get("publish_rate", node_defaults()["publish_rate"])
     grid_every = round(1.0 / publish_rate / sim.frame_dt)
     if spec.method == "oracle":
-        navigator.set_global_map(*sim.global_map(GLOBAL_MAP_RESOLUTION))
+        navigator.set_global_map(
+            *sim.global_map(GLOBAL_MAP_RESOLUTION, float(spec.oracle_max_slope or 0.0))
+        )
 
     # A missing or wrong model raises ModelLoadError: an evaluation must not quietly
     # become costmap-only, as the ROS stack (rightly, for a robot) would.

@@ -28,6 +28,8 @@ def launch_args(spec: EpisodeSpec, goal_odom: tuple[float, float], extra=()) -> 
         f"goal_x:={goal_odom[0]:.3f}",
         f"goal_y:={goal_odom[1]:.3f}",
     ]
+    if spec.oracle_max_slope is not None:
+        args.append(f"oracle_max_slope:={spec.oracle_max_slope:g}")
     if spec.model != "dim_rgbd.pt":
         args.append(f"model:=$(optenv HIP_MODELS_DIR)/{spec.model}")
     for key in ("costmap_variant", "planner_variant"):

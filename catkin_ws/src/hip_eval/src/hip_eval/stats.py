@@ -31,7 +31,13 @@ def condition_name(record: dict) -> str:
         name += f",costmap_variant={record['costmap_variant']}"
     if record.get("planner_variant"):
         name += f",planner_variant={record['planner_variant']}"
-    for key in ("cost_to_go_lookahead", "cost_to_go_weight", "adaptive_phi", "phi_unfamiliar"):
+    for key in (
+        "cost_to_go_lookahead",
+        "cost_to_go_weight",
+        "adaptive_phi",
+        "phi_unfamiliar",
+        "oracle_max_slope",
+    ):
         if record.get(key) is not None:
             name += f",{key}={float(record[key]):g}"
     if record.get("privileged"):

@@ -62,8 +62,9 @@ class World {
   std::string rigidLabelNear(const Eigen::Vector2d& p, double radius) const;
   ObstacleMap obstacleMap(double resolution) const;
   // The Oracle's global map: obstacleMap with every cell whose centre lies outside the
-  // geofence blocked too (what husky_sim_node publishes as ~global_map).
-  ObstacleMap globalMap(double resolution) const;
+  // geofence blocked too (what husky_sim_node publishes as ~global_map), and, for the
+  // strong oracle, every cell whose ground is steeper than max_slope_deg (0: none).
+  ObstacleMap globalMap(double resolution, double max_slope_deg = 0.0) const;
   // A position inside the geofence at least `clearance` from rigid parts and on a
   // slope below `max_slope`; false if none was found in `tries` draws.
   bool sampleFreePosition(Rng& rng, double clearance, double max_slope, Eigen::Vector2d& out,

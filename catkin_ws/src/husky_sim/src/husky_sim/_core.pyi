@@ -244,7 +244,7 @@ class Simulator:
         self, resolution: float = 0.1
     ) -> tuple[npt.NDArray[np.uint8], npt.NDArray[np.float64], float]: ...
     def global_map(
-        self, resolution: float = 0.25
+        self, resolution: float = 0.25, max_slope_deg: float = 0.0
     ) -> tuple[npt.NDArray[np.uint8], npt.NDArray[np.float64], float]: ...
     def odom_to_base(self) -> npt.NDArray[np.float64]: ...  # 4x4
     def map_to_odom(self) -> npt.NDArray[np.float64]: ...  # 4x4
