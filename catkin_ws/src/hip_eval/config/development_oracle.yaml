@@ -8,4 +8,5 @@ first_layout: 50
 per_layout: 10
 groups:
   - worlds: [in_distribution, out_of_distribution]
-    conditions: ["oracle", "oracle,oracle_max_slope=20", "oracle,oracle_max_slope=25"]
+    conditions: ["oracle", "oracle,oracle_max_slope=20", "oracle,oracle_max_slope=25",
+                 "oracle,oracle_max_slope=30", "oracle,oracle_max_slope=34.4"]

@@ -264,15 +264,22 @@ bool World::sampleFreePosition(Rng& rng, double clearance, double max_slope, Eig
 
 ObstacleMap World::globalMap(double resolution, double max_slope_deg) const {
   ObstacleMap map = obstacleMap(resolution);
-  const double max_slope = max_slope_deg * M_PI / 180.0;
+  const double limit = std::tan(max_slope_deg * M_PI / 180.0);
   for (int j = 0; j < map.height; ++j) {
     for (int i = 0; i < map.width; ++i) {
       const Eigen::Vector2d c = map.cellCenter(i, j);
-      if (!insideGeofence(c) || (max_slope > 0 && terrain_.slope(c.x(), c.y()) > max_slope))
-        map.cell(i, j) = 1;
+      if (!insideGeofence(c) || (max_slope_deg > 0 && groundSlope(c) > limit)) map.cell(i, j) = 1;
     }
   }
   return map;
+}
+
+double World::groundSlope(const Eigen::Vector2d& p) const {
+  // Across the Husky's length (1 m): what tilts the robot, not a bump under one wheel.
+  constexpr double kHalf = 0.5;
+  const double gx = (terrain_.height(p.x() + kHalf, p.y()) - terrain_.height(p.x() - kHalf, p.y()));
+  const double gy = (terrain_.height(p.x(), p.y() + kHalf) - terrain_.height(p.x(), p.y() - kHalf));
+  return std::hypot(gx, gy) / (2 * kHalf);
 }
 
 }  // namespace husky_sim

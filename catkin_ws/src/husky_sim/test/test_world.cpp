@@ -139,7 +139,7 @@ TEST(World, TheStrongOraclesMapAlsoBlocksGroundSteeperThanItsLimit) {
     for (int i = 0; i < strong.width; ++i) {
       const std::size_t k = static_cast<std::size_t>(j) * strong.width + i;
       const Eigen::Vector2d c = strong.origin + 0.25 * Eigen::Vector2d(i + 0.5, j + 0.5);
-      const bool too_steep = world.terrain().slope(c.x(), c.y()) > 20.0 * M_PI / 180.0;
+      const bool too_steep = world.groundSlope(c) > std::tan(20.0 * M_PI / 180.0);
       EXPECT_EQ(strong.data[k], plain.data[k] || too_steep ? 1 : 0) << i << " " << j;
       steep += too_steep && !plain.data[k];
     }

@@ -63,8 +63,12 @@ class World {
   ObstacleMap obstacleMap(double resolution) const;
   // The Oracle's global map: obstacleMap with every cell whose centre lies outside the
   // geofence blocked too (what husky_sim_node publishes as ~global_map), and, for the
-  // strong oracle, every cell whose ground is steeper than max_slope_deg (0: none).
+  // strong oracle, every cell whose ground (groundSlope) is steeper than max_slope_deg
+  // (0: none).
   ObstacleMap globalMap(double resolution, double max_slope_deg = 0.0) const;
+  // Rise per metre of the ground at p, across the Husky's length (central differences
+  // 0.5 m either side along x and y): the tilt the robot would have there.
+  double groundSlope(const Eigen::Vector2d& p) const;
   // A position inside the geofence at least `clearance` from rigid parts and on a
   // slope below `max_slope`; false if none was found in `tries` draws.
   bool sampleFreePosition(Rng& rng, double clearance, double max_slope, Eigen::Vector2d& out,
