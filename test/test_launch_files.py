@@ -80,33 +80,34 @@ def test_the_paper_variants_restore_the_papers_form():
     )
 
 
-def test_every_planner_key_the_launch_tree_sets_is_read_by_the_node():
-    # What hip_planner.yaml, action_space.yaml, every variant and the launch file set
-    # under ~ is either the Navigator's (navigator_params.hpp) or the node's
-    # (node_params.hpp): nothing is warned of and ignored.
+# Per node: the keys its table and the node's own struct read (navigator_params.hpp and
+# node_params.hpp; costmap_params.hpp).
+NODE_KEYS_READ = {
+    "hip_planner": lambda: set(NAVIGATOR_KEYS) | set(NODE_KEYS),
+    "hip_costmap": lambda: set(param_names()) | set(COSTMAP_NODE_KEYS),
+}
+
+
+@pytest.mark.parametrize("node", sorted(NODE_KEYS_READ))
+def test_every_key_the_launch_tree_sets_is_read_by_the_node(node):
+    # What the node's YAML, every variant of it and the launch files set under ~ is a
+    # key the node reads: nothing is warned of and ignored.
     import yaml
 
-    config = bringup() / "config"
-    for variant in [""] + [
-        f.stem[len("hip_planner_") :] for f in config.glob("hip_planner_*.yaml")
-    ]:
-        params = yaml.safe_load(roslaunch_params("sim.launch", f"planner_variant:={variant}"))
-        keys = {k.split("/")[2] for k in params if k.startswith("/hip_planner/")}
+    prefix = f"{node}_"
+    variants = [""] + [
+        f.stem[len(prefix) :] for f in (bringup() / "config").glob(prefix + "*.yaml")
+    ]
+    argument = {"hip_planner": "planner_variant", "hip_costmap": "costmap_variant"}[node]
+    for variant in variants:
+        params = yaml.safe_load(roslaunch_params("sim.launch", f"{argument}:={variant}"))
+        keys = {k.split("/")[2] for k in params if k.startswith(f"/{node}/")}
         assert keys, variant
-        assert keys <= set(NAVIGATOR_KEYS) | set(NODE_KEYS), (variant, sorted(keys))
-    # hip_planner.yaml states HIP's phi as the planner's default has it.
-    shipped = yaml.safe_load((config / "hip_planner.yaml").read_text())
+        assert keys <= NODE_KEYS_READ[node](), (variant, sorted(keys))
+
+
+def test_the_planner_yaml_states_hips_phi():
+    import yaml
+
+    shipped = yaml.safe_load((bringup() / "config" / "hip_planner.yaml").read_text())
     assert shipped["phi"] == DEFAULT_PHI
-
-
-def test_every_costmap_key_the_launch_tree_sets_is_read_by_the_node():
-    import yaml
-
-    config = bringup() / "config"
-    for variant in [""] + [
-        f.stem[len("hip_costmap_") :] for f in config.glob("hip_costmap_*.yaml")
-    ]:
-        params = yaml.safe_load(roslaunch_params("sim.launch", f"costmap_variant:={variant}"))
-        keys = {k.split("/")[2] for k in params if k.startswith("/hip_costmap/")}
-        assert keys, variant
-        assert keys <= set(param_names()) | set(COSTMAP_NODE_KEYS), (variant, sorted(keys))

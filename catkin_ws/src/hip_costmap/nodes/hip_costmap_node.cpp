@@ -45,12 +45,10 @@ class HipCostmapNode {
       : tf_listener_(tf_, nh, true, ros::TransportHints().tcpNoDelay()) {
     CostmapParams params;
     hip_costmap::CostmapNodeParams node;
-    for (const auto& [key, member] : hip_costmap::nodeTextKeys())
-      pnh.param(key, node.*member, node.*member);
-    for (const auto& [key, member] : hip_costmap::nodeNumberKeys())
-      pnh.param(key, node.*member, node.*member);
-    std::set<std::string> known(hip_costmap::nodeParamNames().begin(),
-                                hip_costmap::nodeParamNames().end());
+    const auto& table = hip_costmap::nodeParamTable();
+    table.forEach(node, [&](const std::string& key, auto& value) { pnh.param(key, value, value); });
+    const std::vector<std::string> node_keys = table.names();
+    std::set<std::string> known(node_keys.begin(), node_keys.end());
     for (const std::string& name : hip_costmap::paramNames()) {
       known.insert(name);
       double value;

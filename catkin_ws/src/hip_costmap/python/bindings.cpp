@@ -44,15 +44,15 @@ py::array_t<T> square(const std::vector<T>& v, int n) {
 PYBIND11_MODULE(_core, m) {
   m.doc() = "hip_costmap: LiDAR -> OctoMap -> traversability grid -> normalised cost (C++ core)";
   m.def("param_names", &paramNames);
-  m.attr("NODE_KEYS") = nodeParamNames();  // hip_costmap_node's own keys
-  m.attr("LETHAL_COST") = kLethalCost;     // C' of a cell that holds an obstacle
+  m.attr("NODE_KEYS") = nodeParamTable().names();  // hip_costmap_node's own keys
+  m.attr("LETHAL_COST") = kLethalCost;             // C' of a cell that holds an obstacle
   m.def(
       "node_defaults",
       [] {
-        const CostmapNodeParams d;
+        CostmapNodeParams d;
         py::dict out;
-        for (const auto& [key, member] : nodeTextKeys()) out[py::str(key)] = d.*member;
-        for (const auto& [key, member] : nodeNumberKeys()) out[py::str(key)] = d.*member;
+        nodeParamTable().forEach(
+            d, [&](const std::string& key, auto& value) { out[py::str(key)] = value; });
         return out;
       },
       "hip_costmap_node's own keys with their defaults (CostmapNodeParams).");

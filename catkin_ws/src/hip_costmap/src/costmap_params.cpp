@@ -126,33 +126,17 @@ double getParam(const CostmapParams& params, const std::string& name) {
   return *f;
 }
 
-const std::vector<std::pair<std::string, std::string CostmapNodeParams::*>>& nodeTextKeys() {
-  static const std::vector<std::pair<std::string, std::string CostmapNodeParams::*>> keys = {
-      {"odom_frame", &CostmapNodeParams::odom_frame},
-      {"base_frame", &CostmapNodeParams::base_frame},
-      {"reset_topic", &CostmapNodeParams::reset_topic},
-  };
-  return keys;
-}
-
-const std::vector<std::pair<std::string, double CostmapNodeParams::*>>& nodeNumberKeys() {
-  static const std::vector<std::pair<std::string, double CostmapNodeParams::*>> keys = {
-      {"tf_timeout", &CostmapNodeParams::tf_timeout},
-      {"reset_jump_speed", &CostmapNodeParams::reset_jump_speed},
-      {"publish_rate", &CostmapNodeParams::publish_rate},
-      {"marker_rate", &CostmapNodeParams::marker_rate},
-  };
-  return keys;
-}
-
-const std::vector<std::string>& nodeParamNames() {
-  static const std::vector<std::string> names = [] {
-    std::vector<std::string> n;
-    for (const auto& key : nodeTextKeys()) n.push_back(key.first);
-    for (const auto& key : nodeNumberKeys()) n.push_back(key.first);
-    return n;
-  }();
-  return names;
+const hip_grid::ParamTable<CostmapNodeParams>& nodeParamTable() {
+  static const hip_grid::ParamTable<CostmapNodeParams> table{
+      {{"odom_frame", &CostmapNodeParams::odom_frame},
+       {"base_frame", &CostmapNodeParams::base_frame},
+       {"reset_topic", &CostmapNodeParams::reset_topic}},
+      {{"tf_timeout", &CostmapNodeParams::tf_timeout},
+       {"reset_jump_speed", &CostmapNodeParams::reset_jump_speed},
+       {"publish_rate", &CostmapNodeParams::publish_rate},
+       {"marker_rate", &CostmapNodeParams::marker_rate}},
+      {}};
+  return table;
 }
 
 }  // namespace hip_costmap

@@ -81,8 +81,8 @@ double msSince(Clock::time_point start) {
 // The node's own keys (node_params.hpp), each read once, its default the struct's.
 NodeParams nodeParams(ros::NodeHandle& pnh) {
   NodeParams p;
-  for (const auto& [key, member] : nodeTextKeys()) pnh.param(key, p.*member, p.*member);
-  for (const auto& [key, member] : nodeNumberKeys()) pnh.param(key, p.*member, p.*member);
+  nodeParamTable().forEach(
+      p, [&](const std::string& key, auto& value) { pnh.param(key, value, value); });
   return p;
 }
 
@@ -92,6 +92,7 @@ NodeParams nodeParams(ros::NodeHandle& pnh) {
 NavigatorParams navigatorParams(ros::NodeHandle& pnh, const std::string& rate_param) {
   std::map<std::string, ParamValue> values;
   const auto& names = navigatorParamNames();
+  const std::vector<std::string> node_keys = nodeParamTable().names();
   for (const std::string& name : names) {
     XmlRpc::XmlRpcValue v;
     if (name == "method" || !pnh.getParam(name, v)) continue;
@@ -108,8 +109,7 @@ NavigatorParams navigatorParams(ros::NodeHandle& pnh, const std::string& rate_pa
     const std::string key = full.substr(prefix.size());
     const std::string top = key.substr(0, key.find('/'));
     if (std::find(names.begin(), names.end(), top) == names.end() &&
-        std::find(nodeParamNames().begin(), nodeParamNames().end(), top) ==
-            nodeParamNames().end()) {
+        std::find(node_keys.begin(), node_keys.end(), top) == node_keys.end()) {
       ROS_WARN("hip_planner: unknown parameter '%s' (ignored)", full.c_str());
     }
   }

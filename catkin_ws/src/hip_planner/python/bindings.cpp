@@ -71,7 +71,7 @@ PYBIND11_MODULE(_core, m) {
     state_codes[toString(state)] = static_cast<int>(state);
   m.attr("STATE_CODES") = state_codes;  // hip_msgs/EpisodeStatus states by name
   m.attr("NAVIGATOR_KEYS") = navigatorParamNames();
-  m.attr("NODE_KEYS") = nodeParamNames();             // hip_planner_node's own keys
+  m.attr("NODE_KEYS") = nodeParamTable().names();     // hip_planner_node's own keys
   m.attr("DEFAULT_PHI") = HybridPlannerParams{}.phi;  // the paper's phi*
   m.attr("METHODS") = methodNames();                  // the `method` parameter's values
 

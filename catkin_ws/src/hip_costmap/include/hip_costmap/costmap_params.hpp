@@ -8,6 +8,7 @@
 
 #include "hip_costmap/cost_grid.hpp"
 #include "hip_costmap/inflation.hpp"
+#include "hip_grid/param_table.hpp"
 
 namespace hip_costmap {
 
@@ -74,8 +75,6 @@ struct CostmapNodeParams {
   double publish_rate = 2.0;      // Hz of the grid and cost
   double marker_rate = 0.5;       // Hz of the occupied-voxel markers
 };
-const std::vector<std::pair<std::string, std::string CostmapNodeParams::*>>& nodeTextKeys();
-const std::vector<std::pair<std::string, double CostmapNodeParams::*>>& nodeNumberKeys();
-const std::vector<std::string>& nodeParamNames();
+const hip_grid::ParamTable<CostmapNodeParams>& nodeParamTable();
 
 }  // namespace hip_costmap

@@ -7,6 +7,8 @@
 #include <utility>
 #include <vector>
 
+#include "hip_grid/param_table.hpp"
+
 namespace hip_planner {
 
 struct NodeParams {
@@ -28,11 +30,8 @@ struct NodeParams {
   double marker_height = 1.2;         // m above the ground of the library's markers
 };
 
-// Each key with the member it sets, by type.
-const std::vector<std::pair<std::string, std::string NodeParams::*>>& nodeTextKeys();
-const std::vector<std::pair<std::string, double NodeParams::*>>& nodeNumberKeys();
-// Every key of the node: the two tables' and goal_x, goal_y (a goal from the launch
-// file, in the odom frame).
-const std::vector<std::string>& nodeParamNames();
+// Each key with the member it sets; goal_x, goal_y (a goal from the launch file, in
+// the odom frame) are read by the node itself.
+const hip_grid::ParamTable<NodeParams>& nodeParamTable();
 
 }  // namespace hip_planner
