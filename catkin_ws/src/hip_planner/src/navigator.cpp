@@ -252,6 +252,18 @@ void Navigator::replan(double time, const Pose2D& pose, const Perception& percep
       status_.learner_call_ms = s.call_ms;
     }
     status_.learner_available = !needsLearner(method) || scores.has_value();
+    if (!scores && !perception.costmap) {
+      // Nothing known yet (the first tick of an episode: no camera frame, no grid):
+      // a plan now is blind, and one blind second drove into a bush beside the start.
+      // Stand still and try again on the next tick, as the Oracle waits for its map.
+      status_.message = std::string(needsLearner(method) ? "waits: " + why + "; " : "waits: ") +
+                        "no cost grid yet";
+      plan_ = polylinePlan(pose, {}, 0.0, horizon, dt);
+      tracker_.setPlan(plan_, pose, time);
+      last_replan_ = -1;
+      --status_.replans;  // a wait, not a plan
+      return;
+    }
     status_.message = status_.learner_available ? "" : "costmap only: " + why;
     if (method != Method::Learner && !(perception.costmap_age <= params_.costmap_timeout)) {
       if (!status_.message.empty()) status_.message += "; ";

@@ -55,6 +55,15 @@ NavigatorParams with(Method method) {
   return p;
 }
 
+// A cost grid of open ground: every position costs 0.
+Perception openGround() {
+  Perception p;
+  p.costmap = [](const std::vector<Eigen::Vector2d>& ps, std::vector<float>& out) {
+    out.assign(ps.size(), 0.f);
+  };
+  return p;
+}
+
 }  // namespace
 
 TEST(Navigator, StraightReachesTheGoalAndCountsItsReplans) {
@@ -80,7 +89,7 @@ TEST(Navigator, ReplanDueSaysWhichUpdatesReplan) {
     for (; steps < 150 && nav.active(); ++steps) {
       const bool due = nav.replanDue(robot.time);
       EXPECT_EQ(due, nav.replanDue(robot.time));  // asking changes nothing
-      robot.step(nav, {});
+      robot.step(nav, openGround());
       EXPECT_EQ(due, nav.replanned()) << toString(method) << " at " << robot.time;
       replans += nav.replanned();
     }
@@ -94,7 +103,7 @@ TEST(Navigator, HipFallsBackToTheCostmapWhileTheLearnerIsAwayAndSaysWhy) {
   nav.setGoal({20, 0}, 0.0);
   Unicycle robot;
   bool learner_up = false;
-  Perception p;
+  Perception p = openGround();
   p.score = [&](const TrajectoryLibrary& l) {
     LearnerScores s;
     s.call_ms = 3.0;
@@ -120,6 +129,34 @@ TEST(Navigator, HipFallsBackToTheCostmapWhileTheLearnerIsAwayAndSaysWhy) {
   EXPECT_DOUBLE_EQ(nav.lastPlan().costs[0].learned, -10.0);
   robot.run(nav, p, 60);
   EXPECT_EQ(nav.status().state, EpisodeState::Succeeded);
+}
+
+TEST(Navigator, LibraryMethodsWaitWhileNothingIsKnownThenPlan) {
+  // The first tick of an episode: no cost grid yet and (for HIP and the Learner) no
+  // camera frame to score. A plan now would be blind: each stands still and says why.
+  for (const Method method : {Method::Costmap, Method::Hip, Method::Learner}) {
+    Navigator nav(with(method), arcs());
+    nav.setGoal({20, 0}, 0.0);
+    Unicycle robot;
+    Perception nothing;
+    nothing.score = [](const TrajectoryLibrary&) {
+      LearnerScores s;
+      s.why = "no camera image yet";
+      return s;
+    };
+    const Command c = robot.step(nav, nothing);
+    EXPECT_EQ(c.v, 0.0) << toString(method);
+    EXPECT_EQ(nav.status().replans, 0u) << toString(method);  // a wait, not a plan
+    EXPECT_EQ(nav.status().message, method == Method::Costmap
+                                        ? "waits: no cost grid yet"
+                                        : "waits: no camera image yet; no cost grid yet")
+        << toString(method);
+    EXPECT_TRUE(nav.replanDue(robot.time)) << toString(method);  // tries at the next tick
+    // The grid comes: it plans on that tick and drives.
+    robot.step(nav, openGround());
+    EXPECT_EQ(nav.status().replans, 1u) << toString(method);
+    EXPECT_GT(robot.step(nav, openGround()).v, 0.0) << toString(method);
+  }
 }
 
 TEST(Navigator, OracleWaitsForItsMapThenGoesAroundTheWall) {
@@ -394,7 +431,7 @@ TEST(Navigator, CostmapAndHipRouteAroundAWallTheLearnerDoesNotSee) {
   wall->width = wall->height = 200;
   wall->data.assign(200 * 200, 0);
   for (int j = 70; j < 130; ++j) wall->cell(130, j) = 1;
-  Perception perception;
+  Perception perception = openGround();
   perception.lethal = wall;
   perception.score = [](const TrajectoryLibrary& l) {
     LearnerScores s;
