@@ -27,6 +27,7 @@ catkin_package(
 add_library(${PROJECT_NAME}_core
   src/cost_to_go.cpp
   src/directive_cost.cpp
+  src/global_lethal_layer.cpp
   src/global_planner.cpp
   src/hybrid_planner.cpp
   src/methods.cpp
@@ -34,6 +35,7 @@ add_library(${PROJECT_NAME}_core
   src/navigator_params.cpp
   src/node_params.cpp
   src/pid_tracker.cpp
+  src/recovery.cpp
   src/trajectory_library.cpp
 )
 target_include_directories(${PROJECT_NAME}_core PUBLIC include ${hip_grid_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS})
@@ -69,7 +71,7 @@ install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_
 
 if(CATKIN_ENABLE_TESTING)
   foreach(name cost_to_go directive_cost trajectory_library hybrid_planner pid_tracker global_planner methods
-      navigator)
+      navigator recovery global_lethal_layer)
     catkin_add_gtest(test_${name} test/test_${name}.cpp)
     target_link_libraries(test_${name} ${PROJECT_NAME}_core GTest::gtest_main)
   endforeach()

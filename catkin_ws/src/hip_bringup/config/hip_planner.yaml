@@ -23,6 +23,8 @@ cost_to_go_weight: 0.0     # per m of cost-to-go gained by a trajectory's end, t
 cost_to_go_blocked_cost: 4.0  # extra m per m through a cell the robot cannot enter; 0: never crossed
 cost_to_go_inflation: 0.435  # m the lethal cells grow by for it: half the padded footprint's
                              # width (the costmap's inscribed radius is 0: the footprint holds the body)
+cost_to_go_global: 0     # 1: over everything mapped since the goal, kept in the odom frame, not
+                         # the 40 m window alone (hip_planner/global_lethal_layer.hpp)
 # m: a trajectory position costs the dearest cell under this footprint along its heading
 # (ours): the Husky's 0.99 x 0.67 m padded by 0.1 m a side (move_base's footprint_padding),
 # for a robot that tracks its plan imperfectly; 0 x 0: the cell under its centre (the paper's)
@@ -39,6 +41,21 @@ adaptive_phi: 0            # 1: on
 phi_unfamiliar: 0.95
 unfamiliarity_low: 1.0
 unfamiliarity_high: 2.0
+# Recovery behaviours (ours; HIP, Costmap, Learner; hip_planner/recovery.hpp): when the robot
+# stalls or makes no progress it backs up along its driven path, marks a disc ahead of where
+# it stalled as lethal (cost-to-go and admissibility rule), replans; after max_attempts a
+# further trigger fails the goal with NO_PROGRESS. Shown in ~status and ~recovery (rviz).
+recovery: 0                    # 1: on
+recovery_stall_window: 2.5     # s: moved less than stall_distance over it: stalled
+recovery_stall_distance: 0.3   # m (the stuck heuristic: 4 s within 5 cm)
+recovery_progress_window: 6.0  # s: moved less than progress_distance over it: no progress
+recovery_progress_distance: 2.0  # m (the trapped heuristic: 3 m in 10 s)
+recovery_backup_distance: 1.0  # m back along the driven path
+recovery_backup_speed: 0.5     # m/s
+recovery_backup_timeout: 3.0   # s: an attempt that cannot back up so far ends then
+recovery_blocked_radius: 0.5   # m: the disc marked lethal
+recovery_blocked_ahead: 0.8    # m ahead of the robot's centre at the trigger, the disc's centre
+recovery_max_attempts: 3       # per goal
 goal_radius: 1.0         # m: within it the goal is reached
 time_limit: 120.0        # s from the goal to a TIMEOUT failure
 max_goal_distance: 100.0 # m: a farther (or non-finite) goal fails at once as UNREACHABLE

@@ -11,3 +11,7 @@ groups:
     conditions:
       - "hip"
       - "costmap"
+      - "hip,planner_variant=recovery"
+      - "costmap,planner_variant=recovery"
+      - "hip,planner_variant=recovery+global"
+      - "costmap,planner_variant=recovery+global"

@@ -51,8 +51,17 @@ def test_the_cores_name_tables_are_the_messages_codes():
 
     assert STATE_CODES == {n.lower(): getattr(EpisodeStatus, n)
                            for n in ("IDLE", "ACTIVE", "SUCCEEDED", "FAILED")}  # fmt: skip
-    assert FAILURE_CODES == {n.lower(): getattr(EpisodeStatus, n) for n in (
-        "NONE", "STUCK", "TRAPPED", "CAPSIZED", "CONTACT", "TIMEOUT", "UNREACHABLE")}  # fmt: skip
+    failures = (
+        "NONE",
+        "STUCK",
+        "TRAPPED",
+        "CAPSIZED",
+        "CONTACT",
+        "TIMEOUT",
+        "UNREACHABLE",
+        "NO_PROGRESS",
+    )
+    assert FAILURE_CODES == {n.lower(): getattr(EpisodeStatus, n) for n in failures}
     events = ("STUCK", "TRAPPED", "CAPSIZED", "CONTACT")
     assert husky_sim.EVENT_CODES == {n.lower(): getattr(CollisionEvent, n) for n in events}
     assert husky_sim.HEURISTIC_EVENTS == ("stuck", "trapped", "capsized")

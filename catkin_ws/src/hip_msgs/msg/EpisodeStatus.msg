@@ -17,6 +17,7 @@ uint8 CAPSIZED=3
 uint8 CONTACT=4
 uint8 TIMEOUT=5     # the time limit passed before reaching the goal
 uint8 UNREACHABLE=6 # the goal is outside the geofence or inside an obstacle
+uint8 NO_PROGRESS=7 # recovery gave up: no progress after its last attempt
 uint8 failure
 
 # Planning method in use: hip, costmap, learner, straight, random, bc, oracle.
@@ -37,6 +38,8 @@ float32 distance_to_goal  # metres, in the ground plane
 float32 elapsed           # seconds since the goal was received
 float32 path_length       # metres driven since the goal was received
 uint32 replans            # replanning steps since the goal was received
+uint32 recoveries         # recovery attempts (back up, mark, replan) since the goal
+bool recovering           # an attempt is backing up now
 
 # Wall-clock time of the last replanning step (costs of all K trajectories, learner call
 # included, and the choice; publishing excluded) and of its learner service call alone,

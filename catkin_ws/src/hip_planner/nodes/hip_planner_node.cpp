@@ -13,6 +13,7 @@
 // Publishes cmd_vel at ~control_rate (always: in lockstep the simulator advances
 // on it), ~plan (nav_msgs/Path), ~library (MarkerArray: the library coloured by the
 // total and by each term, the directive's aim, phi and the learner's unfamiliarity),
+// ~recovery (MarkerArray: recovery's blocked discs and attempt, when it acts),
 // ~cost_to_go (nav_msgs/OccupancyGrid, when used) and ~status (hip_msgs/EpisodeStatus)
 // at each replan.
 #include <geometry_msgs/PoseStamped.h>
@@ -67,7 +68,8 @@ static_assert(static_cast<int>(Failure::None) == Status::NONE &&
               static_cast<int>(Failure::Contact) == Status::CONTACT &&
               static_cast<int>(Failure::Timeout) == Status::TIMEOUT &&
               static_cast<int>(Failure::Unreachable) == Status::UNREACHABLE &&
-              kFailureCount == Status::UNREACHABLE + 1);
+              static_cast<int>(Failure::NoProgress) == Status::NO_PROGRESS &&
+              kFailureCount == Status::NO_PROGRESS + 1);
 // A collision event's type is the failure it causes.
 static_assert(int{Event::STUCK} == int{Status::STUCK} &&
               int{Event::TRAPPED} == int{Status::TRAPPED} &&
@@ -152,6 +154,7 @@ class HipPlannerNode {
     cmd_pub_ = nh.advertise<geometry_msgs::Twist>("cmd_vel", 1);
     path_pub_ = pnh.advertise<nav_msgs::Path>("plan", 1);
     library_pub_ = pnh.advertise<visualization_msgs::MarkerArray>("library", 1);
+    recovery_pub_ = pnh.advertise<visualization_msgs::MarkerArray>("recovery", 1, true);
     // The geometric look past the horizon, for rviz (Costmap and HIP with a cost-to-go).
     cost_to_go_pub_ = pnh.advertise<nav_msgs::OccupancyGrid>("cost_to_go", 1);
     status_pub_ = pnh.advertise<hip_msgs::EpisodeStatus>("status", 1, true);
@@ -454,6 +457,15 @@ class HipPlannerNode {
       perception.control = [this](const Eigen::Vector2d& g) { return control(g); };
       if (navigator_->needsMapFromOdom()) perception.map_from_odom = mapFromOdom();
       c = navigator_->update(now.toSec(), pose_, dt > 0 ? dt : 0.1, perception);
+      const NavigatorStatus& s = navigator_->status();
+      if (s.recovering != was_recovering_ || s.recoveries != published_recoveries_) {
+        // An attempt began or ended: rviz and the status say so at once.
+        was_recovering_ = s.recovering;
+        published_recoveries_ = s.recoveries;
+        recovery_pub_.publish(
+            recoveryMarkers(*navigator_, pose_, marker_height_, now, odom_frame_));
+        if (navigator_->active() && !navigator_->replanned()) publishStatus();
+      }
       if (navigator_->replanned()) {
         if (method_ != Method::Random && method_ != Method::Bc) publishPlan(now);
         if (scoresLibrary(method_)) publishLibrary(now);
@@ -496,7 +508,9 @@ class HipPlannerNode {
   ros::ServiceClient scoring_, bc_;
   std::future<bool> pending_;  // a call that timed out, until it ends
   Clock::time_point pending_since_;
-  ros::Publisher cmd_pub_, path_pub_, library_pub_, status_pub_, cost_to_go_pub_;
+  ros::Publisher cmd_pub_, path_pub_, library_pub_, status_pub_, cost_to_go_pub_, recovery_pub_;
+  bool was_recovering_ = false;
+  std::uint32_t published_recoveries_ = 0;
   ros::Subscriber odom_sub_, cost_sub_, goal_sub_, events_sub_, map_sub_;
   ros::Timer control_timer_;
   ros::WallTimer wait_timer_, kick_timer_;

@@ -83,6 +83,8 @@ PYBIND11_MODULE(_core, m) {
       .def_readonly("message", &NavigatorStatus::message)
       .def_readonly("learner_available", &NavigatorStatus::learner_available)
       .def_readonly("replans", &NavigatorStatus::replans)
+      .def_readonly("recoveries", &NavigatorStatus::recoveries)
+      .def_readonly("recovering", &NavigatorStatus::recovering)
       .def_readonly("elapsed", &NavigatorStatus::elapsed)
       .def_readonly("path_length", &NavigatorStatus::path_length)
       .def_readonly("distance_to_goal", &NavigatorStatus::distance_to_goal)
@@ -284,5 +286,19 @@ PYBIND11_MODULE(_core, m) {
           "cost-to-go).")
       .def(
           "plan", [](const Navigator& n) { return asArray(n.plan().positions); },
-          "The plan the PID follows, (H, 2) in odom.");
+          "The plan the PID follows, (H, 2) in odom.")
+      .def(
+          "blocked",
+          [](const Navigator& n) {
+            const auto& discs = n.recovery().blocked();
+            py::array_t<double> a({static_cast<py::ssize_t>(discs.size()), py::ssize_t{3}});
+            auto w = a.mutable_unchecked<2>();
+            for (std::size_t k = 0; k < discs.size(); ++k) {
+              w(k, 0) = discs[k].centre.x();
+              w(k, 1) = discs[k].centre.y();
+              w(k, 2) = discs[k].radius;
+            }
+            return a;
+          },
+          "(N, 3) [x, y, radius] of the discs recovery marked blocked for this goal, odom.");
 }

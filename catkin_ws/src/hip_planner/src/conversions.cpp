@@ -237,6 +237,59 @@ visualization_msgs::MarkerArray libraryMarkers(const TrajectoryLibrary& library,
   return array;
 }
 
+visualization_msgs::MarkerArray recoveryMarkers(const Navigator& navigator, const Pose2D& pose,
+                                                double height, const ros::Time& stamp,
+                                                const std::string& frame) {
+  visualization_msgs::MarkerArray array;
+  visualization_msgs::Marker clear;  // the previous goal's discs go
+  clear.header.stamp = stamp;
+  clear.header.frame_id = frame;
+  clear.ns = "recovery/blocked";
+  clear.action = visualization_msgs::Marker::DELETEALL;
+  array.markers.push_back(clear);
+  const std::vector<BlockedDisc>& discs = navigator.recovery().blocked();
+  for (std::size_t k = 0; k < discs.size(); ++k) {
+    visualization_msgs::Marker m;
+    m.header.stamp = stamp;
+    m.header.frame_id = frame;
+    m.ns = "recovery/blocked";
+    m.id = static_cast<int>(k);
+    m.type = visualization_msgs::Marker::CYLINDER;
+    m.pose.position.x = discs[k].centre.x();
+    m.pose.position.y = discs[k].centre.y();
+    m.pose.position.z = height / 2;
+    m.pose.orientation.w = 1.0;
+    m.scale.x = m.scale.y = 2 * discs[k].radius;
+    m.scale.z = height;
+    m.color.r = 1.0f;
+    m.color.g = 0.5f;
+    m.color.a = 0.6f;
+    array.markers.push_back(m);
+  }
+  visualization_msgs::Marker text;
+  text.header.stamp = stamp;
+  text.header.frame_id = frame;
+  text.ns = "recovery";
+  text.type = visualization_msgs::Marker::TEXT_VIEW_FACING;
+  const NavigatorStatus& s = navigator.status();
+  if (s.recovering) {
+    text.pose.position.x = pose.x;
+    text.pose.position.y = pose.y;
+    text.pose.position.z = height + 1.3;
+    text.pose.orientation.w = 1.0;
+    text.scale.z = 0.35;
+    text.color.r = 1.0f;
+    text.color.g = 0.5f;
+    text.color.a = 1.0f;
+    text.text = "recovery " + std::to_string(s.recoveries) + " of " +
+                std::to_string(navigator.params().recovery.max_attempts);
+  } else {
+    text.action = visualization_msgs::Marker::DELETE;
+  }
+  array.markers.push_back(text);
+  return array;
+}
+
 nav_msgs::OccupancyGrid costToGoGrid(const CostToGo& cost_to_go, const ros::Time& stamp,
                                      const std::string& frame) {
   const OccupancyGrid& g = cost_to_go.grid();
@@ -290,6 +343,8 @@ hip_msgs::EpisodeStatus statusOf(const Navigator& navigator, Method method, cons
   s.elapsed = static_cast<float>(n.elapsed);
   s.path_length = static_cast<float>(n.path_length);
   s.replans = n.replans;
+  s.recoveries = n.recoveries;
+  s.recovering = n.recovering;
   s.plan_cycle_ms = static_cast<float>(n.plan_cycle_ms);
   s.learner_call_ms = static_cast<float>(n.learner_call_ms);
   const Plan& last = navigator.lastPlan();

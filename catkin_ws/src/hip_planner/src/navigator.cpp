@@ -55,6 +55,8 @@ const char* toString(Failure failure) {
       return "timeout";
     case Failure::Unreachable:
       return "unreachable";
+    case Failure::NoProgress:
+      return "no_progress";
   }
   return "unknown";
 }
@@ -77,6 +79,7 @@ void NavigatorParams::validate() const {
   if (!(oracle_inflation >= 0)) throw std::invalid_argument("navigator: oracle_inflation < 0");
   planner.validate();
   pid.validate();
+  recovery.validate();
 }
 
 Navigator::Navigator(const NavigatorParams& params, TrajectoryLibrary library)
@@ -84,6 +87,7 @@ Navigator::Navigator(const NavigatorParams& params, TrajectoryLibrary library)
       library_(std::move(library)),
       planner_(withMethodPhi(params)),
       tracker_(params.pid),
+      recovery_(params.recovery),
       random_(params.speeds, params.yaw_rates, params.hold_min, params.hold_max, params.seed) {
   params_.validate();
   if (library_.size() == 0) throw std::invalid_argument("navigator: empty trajectory library");
@@ -105,6 +109,8 @@ void Navigator::setGoal(const Eigen::Vector2d& goal, double time) {
     status_.distance_to_goal = (goal_ - Eigen::Vector2d(last_pose_->x, last_pose_->y)).norm();
   last_plan_ = Plan();
   last_cost_to_go_.reset();
+  recovery_.reset(time);
+  global_lethal_.clear();
   if (!goal.allFinite()) {
     finish(
         EpisodeState::Failed, Failure::Unreachable,
@@ -173,6 +179,9 @@ Command Navigator::update(double time, const Pose2D& pose, double dt,
       return {};
     }
   }
+  Command recovering;
+  if (recover(time, pose, recovering)) return recovering;
+  if (!active()) return {};  // recovery gave up
   if (replanDue(time)) replan(time, pose, perception);
   if (!active()) return {};  // the replan ended it (an unreachable goal)
   switch (params_.method) {
@@ -183,6 +192,38 @@ Command Navigator::update(double time, const Pose2D& pose, double dt,
     default:
       return tracker_.update(time, pose, dt);
   }
+}
+
+bool Navigator::recover(double time, const Pose2D& pose, Command& command) {
+  // Not before the first plan: a robot waiting for its first grid is not stalled.
+  if (!params_.recovery.enabled || !scoresLibrary(params_.method) || status_.replans == 0)
+    return false;
+  if (recovery_.backingUp()) {
+    command = recovery_.command(time, pose);
+    status_.recovering = recovery_.backingUp();
+    if (status_.recovering) return true;
+    last_replan_ = -1;  // the attempt ended: replan at once, around the disc it marked
+    return false;
+  }
+  const std::string why = recovery_.check(time, pose);
+  if (why.empty()) return false;
+  const int limit = params_.recovery.max_attempts;
+  if (recovery_.attempts() >= limit) {
+    finish(EpisodeState::Failed, Failure::NoProgress,
+           why + " after " + std::to_string(limit) + " recovery attempts");
+    return false;
+  }
+  recovery_.begin(time, pose);
+  ++status_.recoveries;
+  status_.recovering = true;
+  char what[200];
+  std::snprintf(what, sizeof what,
+                "recovery %d of %d (%s): backing up %.1f m, replanning around it",
+                recovery_.attempts(), limit, why.c_str(), params_.recovery.backup_distance);
+  status_.message = what;
+  tracker_.stop();
+  command = recovery_.command(time, pose);
+  return true;
 }
 
 bool Navigator::replanDue(double time) const {
@@ -277,22 +318,31 @@ void Navigator::replan(double time, const Pose2D& pose, const Perception& percep
                                            std::vector<float>& out) { out.assign(p.size(), 0.f); };
     // Geometry past the horizon for the methods with a geometric term.
     const HybridPlannerParams& pp = params_.planner;
+    // Where recovery found the robot could not pass counts as lethal.
+    std::shared_ptr<const OccupancyGrid> lethal = perception.lethal;
+    if (lethal && !recovery_.blocked().empty())
+      lethal = std::make_shared<const OccupancyGrid>(recovery_.stamped(*lethal));
     last_cost_to_go_.reset();
-    if (method != Method::Learner && perception.lethal &&
+    if (method != Method::Learner && lethal &&
         (pp.cost_to_go_lookahead > 0 || pp.cost_to_go_weight > 0)) {
       // Where the robot's centre cannot be: the lethal cells grown by
       // cost_to_go_inflation (a costmap with an inscribed radius has grown them itself).
-      if (pp.cost_to_go_inflation > 0) {
-        last_cost_to_go_.emplace(inflateObstacles(*perception.lethal, pp.cost_to_go_inflation),
-                                 goal_, pp.cost_to_go_blocked_cost);
+      OccupancyGrid centre = pp.cost_to_go_inflation > 0
+                                 ? inflateObstacles(*lethal, pp.cost_to_go_inflation)
+                                 : *lethal;
+      if (params_.global_cost_to_go) {
+        // Merged after inflation: a remembered obstacle within the inflation radius of
+        // the window's border loses that band of its growth, 20 m from the robot.
+        global_lethal_.merge(centre);
+        last_cost_to_go_.emplace(global_lethal_.grid(), goal_, pp.cost_to_go_blocked_cost);
       } else {
-        last_cost_to_go_.emplace(*perception.lethal, goal_, pp.cost_to_go_blocked_cost);
+        last_cost_to_go_.emplace(std::move(centre), goal_, pp.cost_to_go_blocked_cost);
       }
     }
     last_plan_ = planner_.plan(library_, pose, goal_,
                                perception.costmap ? perception.costmap : nothing_known, scores,
                                last_cost_to_go_ ? &*last_cost_to_go_ : nullptr, unfamiliarity,
-                               method == Method::Hip ? perception.lethal.get() : nullptr);
+                               method == Method::Hip ? lethal.get() : nullptr);
     if (!last_plan_.clear) {
       if (!status_.message.empty()) status_.message += "; ";
       status_.message += "no trajectory clear of lethal cells";

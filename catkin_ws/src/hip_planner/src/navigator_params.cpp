@@ -62,6 +62,26 @@ const std::vector<std::pair<std::string, Setter>>& scalarKeys() {
       {"oracle_inflation", [](NavigatorParams& p, double v) { p.oracle_inflation = v; }},
       {"oracle_speed", [](NavigatorParams& p, double v) { p.oracle_speed = v; }},
       {"seed", [](NavigatorParams& p, double v) { p.seed = static_cast<unsigned long>(v); }},
+      {"cost_to_go_global", [](NavigatorParams& p, double v) { p.global_cost_to_go = v != 0; }},
+      {"recovery", [](NavigatorParams& p, double v) { p.recovery.enabled = v != 0; }},
+      {"recovery_stall_window", [](NavigatorParams& p, double v) { p.recovery.stall_window = v; }},
+      {"recovery_stall_distance",
+       [](NavigatorParams& p, double v) { p.recovery.stall_distance = v; }},
+      {"recovery_progress_window",
+       [](NavigatorParams& p, double v) { p.recovery.progress_window = v; }},
+      {"recovery_progress_distance",
+       [](NavigatorParams& p, double v) { p.recovery.progress_distance = v; }},
+      {"recovery_backup_distance",
+       [](NavigatorParams& p, double v) { p.recovery.backup_distance = v; }},
+      {"recovery_backup_speed", [](NavigatorParams& p, double v) { p.recovery.backup_speed = v; }},
+      {"recovery_backup_timeout",
+       [](NavigatorParams& p, double v) { p.recovery.backup_timeout = v; }},
+      {"recovery_blocked_radius",
+       [](NavigatorParams& p, double v) { p.recovery.blocked_radius = v; }},
+      {"recovery_blocked_ahead",
+       [](NavigatorParams& p, double v) { p.recovery.blocked_ahead = v; }},
+      {"recovery_max_attempts",
+       [](NavigatorParams& p, double v) { p.recovery.max_attempts = static_cast<int>(v); }},
   };
   return keys;
 }
@@ -103,6 +123,8 @@ NavigatorParams navigatorParamsFrom(const std::map<std::string, ParamValue>& val
       const double v = scalar(key, value);
       if ((key == "replan_rate" || key == "bc_rate") && !(v > 0.0)) refuse(key, "must be > 0 Hz");
       if (key == "seed" && v < 0.0) refuse(key, "must be >= 0");
+      if (key == "recovery_max_attempts" && (v < 0.0 || v != std::floor(v)))
+        refuse(key, "must be a whole number >= 0");
       set(p, v);
       known = true;
       break;

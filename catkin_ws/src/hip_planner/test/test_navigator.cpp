@@ -456,3 +456,90 @@ TEST(Navigator, CostmapAndHipRouteAroundAWallTheLearnerDoesNotSee) {
     EXPECT_NEAR(nav.status().phi, phi, 1e-9) << toString(method);
   }
 }
+
+TEST(Navigator, RecoveryBacksUpFromWhatItCannotSeeMarksItThenGivesUp) {
+  // An obstacle no sensor reports: the robot cannot pass x = 3 for |y| < 10 (a wall
+  // below the LiDAR's lowest beam). The grids say open ground.
+  auto open = std::make_shared<OccupancyGrid>();
+  open->origin = {-10, -10};
+  open->resolution = 0.1;
+  open->width = open->height = 200;
+  open->data.assign(200 * 200, 0);
+  Perception p = openGround();
+  p.lethal = open;
+  for (const bool enabled : {false, true}) {
+    NavigatorParams params = with(Method::Costmap);
+    params.planner.cost_to_go_lookahead = 4.5;
+    params.recovery.enabled = enabled;
+    params.recovery.max_attempts = 2;
+    Navigator nav(params, arcs());
+    nav.setGoal({8, 0}, 0.0);
+    Unicycle robot;
+    bool saw_recovering = false, backed_up = false;
+    std::size_t discs_in_cost_to_go = 0;
+    for (int k = 0; k < 600 && nav.active(); ++k) {
+      const Pose2D before = robot.pose;
+      const Command c = robot.step(nav, p);
+      if (robot.pose.x > 2.5) robot.pose = before;  // the wall stops it
+      if (nav.status().recovering) {
+        saw_recovering = true;
+        backed_up = backed_up || c.v < 0;
+        EXPECT_NE(nav.status().message.find("recovery"), std::string::npos);
+      }
+      if (nav.lastCostToGo() && nav.status().recoveries > 0) {
+        std::size_t blocked = 0;
+        for (std::uint8_t v : nav.lastCostToGo()->grid().data) blocked += v != 0;
+        discs_in_cost_to_go = std::max(discs_in_cost_to_go, blocked);
+      }
+    }
+    if (!enabled) {
+      EXPECT_FALSE(saw_recovering);
+      EXPECT_EQ(nav.status().recoveries, 0u);
+      EXPECT_TRUE(nav.active() || nav.status().failure == Failure::Timeout);
+      continue;
+    }
+    EXPECT_TRUE(saw_recovering);
+    EXPECT_TRUE(backed_up);
+    EXPECT_GT(discs_in_cost_to_go, 0u);  // the cost-to-go routes around what it marked
+    EXPECT_EQ(nav.status().state, EpisodeState::Failed);
+    EXPECT_EQ(nav.status().failure, Failure::NoProgress);
+    EXPECT_EQ(nav.status().recoveries, 2u);
+    EXPECT_NE(nav.status().message.find("after 2 recovery attempts"), std::string::npos)
+        << nav.status().message;
+    EXPECT_EQ(nav.recovery().blocked().size(), 2u);
+  }
+}
+
+TEST(Navigator, TheGlobalCostToGoRemembersAWallThatLeftTheWindow) {
+  // A wall across y = 0 for x in [-5, 5]: the robot saw it from near the origin, then
+  // the window (40 x 40 m around the robot, as the costmap's) moved 20 m north, where
+  // the wall is out of it.
+  auto seen = [](double centre_y, bool wall) {
+    auto g = std::make_shared<OccupancyGrid>();
+    g->resolution = 0.1;
+    g->origin = {-20, centre_y - 20};
+    g->width = g->height = 400;
+    g->data.assign(g->cells(), 0);
+    int i, j;
+    for (double x = -5; x <= 5; x += 0.05)
+      if (wall && g->cellOf({x, 0.0}, i, j)) g->cell(i, j) = 1;
+    return g;
+  };
+  for (const bool global : {false, true}) {
+    NavigatorParams params = with(Method::Costmap);
+    params.planner.cost_to_go_lookahead = 4.5;
+    params.global_cost_to_go = global;
+    Navigator nav(params, arcs());
+    nav.setGoal({0, -8}, 0.0);  // beyond the wall, seen from its north side
+    Perception p = openGround();
+    p.lethal = seen(2.0, true);
+    nav.update(0.0, Pose2D{0, 2, 0}, 0.1, p);
+    p.lethal = seen(22.0, false);  // the window no longer holds the wall
+    nav.update(2.0, Pose2D{0, 22, 0}, 0.1, p);
+    ASSERT_TRUE(nav.lastCostToGo());
+    // From just north of the wall's middle: 10.5 m straight, 15 m around its end.
+    const double north_of_wall = nav.lastCostToGo()->at({0, 2.5});
+    EXPECT_EQ(north_of_wall > 12.5, global) << north_of_wall;
+    EXPECT_LT(north_of_wall, 17.0);  // 8-connected steps: ~8 % over the Euclidean
+  }
+}

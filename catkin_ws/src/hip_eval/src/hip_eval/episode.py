@@ -481,6 +481,7 @@ def _episode(spec, threads, on_replan, trace, builds_costmap: bool, wall: float)
         "goal_distance": round(math.hypot(goal[0] - start.x, goal[1] - start.y), 3),
         "min_clearance": round(float(min_clearance), 3),
         "replans": status.replans,
+        "recoveries": status.recoveries,
         "learner_missing_replans": learner_missing,
         # rigid parts touched, and of them those lethal in the grid of the last replan
         # before the touch (None: the episode built no costmap)

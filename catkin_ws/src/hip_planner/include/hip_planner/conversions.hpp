@@ -78,6 +78,13 @@ visualization_msgs::MarkerArray libraryMarkers(const TrajectoryLibrary& library,
                                                const Pose2D& pose, double height,
                                                const ros::Time& stamp, const std::string& frame);
 
+// Recovery in rviz: an orange disc per place recovery marked blocked (namespace
+// "recovery/blocked") and, while an attempt backs up, a text above the robot ("recovery":
+// "recovery k of N"; deleted otherwise), `height` above the odom plane.
+visualization_msgs::MarkerArray recoveryMarkers(const Navigator& navigator, const Pose2D& pose,
+                                                double height, const ros::Time& stamp,
+                                                const std::string& frame);
+
 // The cost-to-go as a grid layer: 0..99 from the nearest to the farthest reachable cell,
 // 100 where the robot cannot enter, -1 where the goal cannot be reached from.
 nav_msgs::OccupancyGrid costToGoGrid(const CostToGo& cost_to_go, const ros::Time& stamp,

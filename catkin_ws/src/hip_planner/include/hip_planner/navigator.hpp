@@ -14,10 +14,12 @@
 #include <vector>
 
 #include "hip_planner/cost_to_go.hpp"
+#include "hip_planner/global_lethal_layer.hpp"
 #include "hip_planner/global_planner.hpp"
 #include "hip_planner/hybrid_planner.hpp"
 #include "hip_planner/methods.hpp"
 #include "hip_planner/pid_tracker.hpp"
+#include "hip_planner/recovery.hpp"
 #include "hip_planner/trajectory_library.hpp"
 
 namespace hip_planner {
@@ -26,6 +28,10 @@ struct NavigatorParams {
   Method method = Method::Hip;
   HybridPlannerParams planner;
   PidParams pid;
+  RecoveryParams recovery;  // library methods only (Hip, Costmap, Learner)
+  // Costmap, HIP: the cost-to-go plans over everything mapped since the goal
+  // (GlobalLethalLayer), not the costmap's rolling window alone (ours; false: the window).
+  bool global_cost_to_go = false;
   double goal_radius = 1.0;   // m: within it the goal is reached
   double time_limit = 120.0;  // s from the goal to a Timeout failure
   // m: a goal farther from the robot is refused as Unreachable (a local planner with a
@@ -56,8 +62,9 @@ enum class Failure : std::uint8_t {
   Contact = 4,
   Timeout = 5,
   Unreachable = 6,
+  NoProgress = 7,  // recovery gave up: no progress after max_attempts recoveries
 };
-constexpr int kFailureCount = 7;  // codes 0 .. kFailureCount - 1
+constexpr int kFailureCount = 8;  // codes 0 .. kFailureCount - 1
 // Lower-case names ("succeeded", "trapped"): what status messages, the Python
 // bindings and evaluation records call them.
 const char* toString(EpisodeState state);
@@ -108,6 +115,8 @@ struct NavigatorStatus {
   std::string message;  // why it failed, or what degrades it now (learner, map)
   bool learner_available = true;
   std::uint32_t replans = 0;
+  std::uint32_t recoveries = 0;  // recovery attempts begun for this goal
+  bool recovering = false;       // an attempt is backing up now
   double elapsed = 0, path_length = 0, distance_to_goal = 0;
   double plan_cycle_ms = NAN, learner_call_ms = NAN;  // the last replan's
   double phi = NAN;            // in use (1 while the learner is away); NaN without eq. 1
@@ -149,17 +158,22 @@ class Navigator {
   const Trajectory& plan() const { return plan_; }  // what the PID follows, odom frame
   const Eigen::Vector2d& goal() const { return goal_; }
   const TrajectoryLibrary& library() const { return library_; }
+  const Recovery& recovery() const { return recovery_; }
   const NavigatorParams& params() const { return params_; }
 
  private:
   void replan(double time, const Pose2D& pose, const Perception& perception);
   std::optional<Trajectory> oraclePlan(const Pose2D& pose, const Perception& perception);
   void finish(EpisodeState state, Failure failure, const std::string& why);
+  // Recovery's part of an update: whether it drives now (then `command` is its).
+  bool recover(double time, const Pose2D& pose, Command& command);
 
   NavigatorParams params_;
   TrajectoryLibrary library_;
   HybridPlanner planner_;
   PidTracker tracker_;
+  Recovery recovery_;
+  GlobalLethalLayer global_lethal_;  // global_cost_to_go: the inflated lethal cells mapped
   RandomDriver random_;
   std::optional<OccupancyGrid> global_map_;
   std::optional<Geofence> geofence_;

@@ -26,6 +26,10 @@ class NavigatorStatus:
     @property
     def replans(self) -> int: ...
     @property
+    def recoveries(self) -> int: ...  # recovery attempts begun for this goal
+    @property
+    def recovering(self) -> bool: ...  # an attempt is backing up now
+    @property
     def elapsed(self) -> float: ...  # s since the goal
     @property
     def path_length(self) -> float: ...  # m
@@ -104,3 +108,4 @@ class Navigator:
     def last_costs(self) -> tuple[npt.NDArray[np.float64], int]: ...
     def last_aim(self) -> npt.NDArray[np.float64]: ...
     def plan(self) -> npt.NDArray[np.float64]: ...
+    def blocked(self) -> npt.NDArray[np.float64]: ...  # (N, 3) x, y, radius; odom

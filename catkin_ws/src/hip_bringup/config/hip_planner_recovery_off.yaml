@@ -1,0 +1,4 @@
+# Variant of hip_planner.yaml: no recovery behaviours and the cost-to-go on the
+# costmap's rolling window alone, as shipped before development_recovery.yaml.
+recovery: 0
+cost_to_go_global: 0

@@ -1,0 +1,124 @@
+#include "hip_planner/recovery.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+
+namespace hip_planner {
+
+void RecoveryParams::validate() const {
+  auto positive = [](double v, const char* name) {
+    if (!(v > 0) || !std::isfinite(v)) {
+      throw std::invalid_argument(std::string("recovery: ") + name + " must be positive, got " +
+                                  std::to_string(v));
+    }
+  };
+  positive(stall_window, "stall_window");
+  positive(stall_distance, "stall_distance");
+  positive(progress_window, "progress_window");
+  positive(progress_distance, "progress_distance");
+  positive(backup_distance, "backup_distance");
+  positive(backup_speed, "backup_speed");
+  positive(backup_timeout, "backup_timeout");
+  positive(blocked_radius, "blocked_radius");
+  if (!(blocked_ahead >= 0) || !std::isfinite(blocked_ahead))
+    throw std::invalid_argument("recovery: blocked_ahead must be >= 0");
+  if (max_attempts < 0) throw std::invalid_argument("recovery: max_attempts must be >= 0");
+}
+
+Recovery::Recovery(const RecoveryParams& params) : params_(params) { params_.validate(); }
+
+void Recovery::reset(double) {
+  samples_.clear();
+  blocked_.clear();
+  attempts_ = 0;
+  backing_up_ = false;
+}
+
+double Recovery::displacement(double time, double window) const {
+  if (samples_.empty() || time - samples_.front().time < window - 1e-9) return -1.0;
+  // The newest sample at least `window` old.
+  auto it = std::upper_bound(samples_.begin(), samples_.end(), time - window + 1e-9,
+                             [](double t, const Sample& s) { return t < s.time; });
+  --it;
+  return (samples_.back().position - it->position).norm();
+}
+
+std::string Recovery::check(double time, const Pose2D& pose) {
+  if (!params_.enabled || backing_up_) return {};
+  samples_.push_back({time, {pose.x, pose.y}});
+  const double keep = std::max(params_.stall_window, params_.progress_window) + 1.0;
+  while (samples_.size() > 2 && time - samples_[1].time >= keep) samples_.pop_front();
+  char why[120];
+  const double stalled = displacement(time, params_.stall_window);
+  if (stalled >= 0 && stalled < params_.stall_distance) {
+    std::snprintf(why, sizeof why, "stalled: %.2f m in %.1f s", stalled, params_.stall_window);
+    return why;
+  }
+  const double moved = displacement(time, params_.progress_window);
+  if (moved >= 0 && moved < params_.progress_distance) {
+    std::snprintf(why, sizeof why, "no progress: %.2f m in %.1f s", moved, params_.progress_window);
+    return why;
+  }
+  return {};
+}
+
+void Recovery::begin(double time, const Pose2D& pose) {
+  const Eigen::Vector2d here(pose.x, pose.y);
+  const Eigen::Vector2d heading(std::cos(pose.yaw), std::sin(pose.yaw));
+  blocked_.push_back({here + params_.blocked_ahead * heading, params_.blocked_radius});
+  // The point backup_distance back along the driven path (straight back when the
+  // robot has not driven so far).
+  backup_target_ = here - params_.backup_distance * heading;
+  double along = 0;
+  for (auto it = samples_.rbegin(); samples_.size() > 1 && it + 1 != samples_.rend(); ++it) {
+    along += ((it + 1)->position - it->position).norm();
+    if (along >= params_.backup_distance) {
+      backup_target_ = (it + 1)->position;
+      break;
+    }
+  }
+  ++attempts_;
+  backing_up_ = true;
+  backup_start_time_ = time;
+  backup_start_ = here;
+}
+
+Command Recovery::command(double time, const Pose2D& pose) {
+  if (!backing_up_) return {};
+  const Eigen::Vector2d here(pose.x, pose.y);
+  const Eigen::Vector2d to_target = backup_target_ - here;
+  if ((here - backup_start_).norm() >= params_.backup_distance || to_target.norm() < 0.1 ||
+      time - backup_start_time_ >= params_.backup_timeout - 1e-9) {
+    backing_up_ = false;
+    samples_.clear();  // the windows restart where the attempt ended
+    samples_.push_back({time, here});
+    return {};
+  }
+  // Reverse with the rear towards the target.
+  const double rear = pose.yaw + M_PI;
+  const double error = std::remainder(std::atan2(to_target.y(), to_target.x()) - rear, 2.0 * M_PI);
+  Command c;
+  c.v = -params_.backup_speed;
+  c.w = std::clamp(2.0 * error, -1.0, 1.0);
+  return c;
+}
+
+OccupancyGrid Recovery::stamped(const OccupancyGrid& grid) const {
+  OccupancyGrid out = grid;
+  for (const BlockedDisc& d : blocked_) {
+    const int r = static_cast<int>(std::ceil(d.radius / grid.resolution));
+    int ci, cj;
+    grid.cellOf(d.centre, ci, cj);
+    for (int j = cj - r; j <= cj + r; ++j) {
+      for (int i = ci - r; i <= ci + r; ++i) {
+        if (out.inside(i, j) && (out.cellCenter(i, j) - d.centre).norm() <= d.radius)
+          out.cell(i, j) = 1;
+      }
+    }
+  }
+  return out;
+}
+
+}  // namespace hip_planner

@@ -1,0 +1,129 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "hip_planner/recovery.hpp"
+
+using namespace hip_planner;
+
+namespace {
+
+RecoveryParams on() {
+  RecoveryParams p;
+  p.enabled = true;
+  return p;
+}
+
+}  // namespace
+
+TEST(Recovery, OffNeverTriggers) {
+  Recovery r;  // enabled = false
+  r.reset(0.0);
+  for (int k = 0; k <= 100; ++k) EXPECT_TRUE(r.check(0.1 * k, Pose2D{0, 0, 0}).empty());
+}
+
+TEST(Recovery, AStallTriggersOnceItsWindowIsFull) {
+  Recovery r(on());
+  r.reset(0.0);
+  std::string why;
+  double t = 0;
+  for (; t < 2.4; t += 0.1) EXPECT_TRUE(r.check(t, Pose2D{0.001 * t, 0, 0}).empty()) << t;
+  for (; why.empty() && t < 3.0; t += 0.1) why = r.check(t, Pose2D{0.001 * t, 0, 0});
+  EXPECT_NEAR(t, 2.6, 0.11);  // the first check 2.5 s after the first sample
+  EXPECT_EQ(why.rfind("stalled", 0), 0u) << why;
+}
+
+TEST(Recovery, DrivingOnNeverTriggersButDitheringDoes) {
+  Recovery r(on());
+  r.reset(0.0);
+  for (int k = 0; k <= 200; ++k) {  // 20 s at 0.5 m/s
+    EXPECT_TRUE(r.check(0.1 * k, Pose2D{0.05 * k, 0, 0}).empty()) << k;
+  }
+  // Circling, 0.9 m radius at 0.5 m/s: 1.15 m over 2.5 s (not stalled), 1.8 m at
+  // most over 6 s (no progress).
+  std::string why;
+  double t = 20.0;
+  for (int k = 1; k <= 80 && why.empty(); ++k) {
+    t = 20.0 + 0.1 * k;
+    const double a = 0.5 * 0.1 * k / 0.9;
+    why = r.check(t, Pose2D{10.0 + 0.9 * std::sin(a), 0.9 - 0.9 * std::cos(a), a});
+  }
+  EXPECT_EQ(why.rfind("no progress", 0), 0u) << why;
+  EXPECT_GT(t, 24.0);  // not before the circling has cut the window's displacement
+  EXPECT_LT(t, 26.05);
+}
+
+TEST(Recovery, BacksUpAlongTheDrivenPathAndMarksWhereItStalled) {
+  Recovery r(on());
+  r.reset(0.0);
+  // Drove north 3 m along x = 0, then east 0.5 m, facing east; then stalled.
+  double t = 0;
+  for (int k = 0; k <= 30; ++k, t += 0.1) r.check(t, Pose2D{0, 0.1 * k, M_PI / 2});
+  for (int k = 1; k <= 5; ++k, t += 0.1) r.check(t, Pose2D{0.1 * k, 3.0, 0});
+  Pose2D pose{0.5, 3.0, 0};
+  r.begin(t, pose);
+  ASSERT_EQ(r.blocked().size(), 1u);
+  EXPECT_NEAR(r.blocked()[0].centre.x(), 0.5 + r.params().blocked_ahead, 1e-9);
+  EXPECT_NEAR(r.blocked()[0].centre.y(), 3.0, 1e-9);
+  EXPECT_EQ(r.attempts(), 1);
+  // A unicycle following the commands: it reverses towards (0, 2.5), 1 m back along the path.
+  int steps = 0;
+  while (r.backingUp() && steps < 100) {
+    const Command c = r.command(t, pose);
+    EXPECT_LE(c.v, 0.0);
+    pose.x += 0.1 * c.v * std::cos(pose.yaw);
+    pose.y += 0.1 * c.v * std::sin(pose.yaw);
+    pose.yaw += 0.1 * c.w;
+    t += 0.1;
+    ++steps;
+  }
+  EXPECT_FALSE(r.backingUp());
+  EXPECT_LT(steps, 30);  // before the 3-s timeout
+  // It reversed to (0, 2.5), 1 m back along the path (0.7 m as the crow flies), not
+  // straight on west.
+  EXPECT_LT(std::hypot(pose.x, pose.y - 2.5), 0.15) << pose.x << ", " << pose.y;
+  // The windows restart where the attempt ended.
+  EXPECT_TRUE(r.check(t, pose).empty());
+}
+
+TEST(Recovery, AnAttemptThatCannotBackUpEndsAtItsTimeout) {
+  Recovery r(on());
+  r.reset(0.0);
+  const Pose2D wedged{0, 0, 0};
+  r.begin(0.0, wedged);
+  double t = 0;
+  while (r.backingUp() && t < 10) r.command(t += 0.1, wedged);
+  EXPECT_NEAR(t, r.params().backup_timeout, 0.11);
+}
+
+TEST(Recovery, StampsItsDiscsIntoAGridAndForgetsThemAtANewGoal) {
+  Recovery r(on());
+  r.reset(0.0);
+  r.begin(0.0, Pose2D{1.0, 1.0, 0});  // disc at (1.8, 1.0), radius 0.5
+  OccupancyGrid g;
+  g.resolution = 0.1;
+  g.origin = {0, 0};
+  g.width = g.height = 30;
+  g.data.assign(900, 0);
+  const OccupancyGrid s = r.stamped(g);
+  int set = 0;
+  for (std::uint8_t v : s.data) set += v != 0;
+  EXPECT_NEAR(set, M_PI * 25, 8);  // ~78 cells of 0.01 m^2
+  int i, j;
+  s.cellOf({1.8, 1.0}, i, j);
+  EXPECT_NE(s.cell(i, j), 0);
+  s.cellOf({1.0, 1.0}, i, j);
+  EXPECT_EQ(s.cell(i, j), 0);  // not under the robot
+  r.reset(5.0);
+  EXPECT_TRUE(r.blocked().empty());
+  EXPECT_EQ(r.attempts(), 0);
+}
+
+TEST(Recovery, ParamsAreValidated) {
+  RecoveryParams p = on();
+  p.backup_speed = 0;
+  EXPECT_THROW(Recovery{p}, std::invalid_argument);
+  p = on();
+  p.max_attempts = -1;
+  EXPECT_THROW(Recovery{p}, std::invalid_argument);
+}
