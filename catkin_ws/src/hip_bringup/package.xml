@@ -13,6 +13,7 @@
   <exec_depend>hip_planner</exec_depend>
   <exec_depend>hip_eval</exec_depend>
   <exec_depend>rviz</exec_depend>
+  <exec_depend>robot_state_publisher</exec_depend>
   <exec_depend>tf2_tools</exec_depend>  <!-- view_frames, tf echo: debugging tf on the robot -->
   <test_depend>roslaunch</test_depend>
   <test_depend>rostest</test_depend>

@@ -1,6 +1,7 @@
 <launch>
   <!-- The stack on a real Husky, without the simulator: the robot's drivers provide
-       odometry, a LiDAR cloud, an RGB-D camera and tf (odom -> base_link -> sensors);
+       odometry, a LiDAR cloud, an RGB-D camera and tf odom -> base_link; the sensor
+       frames come from the Husky URDF (urdf:=false where the robot publishes its own);
        goals come from rviz's 2D Nav Goal (/move_base_simple/goal) or goal_x/goal_y.
        Defaults are the topics of a Clearpath Husky with a Velodyne VLP-16 and a
        RealSense D435 (aligned depth, 16UC1 millimetres, resized to the model's
@@ -23,6 +24,11 @@
   <arg name="rgb" default="/camera/color/image_raw"/>
   <arg name="depth" default="/camera/aligned_depth_to_color/image_raw"/>
   <arg name="rviz" default="false"/>
+  <arg name="urdf" default="true" doc="the Husky URDF (hip_bringup/urdf/husky.urdf) through robot_state_publisher, base_link -> sensors; false where the robot's bringup publishes its own robot_description"/>
+
+  <param if="$(arg urdf)" name="robot_description" textfile="$(find hip_bringup)/urdf/husky.urdf"/>
+  <node if="$(arg urdf)" pkg="robot_state_publisher" type="robot_state_publisher"
+        name="robot_state_publisher"/>
 
   <group>
     <remap from="lidar/points" to="$(arg cloud)"/>

@@ -3,7 +3,8 @@
 //
 // Publishes /clock, odom (wheel odometry), ground_truth/odom, imu/data,
 // camera/rgb/{image_raw,camera_info}, camera/depth/{image_raw,camera_info},
-// lidar/points, tf (map -> odom -> base_link, static sensor frames),
+// lidar/points, tf (map -> odom -> base_link; the static sensor frames unless
+// ~publish_sensor_frames is false, when robot_state_publisher gives them from the URDF),
 // ~world_markers and ~global_map (latched; the Oracle's map: nav_msgs/OccupancyGrid in
 // the map frame, 100 where a rigid part blocks the robot or outside the geofence) and
 // ~collision_events. Subscribes cmd_vel and ~goal_topic (/move_base_simple/goal;
@@ -113,7 +114,9 @@ class HuskySimNode {
       sim_->reset(static_cast<std::uint64_t>(episode_seed));
     }
     credits_ = lockstep_frames_;  // the first frames make the clock valid
-    publishStaticFrames();
+    // The sensor frames, unless a robot model publishes them (robot_state_publisher with
+    // hip_bringup/urdf/husky.urdf, whose mounts test_urdf.py checks against these).
+    if (pnh.param<bool>("publish_sensor_frames", true)) publishStaticFrames();
     publishGlobalMap(pnh.param("global_map_resolution", 0.25),
                      pnh.param("global_map_max_slope", 0.0));
     const auto s = sim_->state();
