@@ -42,19 +42,22 @@ phi_unfamiliar: 0.95
 unfamiliarity_low: 1.0
 unfamiliarity_high: 2.0
 # Recovery behaviours (ours; HIP, Costmap, Learner; hip_planner/recovery.hpp): when the robot
-# stalls or makes no progress it backs up along its driven path, marks a disc ahead of where
-# it stalled as lethal (cost-to-go and admissibility rule), replans; after max_attempts a
-# further trigger fails the goal with NO_PROGRESS. Shown in ~status and ~recovery (rviz).
+# stalls (drives against something) or makes no progress, it marks a disc towards where it
+# was driving as lethal (cost-to-go and admissibility rule) and replans, after a stall first
+# backing up along its driven path; after max_attempts a further trigger fails the goal with
+# NO_PROGRESS. Shown in ~status and ~recovery (rviz).
 recovery: 0                    # 1: on
-recovery_stall_window: 2.5     # s: moved less than stall_distance over it: stalled
-recovery_stall_distance: 0.3   # m (the stuck heuristic: 4 s within 5 cm)
+recovery_stall_window: 1.5     # s: moved less than stall_distance over it while commanded
+recovery_stall_distance: 0.2   # m   stall_command m/s on average: stalled (the stuck
+recovery_stall_command: 0.2    # m/s heuristic: 4 s within 5 cm)
 recovery_progress_window: 6.0  # s: moved less than progress_distance over it: no progress
 recovery_progress_distance: 2.0  # m (the trapped heuristic: 3 m in 10 s)
-recovery_backup_distance: 1.0  # m back along the driven path
-recovery_backup_speed: 0.5     # m/s
-recovery_backup_timeout: 3.0   # s: an attempt that cannot back up so far ends then
+recovery_backup_distance: 0.8  # m back along the driven path (a low rock at the bumper comes
+                               # into the LiDAR's lowest beam)
+recovery_backup_speed: 0.6     # m/s
+recovery_backup_timeout: 2.0   # s: an attempt that cannot back up so far ends then
 recovery_blocked_radius: 0.5   # m: the disc marked lethal
-recovery_blocked_ahead: 0.8    # m ahead of the robot's centre at the trigger, the disc's centre
+recovery_blocked_ahead: 0.8    # m from the robot's centre towards where it drove: the disc's centre
 recovery_max_attempts: 3       # per goal
 goal_radius: 1.0         # m: within it the goal is reached
 time_limit: 120.0        # s from the goal to a TIMEOUT failure

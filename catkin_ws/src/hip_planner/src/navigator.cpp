@@ -180,7 +180,9 @@ Command Navigator::update(double time, const Pose2D& pose, double dt,
     }
   }
   Command recovering;
-  if (recover(time, pose, recovering)) return recovering;
+  const double commanded = last_command_.v;  // what the robot was asked since the last update
+  last_command_ = {};
+  if (recover(time, pose, commanded, recovering)) return last_command_ = recovering;
   if (!active()) return {};  // recovery gave up
   if (replanDue(time)) replan(time, pose, perception);
   if (!active()) return {};  // the replan ended it (an unreachable goal)
@@ -190,11 +192,11 @@ Command Navigator::update(double time, const Pose2D& pose, double dt,
     case Method::Bc:
       return bc_command_;
     default:
-      return tracker_.update(time, pose, dt);
+      return last_command_ = tracker_.update(time, pose, dt);
   }
 }
 
-bool Navigator::recover(double time, const Pose2D& pose, Command& command) {
+bool Navigator::recover(double time, const Pose2D& pose, double commanded_speed, Command& command) {
   // Not before the first plan: a robot waiting for its first grid is not stalled.
   if (!params_.recovery.enabled || !scoresLibrary(params_.method) || status_.replans == 0)
     return false;
@@ -205,7 +207,7 @@ bool Navigator::recover(double time, const Pose2D& pose, Command& command) {
     last_replan_ = -1;  // the attempt ended: replan at once, around the disc it marked
     return false;
   }
-  const std::string why = recovery_.check(time, pose);
+  const std::string why = recovery_.check(time, pose, commanded_speed);
   if (why.empty()) return false;
   const int limit = params_.recovery.max_attempts;
   if (recovery_.attempts() >= limit) {
@@ -213,14 +215,33 @@ bool Navigator::recover(double time, const Pose2D& pose, Command& command) {
            why + " after " + std::to_string(limit) + " recovery attempts");
     return false;
   }
-  recovery_.begin(time, pose);
+  // Where it was driving: the plan's first position blocked_ahead from the robot.
+  std::optional<Eigen::Vector2d> towards;
+  const Eigen::Vector2d here(pose.x, pose.y);
+  for (const Eigen::Vector2d& p : plan_.positions) {
+    if ((p - here).norm() >= params_.recovery.blocked_ahead) {
+      towards = p;
+      break;
+    }
+  }
+  const bool stalled = why.rfind("stalled", 0) == 0;  // else no progress: no backing up
+  recovery_.begin(time, pose, towards, stalled);
   ++status_.recoveries;
-  status_.recovering = true;
   char what[200];
-  std::snprintf(what, sizeof what,
-                "recovery %d of %d (%s): backing up %.1f m, replanning around it",
-                recovery_.attempts(), limit, why.c_str(), params_.recovery.backup_distance);
+  if (stalled) {
+    std::snprintf(what, sizeof what,
+                  "recovery %d of %d (%s): backing up %.1f m, replanning around it",
+                  recovery_.attempts(), limit, why.c_str(), params_.recovery.backup_distance);
+  } else {
+    std::snprintf(what, sizeof what, "recovery %d of %d (%s): replanning around it",
+                  recovery_.attempts(), limit, why.c_str());
+  }
   status_.message = what;
+  if (!stalled) {
+    last_replan_ = -1;  // replan on this tick, around the disc
+    return false;
+  }
+  status_.recovering = true;
   tracker_.stop();
   command = recovery_.command(time, pose);
   return true;

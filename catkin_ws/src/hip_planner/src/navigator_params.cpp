@@ -67,6 +67,8 @@ const std::vector<std::pair<std::string, Setter>>& scalarKeys() {
       {"recovery_stall_window", [](NavigatorParams& p, double v) { p.recovery.stall_window = v; }},
       {"recovery_stall_distance",
        [](NavigatorParams& p, double v) { p.recovery.stall_distance = v; }},
+      {"recovery_stall_command",
+       [](NavigatorParams& p, double v) { p.recovery.stall_command = v; }},
       {"recovery_progress_window",
        [](NavigatorParams& p, double v) { p.recovery.progress_window = v; }},
       {"recovery_progress_distance",

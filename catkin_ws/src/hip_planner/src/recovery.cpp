@@ -16,6 +16,8 @@ void RecoveryParams::validate() const {
   };
   positive(stall_window, "stall_window");
   positive(stall_distance, "stall_distance");
+  if (!(stall_command >= 0) || !std::isfinite(stall_command))
+    throw std::invalid_argument("recovery: stall_command must be >= 0");
   positive(progress_window, "progress_window");
   positive(progress_distance, "progress_distance");
   positive(backup_distance, "backup_distance");
@@ -45,15 +47,27 @@ double Recovery::displacement(double time, double window) const {
   return (samples_.back().position - it->position).norm();
 }
 
-std::string Recovery::check(double time, const Pose2D& pose) {
+double Recovery::meanCommand(double time, double window) const {
+  double sum = 0;
+  int n = 0;
+  for (auto it = samples_.rbegin(); it != samples_.rend() && it->time > time - window + 1e-9;
+       ++it, ++n) {
+    sum += std::abs(it->command);
+  }
+  return n ? sum / n : 0.0;
+}
+
+std::string Recovery::check(double time, const Pose2D& pose, double commanded_speed) {
   if (!params_.enabled || backing_up_) return {};
-  samples_.push_back({time, {pose.x, pose.y}});
+  samples_.push_back({time, {pose.x, pose.y}, commanded_speed});
   const double keep = std::max(params_.stall_window, params_.progress_window) + 1.0;
   while (samples_.size() > 2 && time - samples_[1].time >= keep) samples_.pop_front();
   char why[120];
   const double stalled = displacement(time, params_.stall_window);
-  if (stalled >= 0 && stalled < params_.stall_distance) {
-    std::snprintf(why, sizeof why, "stalled: %.2f m in %.1f s", stalled, params_.stall_window);
+  if (stalled >= 0 && stalled < params_.stall_distance &&
+      meanCommand(time, params_.stall_window) >= params_.stall_command) {
+    std::snprintf(why, sizeof why, "stalled: %.2f m in %.1f s at %.2f m/s commanded", stalled,
+                  params_.stall_window, meanCommand(time, params_.stall_window));
     return why;
   }
   const double moved = displacement(time, params_.progress_window);
@@ -64,10 +78,13 @@ std::string Recovery::check(double time, const Pose2D& pose) {
   return {};
 }
 
-void Recovery::begin(double time, const Pose2D& pose) {
+void Recovery::begin(double time, const Pose2D& pose, const std::optional<Eigen::Vector2d>& towards,
+                     bool back_up) {
   const Eigen::Vector2d here(pose.x, pose.y);
   const Eigen::Vector2d heading(std::cos(pose.yaw), std::sin(pose.yaw));
-  blocked_.push_back({here + params_.blocked_ahead * heading, params_.blocked_radius});
+  Eigen::Vector2d ahead = heading;
+  if (towards && (*towards - here).norm() > 0.1) ahead = (*towards - here).normalized();
+  blocked_.push_back({here + params_.blocked_ahead * ahead, params_.blocked_radius});
   // The point backup_distance back along the driven path (straight back when the
   // robot has not driven so far).
   backup_target_ = here - params_.backup_distance * heading;
@@ -80,6 +97,11 @@ void Recovery::begin(double time, const Pose2D& pose) {
     }
   }
   ++attempts_;
+  if (!back_up) {
+    samples_.clear();  // the windows restart here
+    samples_.push_back({time, here, 0.0});
+    return;
+  }
   backing_up_ = true;
   backup_start_time_ = time;
   backup_start_ = here;
@@ -93,7 +115,7 @@ Command Recovery::command(double time, const Pose2D& pose) {
       time - backup_start_time_ >= params_.backup_timeout - 1e-9) {
     backing_up_ = false;
     samples_.clear();  // the windows restart where the attempt ended
-    samples_.push_back({time, here});
+    samples_.push_back({time, here, 0.0});
     return {};
   }
   // Reverse with the rear towards the target.

@@ -19,7 +19,7 @@ RecoveryParams on() {
 TEST(Recovery, OffNeverTriggers) {
   Recovery r;  // enabled = false
   r.reset(0.0);
-  for (int k = 0; k <= 100; ++k) EXPECT_TRUE(r.check(0.1 * k, Pose2D{0, 0, 0}).empty());
+  for (int k = 0; k <= 100; ++k) EXPECT_TRUE(r.check(0.1 * k, Pose2D{0, 0, 0}, 1.0).empty());
 }
 
 TEST(Recovery, AStallTriggersOnceItsWindowIsFull) {
@@ -27,17 +27,24 @@ TEST(Recovery, AStallTriggersOnceItsWindowIsFull) {
   r.reset(0.0);
   std::string why;
   double t = 0;
-  for (; t < 2.4; t += 0.1) EXPECT_TRUE(r.check(t, Pose2D{0.001 * t, 0, 0}).empty()) << t;
-  for (; why.empty() && t < 3.0; t += 0.1) why = r.check(t, Pose2D{0.001 * t, 0, 0});
-  EXPECT_NEAR(t, 2.6, 0.11);  // the first check 2.5 s after the first sample
+  for (; t < 1.45; t += 0.1) EXPECT_TRUE(r.check(t, Pose2D{0.001 * t, 0, 0}, 0.5).empty()) << t;
+  for (; why.empty() && t < 3.0; t += 0.1) why = r.check(t, Pose2D{0.001 * t, 0, 0}, 0.5);
+  EXPECT_NEAR(t, 1.6, 0.06);  // the first check 1.5 s after the first sample
   EXPECT_EQ(why.rfind("stalled", 0), 0u) << why;
+}
+
+TEST(Recovery, TurningOnTheSpotIsNoStall) {
+  // Commanded 0.1 m/s (a turn in place, or slowing at the goal): below stall_command.
+  Recovery r(on());
+  r.reset(0.0);
+  for (int k = 0; k <= 50; ++k) EXPECT_TRUE(r.check(0.1 * k, Pose2D{0, 0, 0.2 * k}, 0.1).empty());
 }
 
 TEST(Recovery, DrivingOnNeverTriggersButDitheringDoes) {
   Recovery r(on());
   r.reset(0.0);
   for (int k = 0; k <= 200; ++k) {  // 20 s at 0.5 m/s
-    EXPECT_TRUE(r.check(0.1 * k, Pose2D{0.05 * k, 0, 0}).empty()) << k;
+    EXPECT_TRUE(r.check(0.1 * k, Pose2D{0.05 * k, 0, 0}, 0.5).empty()) << k;
   }
   // Circling, 0.9 m radius at 0.5 m/s: 1.15 m over 2.5 s (not stalled), 1.8 m at
   // most over 6 s (no progress).
@@ -46,7 +53,7 @@ TEST(Recovery, DrivingOnNeverTriggersButDitheringDoes) {
   for (int k = 1; k <= 80 && why.empty(); ++k) {
     t = 20.0 + 0.1 * k;
     const double a = 0.5 * 0.1 * k / 0.9;
-    why = r.check(t, Pose2D{10.0 + 0.9 * std::sin(a), 0.9 - 0.9 * std::cos(a), a});
+    why = r.check(t, Pose2D{10.0 + 0.9 * std::sin(a), 0.9 - 0.9 * std::cos(a), a}, 0.5);
   }
   EXPECT_EQ(why.rfind("no progress", 0), 0u) << why;
   EXPECT_GT(t, 24.0);  // not before the circling has cut the window's displacement
@@ -58,12 +65,12 @@ TEST(Recovery, BacksUpAlongTheDrivenPathAndMarksWhereItStalled) {
   r.reset(0.0);
   // Drove north 3 m along x = 0, then east 0.5 m, facing east; then stalled.
   double t = 0;
-  for (int k = 0; k <= 30; ++k, t += 0.1) r.check(t, Pose2D{0, 0.1 * k, M_PI / 2});
-  for (int k = 1; k <= 5; ++k, t += 0.1) r.check(t, Pose2D{0.1 * k, 3.0, 0});
+  for (int k = 0; k <= 30; ++k, t += 0.1) r.check(t, Pose2D{0, 0.1 * k, M_PI / 2}, 1.0);
+  for (int k = 1; k <= 5; ++k, t += 0.1) r.check(t, Pose2D{0.1 * k, 3.0, 0}, 1.0);
   Pose2D pose{0.5, 3.0, 0};
   r.begin(t, pose);
   ASSERT_EQ(r.blocked().size(), 1u);
-  EXPECT_NEAR(r.blocked()[0].centre.x(), 0.5 + r.params().blocked_ahead, 1e-9);
+  EXPECT_NEAR(r.blocked()[0].centre.x(), 0.5 + r.params().blocked_ahead, 1e-9);  // heading
   EXPECT_NEAR(r.blocked()[0].centre.y(), 3.0, 1e-9);
   EXPECT_EQ(r.attempts(), 1);
   // A unicycle following the commands: it reverses towards (0, 2.5), 1 m back along the path.
@@ -79,11 +86,11 @@ TEST(Recovery, BacksUpAlongTheDrivenPathAndMarksWhereItStalled) {
   }
   EXPECT_FALSE(r.backingUp());
   EXPECT_LT(steps, 30);  // before the 3-s timeout
-  // It reversed to (0, 2.5), 1 m back along the path (0.7 m as the crow flies), not
+  // It reversed to (0, 2.7), 0.8 m back along the path (0.58 m as the crow flies), not
   // straight on west.
-  EXPECT_LT(std::hypot(pose.x, pose.y - 2.5), 0.15) << pose.x << ", " << pose.y;
+  EXPECT_LT(std::hypot(pose.x, pose.y - 2.7), 0.15) << pose.x << ", " << pose.y;
   // The windows restart where the attempt ended.
-  EXPECT_TRUE(r.check(t, pose).empty());
+  EXPECT_TRUE(r.check(t, pose, 0.5).empty());
 }
 
 TEST(Recovery, AnAttemptThatCannotBackUpEndsAtItsTimeout) {
@@ -126,4 +133,16 @@ TEST(Recovery, ParamsAreValidated) {
   p = on();
   p.max_attempts = -1;
   EXPECT_THROW(Recovery{p}, std::invalid_argument);
+}
+
+TEST(Recovery, WithoutBackingUpAnAttemptMarksTowardsWhereItDroveAndIsOver) {
+  Recovery r(on());
+  r.reset(0.0);
+  r.begin(0.0, Pose2D{0, 0, 0}, Eigen::Vector2d(0, 2), /*back_up=*/false);
+  EXPECT_FALSE(r.backingUp());
+  EXPECT_EQ(r.attempts(), 1);
+  ASSERT_EQ(r.blocked().size(), 1u);
+  EXPECT_NEAR(r.blocked()[0].centre.x(), 0.0, 1e-9);  // towards (0, 2), not the heading
+  EXPECT_NEAR(r.blocked()[0].centre.y(), r.params().blocked_ahead, 1e-9);
+  EXPECT_TRUE(r.check(0.1, Pose2D{0, 0, 0}, 1.0).empty());  // the windows restarted
 }

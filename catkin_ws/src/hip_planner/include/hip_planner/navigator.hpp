@@ -166,7 +166,7 @@ class Navigator {
   std::optional<Trajectory> oraclePlan(const Pose2D& pose, const Perception& perception);
   void finish(EpisodeState state, Failure failure, const std::string& why);
   // Recovery's part of an update: whether it drives now (then `command` is its).
-  bool recover(double time, const Pose2D& pose, Command& command);
+  bool recover(double time, const Pose2D& pose, double commanded_speed, Command& command);
 
   NavigatorParams params_;
   TrajectoryLibrary library_;
@@ -187,6 +187,7 @@ class Navigator {
   std::optional<CostToGo> last_cost_to_go_;
   Trajectory plan_;
   Command bc_command_;
+  Command last_command_;  // the library methods' last, for recovery's stall trigger
 };
 
 }  // namespace hip_planner

@@ -1,15 +1,18 @@
 // Recovery behaviours (ours; off in the paper's variant): what move_base's recoveries
-// are to its local planners. When the robot stops making progress it backs up along
-// the path it drove, marks the place it could not pass as blocked (a disc ahead of
-// where it stalled, for the cost-to-go and the admissibility rule), and replans. The
-// LiDAR cannot see low parts close to the robot (below its lowest beam), so a bush
-// beside the start or a rock under the bumper stays unmapped while the robot pushes
-// against it; backing up brings it into view and the disc keeps the plan off it.
-// After max_attempts a further trigger fails the goal (Failure::NoProgress).
+// are to its local planners. Each attempt marks the place the robot could not pass as
+// blocked (a disc towards where it was driving, for the cost-to-go and the
+// admissibility rule) and replans; after a stall it first backs up along the path it
+// drove. The LiDAR cannot see low parts close to the robot (below its lowest beam: a
+// 0.4 m rock nearer than 1.3 m), so a rock beside the start stays unmapped while the
+// robot pushes against it; backing up brings it into view and the disc keeps the plan
+// off it. After no progress (dithering, not pushing) it does not back up: that would
+// undo the progress it has. After max_attempts a further trigger fails the goal
+// (Failure::NoProgress).
 #pragma once
 
 #include <Eigen/Core>
 #include <deque>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -22,15 +25,17 @@ namespace hip_planner {
 struct RecoveryParams {
   bool enabled = false;
   // Triggers: a net displacement below `distance` m over the last `window` s. A stall
-  // comes before the stuck heuristic (4 s within 5 cm), and it is what a robot with
-  // nothing it may drive does; no progress comes before trapped (3 m in 10 s).
-  double stall_window = 2.5, stall_distance = 0.3;
+  // also needs the commands over its window to ask for stall_command m/s on average
+  // (the robot drives against something, rather than turning on the spot): it comes
+  // long before the stuck heuristic (4 s within 5 cm). No progress comes before
+  // trapped (3 m in 10 s).
+  double stall_window = 1.5, stall_distance = 0.2, stall_command = 0.2;
   double progress_window = 6.0, progress_distance = 2.0;
-  double backup_distance = 1.0;  // m back along the driven path
-  double backup_speed = 0.5;     // m/s
-  double backup_timeout = 3.0;   // s: an attempt that cannot back up so far ends then
+  double backup_distance = 0.8;  // m back along the driven path
+  double backup_speed = 0.6;     // m/s
+  double backup_timeout = 2.0;   // s: an attempt that cannot back up so far ends then
   double blocked_radius = 0.5;   // m: the disc marked blocked
-  double blocked_ahead = 0.8;    // m ahead of the robot's centre at the trigger, its centre
+  double blocked_ahead = 0.8;    // m from the robot's centre towards where it drove, its centre
   int max_attempts = 3;          // per goal
   void validate() const;         // throws std::invalid_argument naming the field
 };
@@ -46,11 +51,15 @@ class Recovery {
 
   // A new goal at `time`: no attempts, no discs, the windows restart.
   void reset(double time);
-  // Records the pose at `time` and says why a trigger fires now (empty: none). Each
-  // window must span its whole length since the goal or the last attempt's end.
-  std::string check(double time, const Pose2D& pose);
-  // Starts an attempt: marks the disc ahead of `pose` and backs up.
-  void begin(double time, const Pose2D& pose);
+  // Records the pose at `time` and the forward speed commanded since the last check, and
+  // says why a trigger fires now (empty: none). Each window must span its whole length
+  // since the goal or the last attempt's end.
+  std::string check(double time, const Pose2D& pose, double commanded_speed);
+  // Starts an attempt: marks the disc blocked_ahead from `pose` towards `towards` (where
+  // the robot was driving; its heading when absent or too near) and, with `back_up`,
+  // backs up (else the attempt is over at once and the windows restart).
+  void begin(double time, const Pose2D& pose,
+             const std::optional<Eigen::Vector2d>& towards = std::nullopt, bool back_up = true);
   // The reverse command while an attempt backs up; ends it (backingUp() false) once it
   // has backed up backup_distance, or at backup_timeout.
   Command command(double time, const Pose2D& pose);
@@ -66,9 +75,11 @@ class Recovery {
   struct Sample {
     double time;
     Eigen::Vector2d position;
+    double command;  // forward speed commanded since the previous sample, m/s
   };
   // Net displacement over the last `window` s; negative while the samples span less.
   double displacement(double time, double window) const;
+  double meanCommand(double time, double window) const;  // over the same samples
 
   RecoveryParams params_;
   std::deque<Sample> samples_;  // since the goal or the last attempt, newest last
