@@ -13,5 +13,5 @@ groups:
       - "costmap"
       - "hip,planner_variant=recovery"
       - "costmap,planner_variant=recovery"
-      - "hip,planner_variant=recovery+global"
-      - "costmap,planner_variant=recovery+global"
+      - "hip,planner_variant=global"
+      - "costmap,planner_variant=global"

@@ -448,6 +448,7 @@ class HipPlannerNode {
         }
       };
       perception.lethal = lethal_;
+      if (cost_) perception.lethal_cost = cost_->max_cost;
       perception.costmap_age = cost_ ? (now - cost_received_).toSec() : INFINITY;
       if (!(perception.costmap_age <= navigator_->params().costmap_timeout) &&
           method_ != Method::Learner && scoresLibrary(method_)) {

@@ -187,9 +187,10 @@ PYBIND11_MODULE(_core, m) {
           [](Navigator& n, double time, const Eigen::Vector3d& pose, double dt,
              const py::object& costmap, const py::object& score, const py::object& control,
              const std::optional<Eigen::Vector3d>& map_from_odom,
-             const std::shared_ptr<const OccupancyGrid>& lethal) {
+             const std::shared_ptr<const OccupancyGrid>& lethal, double lethal_cost) {
             Perception p;
             p.lethal = lethal;
+            p.lethal_cost = lethal_cost;
             if (!costmap.is_none()) {
               p.costmap = [costmap](const std::vector<Eigen::Vector2d>& xy,
                                     std::vector<float>& out) {
@@ -245,11 +246,12 @@ PYBIND11_MODULE(_core, m) {
           py::arg("time"), py::arg("pose"), py::arg("dt"), py::arg("costmap") = py::none(),
           py::arg("score") = py::none(), py::arg("control") = py::none(),
           py::arg("map_from_odom") = py::none(), py::arg("lethal") = py::none(),
+          py::arg("lethal_cost") = NAN,
           "One control step: (v, w). pose (x, y, yaw) in odom. costmap(xy (N, 2)) -> N costs; "
           "score(library) -> K log-likelihoods (or a tuple of them and the scene's unfamiliarity) "
           "or a str saying why not; control(gx, gy) -> "
           "(v, w) or a str; map_from_odom (x, y, yaw) for the Oracle; lethal: the cost grid's "
-          "lethal_cells, for the cost-to-go.")
+          "lethal_cells, for the cost-to-go; lethal_cost: what costmap gives a lethal cell.")
       .def(
           "fail",
           [](Navigator& n, int failure, const std::string& why) {

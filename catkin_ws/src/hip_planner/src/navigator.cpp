@@ -360,8 +360,17 @@ void Navigator::replan(double time, const Pose2D& pose, const Perception& percep
         last_cost_to_go_.emplace(std::move(centre), goal_, pp.cost_to_go_blocked_cost);
       }
     }
-    last_plan_ = planner_.plan(library_, pose, goal_,
-                               perception.costmap ? perception.costmap : nothing_known, scores,
+    CostmapLookup costmap = perception.costmap ? perception.costmap : nothing_known;
+    if (!recovery_.blocked().empty() && std::isfinite(perception.lethal_cost)) {
+      // Recovery's discs cost as lethal cells do in the trajectories' costmap term.
+      costmap = [inner = costmap, this, lethal_cost = static_cast<float>(perception.lethal_cost)](
+                    const std::vector<Eigen::Vector2d>& p, std::vector<float>& out) {
+        inner(p, out);
+        for (std::size_t k = 0; k < p.size(); ++k)
+          if (recovery_.isBlocked(p[k])) out[k] = std::max(out[k], lethal_cost);
+      };
+    }
+    last_plan_ = planner_.plan(library_, pose, goal_, costmap, scores,
                                last_cost_to_go_ ? &*last_cost_to_go_ : nullptr, unfamiliarity,
                                method == Method::Hip ? lethal.get() : nullptr);
     if (!last_plan_.clear) {

@@ -127,6 +127,12 @@ Command Recovery::command(double time, const Pose2D& pose) {
   return c;
 }
 
+bool Recovery::isBlocked(const Eigen::Vector2d& p) const {
+  for (const BlockedDisc& d : blocked_)
+    if ((p - d.centre).norm() <= d.radius) return true;
+  return false;
+}
+
 OccupancyGrid Recovery::stamped(const OccupancyGrid& grid) const {
   OccupancyGrid out = grid;
   for (const BlockedDisc& d : blocked_) {

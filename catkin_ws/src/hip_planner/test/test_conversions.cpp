@@ -175,6 +175,40 @@ TEST(Conversions, TheStatusCarriesTheNavigatorsState) {
   EXPECT_FALSE(s.message.empty());
 }
 
+TEST(Conversions, RecoveryIsInTheStatusAndInRviz) {
+  // Costmap-only pushing against what no grid shows: a stall, then recovery backs up.
+  NavigatorParams params;
+  params.method = Method::Costmap;
+  params.recovery.enabled = true;
+  Navigator nav(params, twoLines());
+  nav.setGoal({10, 0}, 0.0);
+  Perception p;
+  p.costmap = [](const std::vector<Eigen::Vector2d>& ps, std::vector<float>& out) {
+    out.assign(ps.size(), 0.f);
+  };
+  const Pose2D wedged{0, 0, 0};
+  double t = 0;
+  while (!nav.status().recovering && t < 5) nav.update(t += 0.1, wedged, 0.1, p);
+  ASSERT_TRUE(nav.status().recovering);
+  const hip_msgs::EpisodeStatus s = statusOf(nav, Method::Costmap, wedged, ros::Time(t), "map");
+  EXPECT_EQ(s.recoveries, 1u);
+  EXPECT_TRUE(s.recovering);
+  EXPECT_EQ(s.message.rfind("recovery 1 of 3 (stalled", 0), 0u) << s.message;
+  const visualization_msgs::MarkerArray m = recoveryMarkers(nav, wedged, 1.2, ros::Time(t), "odom");
+  ASSERT_EQ(m.markers.size(), 3u);  // clear the last goal's, one disc, the text
+  EXPECT_EQ(m.markers[0].action, visualization_msgs::Marker::DELETEALL);
+  EXPECT_EQ(m.markers[1].ns, "recovery/blocked");
+  EXPECT_NEAR(m.markers[1].pose.position.x, params.recovery.blocked_ahead, 1e-6);
+  EXPECT_DOUBLE_EQ(m.markers[1].scale.x, 2 * params.recovery.blocked_radius);
+  EXPECT_EQ(m.markers[2].text, "recovery 1 of 3");
+  // A new goal forgets the discs, and the text goes.
+  nav.setGoal({-10, 0}, t);
+  const visualization_msgs::MarkerArray after =
+      recoveryMarkers(nav, wedged, 1.2, ros::Time(t), "odom");
+  ASSERT_EQ(after.markers.size(), 2u);
+  EXPECT_EQ(after.markers[1].action, visualization_msgs::Marker::DELETE);
+}
+
 TEST(Conversions, ATransformSeenFromAboveKeepsItsHeadingAndDropsItsTilt) {
   geometry_msgs::Transform t;
   t.translation.x = 3.0;

@@ -543,3 +543,30 @@ TEST(Navigator, TheGlobalCostToGoRemembersAWallThatLeftTheWindow) {
     EXPECT_LT(north_of_wall, 17.0);  // 8-connected steps: ~8 % over the Euclidean
   }
 }
+
+TEST(Navigator, RecoverysDiscsCostAsLethalCellsWhenTheGridSaysWhatThatIs) {
+  // The robot stalls at the origin facing the goal, backs up (it cannot: the attempt
+  // times out) and replans. The straight arc runs through the disc it marked ahead.
+  for (const double lethal_cost : {static_cast<double>(NAN), 6.4}) {
+    NavigatorParams params = with(Method::Costmap);
+    params.recovery.enabled = true;
+    Navigator nav(params, arcs());
+    nav.setGoal({8, 0}, 0.0);
+    Perception p = openGround();
+    p.lethal_cost = lethal_cost;
+    const Pose2D stuck{0, 0, 0};
+    double t = 0;
+    while (nav.status().recoveries == 0 && t < 5) nav.update(t += 0.1, stuck, 0.1, p);
+    ASSERT_EQ(nav.status().recoveries, 1u);
+    while (nav.status().recovering && t < 10) nav.update(t += 0.1, stuck, 0.1, p);
+    ASSERT_TRUE(nav.replanned());    // on the tick the attempt ended
+    const std::size_t straight = 4;  // yaw rate 0 (arcs(): -1 to 1 in steps of 0.25)
+    const TrajectoryCost& c = nav.lastPlan().costs[straight];
+    if (std::isnan(lethal_cost)) {
+      EXPECT_EQ(c.costmap, 0.0);
+      EXPECT_EQ(nav.lastPlan().index, straight);
+    } else {
+      EXPECT_GE(c.costmap, 4 * lethal_cost);  // its positions 0.4 to 1.2 m ahead
+    }
+  }
+}

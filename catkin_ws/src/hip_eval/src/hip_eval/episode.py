@@ -25,7 +25,7 @@ import rospkg
 import yaml
 
 import husky_sim
-from hip_costmap import LETHAL_COST, TraversabilityMap, node_defaults, param_names
+from hip_costmap import LETHAL_COST, TraversabilityMap, default_params, node_defaults, param_names
 from hip_costmap import NODE_KEYS as COSTMAP_NODE_KEYS
 from hip_learner.data import ActionSpace
 from hip_learner.frames import pose_of, to_robot_frame, to_world_frame
@@ -297,7 +297,10 @@ def _episode(spec, threads, on_replan, trace, builds_costmap: bool, wall: float)
     library = _library(str(models_dir() / "trajectory_library.csv"))
     navigator = Navigator(navigator_params(spec, 1.0 / sim.frame_dt), library)
     navigator.set_goal(goal_odom[0], goal_odom[1], sim.time)
-    costmap = TraversabilityMap(costmap_params(spec.costmap_variant))
+    costmap_config = costmap_params(spec.costmap_variant)
+    costmap = TraversabilityMap(costmap_config)
+    # What the grid gives a lethal cell (its CostGrid's max_cost, as the node passes it).
+    lethal_cost = costmap_config.get("alpha", default_params()["alpha"])
     publish_rate = _yaml("hip_costmap.yaml").get("publish_rate", node_defaults()["publish_rate"])
     grid_every = round(1.0 / publish_rate / sim.frame_dt)
     if spec.method == "oracle":
@@ -421,6 +424,7 @@ def _episode(spec, threads, on_replan, trace, builds_costmap: bool, wall: float)
                 control=control,
                 map_from_odom=map_odom,
                 lethal=lethal,
+                lethal_cost=lethal_cost,
             )
             if navigator.replanned and not navigator.status.learner_available:
                 learner_missing += 1

@@ -100,6 +100,10 @@ struct Perception {
   std::shared_ptr<const OccupancyGrid> lethal;
   // s since the cost grid behind `costmap` was made (infinite: none has come yet).
   double costmap_age = 0.0;
+  // What `costmap` gives a lethal cell (the CostGrid's max_cost, alpha): recovery's
+  // blocked discs cost this in the trajectories' costmap term. NaN: unknown (the discs
+  // then reach only the cost-to-go and the admissibility rule).
+  double lethal_cost = NAN;
   // Hip, Learner: scores of the library in the robot frame.
   std::function<LearnerScores(const TrajectoryLibrary&)> score;
   // Bc: the control for a goal given in the robot frame.

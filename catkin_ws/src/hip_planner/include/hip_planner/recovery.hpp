@@ -69,6 +69,7 @@ class Recovery {
   const std::vector<BlockedDisc>& blocked() const { return blocked_; }
   // A copy of `grid` with the blocked discs' cells set (a grid in the odom frame).
   OccupancyGrid stamped(const OccupancyGrid& grid) const;
+  bool isBlocked(const Eigen::Vector2d& p) const;  // inside a blocked disc
   const RecoveryParams& params() const { return params_; }
 
  private:

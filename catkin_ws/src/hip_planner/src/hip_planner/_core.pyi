@@ -96,6 +96,7 @@ class Navigator:
         control: Callable[[float, float], tuple[float, float] | str] | None = None,
         map_from_odom: Sequence[float] | None = None,
         lethal: OccupancyGrid | None = None,
+        lethal_cost: float = ...,  # what costmap gives a lethal cell (nan: unknown)
     ) -> tuple[float, float]: ...
     def fail(self, failure: int, why: str) -> None: ...
     @property
