@@ -24,7 +24,8 @@ cost_to_go_blocked_cost: 4.0  # extra m per m through a cell the robot cannot en
 cost_to_go_inflation: 0.435  # m the lethal cells grow by for it: half the padded footprint's
                              # width (the costmap's inscribed radius is 0: the footprint holds the body)
 cost_to_go_global: 0     # 1: over everything mapped since the goal, kept in the odom frame, not
-                         # the 40 m window alone (hip_planner/global_lethal_layer.hpp)
+                         # the 40 m window alone (hip_planner/global_lethal_layer.hpp); off: no
+                         # measured effect on development layouts (docs/PLANNER.md)
 # m: a trajectory position costs the dearest cell under this footprint along its heading
 # (ours): the Husky's 0.99 x 0.67 m padded by 0.1 m a side (move_base's footprint_padding),
 # for a robot that tracks its plan imperfectly; 0 x 0: the cell under its centre (the paper's)
@@ -46,7 +47,7 @@ unfamiliarity_high: 2.0
 # was driving as lethal (cost-to-go and admissibility rule) and replans, after a stall first
 # backing up along its driven path; after max_attempts a further trigger fails the goal with
 # NO_PROGRESS. Shown in ~status and ~recovery (rviz).
-recovery: 0                    # 1: on
+recovery: 1                    # 0: off (the paper's variant; docs/PLANNER.md has the measurements)
 recovery_stall_window: 1.5     # s: moved less than stall_distance over it while commanded
 recovery_stall_distance: 0.2   # m   stall_command m/s on average: stalled (the stuck
 recovery_stall_command: 0.2    # m/s heuristic: 4 s within 5 cm)
