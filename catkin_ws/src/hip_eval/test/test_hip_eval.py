@@ -92,7 +92,8 @@ def test_the_cost_to_go_turns_the_directive_region_and_hip_reports_unfamiliarity
 
     def grab(ctx):
         nav, (x, y, _) = ctx["navigator"], ctx["pose"]
-        aims.append((nav.last_aim(), (x, y)))
+        if nav.status.replans > len(aims):  # a plan, not a wait for the first grid
+            aims.append((nav.last_aim(), (x, y)))
         return len(aims) >= 6
 
     spec = EpisodeSpec(world=SPARSE, layout=100, seed=0, method="costmap",
@@ -154,8 +155,8 @@ def test_hip_runs_with_the_shipped_models_in_process():
     costmap = run_episode(EpisodeSpec(world=SPARSE, layout=100, seed=0, method="costmap"),
                           trace=True)  # fmt: skip
     assert record["trace"] != costmap["trace"]
-    # Only the first replan comes before the first camera frame.
-    assert record["learner_missing_replans"] <= 1
+    # The first plan waits for the first camera frame: every plan had the learner.
+    assert record["learner_missing_replans"] == 0
 
 
 def test_a_campaign_appends_and_resumes(tmp_path):
@@ -390,10 +391,11 @@ def test_a_learner_whose_scorer_refuses_gets_the_costmap_it_falls_back_on(monkey
     monkeypatch.setattr(LoadedModel, "score", refusing)
     spec = EpisodeSpec(world=SPARSE, layout=100, seed=0, method="learner", time_limit=7.5)
     fallback = run_episode(spec)  # no costmap, the refusal, then again with the costmap
-    assert len(seen) == 4 + 7, len(seen)  # 7 scored replans (the first has no image yet)
+    # 8 scored replans from 0.2 s (the first ticks wait for the first camera frame)
+    assert len(seen) == 4 + 8, len(seen)
     built = run_episode(spec, on_replan=lambda context: False)  # the costmap throughout
     assert _without_wall(fallback) == _without_wall(built)
-    assert built["learner_missing_replans"] == 2  # no image yet, and the refusal
+    assert built["learner_missing_replans"] == 1  # the refusal
 
 
 def test_holm_adjusts_a_family_step_down_and_keeps_the_order():

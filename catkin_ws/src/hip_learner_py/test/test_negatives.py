@@ -113,7 +113,9 @@ def test_the_term_moves_mass_off_what_the_image_shows_blocked(tmp_path):
             out=str(tmp_path / name),
             modality="rgb",
             batch_size=16,
-            epochs=6,
+            # 6 epochs left the term's gap only 0.3 nats below NLL's on an AVX-512 machine
+            # (the float path differs by CPU); after 10 it is 6.5 nats below there.
+            epochs=10,
             log_every=1000,
             threads=1,
             val_examples=32,

@@ -345,7 +345,9 @@ def _episode(spec, threads, on_replan, trace, builds_costmap: bool, wall: float)
             rgb, depth, past = observation()
             scores = model.score(rgb, depth, past, lib.positions(), eta)
         except ScoringError as error:
-            if not builds_costmap and frame > 0:
+            # Before the first camera frame the navigator waits (nothing known); a refusal
+            # of a frame it has is what makes the Learner fall back on the costmap.
+            if not builds_costmap and frame_pose is not None:
                 raise _CostmapNeeded from error
             return f"scoring service refused: {error}"
         if model.familiarity is not None:  # as the scoring service reports it
@@ -415,6 +417,7 @@ def _episode(spec, threads, on_replan, trace, builds_costmap: bool, wall: float)
         min_clearance = min(min_clearance, sim.rigid_clearance(state.x, state.y))
         if frame % FRAMES_PER_CONTROL == 0:
             map_odom = pose_of(sim.map_to_odom())
+            plans_before = navigator.status.replans
             command = navigator.update(
                 sim.time,
                 (odom.x, odom.y, odom.yaw),
@@ -426,7 +429,8 @@ def _episode(spec, threads, on_replan, trace, builds_costmap: bool, wall: float)
                 lethal=lethal,
                 lethal_cost=lethal_cost,
             )
-            if navigator.replanned and not navigator.status.learner_available:
+            # A plan without the learner (a wait before the first frame is no plan).
+            if navigator.status.replans > plans_before and not navigator.status.learner_available:
                 learner_missing += 1
             if navigator.replanned:
                 raw_at_replan = grid_raw
