@@ -69,7 +69,7 @@ install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_conversions
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
-  foreach(name inflation cost_grid traversability_map voxel_store)
+  foreach(name inflation cost_grid traversability_map voxel_store warning_throttle)
     catkin_add_gtest(test_${name} test/test_${name}.cpp)
     target_link_libraries(test_${name} ${PROJECT_NAME}_core GTest::gtest_main)
   endforeach()

@@ -26,6 +26,7 @@
 
 #include "hip_costmap/conversions.hpp"
 #include "hip_costmap/traversability_map.hpp"
+#include "hip_costmap/warning_throttle.hpp"
 
 namespace {
 
@@ -105,7 +106,7 @@ class HipCostmapNode {
       base = tf_.lookupTransform(odom_frame_, base_frame_, cloud.header.stamp,
                                  ros::Duration(tf_timeout_));
     } catch (const tf2::TransformException& e) {
-      ROS_WARN_THROTTLE(5.0, "hip_costmap: cloud skipped, no transform: %s", e.what());
+      warn("cloud skipped, no transform: " + std::string(e.what()));
       return;
     }
     const Eigen::Isometry3d to_odom = toEigen(sensor.transform);
@@ -113,7 +114,7 @@ class HipCostmapNode {
     try {
       points = cloudPoints(cloud, to_odom);
     } catch (const MalformedCloud& e) {
-      ROS_WARN_THROTTLE(5.0, "hip_costmap: cloud skipped: %s", e.what());
+      warn("cloud skipped: " + std::string(e.what()));
       return;
     }
     const Eigen::Isometry3d robot = toEigen(base.transform);
@@ -135,6 +136,19 @@ class HipCostmapNode {
     }
     stamp_ = cloud.header.stamp;
     dirty_ = true;
+  }
+
+  // A warning at most once per 5 s of wall time for each kind (warning_throttle.hpp).
+  void warn(const std::string& what) {
+    std::size_t held_back = 0;
+    if (!warnings_.allow(hip_costmap::warningKind(what), ros::WallTime::now().toSec(), held_back))
+      return;
+    if (held_back) {
+      ROS_WARN("hip_costmap: %s (%zu more of this kind since it was last logged)", what.c_str(),
+               held_back);
+    } else {
+      ROS_WARN("hip_costmap: %s", what.c_str());
+    }
   }
 
   // Faster than any robot drives (and more than 1 m): the odom frame restarted.
@@ -216,6 +230,7 @@ class HipCostmapNode {
 
   tf2_ros::Buffer tf_;
   tf2_ros::TransformListener tf_listener_;
+  hip_costmap::WarningThrottle warnings_{5.0};
   std::unique_ptr<TraversabilityMap> map_;
   std::string odom_frame_, base_frame_;
   double tf_timeout_ = 0.5;
