@@ -171,10 +171,23 @@ def test_rgbd_weights_start_a_model_of_fewer_channels(tmp_path, modality, channe
     assert torch.equal(target.past_net[0].weight, source.past_net[0].weight)  # the rest as is
 
 
-def test_a_torchscript_export_is_refused_as_initial_weights(tmp_path):
+def test_an_exported_model_starts_training_with_its_weights(tmp_path):
+    from hip_learner.export import save_model
+    from hip_learner.train import load_initial_weights
+
+    source = build(TrainConfig(train="", val="", out="", encoder_width=0.35))
+    source.encoder.set_statistics([0.1, 0.2, 0.3, 0.4], [1.0, 2.0, 3.0, 4.0])
+    save_model(source, tmp_path / "exported.pt", {"kind": "dim", "modality": "rgbd"})
+    target = build(TrainConfig(train="", val="", out="", encoder_width=0.35))
+    load_initial_weights(target, str(tmp_path / "exported.pt"), "rgbd")
+    for key, value in source.state_dict().items():
+        assert torch.equal(target.state_dict()[key], value), key
+
+
+def test_weights_of_another_module_are_refused_by_name(tmp_path):
     from hip_learner.train import load_initial_weights
 
     torch.jit.script(torch.nn.Linear(2, 2)).save(str(tmp_path / "exported.pt"))
     model = build(TrainConfig(train="", val="", out="", encoder_width=0.35))
-    with pytest.raises(ValueError, match="TorchScript export"):
+    with pytest.raises(ValueError, match="exported.pt: its weights do not fit"):
         load_initial_weights(model, str(tmp_path / "exported.pt"), "rgbd")

@@ -47,7 +47,8 @@ TRAIN_HELP = {
     "negatives_margin": "nats",
     "negatives_hardest": "of each example's colliding picks, this many are those the model "
     "likes most",
-    "init": "weights to start from (a run's best.pt)",
+    "init": "weights to start from (a run's best.pt or an exported .pt)",
+    "photometric": "share of training images recoloured (hip_learner.augment; 0: none)",
 }
 
 

@@ -146,6 +146,15 @@ def model_card(path: Path, meta: dict, rows: list[dict], config: TrainConfig) ->
             if config.negatives
             else []
         ),
+        *(
+            [
+                f"- photometric augmentation (hip_learner.augment): {config.photometric:.0%} of "
+                "the training images recoloured (hue, saturation, white balance, brightness, "
+                "contrast, shading, noise; depth untouched)"
+            ]
+            if config.photometric > 0.0
+            else []
+        ),
         *([f"- started from {_init_words(config.init)}"] if config.init else []),
         f"- {loss}: last train {last.get('train_loss', 'n/a')}, validation {meta['val_loss']}",
         f"- validation loss with another example's image at the last log point: "

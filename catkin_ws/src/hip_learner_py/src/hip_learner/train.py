@@ -23,6 +23,7 @@ import csv
 import json
 import math
 import time
+import warnings
 from dataclasses import asdict, dataclass
 from pathlib import Path
 
@@ -31,6 +32,7 @@ import torch
 from torch import nn
 
 from hip_learner import dataset
+from hip_learner.augment import PhotometricConfig, photometric
 from hip_learner.model import BehaviourCloning, ImitativeModel, ModelConfig, image_tensor
 
 
@@ -67,7 +69,10 @@ class TrainConfig:
     negatives_weight: float = 1.0
     negatives_margin: float = 10.0
     negatives_hardest: int = 0  # of the colliding picks, the most likely ones (hard negatives)
-    init: str | None = None  # weights (a run's best.pt) to start from instead of random
+    init: str | None = None  # weights to start from instead of random: a run's best.pt or an export
+    # Photometric augmentation (hip_learner.augment): the share of training images given
+    # other colours, brightness and shading; 0: none (the paper's training).
+    photometric: float = 0.0
 
     def model_config(self) -> ModelConfig:
         return ModelConfig(
@@ -112,22 +117,26 @@ CHANNEL_KEYS = ("encoder.mean", "encoder.std", "encoder.features.0.0.weight")
 
 
 def load_initial_weights(model: nn.Module, path: str, modality: str) -> None:
-    """Starts from a run's weights (best.pt). Weights of an RGB-D model may start an RGB
-    or a depth one: the input-channel tensors keep that modality's channels."""
+    """Starts from a run's weights (best.pt) or from an exported model (what models/
+    ships: a TorchScript file of the same module, so its state dict has the same keys).
+    Weights of an RGB-D model may start an RGB or a depth one: the input-channel tensors
+    keep that modality's channels."""
     try:
-        state = torch.load(path, weights_only=True)
+        with warnings.catch_warnings():  # torch warns that an export is a TorchScript file
+            warnings.simplefilter("ignore", UserWarning)
+            state = torch.load(path, weights_only=True)
     except RuntimeError as error:
         if "TorchScript" not in str(error):
             raise
-        raise ValueError(
-            f"{path} is a TorchScript export (what models/ ships): --init takes the "
-            "weights of a training run (its best.pt)"
-        ) from None
+        state = torch.jit.load(path, map_location="cpu").state_dict()
     own = model.state_dict()
     for key in CHANNEL_KEYS:
         if key in state and state[key].shape[1] == 4 and own[key].shape[1] != 4:
             state[key] = state[key][:, CHANNELS_OF[modality]].clone()
-    model.load_state_dict(state)
+    try:
+        model.load_state_dict(state)
+    except RuntimeError as error:
+        raise ValueError(f"{path}: its weights do not fit this {modality} model: {error}") from None
 
 
 def learning_rate(config: TrainConfig, step: int, total_steps: int) -> float:
@@ -147,9 +156,13 @@ def loss_of(
     step: int = 0,
 ) -> torch.Tensor:
     """Mean NLL (dim) or cross-entropy (bc) of a batch; with shuffle_images each example is
-    given its neighbour's image (the image's worth: that loss minus the real one); with
+    given its neighbour's image (the image's worth: that loss minus the real one); in
+    training (perturb) with `config.photometric`'s share of the images recoloured; with
     `negatives` (a hip_learner.negatives.CounterfactualTerm) plus its weighted term."""
     image = image_tensor(batch["rgb"], batch["depth"], config.model_config())
+    if perturb and config.photometric > 0.0 and config.modality != "depth":
+        augmented = photometric(image[:, :3], PhotometricConfig(probability=config.photometric))
+        image = torch.cat([augmented, image[:, 3:]], dim=1)
     if shuffle_images:
         image = image.roll(1, dims=0)
     if config.channels_last:
