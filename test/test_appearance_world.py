@@ -43,11 +43,11 @@ def test_a_layout_places_the_same_parts_and_the_lidar_sees_the_same(layout):
     sims = [husky_sim.Simulator(str(world_file(w)), layout) for w in (SAME, OTHER)]
     parts = [s.world_info().primitives for s in sims]
     assert len(parts[0]) == len(parts[1]) > 100
-    for a, b in zip(*parts):
+    for a, b in zip(*parts, strict=True):
         assert (a.shape, a.class_index, a.rigid) == (b.shape, b.class_index, b.rigid)
         assert np.array_equal(a.base, b.base) and a.radius == b.radius
     scans = [s.lidar() for s in sims]  # (points, ...) as the LiDAR returns them
-    for a, b in zip(*scans):
+    for a, b in zip(*scans, strict=True):
         assert np.array_equal(a, b)
     cameras = [s.camera() for s in sims]  # (rgb, depth, ...)
     assert np.array_equal(cameras[0][1], cameras[1][1], equal_nan=True)  # depth
