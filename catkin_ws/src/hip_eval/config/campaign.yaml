@@ -13,8 +13,8 @@ groups:
   # 1: the hybrid against its parts (make eval GROUPS=1 runs it first)
   - worlds: [in_distribution, out_of_distribution]
     conditions: [hip, learner, costmap]
-  - worlds: [in_distribution, out_of_distribution]
-    conditions: [random, straight, bc, oracle]
+  - worlds: [in_distribution, out_of_distribution]  # the paper's oracle, and ours (slopes too)
+    conditions: [random, straight, bc, oracle, "oracle,oracle_max_slope=34.4"]
   - worlds: [in_distribution, out_of_distribution]  # phi 0 = learner, 0.75 = hip, 1 = costmap
     conditions: ["hip,phi=0.25", "hip,phi=0.5", "hip,phi=0.9",
                  "hip,adaptive_phi=1",  # phi 0.75 rising to 0.95 with the learner's unfamiliarity
@@ -24,3 +24,6 @@ groups:
     conditions: ["learner,model=dim_rgb.pt", "learner,model=dim_depth.pt"]
   - worlds: [in_distribution_sparse, out_of_distribution_sparse]  # the first benchmark, again
     conditions: [hip, learner, costmap, straight, oracle]
+  - worlds: [in_distribution_autumn]  # a change of appearance: other colours, same parts
+    conditions: [hip, learner, costmap, straight, oracle, "oracle,oracle_max_slope=34.4",
+                 "hip,adaptive_phi=1"]

@@ -218,7 +218,17 @@ def test_wilson_intervals_and_normalisation_by_the_oracle():
     summary = stats.summarise(records)["w"]
     assert summary["oracle"]["rate"] == 0.75
     assert summary["hip"]["normalised"] == pytest.approx(0.5 / 0.75)
+    assert summary["hip"]["normaliser"] == "oracle"
     assert summary["hip"]["failures"] == {"stuck": 2}
+    # where the strong oracle (slopes too) ran, it is the normaliser
+    strong = [
+        dict(r, oracle_max_slope=34.4, success=True) for r in records if r["method"] == "oracle"
+    ]
+    summary = stats.summarise(records + strong)["w"]
+    assert stats.condition_name(strong[0]) == stats.STRONG_ORACLE
+    assert summary["hip"]["normaliser"] == stats.STRONG_ORACLE
+    assert summary["hip"]["normalised"] == pytest.approx(0.5)
+    assert summary["oracle"]["normalised"] == pytest.approx(0.75)
 
 
 def test_paired_comparison_counts_discordant_pairs_and_tests_them():
@@ -321,6 +331,9 @@ def test_the_report_tables_hold_every_method_and_the_paper_numbers(tmp_path):
         r.update(unfamiliarity_mean=u / 2, unfamiliarity_max=u)
     text = report.tables(records)
     assert "| HIP | 1/2 = 0.50" in text
+    assert "success of Oracle (paper's) (in distribution)" in text
+    strong = report.tables(records + [dict(records[0], oracle_max_slope=34.4, success=False)])
+    assert "| Oracle + slopes | 0/1 = 0.00" in strong and "no oracle (in distribution)" in strong
     assert "| in distribution | 2 | 0.75 | 1.50 | 0.50 | 0.50 |" in text
     assert "| adaptive φ (0.75, rising to 0.95 on unfamiliar scenes) | 0/1 = 0.00" in text
     assert "| eq. 1 as the paper writes it (φ = 0.75) | 1/1 = 1.00" in text

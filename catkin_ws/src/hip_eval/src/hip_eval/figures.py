@@ -21,9 +21,10 @@ from hip_eval.episode import EpisodeSpec, planner_config, run_episode  # noqa: E
 from hip_learner.frames import to_world_frame  # noqa: E402
 from hip_planner import DEFAULT_PHI  # noqa: E402
 
-METHODS = ["random", "straight", "bc", "costmap", "learner", "hip", "oracle"]
+METHODS = ["random", "straight", "bc", "costmap", "learner", "hip", "oracle", stats.STRONG_ORACLE]
 LABELS = {"random": "Random", "straight": "Straight", "bc": "BC", "costmap": "Costmap",
-          "learner": "Learner", "hip": "HIP", "oracle": "Oracle"}  # fmt: skip
+          "learner": "Learner", "hip": "HIP", "oracle": "Oracle (paper's)",
+          stats.STRONG_ORACLE: "Oracle + slopes"}  # fmt: skip
 ADAPTIVE_PHI = "hip,adaptive_phi=1"  # campaign.yaml's condition (stats.condition_name)
 PHIS = tuple(sorted({0.0, 0.25, 0.5, DEFAULT_PHI, 0.9, 1.0}))  # 0 the Learner, 1 Costmap-only
 
@@ -60,15 +61,17 @@ def benchmark_worlds(records: list[dict]) -> dict[str, str]:
 
 
 def success_bars(summary: dict, out: Path, worlds: dict[str, str]) -> None:
-    """Success normalised by the oracle, per method, in and out of distribution (Fig. 4)."""
+    """Success normalised by the oracle, per method, in and out of distribution (Fig. 4): by
+    the strong oracle where it ran (stats.ORACLES)."""
     fig, ax = plt.subplots(figsize=(8, 3.6))
     width = 0.38
     for j, world in enumerate(worlds):
         entries = summary.get(world, {})
         rates, errors = [], [[], []]
+        normaliser = next((entries[o] for o in stats.ORACLES if o in entries), {})
         for m in METHODS:
             e = entries.get(m)
-            oracle = entries.get("oracle", {}).get("rate") or math.nan
+            oracle = normaliser.get("rate") or math.nan
             rate = e["rate"] / oracle if e else math.nan
             lo, hi = (e["ci95"][0] / oracle, e["ci95"][1] / oracle) if e else (math.nan,) * 2
             rates.append(rate)

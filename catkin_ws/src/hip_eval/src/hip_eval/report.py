@@ -50,7 +50,8 @@ COMPARED = {
     "straight": "Straight",
     "bc": "BC",
     "random": "Random",
-    "oracle": "Oracle",
+    "oracle": "Oracle (paper's)",
+    stats.STRONG_ORACLE: "Oracle + slopes",
 }
 # How an episode can fail, in code order: the navigator's failures but contact (the
 # simulator's ground truth never ends an episode), then a record that raised.
@@ -77,6 +78,10 @@ def _cell(e: dict | None) -> str:
 
 def _norm(e: dict | None) -> str:
     return f"{e['normalised']:.2f}" if e and e.get("normalised") is not None else "–"
+
+
+def _normaliser(summary: dict, world: str) -> str | None:
+    return next((e["normaliser"] for e in summary.get(world, {}).values()), None)
 
 
 def _times(e: dict | None) -> str:
@@ -147,6 +152,15 @@ def tables(records: list[dict]) -> str:
         cells = [_cell(summary.get(w, {}).get(m)) for w in worlds]
         norms = [_norm(summary.get(w, {}).get(m)) for w in worlds]
         out += [f"| {LABELS[m]} | " + " | ".join(cells + norms) + " |"]
+    out += [
+        "",
+        "Normalised: success over the success of "
+        + "; ".join(
+            f"{LABELS[n]} ({wname})" if n else f"no oracle ({wname})"
+            for n, wname in ((_normaliser(summary, w), wname) for w, wname in worlds.items())
+        )
+        + " (the strong oracle where it ran: it also knows the slopes it would capsize on).",
+    ]
     out += ["", "### The φ sweep (HIP; φ = 0 is the Learner, φ = 1 Costmap)", ""]
     out += ["| φ | " + " | ".join(worlds.values()) + " |", "|---" * (1 + len(worlds)) + "|"]
     for phi in PHIS:

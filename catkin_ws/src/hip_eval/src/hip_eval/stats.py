@@ -1,4 +1,5 @@
-"""Success rates with 95% Wilson intervals, per condition and world, normalised by the oracle."""
+"""Success rates with 95% Wilson intervals, per condition and world, normalised by the
+strongest oracle that ran there."""
 
 from __future__ import annotations
 
@@ -7,6 +8,12 @@ from collections import Counter, defaultdict
 from scipy.stats import binomtest
 
 from hip_planner import DEFAULT_PHI
+
+# The strong oracle (docs/PLANNER.md): the paper's global-map oracle whose map also blocks
+# ground steeper than the capsize angle (0.6 rad = 34.4 degrees). Where it ran, success is
+# normalised by it (an upper bound); elsewhere by the paper's oracle.
+STRONG_ORACLE = "oracle,oracle_max_slope=34.4"
+ORACLES = (STRONG_ORACLE, "oracle")  # the normaliser: the first of these that ran
 
 
 def wilson(successes: int, n: int, confidence: float = 0.95) -> tuple[float, float]:
@@ -47,7 +54,8 @@ def condition_name(record: dict) -> str:
 
 def summarise(records: list[dict]) -> dict:
     """{world: {condition: {n, successes, rate, ci, normalised, failures, time, path_length}}};
-    `normalised` is rate / oracle's rate on the same world (None without oracle episodes);
+    `normalised` is rate / the oracle's rate on the same world (the first of ORACLES that
+    ran there; None without oracle episodes), `normaliser` that oracle's condition;
     `time` and `path_length` are the means over the successful episodes (None without)."""
     groups: dict = defaultdict(lambda: defaultdict(list))
     for r in records:
@@ -67,10 +75,11 @@ def summarise(records: list[dict]) -> dict:
                 "time": sum(r["time"] for r in done) / len(done) if done else None,
                 "path_length": sum(r["path_length"] for r in done) / len(done) if done else None,
             }
-        oracle = out[world].get("oracle")
+        normaliser = next((o for o in ORACLES if o in out[world]), None)
+        base = out[world][normaliser]["rate"] if normaliser else 0.0
         for entry in out[world].values():
-            base = oracle["rate"] if oracle else 0.0
             entry["normalised"] = entry["rate"] / base if base > 0 else None
+            entry["normaliser"] = normaliser if base > 0 else None
     return out
 
 
