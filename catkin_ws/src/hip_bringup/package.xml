@@ -17,4 +17,6 @@
   <exec_depend>tf2_tools</exec_depend>  <!-- view_frames, tf echo: debugging tf on the robot -->
   <test_depend>roslaunch</test_depend>
   <test_depend>rostest</test_depend>
+  <test_depend>actionlib</test_depend>  <!-- move_base_action.test: SimpleActionClient -->
+  <test_depend>move_base_msgs</test_depend>
 </package>

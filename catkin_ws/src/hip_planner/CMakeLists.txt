@@ -10,7 +10,8 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 
-set(_ros_deps roscpp geometry_msgs nav_msgs visualization_msgs tf2_ros tf2_geometry_msgs hip_msgs
+set(_ros_deps roscpp actionlib move_base_msgs geometry_msgs nav_msgs visualization_msgs tf2_ros
+  tf2_geometry_msgs hip_msgs
   hip_costmap hip_grid)
 find_package(catkin REQUIRED COMPONENTS ${_ros_deps})
 catkin_python_setup()

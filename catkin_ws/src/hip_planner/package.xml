@@ -10,6 +10,8 @@
   <depend>eigen</depend>
   <depend>hip_grid</depend>
   <depend>roscpp</depend>
+  <depend>actionlib</depend>
+  <depend>move_base_msgs</depend>
   <depend>geometry_msgs</depend>
   <depend>nav_msgs</depend>
   <depend>visualization_msgs</depend>

@@ -77,6 +77,8 @@ map_frame: map           # frame of the global map; tf map -> odom places it
 oracle_inflation: 0.6    # m added to the obstacles: the Husky's half-diagonal, 0.6 m
 oracle_speed: 1.0        # m/s along the path
 cost_topic: /hip_costmap/cost
+goal_topic: /move_base_simple/goal  # PoseStamped goals (rviz's 2D Nav Goal), any frame tf reaches
+action_namespace: move_base  # move_base_msgs/MoveBaseAction server: <node's namespace>/move_base
 events_topic: /husky_sim/collision_events
 odom_frame: odom
 marker_height: 1.2       # m above the odom plane for the ~library markers (clear of grass in rviz)

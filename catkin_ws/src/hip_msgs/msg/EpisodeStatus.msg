@@ -1,10 +1,11 @@
 # Status of the planner's current goal, published by hip_planner_node at every replan.
 #
 # header.stamp     time of this status
-# header.frame_id  frame of `goal` and `position` ("map")
+# header.frame_id  frame of `goal` and `position`: the planner's odom frame ("odom"),
+#                  whatever frame the goal came in
 std_msgs/Header header
 
-uint8 IDLE=0        # no goal yet
+uint8 IDLE=0        # no goal: none yet, or its client cancelled it (see `message`)
 uint8 ACTIVE=1      # driving to the goal
 uint8 SUCCEEDED=2   # within goal_radius of the goal
 uint8 FAILED=3      # see `failure`
@@ -51,3 +52,6 @@ float32 learner_call_ms
 PlanCosts chosen
 # Human-readable detail (why it failed, what degraded).
 string message
+# Why the last goal offered since the current one was refused (not finite, a frame tf
+# cannot reach); empty when none was. A refused goal leaves the current one as it was.
+string goal_refused

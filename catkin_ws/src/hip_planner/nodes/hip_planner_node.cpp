@@ -2,8 +2,8 @@
 // decisions are the core's hip_planner::Navigator; this node converts messages,
 // calls the learner's services with a timeout and times the control loop.
 //
-// Subscribes odom, ~cost_topic (hip_msgs/CostGrid), /move_base_simple/goal
-// (geometry_msgs/PoseStamped, any frame tf knows), ~events_topic
+// Subscribes odom, ~cost_topic (hip_msgs/CostGrid), ~goal_topic
+// (/move_base_simple/goal: geometry_msgs/PoseStamped, any frame tf knows), ~events_topic
 // (hip_msgs/CollisionEvent) and, for the Oracle, ~global_map_topic
 // (nav_msgs/OccupancyGrid in ~map_frame, with tf map -> odom). Calls the scoring
 // service (~scoring_service) with a timeout; while the learner is down or too slow,
@@ -15,7 +15,12 @@
 // total and by each term, the directive's aim, phi and the learner's unfamiliarity),
 // ~recovery (MarkerArray: recovery's blocked discs and attempt, when it acts),
 // ~cost_to_go (nav_msgs/OccupancyGrid, when used) and ~status (hip_msgs/EpisodeStatus)
-// at each replan.
+// at each replan. Serves move_base_msgs/MoveBaseAction at ~action_namespace (move_base,
+// in the node's namespace): feedback with the base pose, SUCCEEDED, ABORTED with the
+// failure's name, PREEMPTED on cancel or a newer goal. A goal that is not finite or
+// cannot be transformed is refused (the status's goal_refused says why; an action goal
+// is aborted) and the current goal goes on.
+#include <actionlib/server/simple_action_server.h>
 #include <geometry_msgs/PoseStamped.h>
 #include <geometry_msgs/Twist.h>
 #include <hip_msgs/CollisionEvent.h>
@@ -23,6 +28,7 @@
 #include <hip_msgs/EpisodeStatus.h>
 #include <hip_msgs/PredictControl.h>
 #include <hip_msgs/ScoreTrajectories.h>
+#include <move_base_msgs/MoveBaseAction.h>
 #include <nav_msgs/OccupancyGrid.h>
 #include <nav_msgs/Odometry.h>
 #include <nav_msgs/Path.h>
@@ -53,6 +59,7 @@ namespace {
 
 using namespace hip_planner;
 using Clock = std::chrono::steady_clock;
+using MoveBaseServer = actionlib::SimpleActionServer<move_base_msgs::MoveBaseAction>;
 
 // The core's codes are the messages' codes: a change to either fails the build.
 using Status = hip_msgs::EpisodeStatus;
@@ -163,7 +170,13 @@ class HipPlannerNode {
     const ros::TransportHints fast = ros::TransportHints().tcpNoDelay();
     odom_sub_ = nh.subscribe("odom", 10, &HipPlannerNode::onOdom, this, fast);
     cost_sub_ = nh.subscribe(node.cost_topic, 1, &HipPlannerNode::onCost, this, fast);
-    goal_sub_ = nh.subscribe("/move_base_simple/goal", 1, &HipPlannerNode::onGoal, this);
+    goal_sub_ = nh.subscribe(node.goal_topic, 1, &HipPlannerNode::onGoal, this);
+    // No execute thread: the goal and preempt callbacks run on the node's queue, beside
+    // the control timer, so the navigator is only ever touched from one thread.
+    action_ = std::make_unique<MoveBaseServer>(nh, node.action_namespace, false);
+    action_->registerGoalCallback([this] { onActionGoal(); });
+    action_->registerPreemptCallback([this] { onActionPreempt(); });
+    action_->start();
     events_sub_ = nh.subscribe(node.events_topic, 10, &HipPlannerNode::onEvent, this, fast);
     if (method_ == Method::Oracle) {
       map_sub_ = nh.subscribe(node.global_map_topic, 1, &HipPlannerNode::onGlobalMap, this);
@@ -262,15 +275,89 @@ class HipPlannerNode {
              grid.height, grid.resolution, navigator_->params().oracle_inflation);
   }
 
-  void onGoal(const geometry_msgs::PoseStamped& msg) {
+  // The goal in the odom frame, or nothing: then the refusal is in the status (the
+  // current goal goes on) and `why` says it.
+  std::optional<Eigen::Vector2d> goalInOdom(const geometry_msgs::PoseStamped& msg,
+                                            std::string& why) {
+    std::optional<std::string> refusal = goalRefusal(msg);
     geometry_msgs::PoseStamped goal;
-    try {
-      goal = tf_.transform(msg, odom_frame_, ros::Duration(0.5));
-    } catch (const tf2::TransformException& e) {
-      ROS_WARN("hip_planner: goal refused, no transform to %s: %s", odom_frame_.c_str(), e.what());
+    if (!refusal) {
+      // At the latest transform, without waiting, as move_base does: a goal is a place,
+      // and a wait on the ROS clock would never end in lockstep (the simulator waits
+      // for this node's cmd_vel), freezing the node on a frame nobody publishes.
+      geometry_msgs::PoseStamped latest = msg;
+      latest.header.stamp = ros::Time(0);
+      try {
+        goal = tf_.transform(latest, odom_frame_);
+      } catch (const tf2::TransformException& e) {
+        refusal =
+            "no transform from " + msg.header.frame_id + " to " + odom_frame_ + ": " + e.what();
+      }
+    }
+    if (!refusal) return Eigen::Vector2d(goal.pose.position.x, goal.pose.position.y);
+    why = *refusal;
+    ROS_WARN("hip_planner: goal refused: %s", why.c_str());
+    navigator_->refuseGoal(why);
+    publishStatus();
+    return std::nullopt;
+  }
+
+  void onGoal(const geometry_msgs::PoseStamped& msg) {
+    std::string why;
+    const std::optional<Eigen::Vector2d> goal = goalInOdom(msg, why);
+    if (!goal) return;
+    if (action_->isActive()) {
+      action_->setPreempted(move_base_msgs::MoveBaseResult(),
+                            "preempted by a goal on the goal topic");
+    }
+    action_goal_ = false;
+    setGoal(*goal);
+  }
+
+  void onActionGoal() {
+    // Accepting preempts the action goal before it (SimpleActionServer's rule).
+    const bool served_action = action_goal_;
+    const auto msg = action_->acceptNewGoal();
+    action_goal_ = false;
+    std::string why;
+    const std::optional<Eigen::Vector2d> goal = goalInOdom(msg->target_pose, why);
+    if (!goal) {
+      action_->setAborted(move_base_msgs::MoveBaseResult(), "goal refused: " + why);
+      // The goal driven to was the action's, preempted now: nobody holds it any more.
+      if (served_action) navigator_->cancel("goal preempted by an action goal that was refused");
+      publishStatus();
       return;
     }
-    setGoal(Eigen::Vector2d(goal.pose.position.x, goal.pose.position.y));
+    action_goal_ = true;
+    setGoal(*goal);
+    if (action_->isPreemptRequested()) onActionPreempt();  // cancelled as it came
+  }
+
+  void onActionPreempt() {
+    if (!action_->isActive()) return;
+    if (action_goal_) navigator_->cancel("goal cancelled by its action client");
+    action_goal_ = false;
+    action_->setPreempted(move_base_msgs::MoveBaseResult(), "cancelled");
+    publishStatus();
+  }
+
+  // The action's end or feedback, after every navigator update.
+  void updateAction(const ros::Time& now) {
+    if (!action_goal_ || !action_->isActive()) return;
+    const NavigatorStatus& s = navigator_->status();
+    if (s.state == EpisodeState::Active) {
+      move_base_msgs::MoveBaseFeedback feedback;
+      feedback.base_position = poseStampedOf(pose_, now, odom_frame_);
+      action_->publishFeedback(feedback);
+      return;
+    }
+    action_goal_ = false;
+    if (s.state == EpisodeState::Succeeded) {
+      action_->setSucceeded(move_base_msgs::MoveBaseResult(), "goal reached");
+    } else {
+      action_->setAborted(move_base_msgs::MoveBaseResult(),
+                          std::string(toString(s.failure)) + ": " + s.message);
+    }
   }
 
   // [x_min, x_max, y_min, y_max] in the map frame from the parameter `geofence_param_`
@@ -303,6 +390,7 @@ class HipPlannerNode {
   }
 
   void reportEnd() {
+    updateAction(ros::Time::now());
     const NavigatorStatus& s = navigator_->status();
     ROS_INFO("hip_planner: %s (%s) after %.1f s, %u replans, %.1f m driven",
              s.state == EpisodeState::Succeeded ? "goal reached" : "failed", s.message.c_str(),
@@ -472,7 +560,11 @@ class HipPlannerNode {
         if (scoresLibrary(method_)) publishLibrary(now);
         if (navigator_->active()) publishStatus();
       }
-      if (!navigator_->active()) reportEnd();
+      if (navigator_->active()) {
+        updateAction(now);
+      } else {
+        reportEnd();
+      }
     }
     geometry_msgs::Twist cmd;
     cmd.linear.x = c.v;
@@ -501,6 +593,8 @@ class HipPlannerNode {
   tf2_ros::TransformListener tf_listener_;
   Method method_ = Method::Hip;
   std::unique_ptr<Navigator> navigator_;
+  std::unique_ptr<MoveBaseServer> action_;
+  bool action_goal_ = false;  // the navigator's goal is the action server's active goal
   std::optional<hip_costmap::CostGrid> cost_;
   std::shared_ptr<const OccupancyGrid> lethal_;  // cost_'s cells the robot cannot enter
   ros::Time cost_received_;     // ROS clock: in lockstep a stalled simulation ages nothing

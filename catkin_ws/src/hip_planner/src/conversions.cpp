@@ -126,6 +126,33 @@ bool paramValue(const XmlRpc::XmlRpcValue& value, ParamValue& out) {
   return true;
 }
 
+geometry_msgs::PoseStamped poseStampedOf(const Pose2D& pose, const ros::Time& stamp,
+                                         const std::string& frame) {
+  geometry_msgs::PoseStamped p;
+  p.header.stamp = stamp;
+  p.header.frame_id = frame;
+  p.pose.position.x = pose.x;
+  p.pose.position.y = pose.y;
+  p.pose.orientation.z = std::sin(0.5 * pose.yaw);
+  p.pose.orientation.w = std::cos(0.5 * pose.yaw);
+  return p;
+}
+
+std::optional<std::string> goalRefusal(const geometry_msgs::PoseStamped& goal) {
+  const auto& p = goal.pose.position;
+  const auto& q = goal.pose.orientation;
+  auto text = [](double v) { return std::to_string(v); };
+  if (goal.header.frame_id.empty()) return std::string("the goal has no frame_id");
+  if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) {
+    return "the goal's position (" + text(p.x) + ", " + text(p.y) + ", " + text(p.z) +
+           ") is not finite";
+  }
+  if (!std::isfinite(q.x) || !std::isfinite(q.y) || !std::isfinite(q.z) || !std::isfinite(q.w)) {
+    return std::string("the goal's orientation is not finite");
+  }
+  return std::nullopt;
+}
+
 nav_msgs::Path pathOf(const Trajectory& plan, const ros::Time& stamp, const std::string& frame) {
   nav_msgs::Path path;
   path.header.stamp = stamp;
@@ -357,6 +384,7 @@ hip_msgs::EpisodeStatus statusOf(const Navigator& navigator, Method method, cons
     s.chosen.total = static_cast<float>(c.total);
   }
   s.message = n.message;
+  s.goal_refused = n.goal_refused;
   return s;
 }
 

@@ -131,6 +131,10 @@ void Navigator::fail(Failure failure, const std::string& why) {
   if (active()) finish(EpisodeState::Failed, failure, why);
 }
 
+void Navigator::cancel(const std::string& why) {
+  if (active()) finish(EpisodeState::Idle, Failure::None, why);
+}
+
 void Navigator::finish(EpisodeState state, Failure failure, const std::string& why) {
   status_.state = state;
   status_.failure = failure;

@@ -10,6 +10,8 @@ const hip_grid::ParamTable<NodeParams>& nodeParamTable() {
        {"scoring_service", &NodeParams::scoring_service},
        {"bc_service", &NodeParams::bc_service},
        {"cost_topic", &NodeParams::cost_topic},
+       {"goal_topic", &NodeParams::goal_topic},
+       {"action_namespace", &NodeParams::action_namespace},
        {"events_topic", &NodeParams::events_topic},
        {"global_map_topic", &NodeParams::global_map_topic},
        {"geofence_param", &NodeParams::geofence_param},

@@ -175,6 +175,50 @@ TEST(Conversions, TheStatusCarriesTheNavigatorsState) {
   EXPECT_FALSE(s.message.empty());
 }
 
+TEST(Conversions, ARefusedGoalIsInTheStatusAndLeavesTheEpisodeAsItWas) {
+  NavigatorParams params;
+  params.method = Method::Straight;
+  Navigator nav(params, twoLines());
+  nav.setGoal(Eigen::Vector2d(5.0, 0.0), 0.0);
+  nav.refuseGoal("the goal's position (0, nan, 0) is not finite");
+  hip_msgs::EpisodeStatus s = statusOf(nav, Method::Straight, Pose2D{}, ros::Time(1.0), "odom");
+  EXPECT_EQ(s.state, hip_msgs::EpisodeStatus::ACTIVE);
+  EXPECT_DOUBLE_EQ(s.goal.x, 5.0);
+  EXPECT_EQ(s.goal_refused, "the goal's position (0, nan, 0) is not finite");
+  nav.cancel("goal cancelled by its action client");
+  s = statusOf(nav, Method::Straight, Pose2D{}, ros::Time(2.0), "odom");
+  EXPECT_EQ(s.state, hip_msgs::EpisodeStatus::IDLE);
+  EXPECT_EQ(s.message, "goal cancelled by its action client");
+  nav.setGoal(Eigen::Vector2d(1.0, 0.0), 3.0);  // a goal taken clears the refusal
+  EXPECT_TRUE(
+      statusOf(nav, Method::Straight, Pose2D{}, ros::Time(3.0), "odom").goal_refused.empty());
+}
+
+TEST(Conversions, GoalsThatAreNotFiniteOrHaveNoFrameAreRefusedByName) {
+  geometry_msgs::PoseStamped goal;
+  goal.header.frame_id = "map";
+  goal.pose.position.x = 3.0;
+  goal.pose.orientation.w = 1.0;
+  EXPECT_FALSE(goalRefusal(goal));
+  goal.pose.position.y = NAN;
+  ASSERT_TRUE(goalRefusal(goal));
+  EXPECT_NE(goalRefusal(goal)->find("position (3.000000, nan"), std::string::npos);
+  goal.pose.position.y = 0.0;
+  goal.pose.orientation.z = INFINITY;
+  EXPECT_NE(goalRefusal(goal)->find("orientation"), std::string::npos);
+  goal.pose.orientation.z = 0.0;
+  goal.header.frame_id.clear();
+  EXPECT_EQ(*goalRefusal(goal), "the goal has no frame_id");
+}
+
+TEST(Conversions, TheFeedbackPoseKeepsTheHeading) {
+  const geometry_msgs::PoseStamped p =
+      poseStampedOf(Pose2D{1.0, -2.0, 2.5}, ros::Time(4.0), "odom");
+  EXPECT_EQ(p.header.frame_id, "odom");
+  EXPECT_DOUBLE_EQ(p.pose.position.y, -2.0);
+  EXPECT_NEAR(yawOf(p.pose.orientation), 2.5, 1e-9);
+}
+
 TEST(Conversions, RecoveryIsInTheStatusAndInRviz) {
   // Costmap-only pushing against what no grid shows: a stall, then recovery backs up.
   NavigatorParams params;

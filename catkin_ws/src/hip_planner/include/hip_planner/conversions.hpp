@@ -3,6 +3,7 @@
 #pragma once
 
 #include <XmlRpcValue.h>
+#include <geometry_msgs/PoseStamped.h>
 #include <geometry_msgs/Quaternion.h>
 #include <geometry_msgs/Transform.h>
 #include <hip_msgs/CostGrid.h>
@@ -37,6 +38,12 @@ double yawOf(const geometry_msgs::Quaternion& q);
 Pose2D poseOf(const nav_msgs::Odometry& odom);  // the planar pose of odom's pose
 // A transform seen from above: its translation's x, y and its heading (tilt dropped).
 Eigen::Isometry2d planarOf(const geometry_msgs::Transform& t);
+// The base's planar pose as a PoseStamped (move_base's action feedback).
+geometry_msgs::PoseStamped poseStampedOf(const Pose2D& pose, const ros::Time& stamp,
+                                         const std::string& frame);
+// Why a goal message cannot be taken before any transform (no frame, a position or
+// orientation that is not finite), or nothing: a NaN must never reach the navigator.
+std::optional<std::string> goalRefusal(const geometry_msgs::PoseStamped& goal);
 
 // A geofence parameter, [x_min, x_max, y_min, y_max] (numbers, min < max); nullopt for
 // anything else.

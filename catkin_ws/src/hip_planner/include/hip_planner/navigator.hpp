@@ -125,6 +125,9 @@ struct NavigatorStatus {
   double plan_cycle_ms = NAN, learner_call_ms = NAN;  // the last replan's
   double phi = NAN;            // in use (1 while the learner is away); NaN without eq. 1
   double unfamiliarity = NAN;  // the learner's, at the last replan (NaN: none)
+  // Why the last goal offered since this one was refused (empty: none was): a refused
+  // goal leaves the episode as it was.
+  std::string goal_refused;
 };
 
 class Navigator {
@@ -149,6 +152,11 @@ class Navigator {
   Command update(double time, const Pose2D& pose, double dt, const Perception& perception);
   // Ends an active episode from outside (a collision heuristic fired).
   void fail(Failure failure, const std::string& why);
+  // Drops an active goal (its client cancelled it): Idle, `why` the message.
+  void cancel(const std::string& why);
+  // A goal that could not be taken (not finite, no transform): the episode goes on as
+  // it was, and the status says why in goal_refused.
+  void refuseGoal(const std::string& why) { status_.goal_refused = why; }
 
   bool active() const { return status_.state == EpisodeState::Active; }
   bool replanned() const { return replanned_; }  // during the last update

@@ -18,6 +18,9 @@ struct NodeParams {
   std::string scoring_service = "/hip_scoring/score_trajectories";
   std::string bc_service = "/hip_control/predict_control";
   std::string cost_topic = "/hip_costmap/cost";
+  std::string goal_topic = "/move_base_simple/goal";  // geometry_msgs/PoseStamped goals
+  // The move_base_msgs/MoveBaseAction server's namespace, relative to the node's.
+  std::string action_namespace = "move_base";
   std::string events_topic = "/husky_sim/collision_events";
   std::string global_map_topic = "/husky_sim/global_map";  // the Oracle's map
   std::string geofence_param = "geofence";  // names [x_min, x_max, y_min, y_max]; "" none
