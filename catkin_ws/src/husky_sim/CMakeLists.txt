@@ -11,7 +11,7 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 
 set(_ros_deps roscpp rosgraph_msgs geometry_msgs nav_msgs sensor_msgs std_msgs std_srvs
-  visualization_msgs tf2_ros hip_msgs hip_grid)
+  visualization_msgs tf2_ros hip_msgs hip_grid move_base_msgs)
 find_package(catkin REQUIRED COMPONENTS ${_ros_deps})
 catkin_python_setup()
 find_package(Eigen3 REQUIRED)

@@ -7,9 +7,12 @@
 // ~publish_sensor_frames is false, when robot_state_publisher gives them from the URDF),
 // ~world_markers and ~global_map (latched; the Oracle's map: nav_msgs/OccupancyGrid in
 // the map frame, 100 where a rigid part blocks the robot or outside the geofence) and
-// ~collision_events. Subscribes cmd_vel and ~goal_topic (/move_base_simple/goal;
-// "" for none): each goal restarts the collision heuristics' windows, so a goal
-// sent after a long drive is not judged stuck or trapped on what came before it.
+// ~collision_events. Subscribes cmd_vel, ~goal_topic (/move_base_simple/goal; "" for
+// none) and ~action_goal_topic (/move_base/goal, the planner's move_base action): each
+// goal restarts the collision heuristics' windows, so a goal sent after a long drive is
+// not judged stuck or trapped on what came before it; and ~status_topic
+// (/hip_planner/status): once the goal's episode has ended (succeeded, failed,
+// cancelled) the heuristics stop until the next goal.
 // Services ~reset (hip_msgs/ResetEpisode) and ~pause (std_srvs/SetBool); each
 // reset is announced on ~episode_start (std_msgs/Header, the odom frame restarted:
 // the costmap forgets its map).
@@ -21,7 +24,9 @@
 #include <geometry_msgs/TransformStamped.h>
 #include <geometry_msgs/Twist.h>
 #include <hip_msgs/CollisionEvent.h>
+#include <hip_msgs/EpisodeStatus.h>
 #include <hip_msgs/ResetEpisode.h>
+#include <move_base_msgs/MoveBaseActionGoal.h>
 #include <nav_msgs/OccupancyGrid.h>
 #include <nav_msgs/Odometry.h>
 #include <ros/ros.h>
@@ -97,6 +102,14 @@ class HuskySimNode {
     const std::string goal_topic = pnh.param<std::string>("goal_topic", "/move_base_simple/goal");
     if (!goal_topic.empty()) {
       goal_sub_ = nh.subscribe(goal_topic, 1, &HuskySimNode::onGoal, this);
+    }
+    const std::string action_topic = pnh.param<std::string>("action_goal_topic", "/move_base/goal");
+    if (!action_topic.empty()) {
+      action_goal_sub_ = nh.subscribe(action_topic, 1, &HuskySimNode::onActionGoal, this);
+    }
+    const std::string status_topic = pnh.param<std::string>("status_topic", "/hip_planner/status");
+    if (!status_topic.empty()) {
+      status_sub_ = nh.subscribe(status_topic, 5, &HuskySimNode::onStatus, this);
     }
     reset_srv_ = pnh.advertiseService("reset", &HuskySimNode::onReset, this);
     pause_srv_ = pnh.advertiseService("pause", &HuskySimNode::onPause, this);
@@ -174,7 +187,26 @@ class HuskySimNode {
 
   void onGoal(const geometry_msgs::PoseStamped&) {
     sim_->restartHeuristics();
+    goal_stamp_ = stamp_;
     ROS_INFO("husky_sim: new goal: collision heuristics restarted at t=%.2f s", clock_);
+  }
+
+  void onActionGoal(const move_base_msgs::MoveBaseActionGoal&) {
+    onGoal(geometry_msgs::PoseStamped());
+  }
+
+  // An ended episode is not judged: the heuristics stop until the next goal. A status
+  // stamped before the latest goal (an earlier goal's end, still queued) stops nothing.
+  void onStatus(const hip_msgs::EpisodeStatus& msg) {
+    using Status = hip_msgs::EpisodeStatus;
+    if (msg.state == Status::ACTIVE || !sim_->judging() || msg.header.stamp < goal_stamp_) {
+      return;
+    }
+    sim_->stopHeuristics();
+    ROS_INFO("husky_sim: the episode ended (%s): collision heuristics stopped until the next goal",
+             msg.state == Status::SUCCEEDED ? "succeeded"
+             : msg.state == Status::FAILED  ? "failed"
+                                            : "no goal");
   }
 
   bool onReset(hip_msgs::ResetEpisode::Request& req, hip_msgs::ResetEpisode::Response& res) {
@@ -326,7 +358,8 @@ class HuskySimNode {
   ros::Publisher global_map_pub_, episode_pub_;
   ros::Publisher clock_pub_, odom_pub_, truth_pub_, imu_pub_, rgb_pub_, rgb_info_pub_, depth_pub_,
       depth_info_pub_, cloud_pub_, markers_pub_, events_pub_;
-  ros::Subscriber cmd_sub_, goal_sub_;
+  ros::Subscriber cmd_sub_, goal_sub_, action_goal_sub_, status_sub_;
+  ros::Time goal_stamp_;  // the clock at the latest goal
   ros::ServiceServer reset_srv_, pause_srv_;
   tf2_ros::TransformBroadcaster tf_;
   tf2_ros::StaticTransformBroadcaster static_tf_;

@@ -49,10 +49,12 @@ void Simulator::reset(const Eigen::Vector2d& position, double yaw, std::uint64_t
   last_velocity_.setZero();
   touched_.clear();
   heuristics_.reset(0.0, s.pose.translation().head<2>());
+  judging_ = true;
 }
 
 void Simulator::restartHeuristics() {
   heuristics_.reset(time(), physics_->state().pose.translation().head<2>());
+  judging_ = true;
 }
 
 bool Simulator::due(double rate_hz) const {
@@ -99,7 +101,7 @@ FrameResult Simulator::step(double v, double w) {
   imu_.linear_acceleration = R.transpose() * (accel + Eigen::Vector3d(0, 0, 9.81));
   last_velocity_ = s.linear_velocity;
 
-  result.events = heuristics_.update(t, xy, s.roll, s.pitch);
+  if (judging_) result.events = heuristics_.update(t, xy, s.roll, s.pitch);
   // Ground truth: a Contact event when a rigid part is first touched.
   for (int p : touched) {
     if (std::find(touched_.begin(), touched_.end(), p) != touched_.end()) continue;

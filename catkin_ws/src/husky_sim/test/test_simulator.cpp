@@ -99,6 +99,22 @@ TEST(Simulator, ABushInTheWayMakesItStuckAfterAboutFourSeconds) {
   EXPECT_NEAR(sim.state().pose.translation().x(), 4.0 - 0.5 - 0.49, 0.1);
 }
 
+TEST(Simulator, AnEndedEpisodeIsNotJudgedUntilTheNextGoal) {
+  Simulator sim(tiny(), 0);
+  sim.reset(Eigen::Vector2d(1.5, 0.0), 0.0);  // bush at (4, 0)
+  sim.stopHeuristics();                       // the episode ended
+  EXPECT_FALSE(sim.judging());
+  const Event contact = driveUntil(sim, 1.0, 0.0, 5.0, EventType::Contact);
+  EXPECT_GT(contact.time, 0.0);  // ground truth still comes
+  EXPECT_LT(driveUntil(sim, 1.0, 0.0, 10.0, EventType::Stuck).time, 0.0);
+  sim.restartHeuristics();  // a new goal: judged again
+  EXPECT_TRUE(sim.judging());
+  EXPECT_GT(driveUntil(sim, 1.0, 0.0, 10.0, EventType::Stuck).time, 0.0);
+  sim.stopHeuristics();
+  sim.reset(Eigen::Vector2d(1.5, 0.0), 0.0);  // a reset starts an episode too
+  EXPECT_TRUE(sim.judging());
+}
+
 TEST(Simulator, RigidContactsCountEveryFrameOfATouchNotOnlyItsStart) {
   Simulator sim(tiny(), 0);
   sim.reset(Eigen::Vector2d(1.5, 0.0), 0.0);  // bush at (4, 0)

@@ -3,7 +3,8 @@
 goal is ABORTED with its reason and leaves the current one; cancel PREEMPTS and stops the
 robot; a newer goal (action or topic) PREEMPTS the one before; an unreachable goal is
 ABORTED with the failure's name; a goal in the map frame is reached (SUCCEEDED) with
-feedback on the way."""
+feedback on the way, and then the simulator judges the robot no more (no stuck or
+trapped while it stands at the goal)."""
 
 import math
 import unittest
@@ -11,11 +12,12 @@ import unittest
 import actionlib
 import rospy
 import rostest
+import tf2_ros
 from actionlib_msgs.msg import GoalStatus
 from move_base_msgs.msg import MoveBaseAction, MoveBaseGoal
 from stack_watch import StackWatch
 
-from hip_msgs.msg import EpisodeStatus
+from hip_msgs.msg import CollisionEvent, EpisodeStatus
 
 
 def goal(x: float, y: float, frame: str = "map") -> MoveBaseGoal:
@@ -30,11 +32,18 @@ class MoveBaseActionCheck(unittest.TestCase):
     def test_the_action_interface(self):
         rospy.init_node("move_base_action_check")
         watch = StackWatch(self, "/move_base_action_check")
-        feedback = []
+        feedback, events = [], []
+        rospy.Subscriber("/husky_sim/collision_events", CollisionEvent, events.append)
         client = actionlib.SimpleActionClient("/move_base", MoveBaseAction)
         other = actionlib.SimpleActionClient("/move_base", MoveBaseAction)
         self.assertTrue(client.wait_for_server(rospy.Duration(60.0)), "no /move_base server")
         self.assertTrue(other.wait_for_server(rospy.Duration(60.0)))
+        # The simulator running (tf map -> odom, cmd_vel from the planner): a goal in the
+        # map frame before tf has it would be refused, rightly.
+        buffer = tf2_ros.Buffer()
+        tf2_ros.TransformListener(buffer)
+        self.assertTrue(buffer.can_transform("odom", "map", rospy.Time(0), rospy.Duration(60.0)))
+        watch.wait_for_commands(60.0)
 
         def wait(c, limit=60.0):
             self.assertTrue(c.wait_for_result(rospy.Duration(limit)), "no result in time")
@@ -82,6 +91,14 @@ class MoveBaseActionCheck(unittest.TestCase):
         xs = [f.base_position.pose.position.x for f in feedback]
         self.assertGreater(len(xs), 10)
         self.assertGreater(xs[-1] - xs[0], 5.0)
+        # Standing at the goal for 12 s of simulated time: an ended episode is not judged
+        # (the simulator used to report stuck and trapped here).
+        reached = rospy.get_time()
+        while rospy.get_time() < reached + 12.0 and not rospy.is_shutdown():
+            rospy.sleep(0.5)
+        judged = [e.type for e in events if e.header.stamp.to_sec() > reached + 0.5]
+        self.assertNotIn(CollisionEvent.STUCK, judged)
+        self.assertNotIn(CollisionEvent.TRAPPED, judged)
 
         # An unreachable goal (outside the geofence): ABORTED with the failure's name.
         client.send_goal(goal(30.0, -8.0))

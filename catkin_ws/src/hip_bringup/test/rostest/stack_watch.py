@@ -48,6 +48,15 @@ class StackWatch:
             "three hybrid replans",
         )
 
+    def wait_for_commands(self, wall: float) -> None:
+        """Until the planner sends cmd_vel (it has odometry, tf is flowing)."""
+        deadline = time.time() + wall
+        while not self.commands and time.time() < deadline and not rospy.is_shutdown():
+            time.sleep(0.05)
+        if not self.commands:
+            self.test.fail(f"no cmd_vel from the planner in {wall} s")
+        time.sleep(0.5)  # a few more frames: the planner's tf buffer fills as the test's
+
     def wait_for(self, predicate, what: str, wall: float = 120.0) -> EpisodeStatus:
         """The first latest status that satisfies `predicate` within `wall` seconds."""
         deadline = time.time() + wall

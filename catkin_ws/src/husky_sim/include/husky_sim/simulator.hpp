@@ -60,6 +60,11 @@ class Simulator {
   // Restarts the collision heuristics' windows here and now (a new goal): what the
   // robot did before cannot make it stuck or trapped afterwards.
   void restartHeuristics();
+  // Stops the collision heuristics (stuck, trapped, capsized) until the next
+  // restartHeuristics() or reset: an episode that has ended is not judged any more.
+  // Contacts, ground truth rather than a judgement, are still reported.
+  void stopHeuristics() { judging_ = false; }
+  bool judging() const { return judging_; }
 
   // Advances one frame (1/frame_rate_hz s) under the command (v m/s, w rad/s).
   FrameResult step(double v, double w);
@@ -101,6 +106,7 @@ class Simulator {
   Camera camera_;
   Lidar lidar_;
   CollisionHeuristics heuristics_;
+  bool judging_ = true;  // see stopHeuristics()
   int substeps_ = 4;
   double frame_dt_ = 1.0 / 30.0;
   std::uint64_t frame_ = 0;
