@@ -408,19 +408,24 @@ class HipPlannerNode {
   template <typename Srv>
   std::optional<std::string> callWithin(ros::ServiceClient& client,
                                         const std::shared_ptr<Srv>& call, const char* what) {
-    if (!client.isValid() || !client.exists()) {
-      client = ros::NodeHandle().serviceClient<Srv>(client.getService(), true);
-      return std::string(what) + " " + client.getService() + " is not available";
-    }
     // A call that timed out may still hang (a suspended node): never start another
     // beside it, and never replace its future before it is ready, since a std::async
-    // future's destructor waits for the call (that froze cmd_vel for seconds).
+    // future's destructor waits for the call (that froze cmd_vel for seconds). Checked
+    // first: nothing below may touch a hung node.
     if (pending_.valid()) {
       if (pending_.wait_for(std::chrono::seconds(0)) != std::future_status::ready) {
         return std::string(what) + " has not answered a call of " +
                std::to_string(msSince(pending_since_) / 1000.0) + " s ago";
       }
       pending_ = std::future<bool>();  // ready: dropping it does not wait
+    }
+    // Whether the service is there, asked of the master alone. ServiceClient::exists()
+    // opens a connection to the service's node: a suspended rospy node never accepts
+    // it, and once its listen backlog (5) was full each such connect blocked for
+    // seconds, freezing cmd_vel for as long as the learner hung (19 s of a 25 s hang).
+    if (!client.isValid() || !serviceRegistered(client.getService())) {
+      client = ros::NodeHandle().serviceClient<Srv>(client.getService(), true);
+      return std::string(what) + " " + client.getService() + " is not available";
     }
     ros::ServiceClient copy = client;
     auto answer =
