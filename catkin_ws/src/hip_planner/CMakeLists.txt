@@ -10,12 +10,14 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 
-set(_ros_deps roscpp actionlib move_base_msgs geometry_msgs nav_msgs visualization_msgs tf2_ros
+set(_ros_deps roscpp actionlib move_base_msgs dynamic_reconfigure geometry_msgs nav_msgs visualization_msgs tf2_ros
   tf2_geometry_msgs hip_msgs
   hip_costmap hip_grid)
 find_package(catkin REQUIRED COMPONENTS ${_ros_deps})
 catkin_python_setup()
 find_package(Eigen3 REQUIRED)
+# rqt_reconfigure's runtime parameters: cfg/Planner.cfg -> hip_planner/PlannerConfig.h
+generate_dynamic_reconfigure_options(cfg/Planner.cfg)
 
 catkin_package(
   INCLUDE_DIRS include
@@ -51,7 +53,7 @@ add_dependencies(${PROJECT_NAME}_conversions ${catkin_EXPORTED_TARGETS})
 add_executable(hip_planner_node nodes/hip_planner_node.cpp)
 target_include_directories(hip_planner_node PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(hip_planner_node ${PROJECT_NAME}_conversions ${catkin_LIBRARIES})
-add_dependencies(hip_planner_node ${catkin_EXPORTED_TARGETS})
+add_dependencies(hip_planner_node ${catkin_EXPORTED_TARGETS} ${PROJECT_NAME}_gencfg)
 install(TARGETS hip_planner_node RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 # Python module hip_planner._core (the Navigator) inside the hip_planner Python package.

@@ -12,6 +12,7 @@
   <depend>roscpp</depend>
   <depend>actionlib</depend>
   <depend>move_base_msgs</depend>
+  <depend>dynamic_reconfigure</depend>
   <depend>geometry_msgs</depend>
   <depend>nav_msgs</depend>
   <depend>visualization_msgs</depend>

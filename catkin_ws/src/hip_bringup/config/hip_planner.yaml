@@ -84,6 +84,7 @@ odom_frame: odom
 marker_height: 1.2       # m above the odom plane for the ~library markers (clear of grass in rviz)
 # PID position tracker (hip_planner/pid_tracker.hpp)
 pid_lookahead: 0.4       # s ahead on the plan
+max_speed: 1.0           # m/s the PID commands at most (the Husky's)
 pid_kp_speed: 1.2
 pid_kp_yaw: 2.5
 pid_kd_yaw: 0.15

@@ -32,6 +32,9 @@ float32 unfamiliarity
 # False while the scoring service is down or too slow and the planner drives on
 # the costmap only.
 bool learner_available
+# How old the camera image the learner scored at the last replan was, s (its pose's
+# stamp minus the image's); NaN without a learner answer.
+float32 image_age
 
 geometry_msgs/Point goal
 geometry_msgs/Point position

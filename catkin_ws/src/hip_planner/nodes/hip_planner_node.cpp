@@ -21,6 +21,7 @@
 // cannot be transformed is refused (the status's goal_refused says why; an action goal
 // is aborted) and the current goal goes on.
 #include <actionlib/server/simple_action_server.h>
+#include <dynamic_reconfigure/server.h>
 #include <geometry_msgs/PoseStamped.h>
 #include <geometry_msgs/Twist.h>
 #include <hip_msgs/CollisionEvent.h>
@@ -28,6 +29,7 @@
 #include <hip_msgs/EpisodeStatus.h>
 #include <hip_msgs/PredictControl.h>
 #include <hip_msgs/ScoreTrajectories.h>
+#include <hip_planner/PlannerConfig.h>
 #include <move_base_msgs/MoveBaseAction.h>
 #include <nav_msgs/OccupancyGrid.h>
 #include <nav_msgs/Odometry.h>
@@ -60,6 +62,7 @@ namespace {
 using namespace hip_planner;
 using Clock = std::chrono::steady_clock;
 using MoveBaseServer = actionlib::SimpleActionServer<move_base_msgs::MoveBaseAction>;
+using ReconfigureServer = dynamic_reconfigure::Server<hip_planner::PlannerConfig>;
 
 // The core's codes are the messages' codes: a change to either fails the build.
 using Status = hip_msgs::EpisodeStatus;
@@ -177,6 +180,11 @@ class HipPlannerNode {
     action_->registerGoalCallback([this] { onActionGoal(); });
     action_->registerPreemptCallback([this] { onActionPreempt(); });
     action_->start();
+    // rqt_reconfigure: starts from the parameter server's values (hip_planner.yaml).
+    frame_rate_param_ = node.frame_rate_param;
+    reconfigure_ = std::make_unique<ReconfigureServer>(reconfigure_mutex_, pnh);
+    reconfigure_->setCallback([this, pnh](hip_planner::PlannerConfig& config,
+                                          std::uint32_t) mutable { onReconfigure(pnh, config); });
     events_sub_ = nh.subscribe(node.events_topic, 10, &HipPlannerNode::onEvent, this, fast);
     if (method_ == Method::Oracle) {
       map_sub_ = nh.subscribe(node.global_map_topic, 1, &HipPlannerNode::onGlobalMap, this);
@@ -273,6 +281,30 @@ class HipPlannerNode {
     }
     ROS_INFO("hip_planner: global map %dx%d at %.2f m, obstacles grown by %.2f m", grid.width,
              grid.height, grid.resolution, navigator_->params().oracle_inflation);
+  }
+
+  // A change from rqt_reconfigure: applied when the navigator takes it (validated as the
+  // YAML is), else logged and the config reverted to what is in use.
+  void onReconfigure(ros::NodeHandle& pnh, hip_planner::PlannerConfig& config) {
+    if (!reconfigured_) {  // the server's first call: the values it starts from
+      reconfigured_ = true;
+      applied_ = config;
+      return;
+    }
+    config.__toServer__(pnh);  // the navigator's parameters are read from the server
+    try {
+      const NavigatorParams params = navigatorParams(pnh, frame_rate_param_);
+      navigator_->reconfigure(params);
+      method_ = params.method;
+      applied_ = config;
+      ROS_INFO("hip_planner: reconfigured: method %s, phi %.2f", toString(method_),
+               phiOf(method_, params.planner.phi));
+    } catch (const std::exception& e) {
+      ROS_ERROR("hip_planner: reconfiguration refused: %s", e.what());
+      config = applied_;
+      config.__toServer__(pnh);
+    }
+    publishStatus();
   }
 
   // The goal in the odom frame, or nothing: then the refusal is in the status (the
@@ -599,6 +631,11 @@ class HipPlannerNode {
   Method method_ = Method::Hip;
   std::unique_ptr<Navigator> navigator_;
   std::unique_ptr<MoveBaseServer> action_;
+  std::unique_ptr<ReconfigureServer> reconfigure_;
+  boost::recursive_mutex reconfigure_mutex_;
+  hip_planner::PlannerConfig applied_;  // the runtime parameters in use
+  bool reconfigured_ = false;
+  std::string frame_rate_param_;
   bool action_goal_ = false;  // the navigator's goal is the action server's active goal
   std::optional<hip_costmap::CostGrid> cost_;
   std::shared_ptr<const OccupancyGrid> lethal_;  // cost_'s cells the robot cannot enter

@@ -92,6 +92,8 @@ PYBIND11_MODULE(_core, m) {
       .def_readonly("learner_call_ms", &NavigatorStatus::learner_call_ms)
       .def_readonly("phi", &NavigatorStatus::phi)
       .def_readonly("unfamiliarity", &NavigatorStatus::unfamiliarity)
+      .def_readonly("image_age", &NavigatorStatus::image_age)
+      .def_readonly("goal_refused", &NavigatorStatus::goal_refused)
       .def("__repr__", [](const NavigatorStatus& s) {
         return "NavigatorStatus(state=" + std::string(toString(s.state)) +
                ", failure=" + toString(s.failure) + ", message='" + s.message +

@@ -14,6 +14,8 @@ bool number(const XmlRpc::XmlRpcValue& x, double& d) {
     d = static_cast<double>(v);
   } else if (v.getType() == XmlRpc::XmlRpcValue::TypeInt) {
     d = static_cast<int>(v);
+  } else if (v.getType() == XmlRpc::XmlRpcValue::TypeBoolean) {
+    d = static_cast<bool>(v) ? 1.0 : 0.0;  // a switch (adaptive_phi: true, as rqt writes it)
   } else {
     return false;
   }
@@ -67,6 +69,8 @@ LearnerScores scoresOf(const hip_msgs::ScoreTrajectories::Response& response) {
   out.log_likelihoods =
       std::vector<double>(response.log_likelihoods.begin(), response.log_likelihoods.end());
   out.unfamiliarity = response.unfamiliarity;
+  out.image_age = response.image_age;
+  out.note = response.message;
   return out;
 }
 
@@ -361,6 +365,7 @@ hip_msgs::EpisodeStatus statusOf(const Navigator& navigator, Method method, cons
   s.method = toString(method);
   s.phi = static_cast<float>(n.phi);
   s.unfamiliarity = static_cast<float>(n.unfamiliarity);
+  s.image_age = static_cast<float>(n.image_age);
   s.learner_available = n.learner_available;
   s.goal.x = navigator.goal().x();
   s.goal.y = navigator.goal().y();

@@ -131,6 +131,24 @@ void Navigator::fail(Failure failure, const std::string& why) {
   if (active()) finish(EpisodeState::Failed, failure, why);
 }
 
+void Navigator::reconfigure(const NavigatorParams& params) {
+  params.validate();
+  const auto library_method = [](Method m) {
+    return m == Method::Hip || m == Method::Costmap || m == Method::Learner;
+  };
+  if (params.method != params_.method &&
+      !(library_method(params.method) && library_method(params_.method))) {
+    throw std::invalid_argument(std::string("navigator: the method can change among hip, "
+                                            "costmap and learner only, not from ") +
+                                toString(params_.method) + " to " + toString(params.method));
+  }
+  HybridPlanner planner(withMethodPhi(params));
+  tracker_.setParams(params.pid);
+  planner_ = std::move(planner);
+  params_ = params;
+  if (scoresLibrary(params_.method)) status_.phi = planner_.params().phi;
+}
+
 void Navigator::cancel(const std::string& why) {
   if (active()) finish(EpisodeState::Idle, Failure::None, why);
 }
@@ -304,7 +322,7 @@ void Navigator::replan(double time, const Pose2D& pose, const Perception& percep
   } else {  // Hip, Costmap, Learner: eq. 1 over the library
     std::optional<std::vector<double>> scores;
     double unfamiliarity = NAN;
-    std::string why;
+    std::string why, learner_note;
     if (needsLearner(method)) {
       LearnerScores s;
       if (perception.score) {
@@ -316,6 +334,8 @@ void Navigator::replan(double time, const Pose2D& pose, const Perception& percep
       unfamiliarity = s.unfamiliarity;
       why = s.why;
       status_.learner_call_ms = s.call_ms;
+      status_.image_age = s.image_age;
+      learner_note = s.note;
     }
     status_.learner_available = !needsLearner(method) || scores.has_value();
     if (!scores && !perception.costmap) {
@@ -384,6 +404,10 @@ void Navigator::replan(double time, const Pose2D& pose, const Perception& percep
       if (!status_.message.empty()) status_.message += "; ";
       status_.message += std::to_string(library_.size() - last_plan_.admissible) +
                          " trajectories through lethal cells left out";
+    }
+    if (!learner_note.empty()) {
+      if (!status_.message.empty()) status_.message += "; ";
+      status_.message += "learner: " + learner_note;
     }
     plan_ = last_plan_.trajectory;
     status_.phi = last_plan_.phi;

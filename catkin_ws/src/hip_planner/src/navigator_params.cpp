@@ -53,6 +53,7 @@ const std::vector<std::pair<std::string, Setter>>& scalarKeys() {
       {"pid_kp_speed", [](NavigatorParams& p, double v) { p.pid.kp_speed = v; }},
       {"pid_kp_yaw", [](NavigatorParams& p, double v) { p.pid.kp_yaw = v; }},
       {"pid_kd_yaw", [](NavigatorParams& p, double v) { p.pid.kd_yaw = v; }},
+      {"max_speed", [](NavigatorParams& p, double v) { p.pid.max_speed = v; }},
       {"goal_radius", [](NavigatorParams& p, double v) { p.goal_radius = v; }},
       {"time_limit", [](NavigatorParams& p, double v) { p.time_limit = v; }},
       {"max_goal_distance", [](NavigatorParams& p, double v) { p.max_goal_distance = v; }},

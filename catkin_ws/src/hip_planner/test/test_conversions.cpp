@@ -99,6 +99,9 @@ TEST(Conversions, ParameterValuesAreNumbersOrListsOfNumbers) {
   EXPECT_TRUE(paramValue(list, out));
   EXPECT_EQ(out, (ParamValue{15.0, 60.0}));
   EXPECT_FALSE(paramValue(text, out));
+  XmlRpc::XmlRpcValue on(true);  // a switch as dynamic_reconfigure writes it
+  EXPECT_TRUE(paramValue(on, out));
+  EXPECT_EQ(out, ParamValue{1.0});
   list[1] = "sixty";
   EXPECT_FALSE(paramValue(list, out));
 }

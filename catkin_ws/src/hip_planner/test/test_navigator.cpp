@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <memory>
@@ -129,6 +130,45 @@ TEST(Navigator, HipFallsBackToTheCostmapWhileTheLearnerIsAwayAndSaysWhy) {
   EXPECT_DOUBLE_EQ(nav.lastPlan().costs[0].learned, -10.0);
   robot.run(nav, p, 60);
   EXPECT_EQ(nav.status().state, EpisodeState::Succeeded);
+}
+
+TEST(Navigator, ReconfiguredPhiAndSpeedTakeEffectAtTheNextReplanAndBadValuesChangeNothing) {
+  Navigator nav(with(Method::Hip), arcs());
+  nav.setGoal({20, 0}, 0.0);
+  Unicycle robot;
+  Perception p = openGround();
+  p.score = [](const TrajectoryLibrary& l) {
+    LearnerScores s;
+    s.log_likelihoods = std::vector<double>(l.size(), 10.0);
+    s.image_age = 0.25;
+    s.note = "scored on the last good frame; 2 frames refused since, the last: x";
+    return s;
+  };
+  robot.step(nav, p);
+  EXPECT_DOUBLE_EQ(nav.status().phi, 0.75);
+  EXPECT_DOUBLE_EQ(nav.status().image_age, 0.25);
+  EXPECT_NE(nav.status().message.find("learner: scored on the last good frame"), std::string::npos);
+  NavigatorParams changed = with(Method::Hip);
+  changed.planner.phi = 0.4;
+  changed.pid.max_speed = 0.5;
+  nav.reconfigure(changed);
+  for (int k = 0; k < 10; ++k) robot.step(nav, p);  // the next replan
+  EXPECT_DOUBLE_EQ(nav.status().phi, 0.4);
+  EXPECT_TRUE(nav.active());
+  double fastest = 0;
+  for (int k = 0; k < 20; ++k) fastest = std::max(fastest, robot.step(nav, p).v);
+  EXPECT_LE(fastest, 0.5 + 1e-9);
+  NavigatorParams bad = changed;
+  bad.planner.unfamiliarity_low = 3.0;  // above unfamiliarity_high
+  EXPECT_THROW(nav.reconfigure(bad), std::invalid_argument);
+  NavigatorParams oracle = changed;
+  oracle.method = Method::Oracle;  // not a library method: its map is not subscribed
+  EXPECT_THROW(nav.reconfigure(oracle), std::invalid_argument);
+  NavigatorParams costmap = changed;
+  costmap.method = Method::Costmap;
+  nav.reconfigure(costmap);
+  EXPECT_DOUBLE_EQ(nav.params().planner.phi, 0.4);  // as given; the method forces 1
+  EXPECT_DOUBLE_EQ(nav.status().phi, 1.0);
 }
 
 TEST(Navigator, LibraryMethodsWaitWhileNothingIsKnownThenPlan) {

@@ -144,6 +144,43 @@ PYBIND11_MODULE(_core, m) {
             .format(toString(e.type), e.time, e.position.x(), e.position.y());
       });
 
+  py::class_<CollisionHeuristics>(
+      m, "CollisionHeuristics",
+      "The paper's stuck / trapped / capsized heuristics on their own, fed with a pose "
+      "and the roll and pitch (odometry and IMU, e.g. from a rosbag): what the simulator "
+      "runs at every frame. Each type fires at most once until reset().")
+      .def(py::init([](double capsize_angle) {
+             CollisionHeuristicsParams p;
+             p.capsize_angle = capsize_angle;
+             p.validate();
+             return CollisionHeuristics(p);
+           }),
+           py::arg("capsize_angle") = CollisionHeuristicsParams().capsize_angle)
+      .def(
+          "reset",
+          [](CollisionHeuristics& h, double time, double x, double y) {
+            h.reset(time, Eigen::Vector2d(x, y));
+          },
+          py::arg("time"), py::arg("x"), py::arg("y"),
+          "Restarts every window at (time, x, y): nothing fires on evidence from before.")
+      .def(
+          "update",
+          [](CollisionHeuristics& h, double time, double x, double y, double roll, double pitch) {
+            return h.update(time, Eigen::Vector2d(x, y), roll, pitch);
+          },
+          py::arg("time"), py::arg("x"), py::arg("y"), py::arg("roll"), py::arg("pitch"),
+          "The Events that fired at this update (usually none).")
+      .def_property_readonly("params", [](const CollisionHeuristics& h) {
+        const CollisionHeuristicsParams& p = h.params();
+        py::dict d;
+        d["stuck_time"] = p.stuck_time;
+        d["stationary_radius"] = p.stationary_radius;
+        d["trapped_window"] = p.trapped_window;
+        d["trapped_distance"] = p.trapped_distance;
+        d["capsize_angle"] = p.capsize_angle;
+        return d;
+      });
+
   py::class_<FrameResult>(m, "FrameResult", "What one step() produced. Read-only.")
       .def_readonly("events", &FrameResult::events, "The Events of this frame (usually none).")
       .def_readonly("rigid_contacts", &FrameResult::rigid_contacts,

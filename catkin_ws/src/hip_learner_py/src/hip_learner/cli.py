@@ -23,6 +23,16 @@ BRINGUP = _bringup()
 WORLDS, CONFIG = BRINGUP / "worlds", BRINGUP / "config"
 
 
+# --bag's topics (hip_learner.bag.BagConfig), each a flag: what a bag records them as.
+BAG_TOPICS = {
+    "rgb_topic": "colour images (default /camera/rgb/image_raw)",
+    "depth_topic": "depth images, 32FC1 m or 16UC1 mm (default /camera/depth/image_raw)",
+    "odom_topic": "nav_msgs/Odometry for the examples' positions (default /odom)",
+    "heuristics_topic": "nav_msgs/Odometry the heuristics read (default: --odom-topic)",
+    "imu_topic": "sensor_msgs/Imu: roll and pitch for capsized (default /imu/data)",
+    "cmd_topic": "geometry_msgs/Twist commands (default /cmd_vel)",
+}
+
 TRAIN_HELP = {
     "train": "dataset folder of training layouts",
     "val": "dataset folder of validation layouts",
@@ -55,6 +65,19 @@ TRAIN_HELP = {
 def _collect(args: argparse.Namespace) -> None:
     from hip_learner.data import CollectorConfig, collect
 
+    if args.bag:
+        from hip_learner.bag import BagConfig, convert
+
+        topics = {k: getattr(args, k) for k in BAG_TOPICS if getattr(args, k) is not None}
+        config = BagConfig(
+            bags=tuple(str(b) for b in args.bag),
+            out=str(args.out),
+            action_space=str(args.action_space),
+            examples_per_chunk=args.examples_per_chunk,
+            **topics,
+        )
+        print(json.dumps(convert(config)))
+        return
     if "out_of_distribution" in Path(args.world).stem:
         raise SystemExit("never collect on the out-of-distribution world: it is for evaluation")
     config = CollectorConfig(
@@ -154,6 +177,15 @@ def main(argv: list[str] | None = None) -> None:
         nargs="+",
         help="how often each speed of the action space is drawn (default: data.py's)",
     )
+    p.add_argument(
+        "--bag",
+        type=Path,
+        nargs="+",
+        help="build the chunks from these rosbags of the robot's own driving instead "
+        "(hip_learner.bag: the paper's heuristics label them; no simulator)",
+    )
+    for key, default in BAG_TOPICS.items():
+        p.add_argument("--" + key.replace("_", "-"), help=f"--bag: {default}")
     p.set_defaults(handler=_collect)
 
     p = sub.add_parser("train", help="train the imitative model (dim) or BC; resumable")

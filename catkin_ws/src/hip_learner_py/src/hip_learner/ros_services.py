@@ -48,7 +48,9 @@ class LearnerNode:
         self.model_error = ""
         self.id = ""
         self.history = PoseHistory()
-        self.rgb = self.depth = None
+        self.frame = None  # the latest good frame: (rgb, depth, stamp), decoded
+        self.refused_frames = 0  # frames refused since the last good one
+        self.last_refusal = ""
         self._load_model()
         # tcp_nodelay: the latest frame and pose, not what Nagle's algorithm lets through.
         # An RGB frame goes with the depth frame stamped within ~pair_slop of it (the
@@ -75,7 +77,19 @@ class LearnerNode:
             rospy.logerr(self.model_error)
 
     def _on_frame(self, rgb: Image, depth: Image) -> None:
-        self.rgb, self.depth = rgb, depth  # one assignment: a request sees a whole pair
+        # Decoded as it comes: a frame the model cannot read (wrong encoding, too few
+        # bytes, no pixels) is refused here, said in the log (once per reason a few
+        # seconds) and in every answer until a good frame replaces it; requests go on
+        # with the last good frame, whose age each answer gives.
+        try:
+            arrays = image_arrays(rgb, depth)
+        except ScoringError as error:
+            self.refused_frames += 1
+            self.last_refusal = str(error)
+            rospy.logwarn_throttle_identical(5.0, f"camera frame refused: {error}")
+            return
+        self.frame = (*arrays, rgb.header.stamp)  # one assignment: a request sees a whole pair
+        self.refused_frames, self.last_refusal = 0, ""
 
     def _on_odom(self, msg: Odometry) -> None:
         p = msg.pose.pose
@@ -89,19 +103,34 @@ class LearnerNode:
             self._load_model()  # the file may have appeared since the last request
         if self.model is None:
             raise ScoringError(self.model_error)
-        if self.rgb is None or self.depth is None:
+        frame = self.frame
+        if frame is None:
+            why = (
+                f"; {self.refused_frames} frames refused, the last: {self.last_refusal}"
+                if self.refused_frames
+                else ""
+            )
             raise ScoringError(
                 "no camera image received yet: no camera/rgb and camera/depth images stamped "
-                "within ~pair_slop of each other"
+                f"within ~pair_slop of each other{why}"
             )
+        rgb, depth, stamp = frame
         past = self.history.past(self.model.config.past)
-        age = self.history.latest[0] - self.rgb.header.stamp.to_sec()
+        age = self.history.latest[0] - stamp.to_sec()
         if age > self.max_age:
             raise ScoringError(
                 f"stale observation: the camera image is {age:.2f} s older than odometry"
             )
-        rgb, depth = image_arrays(self.rgb, self.depth)
-        return rgb, depth, past, self.rgb.header.stamp
+        return rgb, depth, past, stamp
+
+    def note(self) -> str:
+        """What an answer says beside its scores: frames refused since the last good one."""
+        if not self.refused_frames:
+            return ""
+        return (
+            f"scored on the last good frame; {self.refused_frames} frames refused since, "
+            f"the last: {self.last_refusal}"
+        )
 
 
 class ScoringServiceNode(LearnerNode):
@@ -116,7 +145,7 @@ class ScoringServiceNode(LearnerNode):
         rospy.loginfo("scoring service ready at %s", self.service.resolved_name)
 
     def handle(self, request) -> ScoreTrajectoriesResponse:
-        response = ScoreTrajectoriesResponse(eta=self.eta)
+        response = ScoreTrajectoriesResponse(eta=self.eta, image_age=float("nan"))
         try:
             horizon = self.meta.get("H") if self.model is not None else None
             trajectories = trajectories_from_request(
@@ -128,7 +157,10 @@ class ScoringServiceNode(LearnerNode):
             ).tolist()
             response.model_id = self.id
             response.observation_stamp = stamp
+            # The image's age at the planning step it is asked for (its pose's stamp).
+            response.image_age = (request.header.stamp - stamp).to_sec()
             response.unfamiliarity = self.model.unfamiliarity(rgb, depth)  # NaN: no statistics
+            response.message = self.note()
             response.success = True
         except ScoringError as error:
             response.success = False
@@ -163,6 +195,7 @@ class ControlServiceNode(LearnerNode):
             response.action_index, response.probability = index, probability
             response.model_id = self.id
             response.observation_stamp = stamp
+            response.message = self.note()
             response.success = True
         except ScoringError as error:
             response.success = False

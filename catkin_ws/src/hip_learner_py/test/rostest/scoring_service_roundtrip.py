@@ -35,17 +35,29 @@ def request(k: int, h: int, values=None) -> ScoreTrajectoriesRequest:
     return req
 
 
-def publish_observation(ns: str, depth_late: float = 0.0) -> rospy.Time:
+_PUBLISHERS: dict = {}
+
+
+def _publisher(topic: str, kind):
+    if topic not in _PUBLISHERS:
+        _PUBLISHERS[topic] = rospy.Publisher(topic, kind, queue_size=10, latch=True)
+    return _PUBLISHERS[topic]
+
+
+def publish_observation(
+    ns: str, depth_late: float = 0.0, at: float = 100.0, encoding: str = "rgb8"
+) -> rospy.Time:
     """A camera frame and an odometry pose on the topics under ns (latched); their stamp.
-    With depth_late the depth image is stamped that many seconds after the RGB one."""
-    rgb_pub = rospy.Publisher(f"{ns}/rgb", Image, queue_size=1, latch=True)
-    depth_pub = rospy.Publisher(f"{ns}/depth", Image, queue_size=1, latch=True)
-    odom_pub = rospy.Publisher(f"{ns}/odom", Odometry, queue_size=10, latch=True)
-    stamp = rospy.Time(100.0)
+    With depth_late the depth image is stamped that many seconds after the RGB one; the
+    colour image claims `encoding` (another than rgb8: a frame the service must refuse)."""
+    rgb_pub = _publisher(f"{ns}/rgb", Image)
+    depth_pub = _publisher(f"{ns}/depth", Image)
+    odom_pub = _publisher(f"{ns}/odom", Odometry)
+    stamp = rospy.Time(at)
     rgb = Image(
         height=100,
         width=100,
-        encoding="rgb8",
+        encoding=encoding,
         step=300,
         data=np.random.default_rng(0).integers(0, 255, 30000, dtype=np.uint8).tobytes(),
     )
@@ -121,6 +133,30 @@ class ScoringServiceRoundTrip(unittest.TestCase):
         self.assertEqual(response.observation_stamp, stamp)
         # No familiarity statistics beside this model: the service says so with NaN.
         self.assertTrue(math.isnan(response.unfamiliarity))
+        # The image's age at the planning step asked for.
+        late = request(200, 10)
+        late.header.stamp = stamp + rospy.Duration(0.3)
+        self.assertAlmostEqual(score(late).image_age, 0.3, places=5)
+        # A frame the model cannot read (an encoding it does not take) is refused as it
+        # comes: the answers go on with the last good frame and say so, and its age.
+        publish_observation("/test", at=100.5, encoding="mono8")
+        deadline = rospy.Time.now() + rospy.Duration(20.0)
+        late.header.stamp = rospy.Time(100.5)
+        while rospy.Time.now() < deadline:
+            response = score(late)
+            if "refused" in response.message:
+                break
+            rospy.sleep(0.2)
+        self.assertTrue(response.success, response.message)
+        self.assertIn("1 frames refused since, the last: colour image encoding is mono8",
+                      response.message)  # fmt: skip
+        self.assertEqual(response.observation_stamp, stamp)
+        self.assertAlmostEqual(response.image_age, 0.5, places=5)
+        publish_observation("/test", at=102.0)  # a good frame again: nothing to say
+        deadline = rospy.Time.now() + rospy.Duration(20.0)
+        while rospy.Time.now() < deadline and score(late).message:
+            rospy.sleep(0.2)
+        self.assertEqual(score(late).message, "")
         # A malformed request is refused and the node stays up.
         self.assertFalse(score(request(5, 10, [math.nan] * 100)).success)
         self.assertTrue(score(request(3, 10)).success)

@@ -74,6 +74,8 @@ const char* toString(Failure failure);
 struct LearnerScores {
   std::optional<std::vector<double>> log_likelihoods;  // one per library trajectory
   double unfamiliarity = NAN;  // of the scene, to the learner (NaN: not measured)
+  double image_age = NAN;      // s, of the camera image scored, at this planning step
+  std::string note;            // what the learner said beside its scores (refused frames)
   std::string why;
   double call_ms = NAN;
 };
@@ -125,6 +127,7 @@ struct NavigatorStatus {
   double plan_cycle_ms = NAN, learner_call_ms = NAN;  // the last replan's
   double phi = NAN;            // in use (1 while the learner is away); NaN without eq. 1
   double unfamiliarity = NAN;  // the learner's, at the last replan (NaN: none)
+  double image_age = NAN;      // s, of the image the learner scored at the last replan
   // Why the last goal offered since this one was refused (empty: none was): a refused
   // goal leaves the episode as it was.
   std::string goal_refused;
@@ -152,6 +155,11 @@ class Navigator {
   Command update(double time, const Pose2D& pose, double dt, const Perception& perception);
   // Ends an active episode from outside (a collision heuristic fired).
   void fail(Failure failure, const std::string& why);
+  // New parameters at run time (dynamic_reconfigure): validated as at construction
+  // (throws std::invalid_argument naming the field, and nothing changes). The method
+  // may change among the library methods (Hip, Costmap, Learner) only; the episode,
+  // its plan and recovery's state go on, the next replan uses them.
+  void reconfigure(const NavigatorParams& params);
   // Drops an active goal (its client cancelled it): Idle, `why` the message.
   void cancel(const std::string& why);
   // A goal that could not be taken (not finite, no transform): the episode goes on as

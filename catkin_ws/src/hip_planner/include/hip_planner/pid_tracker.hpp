@@ -34,6 +34,11 @@ class PidTracker {
   // Where the plan is at `time` (interpolated; its end after it ends).
   Eigen::Vector2d target(double time) const;
   void stop() { last_ = Command{}; }
+  // New gains and limits (validated); the plan and the last command stay.
+  void setParams(const PidParams& params) {
+    params.validate();
+    params_ = params;
+  }
 
  private:
   PidParams params_;

@@ -43,6 +43,10 @@ class NavigatorStatus:
     def phi(self) -> float: ...
     @property
     def unfamiliarity(self) -> float: ...  # the learner's, at the last replan (nan: none)
+    @property
+    def image_age(self) -> float: ...  # s, of the image scored at the last replan (nan: none)
+    @property
+    def goal_refused(self) -> str: ...  # why the last goal offered was refused ('': none)
 
 class TrajectoryLibrary:
     @staticmethod

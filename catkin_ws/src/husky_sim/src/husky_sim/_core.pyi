@@ -63,6 +63,15 @@ class ImuReading:
     @property
     def linear_acceleration(self) -> npt.NDArray[np.float64]: ...  # (3,) incl. gravity
 
+class CollisionHeuristics:
+    """The stuck / trapped / capsized heuristics alone (odometry and IMU, e.g. a rosbag)."""
+
+    def __init__(self, capsize_angle: float = 0.6) -> None: ...
+    def reset(self, time: float, x: float, y: float) -> None: ...
+    def update(self, time: float, x: float, y: float, roll: float, pitch: float) -> list[Event]: ...
+    @property
+    def params(self) -> dict[str, float]: ...
+
 class Event:
     """A collision heuristic that fired or a rigid part first touched; read-only."""
 
