@@ -19,4 +19,5 @@
   <test_depend>rostest</test_depend>
   <test_depend>actionlib</test_depend>  <!-- move_base_action.test: SimpleActionClient -->
   <test_depend>move_base_msgs</test_depend>
+  <test_depend>dynamic_reconfigure</test_depend>  <!-- reconfigure.test: its client -->
 </package>
