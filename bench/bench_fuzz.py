@@ -2,18 +2,21 @@
 """make fuzz: the running stack against randomly malformed input (seeded).
 
 Starts sim.launch (free running, HIP, the tiny world, a goal ahead) and sends
-`--messages` (default 10,000) messages and service requests drawn from `--seed`:
+`--messages` (default 20,000) messages and service requests drawn from `--seed`:
 PointCloud2 on lidar/points (wrong steps, lengths, field offsets and types,
 absurd sizes, NaN/inf/huge points, unknown frames), Image on the camera topics
 (unknown encodings, 0x0, short data, huge claimed sizes), PoseStamped goals (NaN,
-inf, far, unknown frames, zero quaternions), Twist on cmd_vel (NaN, inf, huge),
-and requests to the scoring service, the simulator's reset and the costmap's
-reset. Then it checks every node still runs the process it ran before (the costmap node
-respawns when it dies: a new pid counts as a death) and still works: the costmap
-publishes a grid, the scoring service answers, the planner publishes its status.
+inf, far, unknown frames, zero quaternions) on the goal topic and as move_base
+action goals, Twist on cmd_vel (NaN, inf, huge), /clock jumps (back and forth,
+beside the simulator's clock), and requests to the scoring service, the
+simulator's reset and the costmap's reset. Then it checks every node still runs the
+process it ran before (the costmap node respawns when it dies: a new pid counts as a
+death) and still works: the costmap publishes a grid, the scoring service answers,
+the planner publishes its status.
 
 Writes bench/results/fuzz.json: messages_sent (per kind), node_deaths (target 0),
-and what the after-check saw.
+unreported_refusals (target 0: an action goal that never got a result, a service
+request refused without a reason), and what the after-check saw.
 """
 
 from __future__ import annotations
@@ -100,6 +103,25 @@ def fuzz_goal(rng):
     return msg
 
 
+def fuzz_action_goal(rng, index: int):
+    """A move_base action goal with its own id (its result is looked for by the id)."""
+    from move_base_msgs.msg import MoveBaseActionGoal
+
+    msg = MoveBaseActionGoal()
+    msg.goal_id.id = f"fuzz-{index}"
+    msg.goal.target_pose = fuzz_goal(rng)
+    return msg
+
+
+def fuzz_clock(rng, now: float):
+    """A /clock message: a jump back (even before zero: clamped to 0) or forward."""
+    import rospy
+    from rosgraph_msgs.msg import Clock
+
+    jump = float(rng.choice([-1000.0, -10.0, -0.5, 0.5, 10.0, 1000.0]))
+    return Clock(clock=rospy.Time.from_sec(max(0.0, now + jump)))
+
+
 def fuzz_twist(rng):
     from geometry_msgs.msg import Twist
 
@@ -164,7 +186,7 @@ def after_checks() -> dict:
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--messages", type=int, default=10_000)
+    parser.add_argument("--messages", type=int, default=20_000)
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--out", type=Path, default=ROOT / "bench" / "results" / "fuzz.json")
     args = parser.parse_args()
@@ -172,7 +194,10 @@ def main() -> None:
     import genpy
     import roslaunch
     import rospy
+    from actionlib_msgs.msg import GoalStatus
     from geometry_msgs.msg import PoseStamped, Twist
+    from move_base_msgs.msg import MoveBaseActionGoal, MoveBaseActionResult
+    from rosgraph_msgs.msg import Clock
     from sensor_msgs.msg import Image, PointCloud2
     from std_srvs.srv import Empty
 
@@ -206,7 +231,23 @@ def main() -> None:
             "depth": rospy.Publisher("/camera/depth/image_raw", Image, queue_size=50),
             "goal": rospy.Publisher("/move_base_simple/goal", PoseStamped, queue_size=50),
             "twist": rospy.Publisher("/cmd_vel", Twist, queue_size=50),
+            "action_goal": rospy.Publisher("/move_base/goal", MoveBaseActionGoal, queue_size=50),
+            "clock": rospy.Publisher("/clock", Clock, queue_size=10),
         }
+        results: dict[str, int] = {}  # action goal id -> its terminal status
+        rospy.Subscriber(
+            "/move_base/result",
+            MoveBaseActionResult,
+            lambda m: results.__setitem__(m.status.goal_id.id, m.status.status),
+            queue_size=1000,
+        )
+        unreported = {"action_goal_without_result": 0, "request_refused_without_reason": 0}
+
+        def call(service, request):
+            reply = service(request)
+            if not getattr(reply, "success", True) and not reply.message:
+                unreported["request_refused_without_reason"] += 1
+
         time.sleep(2.0)  # connections
         score = rospy.ServiceProxy("/hip_scoring/score_trajectories", ScoreTrajectories)
         reset = rospy.ServiceProxy("/husky_sim/reset", ResetEpisode)
@@ -217,12 +258,16 @@ def main() -> None:
             "depth": lambda: pubs["depth"].publish(fuzz_image(rng, depth=True)),
             "goal": lambda: pubs["goal"].publish(fuzz_goal(rng)),
             "twist": lambda: pubs["twist"].publish(fuzz_twist(rng)),
-            "score_request": lambda: score(fuzz_score_request(rng)),
-            "reset_request": lambda: reset(fuzz_reset_request(rng)),
+            "score_request": lambda: call(score, fuzz_score_request(rng)),
+            "reset_request": lambda: call(reset, fuzz_reset_request(rng)),
             "costmap_reset": lambda: costmap_reset(),
+            "action_goal": lambda: pubs["action_goal"].publish(
+                fuzz_action_goal(rng, sent.get("action_goal", 0))
+            ),
+            "clock": lambda: pubs["clock"].publish(fuzz_clock(rng, rospy.get_time())),
         }
         kinds = list(makers)
-        weights = np.array([30, 12, 12, 12, 12, 14, 5, 3], dtype=float)
+        weights = np.array([30, 12, 12, 12, 12, 14, 5, 3, 8, 2], dtype=float)
         refused: dict[str, int] = {}
         for i in range(args.messages):
             kind = kinds[rng.choice(len(kinds), p=weights / weights.sum())]
@@ -244,7 +289,15 @@ def main() -> None:
                 time.sleep(0.05)  # let the nodes drain their queues now and then
             if i % 1000 == 0:
                 print(f"fuzz: {i}/{args.messages} sent", file=sys.stderr, flush=True)
-        time.sleep(3.0)
+        time.sleep(5.0)  # the last results
+        ids = [f"fuzz-{i}" for i in range(sent.get("action_goal", 0))]
+        unreported["action_goal_without_result"] = sum(1 for i in ids if i not in results)
+        action_outcomes = {}
+        names = {v: k for k, v in vars(GoalStatus).items() if isinstance(v, int) and k.isupper()}
+        for i in ids:
+            if i in results:
+                name = names.get(results[i], str(results[i]))
+                action_outcomes[name] = action_outcomes.get(name, 0) + 1
         after = node_pids(NODES, "/hip_fuzz")
         checks = after_checks()
     finally:
@@ -256,12 +309,15 @@ def main() -> None:
         "by_kind": sent,
         "refused_by_client_or_transport": refused,
         "node_deaths": deaths,
+        "unreported_refusals": sum(unreported.values()),
+        "unreported": unreported,
+        "action_goal_results": action_outcomes,
         "pids_before": before,
         "pids_after": after,
         "after_checks": checks,
         "seed": args.seed,
         "seconds": round(time.time() - started, 1),
-        "target": {"node_deaths": 0, "messages_sent": ">= 10000"},
+        "target": {"node_deaths": 0, "unreported_refusals": 0, "messages_sent": ">= 20000"},
         "commit": measured_at(),
         "command": "make fuzz",
     }
