@@ -47,7 +47,11 @@ add_dependencies(${PROJECT_NAME}_conversions ${catkin_EXPORTED_TARGETS})
 # The ROS node: wiring and timing over the core.
 add_executable(hip_costmap_node nodes/hip_costmap_node.cpp)
 target_include_directories(hip_costmap_node PRIVATE ${catkin_INCLUDE_DIRS})
-target_link_libraries(hip_costmap_node ${PROJECT_NAME}_conversions ${catkin_LIBRARIES})
+# /diagnostics: the node alone.
+find_package(diagnostic_updater REQUIRED)
+target_include_directories(hip_costmap_node PRIVATE ${diagnostic_updater_INCLUDE_DIRS})
+target_link_libraries(hip_costmap_node ${PROJECT_NAME}_conversions ${catkin_LIBRARIES}
+  ${diagnostic_updater_LIBRARIES})
 add_dependencies(hip_costmap_node ${catkin_EXPORTED_TARGETS})
 install(TARGETS hip_costmap_node RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 

@@ -20,5 +20,6 @@
   <depend>visualization_msgs</depend>
   <depend>tf2_ros</depend>
   <depend>hip_msgs</depend>
+  <depend>diagnostic_updater</depend>
   <test_depend>gtest</test_depend>
 </package>

@@ -52,7 +52,11 @@ add_dependencies(${PROJECT_NAME}_conversions ${catkin_EXPORTED_TARGETS})
 # The ROS node: wiring, service calls and timing over the core.
 add_executable(hip_planner_node nodes/hip_planner_node.cpp)
 target_include_directories(hip_planner_node PRIVATE ${catkin_INCLUDE_DIRS})
-target_link_libraries(hip_planner_node ${PROJECT_NAME}_conversions ${catkin_LIBRARIES})
+# /diagnostics: the node alone (the core and its Python module do not need it).
+find_package(diagnostic_updater REQUIRED)
+target_include_directories(hip_planner_node PRIVATE ${diagnostic_updater_INCLUDE_DIRS})
+target_link_libraries(hip_planner_node ${PROJECT_NAME}_conversions ${catkin_LIBRARIES}
+  ${diagnostic_updater_LIBRARIES})
 add_dependencies(hip_planner_node ${catkin_EXPORTED_TARGETS} ${PROJECT_NAME}_gencfg)
 install(TARGETS hip_planner_node RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 

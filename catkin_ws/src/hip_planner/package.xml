@@ -13,6 +13,7 @@
   <depend>actionlib</depend>
   <depend>move_base_msgs</depend>
   <depend>dynamic_reconfigure</depend>
+  <depend>diagnostic_updater</depend>
   <depend>geometry_msgs</depend>
   <depend>nav_msgs</depend>
   <depend>visualization_msgs</depend>

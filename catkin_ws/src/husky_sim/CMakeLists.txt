@@ -51,7 +51,11 @@ add_dependencies(${PROJECT_NAME}_conversions ${catkin_EXPORTED_TARGETS})
 
 add_executable(husky_sim_node nodes/husky_sim_node.cpp)
 target_include_directories(husky_sim_node PRIVATE ${catkin_INCLUDE_DIRS})
-target_link_libraries(husky_sim_node ${PROJECT_NAME}_conversions ${catkin_LIBRARIES})
+# /diagnostics: the node alone.
+find_package(diagnostic_updater REQUIRED)
+target_include_directories(husky_sim_node PRIVATE ${diagnostic_updater_INCLUDE_DIRS})
+target_link_libraries(husky_sim_node ${PROJECT_NAME}_conversions ${catkin_LIBRARIES}
+  ${diagnostic_updater_LIBRARIES})
 add_dependencies(husky_sim_node ${catkin_EXPORTED_TARGETS})
 install(TARGETS husky_sim_node RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 

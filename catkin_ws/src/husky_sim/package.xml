@@ -22,6 +22,7 @@
   <depend>visualization_msgs</depend>
   <depend>tf2_ros</depend>
   <depend>hip_msgs</depend>
+  <depend>diagnostic_updater</depend>
   <depend>move_base_msgs</depend>  <!-- the planner's action goals restart the heuristics -->
   <depend>pybind11-dev</depend>
   <exec_depend>python3-numpy</exec_depend>

@@ -9,7 +9,9 @@
 // default /husky_sim/episode_start, "" for none) and a jump of the robot in the odom frame
 // faster than ~reset_jump_speed (a simulator reset or a restarted odometry: the old
 // voxels would stand in the wrong place). Parameters: the core's, by name
-// (hip_bringup/config/hip_costmap.yaml), plus the node's own below.
+// (hip_bringup/config/hip_costmap.yaml), plus the node's own below. Publishes
+// /diagnostics (every wall second): the cloud rate and age, clouds refused, the grid rate.
+#include <diagnostic_updater/diagnostic_updater.h>
 #include <geometry_msgs/TransformStamped.h>
 #include <hip_msgs/CostGrid.h>
 #include <nav_msgs/OccupancyGrid.h>
@@ -89,6 +91,14 @@ class HipCostmapNode {
     marker_timer_ =
         nh.createTimer(ros::Duration(1.0 / node.marker_rate), &HipCostmapNode::publishVoxels, this);
     report_timer_ = nh.createWallTimer(ros::WallDuration(10.0), &HipCostmapNode::report, this);
+    diagnostics_.setHardwareID("hip_costmap");
+    diagnostics_.add("clouds", this, &HipCostmapNode::diagnoseClouds);
+    diagnostics_.add("grid", this, &HipCostmapNode::diagnoseGrid);
+    diagnostics_timer_ = nh.createWallTimer(ros::WallDuration(1.0), [this](const ros::WallTimerEvent&) {
+      diagnostics_.force_update();
+      counted_ = {};
+      counted_since_ = ros::WallTime::now();
+    });
     ROS_INFO("hip_costmap: %.0f m grid at %.2f m, height band [%.2f, %.2f] m, alpha %.2f",
              params.size, params.resolution, params.band_min, params.band_max,
              params.normalization.alpha);
@@ -127,6 +137,8 @@ class HipCostmapNode {
     last_robot_stamp_ = cloud.header.stamp;
     const auto start = std::chrono::steady_clock::now();
     const hip_costmap::ScanStats stats = map_->insertScan(points, to_odom.translation(), robot);
+    ++counted_.inserted;
+    last_cloud_ = ros::WallTime::now();
     insert_ms_ +=
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     ++scans_;
@@ -139,7 +151,42 @@ class HipCostmapNode {
   }
 
   // A warning at most once per 5 s of wall time for each kind (warning_throttle.hpp).
+  using Diagnostic = diagnostic_updater::DiagnosticStatusWrapper;
+  using Level = diagnostic_msgs::DiagnosticStatus;
+
+  double perWallSecond(int count) const {
+    const double s = (ros::WallTime::now() - counted_since_).toSec();
+    return s > 0 ? count / s : 0.0;
+  }
+
+  void diagnoseClouds(Diagnostic& d) {
+    const double since = last_cloud_.isZero() ? INFINITY : (ros::WallTime::now() - last_cloud_).toSec();
+    if (!(since <= 2.0)) {
+      d.summaryf(Level::ERROR, "no cloud inserted for %.0f s (wall)", since);
+    } else if (counted_.refused > 0) {
+      d.summaryf(Level::WARN, "%d clouds refused in the last second; the last: %s", counted_.refused,
+                 last_refusal_.c_str());
+    } else {
+      d.summary(Level::OK, "inserting");
+    }
+    d.add("clouds inserted per wall second", perWallSecond(counted_.inserted));
+    d.add("clouds refused per wall second", perWallSecond(counted_.refused));
+    d.add("last refusal", last_refusal_);
+    d.add("voxels", map_->voxels());
+  }
+
+  void diagnoseGrid(Diagnostic& d) {
+    if (counted_.grids == 0) {
+      d.summary(Level::WARN, "no grid published in the last second");
+    } else {
+      d.summary(Level::OK, "publishing");
+    }
+    d.add("grids per wall second", perWallSecond(counted_.grids));
+  }
+
   void warn(const std::string& what) {
+    ++counted_.refused;
+    last_refusal_ = what;
     std::size_t held_back = 0;
     if (!warnings_.allow(hip_costmap::warningKind(what), ros::WallTime::now().toSec(), held_back))
       return;
@@ -188,6 +235,7 @@ class HipCostmapNode {
       grid_pub_.publish(occupancyGridMsg(map_->cost(), map_->raw(), stamp_, odom_frame_));
     }
     cost_pub_.publish(costGridMsg(map_->cost(), map_->raw(), stamp_, odom_frame_));
+    ++counted_.grids;
   }
 
   void publishVoxels(const ros::TimerEvent&) {
@@ -243,7 +291,13 @@ class HipCostmapNode {
   ros::Publisher grid_pub_, cost_pub_, voxels_pub_;
   ros::Subscriber cloud_sub_;
   ros::Timer publish_timer_, marker_timer_;
-  ros::WallTimer report_timer_;
+  ros::WallTimer report_timer_, diagnostics_timer_;
+  diagnostic_updater::Updater diagnostics_;
+  struct Counts {
+    int inserted = 0, refused = 0, grids = 0;
+  } counted_;  // since counted_since_ (the last diagnostics)
+  ros::WallTime counted_since_ = ros::WallTime::now(), last_cloud_;
+  std::string last_refusal_;
   ros::Time stamp_;
   bool dirty_ = false;
   int scans_ = 0, grids_ = 0;

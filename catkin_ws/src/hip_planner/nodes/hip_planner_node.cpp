@@ -19,8 +19,11 @@
 // in the node's namespace): feedback with the base pose, SUCCEEDED, ABORTED with the
 // failure's name, PREEMPTED on cancel or a newer goal. A goal that is not finite or
 // cannot be transformed is refused (the status's goal_refused says why; an action goal
-// is aborted) and the current goal goes on.
+// is aborted) and the current goal goes on. Publishes /diagnostics (diagnostic_updater,
+// every wall second): the goal, the learner (its latency, the image's age, the fallback),
+// the cost grid's age and rate, the cmd_vel rate.
 #include <actionlib/server/simple_action_server.h>
+#include <diagnostic_updater/diagnostic_updater.h>
 #include <dynamic_reconfigure/server.h>
 #include <geometry_msgs/PoseStamped.h>
 #include <geometry_msgs/Twist.h>
@@ -223,6 +226,19 @@ class HipPlannerNode {
       if (waiting_for_learner_ || (ros::WallTime::now() - last_tick_).toSec() < 1.0) return;
       cmd_pub_.publish(geometry_msgs::Twist());
     });
+    diagnostics_.setHardwareID("hip_planner");
+    diagnostics_.add("navigation", this, &HipPlannerNode::diagnoseNavigation);
+    if (needsLearner(method_)) diagnostics_.add("learner", this, &HipPlannerNode::diagnoseLearner);
+    if (scoresLibrary(method_) && method_ != Method::Learner) {
+      diagnostics_.add("cost grid", this, &HipPlannerNode::diagnoseCostGrid);
+    }
+    diagnostics_.add("control", this, &HipPlannerNode::diagnoseControl);
+    // Wall time: in lockstep a stalled simulation must not silence its diagnostics.
+    diagnostics_timer_ = nh.createWallTimer(ros::WallDuration(1.0), [this](const ros::WallTimerEvent&) {
+      diagnostics_.force_update();
+      grids_since_ = commands_since_ = 0;
+      counted_since_ = ros::WallTime::now();
+    });
     if (pnh.hasParam("goal_x")) {
       // A goal from the launch file, in the odom frame.
       setGoal(Eigen::Vector2d(pnh.param("goal_x", 0.0), pnh.param("goal_y", 0.0)));
@@ -258,6 +274,7 @@ class HipPlannerNode {
       return;
     }
     cost_received_ = ros::Time::now();
+    ++grids_since_;
   }
 
   void onGlobalMap(const nav_msgs::OccupancyGrid& msg) {
@@ -281,6 +298,74 @@ class HipPlannerNode {
     }
     ROS_INFO("hip_planner: global map %dx%d at %.2f m, obstacles grown by %.2f m", grid.width,
              grid.height, grid.resolution, navigator_->params().oracle_inflation);
+  }
+
+  using Diagnostic = diagnostic_updater::DiagnosticStatusWrapper;
+  using Level = diagnostic_msgs::DiagnosticStatus;
+
+  double perWallSecond(unsigned count) const {
+    const double s = (ros::WallTime::now() - counted_since_).toSec();
+    return s > 0 ? count / s : 0.0;
+  }
+
+  void diagnoseNavigation(Diagnostic& d) {
+    const NavigatorStatus& s = navigator_->status();
+    if (!s.goal_refused.empty()) {
+      d.summaryf(Level::WARN, "goal refused: %s", s.goal_refused.c_str());
+    } else if (s.state == EpisodeState::Failed) {
+      d.summaryf(Level::WARN, "goal failed (%s): %s", toString(s.failure), s.message.c_str());
+    } else {
+      d.summaryf(Level::OK, "%s", toString(s.state));
+    }
+    d.add("method", toString(method_));
+    d.add("phi", s.phi);
+    d.add("replans", s.replans);
+    d.add("recoveries", s.recoveries);
+    d.add("recovering", s.recovering);
+    d.add("distance to goal (m)", s.distance_to_goal);
+    d.add("message", s.message);
+  }
+
+  void diagnoseLearner(Diagnostic& d) {
+    const NavigatorStatus& s = navigator_->status();
+    if (waiting_for_learner_) {
+      d.summary(Level::WARN, "waiting for the scoring service");
+    } else if (!s.learner_available) {
+      d.summaryf(Level::WARN, "costmap only: the learner is away (%s)", s.message.c_str());
+    } else if (s.image_age > 1.0) {
+      d.summaryf(Level::WARN, "the scored camera image is %.1f s old", s.image_age);
+    } else {
+      d.summary(Level::OK, "answering");
+    }
+    d.add("learner_call_ms", s.learner_call_ms);
+    d.add("image age (s)", s.image_age);
+    d.add("unfamiliarity", s.unfamiliarity);
+    d.add("service", scoring_.getService());
+  }
+
+  void diagnoseCostGrid(Diagnostic& d) {
+    const double age = cost_ ? (ros::Time::now() - cost_received_).toSec() : INFINITY;
+    if (!cost_) {
+      d.summary(Level::ERROR, "no cost grid yet");
+    } else if (!(age <= navigator_->params().costmap_timeout)) {
+      d.summaryf(Level::WARN, "cost grid stale: %.1f s old", age);
+    } else {
+      d.summary(Level::OK, "fresh");
+    }
+    d.add("age (s, ROS clock)", age);
+    d.add("grids per wall second", perWallSecond(grids_since_));
+  }
+
+  void diagnoseControl(Diagnostic& d) {
+    const double rate = perWallSecond(commands_since_);
+    // In lockstep cmd_vel comes as fast as the simulation runs; it stops only when stuck.
+    if (commands_since_ == 0) {
+      d.summary(Level::ERROR, "no cmd_vel in the last second");
+    } else {
+      d.summary(Level::OK, "cmd_vel flowing");
+    }
+    d.add("cmd_vel per wall second", rate);
+    d.add("plan_cycle_ms", navigator_->status().plan_cycle_ms);
   }
 
   // A change from rqt_reconfigure: applied when the navigator takes it (validated as the
@@ -607,6 +692,7 @@ class HipPlannerNode {
     cmd.linear.x = c.v;
     cmd.angular.z = c.w;
     cmd_pub_.publish(cmd);
+    ++commands_since_;
   }
 
   void publishPlan(const ros::Time& now) {
@@ -650,7 +736,10 @@ class HipPlannerNode {
   std::uint32_t published_recoveries_ = 0;
   ros::Subscriber odom_sub_, cost_sub_, goal_sub_, events_sub_, map_sub_;
   ros::Timer control_timer_;
-  ros::WallTimer wait_timer_, kick_timer_;
+  ros::WallTimer wait_timer_, kick_timer_, diagnostics_timer_;
+  diagnostic_updater::Updater diagnostics_;
+  unsigned grids_since_ = 0, commands_since_ = 0;  // since counted_since_ (the last report)
+  ros::WallTime counted_since_ = ros::WallTime::now();
   ros::WallTime last_tick_;
   ros::Time pose_stamp_;
   std::optional<std::pair<ros::Time, double>> deferred_;  // a tick waiting for its odometry

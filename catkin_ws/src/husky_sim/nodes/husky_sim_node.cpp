@@ -17,9 +17,13 @@
 // reset is announced on ~episode_start (std_msgs/Header, the odom frame restarted:
 // the costmap forgets its map).
 //
+// Publishes /diagnostics (every wall second): frames per wall second, the real-time
+// factor, whether lockstep waits for cmd_vel, whether the episode is judged.
+//
 // Lockstep mode (~lockstep true): each cmd_vel message allows ~lockstep_frames
 // more frames, so simulated time only advances when the stack has answered and
 // a seeded episode replays identically, however slow the stack is.
+#include <diagnostic_updater/diagnostic_updater.h>
 #include <geometry_msgs/PoseStamped.h>
 #include <geometry_msgs/TransformStamped.h>
 #include <geometry_msgs/Twist.h>
@@ -111,6 +115,14 @@ class HuskySimNode {
     if (!status_topic.empty()) {
       status_sub_ = nh.subscribe(status_topic, 5, &HuskySimNode::onStatus, this);
     }
+    diagnostics_.setHardwareID("husky_sim");
+    diagnostics_.add("simulation", this, &HuskySimNode::diagnose);
+    diagnostics_timer_ = nh.createWallTimer(ros::WallDuration(1.0), [this](const ros::WallTimerEvent&) {
+      diagnostics_.force_update();
+      counted_frames_ = frames_;
+      counted_clock_ = clock_;
+      counted_since_ = ros::WallTime::now();
+    });
     reset_srv_ = pnh.advertiseService("reset", &HuskySimNode::onReset, this);
     pause_srv_ = pnh.advertiseService("pause", &HuskySimNode::onPause, this);
 
@@ -183,6 +195,26 @@ class HuskySimNode {
     w_ = std::isfinite(msg.angular.z) ? msg.angular.z : 0.0;
     last_cmd_ = clock_;
     if (lockstep_) credits_ = lockstep_frames_;
+  }
+
+  void diagnose(diagnostic_updater::DiagnosticStatusWrapper& d) {
+    using Level = diagnostic_msgs::DiagnosticStatus;
+    const double wall = (ros::WallTime::now() - counted_since_).toSec();
+    const double frames = wall > 0 ? (frames_ - counted_frames_) / wall : 0.0;
+    const double factor = wall > 0 ? (clock_ - counted_clock_) / wall : 0.0;
+    if (paused_) {
+      d.summary(Level::WARN, "paused (~pause)");
+    } else if (frames_ == counted_frames_) {
+      d.summary(lockstep_ ? Level::WARN : Level::ERROR,
+                lockstep_ ? "lockstep: waiting for cmd_vel" : "no frame in the last second");
+    } else {
+      d.summary(Level::OK, "running");
+    }
+    d.add("frames per wall second", frames);
+    d.add("real-time factor", factor);
+    d.add("simulated time (s)", clock_);
+    d.add("lockstep", lockstep_);
+    d.add("collision heuristics judging", sim_->judging());
   }
 
   void onGoal(const geometry_msgs::PoseStamped&) {
@@ -360,6 +392,11 @@ class HuskySimNode {
       depth_info_pub_, cloud_pub_, markers_pub_, events_pub_;
   ros::Subscriber cmd_sub_, goal_sub_, action_goal_sub_, status_sub_;
   ros::Time goal_stamp_;  // the clock at the latest goal
+  diagnostic_updater::Updater diagnostics_;
+  ros::WallTimer diagnostics_timer_;
+  std::uint64_t counted_frames_ = 0;  // at counted_since_ (the last diagnostics)
+  double counted_clock_ = 0.0;
+  ros::WallTime counted_since_ = ros::WallTime::now();
   ros::ServiceServer reset_srv_, pause_srv_;
   tf2_ros::TransformBroadcaster tf_;
   tf2_ros::StaticTransformBroadcaster static_tf_;

@@ -5,14 +5,20 @@
 
 The model at work is :class:`hip_learner.inference.LoadedModel`, the checks and
 the pose history are in :mod:`hip_learner.scoring`: all ROS-free. Every failure is an error response
-naming the problem; the node keeps serving.
+naming the problem; the node keeps serving. Both publish /diagnostics every wall second
+(diagnostic_updater): the model, the camera frames (their age, those refused), the requests
+(answered, refused, the last latency).
 """
 
 from __future__ import annotations
 
 import math
+import threading
+import time
 
+import diagnostic_updater
 import message_filters
+from diagnostic_msgs.msg import DiagnosticStatus
 import numpy as np
 import rospy
 import torch
@@ -64,6 +70,56 @@ class LearnerNode:
         )
         self._pairs.registerCallback(self._on_frame)
         rospy.Subscriber("odom", Odometry, self._on_odom, queue_size=10, tcp_nodelay=True)
+        self.requests = {"answered": 0, "refused": 0, "last_ms": math.nan, "last_refusal": ""}
+        self.diagnostics = diagnostic_updater.Updater()
+        self.diagnostics.setHardwareID(rospy.get_name())
+        self.diagnostics.add("model", self._diagnose_model)
+        self.diagnostics.add("camera", self._diagnose_camera)
+        self.diagnostics.add("requests", self._diagnose_requests)
+        # Wall time: in lockstep the ROS clock may stand still while the stack waits.
+        threading.Thread(target=self._report, daemon=True).start()
+
+    def _report(self) -> None:
+        while not rospy.is_shutdown():
+            time.sleep(1.0)
+            self.diagnostics.force_update()
+
+    def _diagnose_model(self, d):
+        if self.model is None:
+            d.summary(DiagnosticStatus.ERROR, self.model_error or "no model")
+        else:
+            d.summary(DiagnosticStatus.OK, self.id)
+            d.add("familiarity", self.model.familiarity_note)
+        d.add("path", self.model_path)
+        return d
+
+    def _diagnose_camera(self, d):
+        frame = self.frame
+        if frame is None:
+            d.summary(DiagnosticStatus.WARN, "no camera frame yet")
+        elif self.refused_frames:
+            d.summary(DiagnosticStatus.WARN, f"{self.refused_frames} frames refused: {self.last_refusal}")
+        else:
+            d.summary(DiagnosticStatus.OK, "frames coming")
+        if frame is not None and self.history.latest is not None:
+            d.add("frame age behind odometry (s)", f"{self.history.latest[0] - frame[2].to_sec():.3f}")
+        d.add("frames refused since the last good one", str(self.refused_frames))
+        return d
+
+    def _diagnose_requests(self, d):
+        r = self.requests
+        level = DiagnosticStatus.WARN if r["last_refusal"] else DiagnosticStatus.OK
+        d.summary(level, f"last refused: {r['last_refusal']}" if r["last_refusal"] else "answering")
+        for key in ("answered", "refused"):
+            d.add(key, str(r[key]))
+        d.add("last request (ms)", f"{r['last_ms']:.1f}")
+        return d
+
+    def count(self, started: float, refusal: str = "") -> None:
+        """A request answered (refusal empty) or refused, and how long it took."""
+        self.requests["refused" if refusal else "answered"] += 1
+        self.requests["last_refusal"] = refusal
+        self.requests["last_ms"] = 1000.0 * (time.perf_counter() - started)
 
     def _load_model(self) -> None:
         try:
@@ -146,6 +202,7 @@ class ScoringServiceNode(LearnerNode):
 
     def handle(self, request) -> ScoreTrajectoriesResponse:
         response = ScoreTrajectoriesResponse(eta=self.eta, image_age=float("nan"))
+        started = time.perf_counter()
         try:
             horizon = self.meta.get("H") if self.model is not None else None
             trajectories = trajectories_from_request(
@@ -167,6 +224,7 @@ class ScoringServiceNode(LearnerNode):
             response.unfamiliarity = float("nan")
             response.message = str(error)
             rospy.logwarn_throttle(5.0, "scoring request refused: %s", error)
+        self.count(started, "" if response.success else response.message)
         return response
 
 
@@ -183,6 +241,7 @@ class ControlServiceNode(LearnerNode):
 
     def handle(self, request) -> PredictControlResponse:
         response = PredictControlResponse()
+        started = time.perf_counter()
         try:
             goal = (request.goal_x, request.goal_y)
             if not all(map(math.isfinite, goal)):
@@ -201,6 +260,7 @@ class ControlServiceNode(LearnerNode):
             response.success = False
             response.message = str(error)
             rospy.logwarn_throttle(5.0, "control request refused: %s", error)
+        self.count(started, "" if response.success else response.message)
         return response
 
 
