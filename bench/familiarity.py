@@ -1,15 +1,15 @@
 #!/usr/bin/env python3
 """Does the learner's unfamiliarity rise in front of what it never saw?
 
-On development layouts 50-59 of both dense worlds the robot is placed facing one
+On development layouts 50-59 of both dense worlds and the autumn one the robot is placed facing one
 object of each class, 1.5-3.5 m from its footprint (the collector's facing starts),
 and in the open (no rigid part within 4 m, facing a random way); each frame's
 unfamiliarity (hip_learner.familiarity: Mahalanobis distance of the model's image
 feature in units of its training frames' 95th percentile) is recorded with the
-class in view. Writes bench/results/familiarity.json and
-docs/images/familiarity.png.
+class in view. Writes bench/results/familiarity.json and docs/images/familiarity.png
+(another model: `--model`, its statistics beside it, and `--out`, `--figure`).
 
-    tools/run.sh python bench/familiarity.py [--per-class 40]
+    tools/run.sh python bench/familiarity.py [--per-class 40] [--model models/X.pt]
 """
 
 from __future__ import annotations
@@ -25,10 +25,10 @@ from timing import measured_at
 import husky_sim
 from hip_eval.episode import world_file
 from hip_learner.familiarity import Familiarity, image_features
-from hip_learner.inference import LoadedModel
+from hip_learner.inference import LoadedModel, familiarity_path
 
 ROOT = Path(__file__).resolve().parents[1]
-WORLDS = ("in_distribution", "out_of_distribution")
+WORLDS = ("in_distribution", "out_of_distribution", "in_distribution_autumn")
 LAYOUTS = range(50, 60)
 
 
@@ -79,11 +79,15 @@ def frames(world: str, per_class: int, seed: int):
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--model", default=str(ROOT / "models" / "dim_rgbd.pt"))
-    parser.add_argument("--statistics", default=str(ROOT / "models" / "dim_rgbd_familiarity.npz"))
+    parser.add_argument("--statistics", help="default: <model>_familiarity.npz beside it")
+    parser.add_argument("--out", type=Path, default=ROOT / "bench" / "results" / "familiarity.json")
+    parser.add_argument("--figure", type=Path, default=ROOT / "docs" / "images" / "familiarity.png")
     parser.add_argument("--per-class", type=int, default=40)
     parser.add_argument("--seed", type=int, default=0)
     args = parser.parse_args()
     model = LoadedModel(args.model, "dim")
+    if args.statistics is None:
+        args.statistics = str(familiarity_path(args.model))
     familiarity = Familiarity.load(args.statistics)
     values: dict = {w: defaultdict(list) for w in WORLDS}
     for world in WORLDS:
@@ -103,15 +107,18 @@ def main() -> None:
         }
         for w, classes in values.items()
     }
-    out = ROOT / "bench" / "results" / "familiarity.json"
+    out = args.out
     out.write_text(json.dumps({"summary": summary, "model": Path(args.model).name,
                                "statistics": Path(args.statistics).name, "layouts": [50, 59],
                                "per_class": args.per_class, "seed": args.seed,
                                "commit": measured_at(),
-                               "command": "tools/run.sh python bench/familiarity.py"},
+                               "command": "tools/run.sh python bench/familiarity.py"
+                               + ("" if Path(args.model).name == "dim_rgbd.pt"
+                                  else f" --model models/{Path(args.model).name} --out "
+                                  f"{out.relative_to(ROOT)} --figure {args.figure.relative_to(ROOT)}")},
                               indent=2) + "\n")  # fmt: skip
     print(json.dumps(summary, indent=1))
-    figure(values, ROOT / "docs" / "images" / "familiarity.png")
+    figure(values, args.figure)
 
 
 def figure(values: dict, path: Path) -> None:
@@ -120,7 +127,7 @@ def figure(values: dict, path: Path) -> None:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    fig, axes = plt.subplots(1, 2, figsize=(12, 4), sharey=True)
+    fig, axes = plt.subplots(1, len(values), figsize=(6 * len(values), 4), sharey=True)
     for ax, (world, classes) in zip(axes, values.items(), strict=True):
         names = sorted(classes, key=lambda n: (n != "open", n))
         ax.boxplot([classes[n] for n in names], showfliers=False)

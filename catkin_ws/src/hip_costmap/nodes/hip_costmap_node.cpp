@@ -94,11 +94,12 @@ class HipCostmapNode {
     diagnostics_.setHardwareID("hip_costmap");
     diagnostics_.add("clouds", this, &HipCostmapNode::diagnoseClouds);
     diagnostics_.add("grid", this, &HipCostmapNode::diagnoseGrid);
-    diagnostics_timer_ = nh.createWallTimer(ros::WallDuration(1.0), [this](const ros::WallTimerEvent&) {
-      diagnostics_.force_update();
-      counted_ = {};
-      counted_since_ = ros::WallTime::now();
-    });
+    diagnostics_timer_ =
+        nh.createWallTimer(ros::WallDuration(1.0), [this](const ros::WallTimerEvent&) {
+          diagnostics_.force_update();
+          counted_ = {};
+          counted_since_ = ros::WallTime::now();
+        });
     ROS_INFO("hip_costmap: %.0f m grid at %.2f m, height band [%.2f, %.2f] m, alpha %.2f",
              params.size, params.resolution, params.band_min, params.band_max,
              params.normalization.alpha);
@@ -160,12 +161,13 @@ class HipCostmapNode {
   }
 
   void diagnoseClouds(Diagnostic& d) {
-    const double since = last_cloud_.isZero() ? INFINITY : (ros::WallTime::now() - last_cloud_).toSec();
+    const double since =
+        last_cloud_.isZero() ? INFINITY : (ros::WallTime::now() - last_cloud_).toSec();
     if (!(since <= 2.0)) {
       d.summaryf(Level::ERROR, "no cloud inserted for %.0f s (wall)", since);
     } else if (counted_.refused > 0) {
-      d.summaryf(Level::WARN, "%d clouds refused in the last second; the last: %s", counted_.refused,
-                 last_refusal_.c_str());
+      d.summaryf(Level::WARN, "%d clouds refused in the last second; the last: %s",
+                 counted_.refused, last_refusal_.c_str());
     } else {
       d.summary(Level::OK, "inserting");
     }

@@ -234,11 +234,12 @@ class HipPlannerNode {
     }
     diagnostics_.add("control", this, &HipPlannerNode::diagnoseControl);
     // Wall time: in lockstep a stalled simulation must not silence its diagnostics.
-    diagnostics_timer_ = nh.createWallTimer(ros::WallDuration(1.0), [this](const ros::WallTimerEvent&) {
-      diagnostics_.force_update();
-      grids_since_ = commands_since_ = 0;
-      counted_since_ = ros::WallTime::now();
-    });
+    diagnostics_timer_ =
+        nh.createWallTimer(ros::WallDuration(1.0), [this](const ros::WallTimerEvent&) {
+          diagnostics_.force_update();
+          grids_since_ = commands_since_ = 0;
+          counted_since_ = ros::WallTime::now();
+        });
     if (pnh.hasParam("goal_x")) {
       // A goal from the launch file, in the odom frame.
       setGoal(Eigen::Vector2d(pnh.param("goal_x", 0.0), pnh.param("goal_y", 0.0)));

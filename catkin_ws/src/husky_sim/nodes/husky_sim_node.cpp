@@ -117,12 +117,13 @@ class HuskySimNode {
     }
     diagnostics_.setHardwareID("husky_sim");
     diagnostics_.add("simulation", this, &HuskySimNode::diagnose);
-    diagnostics_timer_ = nh.createWallTimer(ros::WallDuration(1.0), [this](const ros::WallTimerEvent&) {
-      diagnostics_.force_update();
-      counted_frames_ = frames_;
-      counted_clock_ = clock_;
-      counted_since_ = ros::WallTime::now();
-    });
+    diagnostics_timer_ =
+        nh.createWallTimer(ros::WallDuration(1.0), [this](const ros::WallTimerEvent&) {
+          diagnostics_.force_update();
+          counted_frames_ = frames_;
+          counted_clock_ = clock_;
+          counted_since_ = ros::WallTime::now();
+        });
     reset_srv_ = pnh.advertiseService("reset", &HuskySimNode::onReset, this);
     pause_srv_ = pnh.advertiseService("pause", &HuskySimNode::onPause, this);
 

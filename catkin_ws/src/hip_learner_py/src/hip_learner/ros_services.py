@@ -18,10 +18,10 @@ import time
 
 import diagnostic_updater
 import message_filters
-from diagnostic_msgs.msg import DiagnosticStatus
 import numpy as np
 import rospy
 import torch
+from diagnostic_msgs.msg import DiagnosticStatus
 from nav_msgs.msg import Odometry
 from sensor_msgs.msg import Image
 
@@ -98,11 +98,15 @@ class LearnerNode:
         if frame is None:
             d.summary(DiagnosticStatus.WARN, "no camera frame yet")
         elif self.refused_frames:
-            d.summary(DiagnosticStatus.WARN, f"{self.refused_frames} frames refused: {self.last_refusal}")
+            d.summary(
+                DiagnosticStatus.WARN, f"{self.refused_frames} frames refused: {self.last_refusal}"
+            )
         else:
             d.summary(DiagnosticStatus.OK, "frames coming")
         if frame is not None and self.history.latest is not None:
-            d.add("frame age behind odometry (s)", f"{self.history.latest[0] - frame[2].to_sec():.3f}")
+            d.add(
+                "frame age behind odometry (s)", f"{self.history.latest[0] - frame[2].to_sec():.3f}"
+            )
         d.add("frames refused since the last good one", str(self.refused_frames))
         return d
 
