@@ -108,14 +108,15 @@ def main() -> None:
         for w, classes in values.items()
     }
     out = args.out
+    command = "tools/run.sh python bench/familiarity.py"
+    if Path(args.model).name != "dim_rgbd.pt":
+        command += (f" --model models/{Path(args.model).name} --out {out.relative_to(ROOT)}"
+                    f" --figure {args.figure.relative_to(ROOT)}")  # fmt: skip
     out.write_text(json.dumps({"summary": summary, "model": Path(args.model).name,
                                "statistics": Path(args.statistics).name, "layouts": [50, 59],
                                "per_class": args.per_class, "seed": args.seed,
                                "commit": measured_at(),
-                               "command": "tools/run.sh python bench/familiarity.py"
-                               + ("" if Path(args.model).name == "dim_rgbd.pt"
-                                  else f" --model models/{Path(args.model).name} --out "
-                                  f"{out.relative_to(ROOT)} --figure {args.figure.relative_to(ROOT)}")},
+                               "command": command},
                               indent=2) + "\n")  # fmt: skip
     print(json.dumps(summary, indent=1))
     figure(values, args.figure)

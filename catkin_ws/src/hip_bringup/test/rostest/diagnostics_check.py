@@ -37,12 +37,14 @@ class DiagnosticsCheck(unittest.TestCase):
                 time.sleep(0.1)
             self.fail(f"no {name} status (level {level}); have {sorted(latest)}")
 
-        for node in NODES:  # each node's own tasks, "<node>: <task>"
-            status_names = lambda: [n for n in latest if n.startswith(node + ":")]  # noqa: E731
+        def tasks_of(node: str) -> list[str]:  # a node's own statuses, "<node>: <task>"
+            return [n for n in latest if n.startswith(node + ":")]
+
+        for node in NODES:
             deadline = time.time() + 30.0
-            while not status_names() and time.time() < deadline:
+            while not tasks_of(node) and time.time() < deadline:
                 time.sleep(0.1)
-            self.assertTrue(status_names(), f"{node} publishes no diagnostics: {sorted(latest)}")
+            self.assertTrue(tasks_of(node), f"{node} publishes no diagnostics: {sorted(latest)}")
         learner = status("hip_planner: learner", level=DiagnosticStatus.OK)
         values = {v.key: v.value for v in learner.values}
         self.assertIn("image age (s)", values)
