@@ -7,7 +7,8 @@ Writes bench/results/learner_quality.json for one model (default models/dim_rgbd
   example's, minus the NLL with its own (nats; gate >= 2). On `--val` (default
   data/val), `--val-examples` of them.
 - collision_auc: at `--poses` simulator poses of development layouts 50-59 of the
-  in-distribution world (sticky random driving, the collector's, one pose every
+  in-distribution world (or `--world`'s; only the in-distribution one's figures go
+  into the model card) (sticky random driving, the collector's, one pose every
   2 s), the library placed at the robot; a trajectory "collides" when it passes
   within 0.45 m of a rigid part (ground truth, husky_sim.clearance). The AUC of
   -log q at telling colliding from free trajectories, pooled over the poses (gate
@@ -242,7 +243,7 @@ def main() -> None:
     args.out.parent.mkdir(parents=True, exist_ok=True)
     args.out.write_text(json.dumps(result, indent=2) + "\n")
     card = args.model.with_suffix(".md")
-    if card.exists():
+    if card.exists() and args.world == "in_distribution":  # the gates are the training world's
         write_gates(card, result, args.out)
     print(json.dumps(result, indent=1))
 
