@@ -107,7 +107,7 @@ def main() -> None:
         }
         for w, classes in values.items()
     }
-    out = args.out
+    out, args.figure = args.out.resolve(), args.figure.resolve()
     command = "tools/run.sh python bench/familiarity.py"
     if Path(args.model).name != "dim_rgbd.pt":
         command += (f" --model models/{Path(args.model).name} --out {out.relative_to(ROOT)}"
