@@ -88,9 +88,13 @@ class MoveBaseActionCheck(unittest.TestCase):
         state, text = wait(client, 150.0)
         self.assertEqual(state, GoalStatus.SUCCEEDED, text)
         self.assertEqual(text, "goal reached")
+        # It followed the robot to the goal: (3, -8) in the map is (11, 0) in odom, which
+        # starts at the start. (How far it was from it when the goal came depends on how
+        # far the goals before it drove it.)
         xs = [f.base_position.pose.position.x for f in feedback]
         self.assertGreater(len(xs), 10)
-        self.assertGreater(xs[-1] - xs[0], 5.0)
+        self.assertGreater(xs[-1] - xs[0], 1.0)
+        self.assertLess(abs(xs[-1] - 11.0), 1.6)
         # Standing at the goal for 12 s of simulated time: an ended episode is not judged
         # (the simulator used to report stuck and trapped here).
         reached = rospy.get_time()
