@@ -60,8 +60,9 @@ def test_the_cores_name_tables_are_the_messages_codes():
         "TIMEOUT",
         "UNREACHABLE",
         "NO_PROGRESS",
+        "SIM_FAULT",
     )
     assert FAILURE_CODES == {n.lower(): getattr(EpisodeStatus, n) for n in failures}
-    events = ("STUCK", "TRAPPED", "CAPSIZED", "CONTACT")
+    events = ("STUCK", "TRAPPED", "CAPSIZED", "CONTACT", "SIM_FAULT")
     assert husky_sim.EVENT_CODES == {n.lower(): getattr(CollisionEvent, n) for n in events}
     assert husky_sim.HEURISTIC_EVENTS == ("stuck", "trapped", "capsized")

@@ -19,6 +19,7 @@ uint8 CONTACT=4
 uint8 TIMEOUT=5     # the time limit passed before reaching the goal
 uint8 UNREACHABLE=6 # the goal is outside the geofence or inside an obstacle
 uint8 NO_PROGRESS=7 # recovery gave up: no progress after its last attempt
+uint8 SIM_FAULT=8   # the simulator lost the body (CollisionEvent.SIM_FAULT)
 uint8 failure
 
 # Planning method in use: hip, costmap, learner, straight, random, bc, oracle.

@@ -82,12 +82,14 @@ static_assert(static_cast<int>(Failure::None) == Status::NONE &&
               static_cast<int>(Failure::Timeout) == Status::TIMEOUT &&
               static_cast<int>(Failure::Unreachable) == Status::UNREACHABLE &&
               static_cast<int>(Failure::NoProgress) == Status::NO_PROGRESS &&
-              kFailureCount == Status::NO_PROGRESS + 1);
+              static_cast<int>(Failure::SimFault) == Status::SIM_FAULT &&
+              kFailureCount == Status::SIM_FAULT + 1);
 // A collision event's type is the failure it causes.
 static_assert(int{Event::STUCK} == int{Status::STUCK} &&
               int{Event::TRAPPED} == int{Status::TRAPPED} &&
               int{Event::CAPSIZED} == int{Status::CAPSIZED} &&
-              int{Event::CONTACT} == int{Status::CONTACT});
+              int{Event::CONTACT} == int{Status::CONTACT} &&
+              int{Event::SIM_FAULT} == int{Status::SIM_FAULT});
 
 double msSince(Clock::time_point start) {
   return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
@@ -503,7 +505,9 @@ class HipPlannerNode {
     if (!navigator_->active() || msg.type == hip_msgs::CollisionEvent::CONTACT) return;
     // An event about the robot before this goal (still queued) is not this goal's failure.
     if (msg.header.stamp < goal_time_) return;
-    navigator_->fail(static_cast<Failure>(msg.type), "collision heuristic fired");
+    navigator_->fail(static_cast<Failure>(msg.type),
+                     msg.type == Event::SIM_FAULT ? "simulator fault: " + msg.object_label
+                                                  : std::string("collision heuristic fired"));
     reportEnd();
   }
 

@@ -57,6 +57,8 @@ const char* toString(Failure failure) {
       return "unreachable";
     case Failure::NoProgress:
       return "no_progress";
+    case Failure::SimFault:
+      return "sim_fault";
   }
   return "unknown";
 }

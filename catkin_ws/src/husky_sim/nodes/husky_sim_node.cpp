@@ -62,7 +62,8 @@ using husky_sim::EventType;
 static_assert(static_cast<int>(EventType::Stuck) == Event::STUCK &&
               static_cast<int>(EventType::Trapped) == Event::TRAPPED &&
               static_cast<int>(EventType::Capsized) == Event::CAPSIZED &&
-              static_cast<int>(EventType::Contact) == Event::CONTACT);
+              static_cast<int>(EventType::Contact) == Event::CONTACT &&
+              static_cast<int>(EventType::SimFault) == Event::SIM_FAULT);
 
 using husky_sim::Stamp;
 using husky_sim::toColor;
@@ -302,7 +303,14 @@ class HuskySimNode {
     if (r.lidar_due) publishLidar();
     for (const husky_sim::Event& e : r.events) {
       events_pub_.publish(husky_sim::collisionEventMsg(e, Stamp{stamp_, map_frame_}));
-      ROS_INFO("husky_sim: %s at t=%.2f s", husky_sim::toString(e.type), clock_);
+      if (e.type == EventType::SimFault) {
+        ROS_ERROR(
+            "husky_sim: simulator fault at t=%.2f s: %s at (%.2f, %.2f), %.2f m below "
+            "the terrain; the robot is back at rest at its start",
+            clock_, e.label.c_str(), e.position.x(), e.position.y(), e.value);
+      } else {
+        ROS_INFO("husky_sim: %s at t=%.2f s", husky_sim::toString(e.type), clock_);
+      }
     }
   }
 

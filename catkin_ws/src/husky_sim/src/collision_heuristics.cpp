@@ -16,6 +16,8 @@ const char* toString(EventType type) {
       return "capsized";
     case EventType::Contact:
       return "contact";
+    case EventType::SimFault:
+      return "sim_fault";
   }
   return "unknown";
 }

@@ -6,6 +6,18 @@
 
 namespace husky_sim {
 
+std::optional<BodyFault> bodyFault(const RobotState& state, const Terrain& terrain,
+                                   double fall_margin) {
+  if (!state.pose.matrix().allFinite() || !state.linear_velocity.allFinite() ||
+      !state.angular_velocity.allFinite()) {
+    return BodyFault{"non_finite_state", 0.0};
+  }
+  const Eigen::Vector3d p = state.pose.translation();
+  const double depth = terrain.height(p.x(), p.y()) - p.z();
+  if (depth > fall_margin) return BodyFault{"below_terrain", depth};
+  return std::nullopt;
+}
+
 Simulator::Simulator(WorldSpec spec, std::uint64_t layout_seed, const SimulatorOptions& options)
     : options_(options),
       world_(std::make_unique<World>(std::move(spec), layout_seed)),
@@ -50,6 +62,8 @@ void Simulator::reset(const Eigen::Vector2d& position, double yaw, std::uint64_t
   touched_.clear();
   heuristics_.reset(0.0, s.pose.translation().head<2>());
   judging_ = true;
+  start_position_ = position;
+  start_yaw_ = yaw;
 }
 
 void Simulator::restartHeuristics() {
@@ -74,6 +88,15 @@ FrameResult Simulator::step(double v, double w) {
   }
   ++frame_;
   const double t = time();
+  if (const auto fault = bodyFault(physics_->state(), world_->terrain(), options_.fall_margin)) {
+    const Eigen::Vector2d lost = physics_->state().pose.translation().head<2>();
+    // Where it was last sound may be where it started to fall: the start is not.
+    physics_->reset(start_position_, start_yaw_);
+    judging_ = false;
+    result.events.push_back({EventType::SimFault, t, lost.allFinite() ? lost : start_position_,
+                             fault->depth, fault->reason});
+    touched.clear();
+  }
   const RobotState s = physics_->state();
   const Eigen::Vector2d xy = s.pose.translation().head<2>();
 

@@ -141,6 +141,61 @@ TEST(Simulator, ASteepSlopeCapsizes) {
   EXPECT_GT(e.value, sim.options().heuristics.capsize_angle);
 }
 
+TEST(Simulator, ABodyBelowTheTerrainOrNotFiniteIsAFault) {
+  Simulator sim(tiny(), 0);
+  const Terrain& terrain = sim.world().terrain();
+  RobotState s = sim.state();
+  EXPECT_FALSE(bodyFault(s, terrain, 1.0));  // standing on the ground
+  const Eigen::Vector3d ground = s.pose.translation();
+  s.pose.translation().z() = terrain.height(ground.x(), ground.y()) - 1.5;
+  const auto below = bodyFault(s, terrain, 1.0);
+  ASSERT_TRUE(below);
+  EXPECT_EQ(below->reason, "below_terrain");
+  EXPECT_NEAR(below->depth, 1.5, 1e-9);
+  EXPECT_FALSE(bodyFault(s, terrain, 2.0));  // within a wider margin
+  s = sim.state();
+  s.linear_velocity.x() = std::numeric_limits<double>::quiet_NaN();
+  const auto diverged = bodyFault(s, terrain, 1.0);
+  ASSERT_TRUE(diverged);
+  EXPECT_EQ(diverged->reason, "non_finite_state");
+}
+
+TEST(Simulator, ARobotThatFallsOffTheTerrainIsPutBackAndTheEpisodeFails) {
+  // tiny.yaml's terrain ends at x = 12: driving off its edge, Bullet lets the body
+  // fall (as a body tunnelling through the heightfield does).
+  Simulator sim(tiny(), 0);
+  sim.reset(Eigen::Vector2d(10.5, 0.0), 0.0);
+  Event fault{EventType::SimFault, -1.0, Eigen::Vector2d::Zero(), 0.0};
+  int faults = 0;
+  double lowest = 0;
+  for (int k = 0; k < 300; ++k) {
+    for (const Event& e : sim.step(1.0, 0.0).events) {
+      if (e.type == EventType::SimFault && faults++ == 0) fault = e;
+    }
+    lowest = std::min(lowest, sim.state().pose.translation().z());
+    if (faults > 0) break;
+  }
+  ASSERT_EQ(faults, 1);
+  EXPECT_EQ(fault.label, "below_terrain");
+  EXPECT_GT(fault.value, sim.options().fall_margin);
+  EXPECT_FALSE(sim.judging());
+  EXPECT_GT(fault.position.x(), 12.0);  // where it was lost: past the edge
+  // Back at rest on the ground at its start, not 1,588 m down.
+  const RobotState s = sim.state();
+  EXPECT_GT(lowest, -1.5);
+  EXPECT_NEAR(s.pose.translation().x(), 10.5, 1e-6);
+  EXPECT_NEAR(s.pose.translation().y(), 0.0, 1e-6);
+  EXPECT_NEAR(s.linear_velocity.norm(), 0.0, 1e-6);
+  const double ground = sim.world().terrain().height(s.pose.translation().x(), 0.0);
+  EXPECT_FALSE(bodyFault(s, sim.world().terrain(), sim.options().fall_margin));
+  EXPECT_GT(s.pose.translation().z(), ground - 0.5);
+  // Nothing more is judged (it tipped over the edge first: capsized fired before).
+  for (int k = 0; k < 300; ++k) EXPECT_TRUE(sim.step(0.0, 0.0).events.empty());
+  // A new episode is judged again.
+  sim.reset(Eigen::Vector2d(-8.0, -8.0), 0.0);
+  EXPECT_TRUE(sim.judging());
+}
+
 TEST(Simulator, DrivesThroughGrassSlowedDown) {
   Simulator sim(tiny(), 0);
   sim.reset(Eigen::Vector2d(-7.0, 0.0), 0.0);  // grass patch at x in [-4, -2.8]

@@ -45,6 +45,7 @@ from hip_learner.frames import to_robot_frame
 H = 10  # future positions (2 s at 5 Hz)
 H_PAST = 10  # past positions
 STEP_S = 0.2  # s between samples: 5 Hz, so H futures span the 2 s horizon
+SIM_FAULT_DROP = 1.0  # s dropped before a simulator fault (a 1 m fall takes 0.45 s)
 
 
 @dataclass(frozen=True)
@@ -208,6 +209,10 @@ def run_episode(
                 end = event.type
                 if not (ground_truth and end == "trapped"):
                     drop_after = event.time - getattr(config, f"drop_before_{end}")
+            if end is None and event.type == "sim_fault":
+                # Physics lost the body (husky_sim's bodyFault): it fell for the last
+                # fraction of a second, which is no driving to learn from.
+                end, drop_after = "sim_fault", event.time - SIM_FAULT_DROP
         state = sim.state()
         if end is None and not sim.inside_geofence(state.x, state.y):
             end = "geofence"
@@ -271,10 +276,11 @@ def facing_objects(sim) -> np.ndarray:
 
 def episode_ends() -> tuple[str, ...]:
     """How a collection episode can end, in the order chunks count them: a rigid contact,
-    one of the simulator's collision heuristics, leaving the geofence, or the time limit."""
+    one of the simulator's collision heuristics, a simulator fault, leaving the geofence,
+    or the time limit."""
     from husky_sim import HEURISTIC_EVENTS
 
-    return ("contact", *HEURISTIC_EVENTS, "geofence", "timeout")
+    return ("contact", *HEURISTIC_EVENTS, "sim_fault", "geofence", "timeout")
 
 
 def chunk_arrays(config: CollectorConfig, layout: int, chunk: int) -> tuple[dict, dict]:

@@ -63,8 +63,9 @@ enum class Failure : std::uint8_t {
   Timeout = 5,
   Unreachable = 6,
   NoProgress = 7,  // recovery gave up: no progress after max_attempts recoveries
+  SimFault = 8,    // the simulator lost the body (its CollisionEvent code too)
 };
-constexpr int kFailureCount = 8;  // codes 0 .. kFailureCount - 1
+constexpr int kFailureCount = 9;  // codes 0 .. kFailureCount - 1
 // Lower-case names ("succeeded", "trapped"): what status messages, the Python
 // bindings and evaluation records call them.
 const char* toString(EpisodeState state);

@@ -9,15 +9,16 @@
 
 namespace husky_sim {
 
-// Values match hip_msgs/CollisionEvent.type.
-enum class EventType : int { Stuck = 1, Trapped = 2, Capsized = 3, Contact = 4 };
+// Values match hip_msgs/CollisionEvent.type (and the planner's failure codes, where
+// 5-7 are its own).
+enum class EventType : int { Stuck = 1, Trapped = 2, Capsized = 3, Contact = 4, SimFault = 8 };
 
 // The heuristics a real robot has (odometry and IMU); Contact is the simulator's
-// ground truth.
+// ground truth, SimFault the simulator's own failure (see Simulator::step).
 constexpr EventType kHeuristicEvents[] = {EventType::Stuck, EventType::Trapped,
                                           EventType::Capsized};
 constexpr EventType kEventTypes[] = {EventType::Stuck, EventType::Trapped, EventType::Capsized,
-                                     EventType::Contact};
+                                     EventType::Contact, EventType::SimFault};
 
 const char* toString(EventType type);
 
@@ -26,7 +27,9 @@ struct Event {
   double time;               // s, simulation time at which the heuristic fired
   Eigen::Vector2d position;  // m, robot position in the map frame
   double value;              // the quantity that crossed its threshold (see CollisionEvent.msg)
-  std::string label = {};    // Contact: the label of the touched part's class; others empty
+  // Contact: the label of the touched part's class; SimFault: what went wrong
+  // ("below_terrain", "non_finite_state"); others empty
+  std::string label = {};
 };
 
 struct CollisionHeuristicsParams {

@@ -6,6 +6,8 @@
 #include <Eigen/Geometry>
 #include <cstdint>
 #include <memory>
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "husky_sim/collision_heuristics.hpp"
@@ -22,7 +24,20 @@ struct SimulatorOptions {
   double odometry_noise = 0.0;   // relative std of wheel odometry's v and w (0: exact)
   double start_clearance = 1.0;  // m from rigid parts for random starts
   double start_max_slope = 0.3;  // rad, for random starts
+  // m: base_link this far below the terrain surface under it has fallen through
+  // (it rides 0.165 m above the ground; a capsized body lies at about 0)
+  double fall_margin = 1.0;
 };
+
+// What is physically impossible about a body state, if anything: "non_finite_state"
+// (Bullet diverged) or "below_terrain" (base_link more than `fall_margin` under the
+// surface beneath it: tunnelled through the heightfield or off its edge).
+struct BodyFault {
+  std::string reason;
+  double depth = 0;  // m below the surface (0 for a non-finite state)
+};
+std::optional<BodyFault> bodyFault(const RobotState& state, const Terrain& terrain,
+                                   double fall_margin);
 
 // What one simulator frame produced besides the new state.
 struct FrameResult {
@@ -67,6 +82,9 @@ class Simulator {
   bool judging() const { return judging_; }
 
   // Advances one frame (1/frame_rate_hz s) under the command (v m/s, w rad/s).
+  // A body that physics lost (bodyFault) is put back, at rest, at the episode's start
+  // pose; the frame reports a SimFault event (where it was lost) and judging stops, as
+  // the episode has failed.
   FrameResult step(double v, double w);
 
   double time() const { return frame_ * frame_dt_; }
@@ -115,6 +133,8 @@ class Simulator {
   ImuReading imu_;
   Eigen::Vector3d last_velocity_ = Eigen::Vector3d::Zero();
   std::vector<int> touched_;  // primitives in contact at the previous frame
+  Eigen::Vector2d start_position_ = Eigen::Vector2d::Zero();  // the episode's start pose
+  double start_yaw_ = 0;
 };
 
 }  // namespace husky_sim
