@@ -142,15 +142,15 @@ bench-ray: setup
 bench-eval: setup
 	tools/run.sh python bench/bench_eval.py
 
-# The evaluation campaign (resumable): every method, the phi sweep, the ablation.
+# The evaluation campaign (resumable): HIP, its parts, Straight, both oracles, the phi sweep.
 # EPISODES=20 for a shorter run, GROUPS=1 for the file's first group only (the main
-# comparison; the rest resumes later); per-episode records in docs/results/campaign.jsonl.
+# comparison; the rest resumes later); per-episode records in docs/results/campaign_v2.jsonl.
 EPISODES ?=
 GROUPS ?=
 WORKERS ?= $(shell nproc)
 eval: setup
 	tools/run.sh python -m hip_eval campaign catkin_ws/src/hip_eval/config/campaign.yaml \
-	  --out docs/results/campaign.jsonl --workers $(WORKERS) $(if $(EPISODES),--episodes $(EPISODES)) \
+	  --out docs/results/campaign_v2.jsonl --workers $(WORKERS) $(if $(EPISODES),--episodes $(EPISODES)) \
 	  $(if $(GROUPS),--groups $(GROUPS))
 
 # The benchmark worlds' crossing statistics on development layouts 50-59 (their calibration)

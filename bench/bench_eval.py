@@ -23,6 +23,7 @@ import random
 import subprocess
 import tempfile
 import time
+from dataclasses import asdict
 from pathlib import Path
 
 from timing import measured_at, without_workspace
@@ -76,15 +77,20 @@ def run(tree: Path, specs: list[dict], workers: int) -> tuple[float, list[dict]]
         return seconds, [json.loads(line) for line in out.read_text().splitlines()]
 
 
-def compare(recorded: list[dict], rerun: list[dict], keys: list[str], replayed: list[str]):
+def compare(recorded: list[dict], rerun: list[dict], replayed: list[str]):
     """How many reruns end as their recorded episode in every replayed field."""
-    by_key = {tuple(r.get(k) for k in keys): r for r in recorded}
+    from hip_eval import campaign
+
+    def key(record: dict) -> tuple:
+        return campaign.key_of(asdict(campaign.spec_of(record)))
+
+    by_key = {key(r): r for r in recorded}
     differ = []
     for r in rerun:
-        old = by_key[tuple(r.get(k) for k in keys)]
+        old = by_key[key(r)]
         changed = {k: (old.get(k), r.get(k)) for k in replayed if old.get(k) != r.get(k)}
         if changed:
-            differ.append({"spec": {k: r.get(k) for k in keys}, "changed": changed})
+            differ.append({"spec": {k: r.get(k) for k in campaign.SPEC_KEYS}, "changed": changed})
     return {"replayed": len(rerun), "identical": len(rerun) - len(differ), "differ": differ}
 
 
@@ -99,10 +105,13 @@ def main() -> None:
 
     records = campaign.read_records(RECORDS)
     drawn = sample(records, args.seeds, args.seed)
+    # The baseline's specs as recorded (its hip_planner.yaml ran them so); this code's
+    # with the YAML defaults that changed since stated (campaign.spec_of).
     specs = [{k: r[k] for k in campaign.SPEC_KEYS if k in r} for r in drawn]
+    this_code = [asdict(campaign.spec_of(r)) for r in drawn]
     baseline = baseline_tree()
     print(f"[bench-eval] {len(specs)} episodes, this code", flush=True)
-    seconds, rerun = run(ROOT, specs, args.workers)
+    seconds, rerun = run(ROOT, this_code, args.workers)
     print(f"[bench-eval] {seconds:.0f} s; the same by {BASELINE}", flush=True)
     baseline_seconds, baseline_rerun = run(baseline, specs, args.workers)
     per_hour = 3600 * len(specs) / seconds
@@ -121,8 +130,8 @@ def main() -> None:
         "baseline_sample_seconds": round(baseline_seconds, 1),
         "mean_simulated_s": round(sum(r["time"] for r in rerun) / len(rerun), 1),
         "errors": sum(r["outcome"] == "error" for r in rerun),
-        "replay": compare(drawn, rerun, campaign.SPEC_KEYS, campaign.REPLAYED),
-        "baseline_replay": compare(drawn, baseline_rerun, campaign.SPEC_KEYS, campaign.REPLAYED),
+        "replay": compare(drawn, rerun, campaign.REPLAYED),
+        "baseline_replay": compare(drawn, baseline_rerun, campaign.REPLAYED),
         "target": {"campaign_hours": "<= 3", "speedup_vs_baseline": ">= 3"},
         "workers": args.workers,
         "commit": measured_at(),

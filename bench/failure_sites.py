@@ -18,8 +18,8 @@ import math
 from collections import Counter
 
 import husky_sim
-from hip_eval import stats
-from hip_eval.episode import EpisodeSpec, run_episode, world_file
+from hip_eval import campaign, stats
+from hip_eval.episode import run_episode, world_file
 
 
 def nearest_parts(world: str, layout: int, x: float, y: float) -> list[tuple[float, str]]:
@@ -48,7 +48,7 @@ def main() -> None:
               and args.world in (None, r["world"])]  # fmt: skip
     counts: Counter = Counter()
     for r in failed[: args.limit]:
-        spec = EpisodeSpec(**{k: r[k] for k in EpisodeSpec.__dataclass_fields__ if k in r})
+        spec = campaign.spec_of(r)
         replay = run_episode(spec, trace=True)
         x, y = replay["trace"][-1]
         parts = nearest_parts(r["world"], r["layout"], x, y)

@@ -38,7 +38,7 @@ admissible_quantile: 0.5
 # Adaptive phi (ours; HIP only): phi rises linearly from `phi` at the learner's unfamiliarity
 # unfamiliarity_low to phi_unfamiliar at unfamiliarity_high (hip_learner.familiarity: 1 = the
 # training frames' 95th percentile; the scoring service reports it with each answer).
-adaptive_phi: 0            # 1: on
+adaptive_phi: true         # shipped on since the appearance study (docs/PLANNER.md)
 phi_unfamiliar: 0.95
 unfamiliarity_low: 1.0
 unfamiliarity_high: 2.0

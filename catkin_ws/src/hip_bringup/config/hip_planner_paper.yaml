@@ -15,3 +15,4 @@ cost_to_go_global: 0
 learned_cap: 0.0
 directive_width: 2.0
 directive_delta: 64.0
+adaptive_phi: false        # the paper's phi is fixed

@@ -1,7 +1,9 @@
-# The paper's experiments on the dense benchmark worlds: every method in and out of
-# distribution, the phi sweep, the Learner's modality ablation. `make eval` runs it
-# (resumable) into docs/results/campaign.jsonl. Run it once, with frozen code and
-# models; campaign_sparse.yaml is the same on the sparse worlds.
+# The evaluation campaign on the dense benchmark worlds and the appearance world: HIP as
+# shipped (adaptive phi) against its parts, Straight and both oracles, and the phi sweep.
+# `make eval` runs it (resumable) into docs/results/campaign_v2.jsonl. Run it once, with
+# frozen code and models. The first campaign (fixed phi; Random, BC, the Learner's
+# modality ablation) is docs/results/campaign.jsonl, run by this file at its commit;
+# campaign_sparse.yaml is the same on the sparse worlds.
 # Episode k of a world: seed first_seed + k, layout first_layout + k // per_layout
 # (apart from training layouts 0-9 and development layouts 50-59), the same for
 # every condition.
@@ -11,19 +13,16 @@ first_layout: 100
 per_layout: 10
 groups:
   # 1: the hybrid against its parts (make eval GROUPS=1 runs it first)
-  - worlds: [in_distribution, out_of_distribution]
+  - worlds: [in_distribution, out_of_distribution, in_distribution_autumn]
     conditions: [hip, learner, costmap]
-  - worlds: [in_distribution, out_of_distribution]  # the paper's oracle, and ours (slopes too)
-    conditions: [random, straight, bc, oracle, "oracle,oracle_max_slope=34.4"]
-  - worlds: [in_distribution, out_of_distribution]  # phi 0 = learner, 0.75 = hip, 1 = costmap
-    conditions: ["hip,phi=0.25", "hip,phi=0.5", "hip,phi=0.9",
-                 "hip,adaptive_phi=1",  # phi 0.75 rising to 0.95 with the learner's unfamiliarity
+  - worlds: [in_distribution, out_of_distribution, in_distribution_autumn]
+    # the paper's oracle (global map), and ours (the slopes it would capsize on too)
+    conditions: [straight, oracle, "oracle,oracle_max_slope=34.4"]
+  - worlds: [in_distribution, out_of_distribution]  # phi 0 = learner, 1 = costmap
+    conditions: ["hip,phi=0.25,adaptive_phi=0", "hip,phi=0.5,adaptive_phi=0",
+                 "hip,adaptive_phi=0",  # phi 0.75 fixed: HIP before adaptive phi
+                 "hip,phi=0.9,adaptive_phi=0",
                  # eq. 1 as the paper writes it, with the sparse campaign's costmap
                  "hip,planner_variant=paper,costmap_variant=paper"]
-  - worlds: [in_distribution]  # the Learner with one modality
-    conditions: ["learner,model=dim_rgb.pt", "learner,model=dim_depth.pt"]
-  - worlds: [in_distribution_sparse, out_of_distribution_sparse]  # the first benchmark, again
-    conditions: [hip, learner, costmap, straight, oracle]
-  - worlds: [in_distribution_autumn]  # a change of appearance: other colours, same parts
-    conditions: [hip, learner, costmap, straight, oracle, "oracle,oracle_max_slope=34.4",
-                 "hip,adaptive_phi=1"]
+  - worlds: [in_distribution_autumn]  # a change of appearance: adaptive against fixed phi
+    conditions: ["hip,adaptive_phi=0"]

@@ -319,29 +319,39 @@ def test_a_campaign_runs_on_a_local_ray_instance(tmp_path):
 def test_the_report_tables_hold_every_method_and_the_paper_numbers(tmp_path):
     from hip_eval import report
 
+    # HIP as shipped (adaptive phi, from hip_planner.yaml) succeeds once in two; with
+    # phi fixed at 0.75 (its spec's adaptive_phi 0, or a record from before the field)
+    # it fails where the shipped one succeeded.
     records = [
         {"world": "in_distribution", "layout": 100, "seed": seed, "method": m, "phi": 0.75,
-         "model": "dim_rgbd.pt", "success": s, "failure": "none" if s else "trapped"}
+         "model": "dim_rgbd.pt", "success": s, "failure": "none" if s else "trapped",
+         "adaptive_phi_used": m == "hip"}
         for m, s, seed in [("oracle", True, 0), ("hip", True, 0), ("hip", False, 1),
                            ("learner", False, 0)]
     ]  # fmt: skip
-    records += [dict(records[1], adaptive_phi=1, success=False),
-                dict(records[1], costmap_variant="paper", planner_variant="paper")]  # fmt: skip
+    records += [dict(records[1], adaptive_phi=False, success=False),
+                dict(records[1], costmap_variant="paper", planner_variant="paper",
+                     adaptive_phi_used=False)]  # fmt: skip
     for r, u in zip(records[1:3], (0.5, 2.5), strict=True):
         r.update(unfamiliarity_mean=u / 2, unfamiliarity_max=u)
+    assert [stats.condition_name(r) for r in records[1:]] == [
+        "hip,adaptive_phi=1", "hip,adaptive_phi=1", "learner", "hip",
+        "hip,costmap_variant=paper,planner_variant=paper"]  # fmt: skip
     text = report.tables(records)
     assert "| HIP | 1/2 = 0.50" in text
     assert "success of Oracle (paper's) (in distribution)" in text
     strong = report.tables(records + [dict(records[0], oracle_max_slope=34.4, success=False)])
     assert "| Oracle + slopes | 0/1 = 0.00" in strong and "no oracle (in distribution)" in strong
     assert "| in distribution | 2 | 0.75 | 1.50 | 0.50 | 0.50 |" in text
-    assert "| adaptive φ (0.75, rising to 0.95 on unfamiliar scenes) | 0/1 = 0.00" in text
+    assert "| adaptive φ (0.75, rising to 0.95 on unfamiliar scenes) | 1/2 = 0.50" in text
+    assert "| 0.75 | 0/1 = 0.00" in text  # the sweep's fixed 0.75
     assert "| eq. 1 as the paper writes it (φ = 0.75) | 1/1 = 1.00" in text
-    assert "| HIP, adaptive φ (0.75, rising to 0.95 on unfamiliar scenes) | 1 / 0 of 1" in text
+    assert "### HIP (adaptive φ) against each condition" in text
+    assert "| HIP φ = 0.75 fixed | 1 / 0 of 1" in text
     assert "| RGB-D | 0/1 = 0.00" in text and "| 0.76 |" in text
     assert "| Learner (φ = 0) | 1 / 0 of 1, p = 1 |" in text  # HIP's pair against it
-    assert "| 0.75 | 0 / 1 of 1, p = 1 (best) |" in text  # adaptive phi against HIP
-    assert "| 0 | 0 / 0 of 1, p = 1 |" in text  # ... and against the Learner
+    assert "| 0.75 | 1 / 0 of 1, p = 1 (best) |" in text  # adaptive phi against fixed
+    assert "| 0 | 1 / 0 of 1, p = 1 (best) |" in text  # ... and against the Learner
     # the families of tests the prose corrects (Holm); a family only of the tests run
     assert "| HIP against its two parts | HIP / Learner | in distribution | 1 / 0 | 1 | 1 |" in text
     assert "HIP / Costmap-only" not in text

@@ -9,7 +9,7 @@ import rosnode
 import rospy
 import rostest
 from nav_msgs.msg import Path
-from stack_watch import StackWatch
+from stack_watch import StackWatch, phi_of
 from std_srvs.srv import SetBool
 
 from hip_msgs.msg import EpisodeStatus
@@ -45,7 +45,9 @@ class HipStackCheck(unittest.TestCase):
         missed = [(s.replans, s.message) for s in early if not s.learner_available]
         self.assertFalse(missed, "replans without the learner")
         self.assertEqual(active.method, "hip")
-        self.assertAlmostEqual(active.phi, DEFAULT_PHI, places=5)  # hip_planner.yaml's
+        self.assertAlmostEqual(rospy.get_param("/hip_planner/phi"), DEFAULT_PHI)  # the YAML's
+        self.assertTrue(rospy.get_param("/hip_planner/adaptive_phi"))  # shipped on
+        self.assertAlmostEqual(active.phi, phi_of(active), places=5)
         self.assertLess(abs(active.goal.x - 11.0), 0.1)  # in odom, which starts at the start
         # Replans at 1 Hz of simulated time.
         self.assertGreaterEqual(len(plans), 3)

@@ -8,7 +8,7 @@ import unittest
 import dynamic_reconfigure.client
 import rospy
 import rostest
-from stack_watch import StackWatch
+from stack_watch import StackWatch, phi_of
 
 from hip_msgs.msg import EpisodeStatus
 from hip_planner import DEFAULT_PHI
@@ -22,10 +22,13 @@ class ReconfigureCheck(unittest.TestCase):
         config = client.get_configuration(timeout=10.0)
         self.assertAlmostEqual(config["phi"], DEFAULT_PHI)  # from hip_planner.yaml
         active = watch.drive_with_the_learner(-8.0, 8.0)
-        self.assertAlmostEqual(active.phi, DEFAULT_PHI, places=5)
+        self.assertTrue(config["adaptive_phi"])
+        self.assertAlmostEqual(active.phi, phi_of(active), places=5)
 
-        applied = client.update_configuration({"phi": 0.5})
+        # phi 0.5, fixed (adaptive phi off): every replan from the next on has it.
+        applied = client.update_configuration({"phi": 0.5, "adaptive_phi": False})
         self.assertAlmostEqual(applied["phi"], 0.5)
+        self.assertFalse(applied["adaptive_phi"])
         watch.statuses.clear()
         changed = watch.wait_for(
             lambda s: s.state == EpisodeStatus.ACTIVE and abs(s.phi - 0.5) < 1e-5

@@ -15,6 +15,26 @@ from hip_msgs.msg import EpisodeStatus
 SCORING_SERVICE = "/hip_scoring/score_trajectories"
 
 
+def phi_of(status: EpisodeStatus, planner: str = "/hip_planner") -> float:
+    """The phi the planner's parameters give this status's unfamiliarity: its phi, or
+    with adaptive_phi the ramp from phi to phi_unfamiliar (HybridPlannerParams::phiFor)."""
+    p = {
+        k: rospy.get_param(f"{planner}/{k}")
+        for k in (
+            "phi",
+            "adaptive_phi",
+            "phi_unfamiliar",
+            "unfamiliarity_low",
+            "unfamiliarity_high",
+        )
+    }
+    u = status.unfamiliarity
+    if not p["adaptive_phi"] or u != u:  # NaN: not measured
+        return p["phi"]
+    t = (u - p["unfamiliarity_low"]) / (p["unfamiliarity_high"] - p["unfamiliarity_low"])
+    return p["phi"] + min(max(t, 0.0), 1.0) * (p["phi_unfamiliar"] - p["phi"])
+
+
 class StackWatch:
     def __init__(self, test, caller: str):
         self.test = test  # the unittest.TestCase whose fail() a timeout calls

@@ -115,6 +115,16 @@ def key_of(record: dict) -> tuple:
     return tuple(record.get(k, SPEC_DEFAULTS.get(k)) for k in SPEC_KEYS)
 
 
+def spec_of(record: dict) -> EpisodeSpec:
+    """The spec that reruns a record as it ran, whatever the YAML says now: a HIP
+    record's adaptive phi is stated (records from before `adaptive_phi_used` ran the
+    YAML's 0)."""
+    spec = {k: record[k] for k in SPEC_KEYS if k in record}
+    if record["method"] == "hip" and spec.get("adaptive_phi") is None:
+        spec["adaptive_phi"] = bool(record.get("adaptive_phi_used", False))
+    return EpisodeSpec(**spec)
+
+
 def read_records(*paths: Path) -> list[dict]:
     """The records of results files; a torn last line (a kill mid-write) is left out."""
     records = []
@@ -330,8 +340,8 @@ def replay(records: list[dict], sample: int, seed: int = 0, workers: int = 2) ->
     import random
 
     drawn = random.Random(seed).sample(records, min(sample, len(records)))
-    specs = [EpisodeSpec(**{k: r[k] for k in SPEC_KEYS if k in r}) for r in drawn]
-    by_key = {key_of(r): r for r in drawn}
+    specs = [spec_of(r) for r in drawn]
+    by_key = {key_of(asdict(s)): r for s, r in zip(specs, drawn, strict=True)}
     differ = []
     for rerun in _local(specs, workers):
         old = by_key[key_of(rerun)]

@@ -295,7 +295,8 @@ def _episode(spec, threads, on_replan, trace, builds_costmap: bool, wall: float)
     sim, start, goal, goal_odom = start_and_goal(spec, simulator(spec.world, spec.layout))
 
     library = _library(str(models_dir() / "trajectory_library.csv"))
-    navigator = Navigator(navigator_params(spec, 1.0 / sim.frame_dt), library)
+    params = navigator_params(spec, 1.0 / sim.frame_dt)
+    navigator = Navigator(params, library)
     navigator.set_goal(goal_odom[0], goal_odom[1], sim.time)
     costmap_config = costmap_params(spec.costmap_variant)
     costmap = TraversabilityMap(costmap_config)
@@ -475,6 +476,8 @@ def _episode(spec, threads, on_replan, trace, builds_costmap: bool, wall: float)
                 )
             if event.type in husky_sim.HEURISTIC_EVENTS:
                 navigator.fail(FAILURE_CODES[event.type], "collision heuristic fired")
+            if event.type == "sim_fault" and navigator.active:
+                navigator.fail(FAILURE_CODES["sim_fault"], f"simulator fault: {event.label}")
     status = navigator.status
     extra = {"trace": path} if trace else {}
     return {
@@ -499,6 +502,9 @@ def _episode(spec, threads, on_replan, trace, builds_costmap: bool, wall: float)
         # the learner's unfamiliarity over the episode's replans (None: not measured)
         "unfamiliarity_mean": round(float(np.mean(unfamiliarity)), 3) if unfamiliarity else None,
         "unfamiliarity_max": round(float(np.max(unfamiliarity)), 3) if unfamiliarity else None,
+        # whether phi followed the unfamiliarity (the spec's adaptive_phi, else the
+        # YAML's); stats.condition_name names conditions by it
+        "adaptive_phi_used": spec.method == "hip" and bool(params.get("adaptive_phi", 0)),
         "start": [round(start.x, 3), round(start.y, 3), round(start.yaw, 4)],
         "goal": [round(goal[0], 3), round(goal[1], 3)],
         "wall_s": round(time.time() - wall, 2),

@@ -21,11 +21,14 @@ from hip_eval.episode import EpisodeSpec, planner_config, run_episode  # noqa: E
 from hip_learner.frames import to_world_frame  # noqa: E402
 from hip_planner import DEFAULT_PHI  # noqa: E402
 
-METHODS = ["random", "straight", "bc", "costmap", "learner", "hip", "oracle", stats.STRONG_ORACLE]
+ADAPTIVE_PHI = "hip,adaptive_phi=1"  # HIP with adaptive phi (stats.condition_name)
+# HIP as hip_planner.yaml ships it: the condition the report calls "HIP"
+SHIPPED_HIP = ADAPTIVE_PHI if planner_config()["adaptive_phi"] else "hip"
+METHODS = ["random", "straight", "bc", "costmap", "learner", SHIPPED_HIP, "oracle",
+           stats.STRONG_ORACLE]  # fmt: skip
 LABELS = {"random": "Random", "straight": "Straight", "bc": "BC", "costmap": "Costmap",
-          "learner": "Learner", "hip": "HIP", "oracle": "Oracle (paper's)",
+          "learner": "Learner", SHIPPED_HIP: "HIP", "oracle": "Oracle (paper's)",
           stats.STRONG_ORACLE: "Oracle + slopes"}  # fmt: skip
-ADAPTIVE_PHI = "hip,adaptive_phi=1"  # campaign.yaml's condition (stats.condition_name)
 PHIS = tuple(sorted({0.0, 0.25, 0.5, DEFAULT_PHI, 0.9, 1.0}))  # 0 the Learner, 1 Costmap-only
 
 
@@ -124,7 +127,7 @@ def phi_sweep(summary: dict, out: Path, worlds: dict[str, str]) -> None:
 def unfamiliarity_histogram(records: list[dict], out: Path, worlds: dict[str, str]) -> bool:
     """Histogram of HIP's episodes by the learner's largest unfamiliarity in the episode,
     one per world; False (nothing drawn) without measured episodes."""
-    values = {w: [top for _, top in stats.unfamiliarity(records, w)] for w in worlds}
+    values = {w: [top for _, top in stats.unfamiliarity(records, w, SHIPPED_HIP)] for w in worlds}
     if not any(values.values()):
         return False
     fig, ax = plt.subplots(figsize=(5.5, 3.2))

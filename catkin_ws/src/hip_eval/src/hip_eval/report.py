@@ -20,6 +20,7 @@ from hip_eval.figures import (
     LABELS,
     METHODS,
     PHIS,
+    SHIPPED_HIP,
     adaptive_phi_ramp,
     benchmark_worlds,
     fixed_phi_condition,
@@ -27,7 +28,7 @@ from hip_eval.figures import (
     success_bars,
     unfamiliarity_histogram,
 )
-from hip_planner import FAILURE_CODES
+from hip_planner import DEFAULT_PHI, FAILURE_CODES
 
 # What the paper reports (normalised by its oracle, whose raw success was 0.72).
 PAPER_ABLATION = {"dim_rgbd.pt": 0.76, "dim_rgb.pt": 0.60, "dim_depth.pt": 0.65}
@@ -39,11 +40,12 @@ HIP_VARIANTS = {
     " on unfamiliar scenes)",
     PAPER_FORM: f"eq. 1 as the paper writes it (φ = {_RAMP['phi']:g})",
 }
-# The conditions HIP is compared with pair by pair.
-COMPARED = {
+# The conditions HIP as shipped is compared with pair by pair.
+_COMPARED = {
     "learner": "Learner (φ = 0)",
     "hip,phi=0.25": "HIP φ = 0.25",
     "hip,phi=0.5": "HIP φ = 0.5",
+    "hip": f"HIP φ = {DEFAULT_PHI:g} fixed",
     "hip,phi=0.9": "HIP φ = 0.9",
     **{name: f"HIP, {label}" for name, label in HIP_VARIANTS.items()},
     "costmap": "Costmap (φ = 1)",
@@ -53,6 +55,7 @@ COMPARED = {
     "oracle": "Oracle (paper's)",
     stats.STRONG_ORACLE: "Oracle + slopes",
 }
+COMPARED = {name: label for name, label in _COMPARED.items() if name != SHIPPED_HIP}
 # How an episode can fail, in code order: the navigator's failures but contact (the
 # simulator's ground truth never ends an episode), then a record that raised.
 FAILURES = [f for f in FAILURE_CODES if f not in ("none", "contact")] + ["error"]
@@ -60,7 +63,7 @@ FAILURES = [f for f in FAILURE_CODES if f not in ("none", "contact")] + ["error"
 # whole (Holm): (title, [(label, a, b)]), each test run in every benchmark world.
 PARTS = (("Learner", "learner"), ("Costmap-only", "costmap"))
 FAMILIES = (
-    ("HIP against its two parts", [(f"HIP / {n}", "hip", c) for n, c in PARTS]),
+    ("HIP against its two parts", [(f"HIP / {n}", SHIPPED_HIP, c) for n, c in PARTS]),
     ("every interior φ against both parts",
      [(f"φ {phi:g} / {n}", fixed_phi_condition(phi), c)
       for phi in PHIS if 0 < phi < 1 for n, c in PARTS]),
@@ -171,7 +174,8 @@ def tables(records: list[dict]) -> str:
         out += [f"| {label} | " + " | ".join(_cell(summary.get(w, {}).get(name)) for w in worlds)
                 + " |"]  # fmt: skip
     out += _adaptive_against_fixed(records, summary, worlds)
-    heading = f"### HIP (φ = {_RAMP['phi']:g}) against each condition on the same start/goal pairs"
+    shipped = "adaptive φ" if SHIPPED_HIP == ADAPTIVE_PHI else f"φ = {_RAMP['phi']:g}"
+    heading = f"### HIP ({shipped}) against each condition on the same start/goal pairs"
     out += ["", heading, ""]
     out += ["Pairs where only HIP reached the goal / only the other did, and the exact sign "
             "test's two-sided p (small: the two differ beyond chance).", ""]  # fmt: skip
@@ -179,7 +183,7 @@ def tables(records: list[dict]) -> str:
     for name, label in COMPARED.items():
         cells = []
         for w in worlds:
-            c = stats.paired(records, w, "hip", name)
+            c = stats.paired(records, w, SHIPPED_HIP, name)
             cells += [f"{c['a_only']} / {c['b_only']} of {c['pairs']}, p = {c['p']:.2g}"
                       if c["pairs"] else "–"]  # fmt: skip
         out += [f"| {label} | " + " | ".join(cells) + " |"]
@@ -209,7 +213,7 @@ def tables(records: list[dict]) -> str:
     out += ["| world | episodes | median of the means | median of the largest "
             "| largest > 1 | largest > 2 |", "|---|---|---|---|---|---|"]  # fmt: skip
     for world, wname in worlds.items():
-        hip = stats.unfamiliarity(records, world)
+        hip = stats.unfamiliarity(records, world, SHIPPED_HIP)
         if hip:
             tops = [top for _, top in hip]
             out += [f"| {wname} | {len(hip)} "

@@ -24,8 +24,20 @@ def wilson(successes: int, n: int, confidence: float = 0.95) -> tuple[float, flo
     return float(ci.low), float(ci.high)
 
 
+def adaptive_phi(record: dict) -> bool:
+    """Whether a HIP episode's phi followed the learner's unfamiliarity: its spec's
+    adaptive_phi, else what hip_planner.yaml said when it ran (`adaptive_phi_used`;
+    records from before that field ran the YAML's 0)."""
+    value = record.get("adaptive_phi")
+    if value is None:
+        value = record.get("adaptive_phi_used", False)
+    return record["method"] == "hip" and bool(value)
+
+
 def condition_name(record: dict) -> str:
-    """'hip', 'hip,phi=0.5', 'learner,model=dim_rgb.pt': the defaults are left out."""
+    """'hip', 'hip,phi=0.5', 'learner,model=dim_rgb.pt': the defaults are left out. Names
+    say what ran, whatever the YAML's defaults: 'hip' is HIP with a fixed phi of 0.75,
+    'hip,adaptive_phi=1' HIP with adaptive phi (shipped: figures.SHIPPED_HIP)."""
     name = record["method"]
     if record["method"] in ("hip",) and record.get("phi", DEFAULT_PHI) != DEFAULT_PHI:
         name += f",phi={record['phi']:g}"
@@ -45,7 +57,9 @@ def condition_name(record: dict) -> str:
         "phi_unfamiliar",
         "oracle_max_slope",
     ):
-        if record.get(key) is not None:
+        if key == "adaptive_phi":
+            name += ",adaptive_phi=1" if adaptive_phi(record) else ""
+        elif record.get(key) is not None:
             name += f",{key}={float(record[key]):g}"
     if record.get("privileged"):
         name += ",privileged=1"  # a diagnostic, not a method
@@ -131,7 +145,7 @@ def paired(records: list[dict], world: str, a: str, b: str) -> dict:
             "p": sign_test(a_only, b_only)}  # fmt: skip
 
 
-def unfamiliarity(records: list[dict], world: str, condition: str = "hip") -> list[tuple]:
+def unfamiliarity(records: list[dict], world: str, condition: str) -> list[tuple]:
     """(mean, largest) unfamiliarity of the learner per episode of `condition` in `world`,
     for the episodes that measured it."""
     return [(r["unfamiliarity_mean"], r["unfamiliarity_max"]) for r in records
