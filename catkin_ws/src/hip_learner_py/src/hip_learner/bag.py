@@ -160,12 +160,12 @@ def samples_of(recording: dict, config: BagConfig) -> list[dict]:
     odom = np.array(recording["odom"], dtype=float).reshape(-1, 4)
     cmd = np.array(recording["cmd"], dtype=float).reshape(-1, 3)
     samples: list[dict] = []
+    if not len(depth_t) or not len(odom):
+        return samples  # no colour frame can be paired
     segment = 0
     for t, rgb_msg in recording["rgb"]:
         if samples and t - samples[-1]["time"] < STEP_S - config.step_tolerance:
             continue
-        if not len(depth_t) or not len(odom):
-            break
         d = _nearest(depth_t, t)
         o = _nearest(odom[:, 0], t)
         if abs(depth_t[d] - t) > config.pair_slop or abs(odom[o, 0] - t) > config.pair_slop:
