@@ -29,6 +29,7 @@
 #include "hip_costmap/conversions.hpp"
 #include "hip_costmap/traversability_map.hpp"
 #include "hip_costmap/warning_throttle.hpp"
+#include "hip_grid/rate_counter.hpp"
 
 namespace {
 
@@ -98,7 +99,7 @@ class HipCostmapNode {
         nh.createWallTimer(ros::WallDuration(1.0), [this](const ros::WallTimerEvent&) {
           diagnostics_.force_update();
           counted_ = {};
-          counted_since_ = ros::WallTime::now();
+          rates_.restart(ros::WallTime::now().toSec());
         });
     ROS_INFO("hip_costmap: %.0f m grid at %.2f m, height band [%.2f, %.2f] m, alpha %.2f",
              params.size, params.resolution, params.band_min, params.band_max,
@@ -156,8 +157,7 @@ class HipCostmapNode {
   using Level = diagnostic_msgs::DiagnosticStatus;
 
   double perWallSecond(int count) const {
-    const double s = (ros::WallTime::now() - counted_since_).toSec();
-    return s > 0 ? count / s : 0.0;
+    return rates_.perSecond(count, ros::WallTime::now().toSec());
   }
 
   void diagnoseClouds(Diagnostic& d) {
@@ -297,8 +297,9 @@ class HipCostmapNode {
   diagnostic_updater::Updater diagnostics_;
   struct Counts {
     int inserted = 0, refused = 0, grids = 0;
-  } counted_;  // since counted_since_ (the last diagnostics)
-  ros::WallTime counted_since_ = ros::WallTime::now(), last_cloud_;
+  } counted_;  // since the last diagnostics (rates_)
+  hip_grid::RateCounter rates_{ros::WallTime::now().toSec()};
+  ros::WallTime last_cloud_;
   std::string last_refusal_;
   ros::Time stamp_;
   bool dirty_ = false;

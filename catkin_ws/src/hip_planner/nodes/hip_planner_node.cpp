@@ -55,6 +55,7 @@
 #include <utility>
 
 #include "hip_costmap/cost_grid.hpp"
+#include "hip_grid/rate_counter.hpp"
 #include "hip_planner/conversions.hpp"
 #include "hip_planner/navigator.hpp"
 #include "hip_planner/navigator_params.hpp"
@@ -105,8 +106,10 @@ NodeParams nodeParams(ros::NodeHandle& pnh) {
 
 // The Navigator's parameters from ~ (hip_planner.yaml, action_space.yaml, the launch
 // file's); every other key under ~ that neither the table nor the node knows is
-// reported, since a misspelt key would otherwise silently keep its default.
-NavigatorParams navigatorParams(ros::NodeHandle& pnh, const std::string& rate_param) {
+// reported (once, at start-up: `report_unknown`), since a misspelt key would otherwise
+// silently keep its default.
+NavigatorParams navigatorParams(ros::NodeHandle& pnh, const std::string& rate_param,
+                                bool report_unknown) {
   std::map<std::string, ParamValue> values;
   const auto& names = navigatorParamNames();
   const std::vector<std::string> node_keys = nodeParamTable().names();
@@ -119,7 +122,7 @@ NavigatorParams navigatorParams(ros::NodeHandle& pnh, const std::string& rate_pa
     }
   }
   std::vector<std::string> all;
-  ros::param::getParamNames(all);
+  if (report_unknown) ros::param::getParamNames(all);
   const std::string prefix = pnh.getNamespace() + "/";
   for (const std::string& full : all) {
     if (full.rfind(prefix, 0) != 0) continue;
@@ -155,7 +158,7 @@ class HipPlannerNode {
   HipPlannerNode(ros::NodeHandle& nh, ros::NodeHandle& pnh)
       : tf_listener_(tf_, nh, true, ros::TransportHints().tcpNoDelay()) {
     const NodeParams node = nodeParams(pnh);
-    const NavigatorParams params = navigatorParams(pnh, node.frame_rate_param);
+    const NavigatorParams params = navigatorParams(pnh, node.frame_rate_param, true);
     method_ = params.method;
     navigator_ = std::make_unique<Navigator>(params, TrajectoryLibrary::load(node.library_file));
     odom_frame_ = node.odom_frame;
@@ -229,18 +232,17 @@ class HipPlannerNode {
       cmd_pub_.publish(geometry_msgs::Twist());
     });
     diagnostics_.setHardwareID("hip_planner");
+    // Every task, whatever the method: rqt_reconfigure may switch it while it runs.
     diagnostics_.add("navigation", this, &HipPlannerNode::diagnoseNavigation);
-    if (needsLearner(method_)) diagnostics_.add("learner", this, &HipPlannerNode::diagnoseLearner);
-    if (scoresLibrary(method_) && method_ != Method::Learner) {
-      diagnostics_.add("cost grid", this, &HipPlannerNode::diagnoseCostGrid);
-    }
+    diagnostics_.add("learner", this, &HipPlannerNode::diagnoseLearner);
+    diagnostics_.add("cost grid", this, &HipPlannerNode::diagnoseCostGrid);
     diagnostics_.add("control", this, &HipPlannerNode::diagnoseControl);
     // Wall time: in lockstep a stalled simulation must not silence its diagnostics.
     diagnostics_timer_ =
         nh.createWallTimer(ros::WallDuration(1.0), [this](const ros::WallTimerEvent&) {
           diagnostics_.force_update();
           grids_since_ = commands_since_ = 0;
-          counted_since_ = ros::WallTime::now();
+          rates_.restart(ros::WallTime::now().toSec());
         });
     if (pnh.hasParam("goal_x")) {
       // A goal from the launch file, in the odom frame.
@@ -307,8 +309,7 @@ class HipPlannerNode {
   using Level = diagnostic_msgs::DiagnosticStatus;
 
   double perWallSecond(unsigned count) const {
-    const double s = (ros::WallTime::now() - counted_since_).toSec();
-    return s > 0 ? count / s : 0.0;
+    return rates_.perSecond(count, ros::WallTime::now().toSec());
   }
 
   void diagnoseNavigation(Diagnostic& d) {
@@ -331,7 +332,9 @@ class HipPlannerNode {
 
   void diagnoseLearner(Diagnostic& d) {
     const NavigatorStatus& s = navigator_->status();
-    if (waiting_for_learner_) {
+    if (!needsLearner(method_)) {
+      d.summaryf(Level::OK, "not used by the method %s", toString(method_));
+    } else if (waiting_for_learner_) {
       d.summary(Level::WARN, "waiting for the scoring service");
     } else if (!s.learner_available) {
       d.summaryf(Level::WARN, "costmap only: the learner is away (%s)", s.message.c_str());
@@ -348,7 +351,9 @@ class HipPlannerNode {
 
   void diagnoseCostGrid(Diagnostic& d) {
     const double age = cost_ ? (ros::Time::now() - cost_received_).toSec() : INFINITY;
-    if (!cost_) {
+    if (!scoresLibrary(method_) || method_ == Method::Learner) {
+      d.summaryf(Level::OK, "not read by the method %s", toString(method_));
+    } else if (!cost_) {
       d.summary(Level::ERROR, "no cost grid yet");
     } else if (!(age <= navigator_->params().costmap_timeout)) {
       d.summaryf(Level::WARN, "cost grid stale: %.1f s old", age);
@@ -381,7 +386,7 @@ class HipPlannerNode {
     }
     config.__toServer__(pnh);  // the navigator's parameters are read from the server
     try {
-      const NavigatorParams params = navigatorParams(pnh, frame_rate_param_);
+      const NavigatorParams params = navigatorParams(pnh, frame_rate_param_, false);
       navigator_->reconfigure(params);
       method_ = params.method;
       applied_ = config;
@@ -744,7 +749,7 @@ class HipPlannerNode {
   ros::WallTimer wait_timer_, kick_timer_, diagnostics_timer_;
   diagnostic_updater::Updater diagnostics_;
   unsigned grids_since_ = 0, commands_since_ = 0;  // since counted_since_ (the last report)
-  ros::WallTime counted_since_ = ros::WallTime::now();
+  hip_grid::RateCounter rates_{ros::WallTime::now().toSec()};  // since the last report
   ros::WallTime last_tick_;
   ros::Time pose_stamp_;
   std::optional<std::pair<ros::Time, double>> deferred_;  // a tick waiting for its odometry
