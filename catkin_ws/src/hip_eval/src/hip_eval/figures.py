@@ -52,9 +52,12 @@ SCENES = [("in_distribution_sparse", 50, 1, 6), ("out_of_distribution_sparse", 5
 
 
 def world_label(world: str) -> str:
-    """'out_of_distribution' -> 'out of distribution'; '..._sparse' -> '... (sparse)'."""
-    base = world.removesuffix("_sparse").replace("_", " ")
-    return base + " (sparse)" if world.endswith("_sparse") else base
+    """'out_of_distribution' -> 'out of distribution'; '..._sparse' -> '... (sparse)',
+    '..._autumn' -> '... (autumn colours)'."""
+    for suffix, label in (("_sparse", " (sparse)"), ("_autumn", " (autumn colours)")):
+        if world.endswith(suffix):
+            return world.removesuffix(suffix).replace("_", " ") + label
+    return world.replace("_", " ")
 
 
 def benchmark_worlds(records: list[dict]) -> dict[str, str]:

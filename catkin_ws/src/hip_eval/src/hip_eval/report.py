@@ -146,12 +146,13 @@ def _families(records: list[dict], worlds: dict) -> list[str]:
 def tables(records: list[dict]) -> str:
     summary = stats.summarise(records)
     worlds = benchmark_worlds(records)
+    methods = [m for m in METHODS if any(m in summary.get(w, {}) for w in worlds)]  # that ran
     out = [f"Episodes in the results: {len(records)}.", ""]
     out += ["### Success by method", ""]
     out += ["| method | " + " | ".join(f"{w} (success [95% CI])" for w in worlds.values())
             + " | " + " | ".join(f"normalised, {w}" for w in worlds.values()) + " |"]  # fmt: skip
     out += ["|---" * (1 + 2 * len(worlds)) + "|"]
-    for m in METHODS:
+    for m in methods:
         cells = [_cell(summary.get(w, {}).get(m)) for w in worlds]
         norms = [_norm(summary.get(w, {}).get(m)) for w in worlds]
         out += [f"| {LABELS[m]} | " + " | ".join(cells + norms) + " |"]
@@ -190,7 +191,7 @@ def tables(records: list[dict]) -> str:
     out += _families(records, worlds)
     out += ["", "### Time to goal (successful episodes: mean time, mean path length)", ""]
     out += ["| method | " + " | ".join(worlds.values()) + " |", "|---" * (1 + len(worlds)) + "|"]
-    for m in METHODS:
+    for m in methods:
         cells = [_times(summary.get(w, {}).get(m)) for w in worlds]
         out += [f"| {LABELS[m]} | " + " | ".join(cells) + " |"]
     out += ["", f"### The Learner's inputs ({next(iter(worlds.values()), '')})", ""]
@@ -224,7 +225,7 @@ def tables(records: list[dict]) -> str:
     for world, wname in worlds.items():
         out += [f"{wname}:", "", "| method | " + " | ".join(FAILURES) + " |",
                 "|---" * (1 + len(FAILURES)) + "|"]  # fmt: skip
-        for m in METHODS:
+        for m in methods:
             e = summary.get(world, {}).get(m)
             if not e:
                 continue
