@@ -439,18 +439,18 @@ def test_a_contact_is_mapped_when_the_touched_part_was_lethal_in_the_grid():
     # A 10 x 4 m grid (0.1 m) from (0, -2) in an odom frame that is the map frame.
     raw = np.zeros((40, 100), np.uint8)
     centre = lambda i, j: (0.05 + 0.1 * i, -1.95 + 0.1 * j)  # noqa: E731
-    bush = next(p for p in info.primitives if p.rigid and abs(p.base[0] - 4.0) < 0.1)
+    part, bush = next((k, p) for k, p in enumerate(info.primitives)
+                      if p.rigid and abs(p.base[0] - 4.0) < 0.1)  # fmt: skip
     for j in range(40):
         for i in range(100):
             x, y = centre(i, j)
             if np.hypot(x - bush.base[0], y - bush.base[1]) < bush.radius:
                 raw[j, i] = LETHAL_COST
     grid = (raw, np.array([0.0, -2.0]), 0.1)
-    touching = (bush.base[0] - bush.radius - 0.45, bush.base[1])  # the robot's centre
-    assert touched_part_was_lethal(info, touching, grid, (0.0, 0.0, 0.0))
+    assert touched_part_was_lethal(info, part, grid, (0.0, 0.0, 0.0))
     # The same lethal cells, 1 m aside in the odom frame: not where the bush is.
-    assert not touched_part_was_lethal(info, touching, grid, (0.0, 1.0, 0.0))
-    assert not touched_part_was_lethal(info, touching, (np.zeros_like(raw), grid[1], 0.1),
+    assert not touched_part_was_lethal(info, part, grid, (0.0, 1.0, 0.0))
+    assert not touched_part_was_lethal(info, part, (np.zeros_like(raw), grid[1], 0.1),
                                        (0.0, 0.0, 0.0))  # fmt: skip
 
 

@@ -271,7 +271,7 @@ PYBIND11_MODULE(_core, m) {
           "last_costs",
           [](const Navigator& n) {
             const Plan& p = n.lastPlan();
-            py::array_t<double> a({static_cast<py::ssize_t>(p.costs.size()), py::ssize_t{5}});
+            py::array_t<double> a({static_cast<py::ssize_t>(p.costs.size()), py::ssize_t{7}});
             auto w = a.mutable_unchecked<2>();
             for (std::size_t k = 0; k < p.costs.size(); ++k) {
               w(k, 0) = p.costs[k].directive;
@@ -279,10 +279,13 @@ PYBIND11_MODULE(_core, m) {
               w(k, 2) = p.costs[k].costmap;
               w(k, 3) = p.costs[k].total;
               w(k, 4) = p.costs[k].cost_to_go;
+              w(k, 5) = p.costs[k].lethal;
+              w(k, 6) = p.costs[k].admissible;
             }
             return py::make_tuple(a, p.index);
           },
-          "(K x [directive, learned, costmap, total, cost_to_go], chosen index) of the last "
+          "(K x [directive, learned, costmap, total, cost_to_go, lethal footprint samples, "
+          "admissible], chosen index) of the last "
           "library replan.")
       .def(
           "last_aim", [](const Navigator& n) { return n.lastPlan().aim; },

@@ -91,29 +91,35 @@ Plan HybridPlanner::plan(const TrajectoryLibrary& library, const Pose2D& robot,
   std::vector<Trajectory> placed;
   placed.reserve(k);
   for (const Trajectory& t : library.trajectories()) placed.push_back(t.placedAt(robot));
+  // Each position's heading: along the path from the robot (kept where it stands still).
+  std::vector<Eigen::Vector2d> along(k * h);
+  for (std::size_t i = 0; i < k; ++i) {
+    double heading = robot.yaw;
+    Eigen::Vector2d previous(robot.x, robot.y);
+    for (std::size_t j = 0; j < h; ++j) {
+      const Eigen::Vector2d& p = placed[i].positions[j];
+      if ((p - previous).norm() > 0.01)
+        heading = std::atan2(p.y() - previous.y(), p.x() - previous.x());
+      previous = p;
+      along[i * h + j] = Eigen::Vector2d(std::cos(heading), std::sin(heading));
+    }
+  }
   // The points each position is looked up at: itself, or its footprint's 3 x 3.
   const bool footprint = params_.footprint_length > 0 || params_.footprint_width > 0;
   const std::size_t per = footprint ? 9 : 1;
   std::vector<Eigen::Vector2d> all;
   all.reserve(k * h * per);
-  for (const Trajectory& t : placed) {
-    double heading = robot.yaw;
-    Eigen::Vector2d previous(robot.x, robot.y);
-    for (const Eigen::Vector2d& p : t.positions) {
-      if (!footprint) {
-        all.push_back(p);
-        continue;
-      }
-      if ((p - previous).norm() > 0.01)
-        heading = std::atan2(p.y() - previous.y(), p.x() - previous.x());
-      previous = p;
-      const Eigen::Vector2d along(std::cos(heading), std::sin(heading)),
-          across(-along.y(), along.x());
-      for (const double a : {-0.5, 0.0, 0.5}) {
-        for (const double b : {-0.5, 0.0, 0.5}) {
-          all.push_back(p + a * params_.footprint_length * along +
-                        b * params_.footprint_width * across);
-        }
+  for (std::size_t n = 0; n < k * h; ++n) {
+    const Eigen::Vector2d& p = placed[n / h].positions[n % h];
+    if (!footprint) {
+      all.push_back(p);
+      continue;
+    }
+    const Eigen::Vector2d across(-along[n].y(), along[n].x());
+    for (const double a : {-0.5, 0.0, 0.5}) {
+      for (const double b : {-0.5, 0.0, 0.5}) {
+        all.push_back(p + a * params_.footprint_length * along[n] +
+                      b * params_.footprint_width * across);
       }
     }
   }
@@ -127,13 +133,20 @@ Plan HybridPlanner::plan(const TrajectoryLibrary& library, const Pose2D& robot,
     for (std::size_t s = 0; s < per; ++s)
       per_position[n] = std::max(per_position[n], looked_up[n * per + s]);
   }
-  // Footprint samples on lethal cells, per trajectory (outside the grid: not lethal).
-  std::vector<int> lethal_samples(k, 0);
+  // Positions whose body touches a lethal cell, per trajectory (outside the grid: not
+  // lethal). `lethal` is grown by the body's half width, so each disc centre is one lookup.
+  std::vector<int> lethal_positions(k, 0);
   if (lethal) {
-    for (std::size_t n = 0; n < all.size(); ++n) {
-      int ci, cj;
-      if (lethal->cellOf(all[n], ci, cj) && lethal->cell(ci, cj) != 0)
-        ++lethal_samples[n / (h * per)];
+    const double offset = bodyDiscOffset(params_.footprint_length, params_.footprint_width);
+    for (std::size_t n = 0; n < k * h; ++n) {
+      const Eigen::Vector2d& p = placed[n / h].positions[n % h];
+      for (const double a : {-1.0, 0.0, 1.0}) {
+        int ci, cj;
+        if (lethal->cellOf(p + a * offset * along[n], ci, cj) && lethal->cell(ci, cj) != 0) {
+          ++lethal_positions[n / h];
+          break;
+        }
+      }
     }
   }
 
@@ -170,22 +183,25 @@ Plan HybridPlanner::plan(const TrajectoryLibrary& library, const Pose2D& robot,
     c.total = c.directive + plan.phi * (c.costmap + c.cost_to_go) +
               (plan.learner_used ? (1 - plan.phi) * c.learned : 0);
   }
-  // The rule (admissible_quantile): lethal trajectories the learner likes less than the
-  // quantile of the clear ones are left out, while a clear one exists.
-  std::vector<double> clear_scores;
+  // The rule (admissible_quantile): trajectories through more lethal cells than the least
+  // any passes that the learner likes less than the quantile of those least ones are left
+  // out. The least is none while a clear trajectory exists.
+  const int least = k ? *std::min_element(lethal_positions.begin(), lethal_positions.end()) : 0;
+  std::vector<double> least_scores;
   for (std::size_t i = 0; i < k; ++i) {
-    plan.costs[i].lethal = lethal_samples[i];
-    if (lethal_samples[i] == 0 && plan.learner_used) clear_scores.push_back((*log_likelihoods)[i]);
+    plan.costs[i].lethal = lethal_positions[i];
+    if (lethal_positions[i] == least && plan.learner_used)
+      least_scores.push_back((*log_likelihoods)[i]);
   }
-  plan.clear =
-      std::any_of(lethal_samples.begin(), lethal_samples.end(), [](int n) { return n == 0; });
-  if (params_.admissible_quantile > 0 && lethal && plan.learner_used && !clear_scores.empty()) {
+  plan.clear = least == 0;
+  plan.least_lethal = least;
+  if (params_.admissible_quantile > 0 && lethal && plan.learner_used && !least_scores.empty()) {
     const std::size_t q = static_cast<std::size_t>(
-        std::floor(params_.admissible_quantile * static_cast<double>(clear_scores.size() - 1)));
-    std::nth_element(clear_scores.begin(), clear_scores.begin() + q, clear_scores.end());
-    const double reference = clear_scores[q];
+        std::floor(params_.admissible_quantile * static_cast<double>(least_scores.size() - 1)));
+    std::nth_element(least_scores.begin(), least_scores.begin() + q, least_scores.end());
+    const double reference = least_scores[q];
     for (std::size_t i = 0; i < k; ++i) {
-      plan.costs[i].admissible = lethal_samples[i] == 0 || (*log_likelihoods)[i] >= reference;
+      plan.costs[i].admissible = lethal_positions[i] == least || (*log_likelihoods)[i] >= reference;
     }
   }
   plan.admissible = static_cast<std::size_t>(std::count_if(

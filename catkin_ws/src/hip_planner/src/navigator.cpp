@@ -369,21 +369,32 @@ void Navigator::replan(double time, const Pose2D& pose, const Perception& percep
     std::shared_ptr<const OccupancyGrid> lethal = perception.lethal;
     if (lethal && !recovery_.blocked().empty())
       lethal = std::make_shared<const OccupancyGrid>(recovery_.stamped(*lethal));
+    // The lethal cells grown by r (0: as they are), each radius grown once per replan.
+    std::vector<std::pair<double, std::shared_ptr<const OccupancyGrid>>> grown;
+    const auto grownBy = [&grown, &lethal](double r) {
+      for (const auto& [radius, grid] : grown)
+        if (radius == r) return grid;
+      grown.emplace_back(
+          r, r > 0 ? std::make_shared<const OccupancyGrid>(inflateObstacles(*lethal, r)) : lethal);
+      return grown.back().second;
+    };
+    // The admissibility rule's grid: where a body disc's centre cannot be (hybrid_planner.hpp).
+    std::shared_ptr<const OccupancyGrid> body;
+    if (method == Method::Hip && lethal && pp.admissible_quantile > 0)
+      body = grownBy(0.5 * pp.footprint_width);
     last_cost_to_go_.reset();
     if (method != Method::Learner && lethal &&
         (pp.cost_to_go_lookahead > 0 || pp.cost_to_go_weight > 0)) {
       // Where the robot's centre cannot be: the lethal cells grown by
       // cost_to_go_inflation (a costmap with an inscribed radius has grown them itself).
-      OccupancyGrid centre = pp.cost_to_go_inflation > 0
-                                 ? inflateObstacles(*lethal, pp.cost_to_go_inflation)
-                                 : *lethal;
+      const std::shared_ptr<const OccupancyGrid> centre = grownBy(pp.cost_to_go_inflation);
       if (params_.global_cost_to_go) {
         // Merged after inflation: a remembered obstacle within the inflation radius of
         // the window's border loses that band of its growth, 20 m from the robot.
-        global_lethal_.merge(centre);
+        global_lethal_.merge(*centre);
         last_cost_to_go_.emplace(global_lethal_.grid(), goal_, pp.cost_to_go_blocked_cost);
       } else {
-        last_cost_to_go_.emplace(std::move(centre), goal_, pp.cost_to_go_blocked_cost);
+        last_cost_to_go_.emplace(*centre, goal_, pp.cost_to_go_blocked_cost);
       }
     }
     CostmapLookup costmap = perception.costmap ? perception.costmap : nothing_known;
@@ -396,13 +407,17 @@ void Navigator::replan(double time, const Pose2D& pose, const Perception& percep
           if (recovery_.isBlocked(p[k])) out[k] = std::max(out[k], lethal_cost);
       };
     }
-    last_plan_ = planner_.plan(library_, pose, goal_, costmap, scores,
-                               last_cost_to_go_ ? &*last_cost_to_go_ : nullptr, unfamiliarity,
-                               method == Method::Hip ? lethal.get() : nullptr);
+    last_plan_ =
+        planner_.plan(library_, pose, goal_, costmap, scores,
+                      last_cost_to_go_ ? &*last_cost_to_go_ : nullptr, unfamiliarity, body.get());
     if (!last_plan_.clear) {
       if (!status_.message.empty()) status_.message += "; ";
       status_.message += "no trajectory clear of lethal cells";
-    } else if (last_plan_.admissible < library_.size()) {
+      if (body)
+        status_.message +=
+            " (the least lethal passes " + std::to_string(last_plan_.least_lethal) + " positions)";
+    }
+    if (last_plan_.admissible < library_.size()) {
       if (!status_.message.empty()) status_.message += "; ";
       status_.message += std::to_string(library_.size() - last_plan_.admissible) +
                          " trajectories through lethal cells left out";

@@ -139,6 +139,8 @@ PYBIND11_MODULE(_core, m) {
       .def_property_readonly("y", [](const Event& e) { return e.position.y(); })
       .def_readonly("value", &Event::value, "The quantity that crossed its threshold (contact: 0).")
       .def_readonly("label", &Event::label, "contact: the touched part's class label; else ''.")
+      .def_readonly("part", &Event::part,
+                    "contact: the touched part's index in world_info().primitives; else -1.")
       .def("__repr__", [](const Event& e) {
         return py::str("Event(type='{}', time={:.3f}, x={:.3f}, y={:.3f})")
             .format(toString(e.type), e.time, e.position.x(), e.position.y());

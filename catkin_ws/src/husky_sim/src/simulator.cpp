@@ -130,7 +130,7 @@ FrameResult Simulator::step(double v, double w) {
     if (std::find(touched_.begin(), touched_.end(), p) != touched_.end()) continue;
     const Primitive& prim = world_->primitives()[p];
     result.events.push_back(
-        {EventType::Contact, t, xy, 0.0, world_->spec().classes[prim.class_index].label});
+        {EventType::Contact, t, xy, 0.0, world_->spec().classes[prim.class_index].label, p});
   }
   result.rigid_contacts = static_cast<int>(touched.size());
   touched_ = std::move(touched);

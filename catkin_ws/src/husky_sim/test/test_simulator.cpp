@@ -91,9 +91,14 @@ TEST(Simulator, ABushInTheWayMakesItStuckAfterAboutFourSeconds) {
   const Event contact = driveUntil(sim, 1.0, 0.0, 5.0, EventType::Contact);
   ASSERT_GT(contact.time, 0.0);
   EXPECT_EQ(contact.label, "rigid obstacle");  // the bush's class label
+  ASSERT_GE(contact.part, 0);                  // and the bush itself
+  const Primitive& bush = sim.world().primitives()[contact.part];
+  EXPECT_NEAR(bush.base.x(), 4.0, 1e-9);
+  EXPECT_NEAR(bush.base.y(), 0.0, 1e-9);
   const Event stuck = driveUntil(sim, 1.0, 0.0, 10.0, EventType::Stuck);
   ASSERT_GT(stuck.time, 0.0);
   EXPECT_EQ(stuck.label, "");  // heuristics touch nothing
+  EXPECT_EQ(stuck.part, -1);
   EXPECT_NEAR(stuck.time - contact.time, 4.0, 0.5);
   // Stopped at the bush: the chassis front (0.49 m ahead) at its surface.
   EXPECT_NEAR(sim.state().pose.translation().x(), 4.0 - 0.5 - 0.49, 0.1);

@@ -165,17 +165,13 @@ def start_and_goal(spec: EpisodeSpec, sim: husky_sim.Simulator | None = None):
     return sim, start, goal, (float(goal_odom[0]), float(goal_odom[1]))
 
 
-def touched_part_was_lethal(info, robot_xy, raw_grid, map_odom) -> bool:
-    """Whether the rigid part nearest the robot (map frame `robot_xy`, where a contact
-    was reported) had a lethal cell of `raw_grid` (C', its origin and resolution, in
-    the odom frame placed at `map_odom`) within half a cell of its footprint."""
+def touched_part_was_lethal(info, part, raw_grid, map_odom) -> bool:
+    """Whether the rigid part `part` (an index of info.primitives, as a contact event
+    names it) had a lethal cell of `raw_grid` (C', its origin and resolution, in the
+    odom frame placed at `map_odom`) within half a cell of its footprint."""
     from hip_eval.world_stats import footprint_distance
 
-    rigid = [p for p in info.primitives if p.rigid]
-    if not rigid:
-        return False
-    here = np.asarray(robot_xy, dtype=float)[None]
-    touched = rigid[int(np.argmin(footprint_distance(here, rigid)[:, 0]))]
+    touched = info.primitives[part]
     raw, origin, resolution = raw_grid
     rows, cols = np.nonzero(raw == LETHAL_COST)
     if not len(rows):
@@ -262,12 +258,18 @@ class _CostmapNeeded(Exception):
     cost grid, which an episode without a costmap does not have."""
 
 
-def run_episode(spec: EpisodeSpec, threads: int = 1, on_replan=None, trace: bool = False) -> dict:
+def run_episode(
+    spec: EpisodeSpec, threads: int = 1, on_replan=None, trace: bool = False, on_event=None
+) -> dict:
     """Runs one episode to its end and returns its record.
 
     on_replan(context), if given, is called after every replan with a dict: sim,
     navigator, library, costmap, pose (odom x, y, yaw) and map_from_odom (x, y, yaw); it may
-    return True to end the episode there (figures take their snapshots so). With
+    return True to end the episode there (figures take their snapshots so).
+    on_event(context), if given, is called for every simulator event with a dict: event,
+    sim, navigator, mapped (a contact with a part lethal at the last replan) and
+    grid_at_replan (C', its origin and resolution, as that replan saw it; None before) and
+    pose_at_replan (odom x, y, yaw there). With
     `trace`, the record gains "trace": the true map-frame (x, y) at every control step.
 
     The LiDAR feeds only the costmap, and only HIP and Costmap-only read the grid: the
@@ -283,12 +285,12 @@ def run_episode(spec: EpisodeSpec, threads: int = 1, on_replan=None, trace: bool
     wall = time.time()
     builds = spec.method in ("hip", "costmap") or on_replan is not None
     try:
-        return _episode(spec, threads, on_replan, trace, builds, wall)
+        return _episode(spec, threads, on_replan, trace, builds, wall, on_event)
     except _CostmapNeeded:
-        return _episode(spec, threads, on_replan, trace, True, wall)
+        return _episode(spec, threads, on_replan, trace, True, wall, on_event)
 
 
-def _episode(spec, threads, on_replan, trace, builds_costmap: bool, wall: float) -> dict:
+def _episode(spec, threads, on_replan, trace, builds_costmap: bool, wall: float, on_event) -> dict:
     import torch
 
     torch.set_num_threads(threads)
@@ -400,8 +402,9 @@ def _episode(spec, threads, on_replan, trace, builds_costmap: bool, wall: float)
 
     # The grid's C' at its last update and at the last replan (what that replan saw):
     # a contact with a rigid part that was lethal there is a mapped collision.
-    grid_raw = raw_at_replan = None
+    grid_raw = raw_at_replan = pose_at_replan = None
     contacts = mapped_collisions = 0
+    last_touched = -1  # the part of the last contact event
     stuck_on_mapped = None  # a stuck failure: against a part lethal at the last replan?
     info = sim.world_info()
     command = (0.0, 0.0)
@@ -434,7 +437,7 @@ def _episode(spec, threads, on_replan, trace, builds_costmap: bool, wall: float)
             if navigator.status.replans > plans_before and not navigator.status.learner_available:
                 learner_missing += 1
             if navigator.replanned:
-                raw_at_replan = grid_raw
+                raw_at_replan, pose_at_replan = grid_raw, (odom.x, odom.y, odom.yaw)
             if navigator.replanned and on_replan is not None:
                 insert_scans()
                 context = {"sim": sim, "navigator": navigator, "library": library,
@@ -465,15 +468,25 @@ def _episode(spec, threads, on_replan, trace, builds_costmap: bool, wall: float)
                 lethal = lethal_cells(costmap.raw(), costmap.origin, costmap.resolution)
         have_grid = have_grid or (builds_costmap and frame % grid_every == 0)
         for event in result.events:
+            mapped = False
             if event.type == "contact":
                 contacts += 1
-                mapped_collisions += raw_at_replan is not None and touched_part_was_lethal(
-                    info, (event.x, event.y), raw_at_replan, pose_of(sim.map_to_odom())
+                last_touched = event.part
+                mapped = raw_at_replan is not None and touched_part_was_lethal(
+                    info, event.part, raw_at_replan, pose_of(sim.map_to_odom())
                 )
+                mapped_collisions += mapped
+            if on_event is not None:
+                on_event({"event": event, "sim": sim, "navigator": navigator,
+                          "mapped": mapped, "grid_at_replan": raw_at_replan,
+                          "pose_at_replan": pose_at_replan})  # fmt: skip
             if event.type == "stuck" and navigator.active and builds_costmap:
-                stuck_on_mapped = raw_at_replan is not None and touched_part_was_lethal(
-                    info, (event.x, event.y), raw_at_replan, pose_of(sim.map_to_odom())
-                )
+                # Against the part last touched (none: not a rigid part).
+                stuck_on_mapped = raw_at_replan is not None and last_touched >= 0
+                if stuck_on_mapped:
+                    stuck_on_mapped = touched_part_was_lethal(
+                        info, last_touched, raw_at_replan, pose_of(sim.map_to_odom())
+                    )
             if event.type in husky_sim.HEURISTIC_EVENTS:
                 navigator.fail(FAILURE_CODES[event.type], "collision heuristic fired")
             if event.type == "sim_fault" and navigator.active:

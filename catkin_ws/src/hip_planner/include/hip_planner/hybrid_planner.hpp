@@ -5,6 +5,7 @@
 // trajectory's length and w = length_weight (ours; 0 is the paper's eq. 1).
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <limits>
@@ -58,14 +59,16 @@ struct HybridPlannerParams {
   // points: corners, edge midpoints, centre), as ROS's local planners check a
   // footprint; a point misses the Husky's corners brushing a rock beside its path.
   double footprint_length = 0.0, footprint_width = 0.0;  // m
-  // Direction never buys a collision (ours; 0: off, the paper's). A trajectory is
-  // inadmissible when both terms judge it colliding: its footprint (or its centre
-  // line, without one) passes a lethal cell of the grid given to plan(), and the
-  // learner scores it below the `admissible_quantile` quantile of the log q it gives
-  // the clear trajectories (those passing none): not as passable as a typical clear
-  // one. Tall grass, lethal in the LiDAR grid but likely to the learner, stays
-  // admissible. The argmin is taken over the admissible trajectories; when every
-  // trajectory passes a lethal cell there is nothing to compare with, and all are.
+  // Direction never buys a collision (ours; 0: off, the paper's). A trajectory's lethal
+  // count is the number of its positions where the body touches a lethal cell of the
+  // grid given to plan(): three discs of the footprint's half width along its heading
+  // (bodyDiscOffset), which cover it but for a few centimetres at its corners, where the
+  // 3 x 3 points of the costmap term leave 0.4-0.6 m between them. A trajectory is
+  // inadmissible when both terms judge it colliding: its count exceeds the least in the
+  // library (0 while a clear one exists), and the learner scores it below the
+  // `admissible_quantile` quantile of the log q it gives the least-lethal ones: not as
+  // passable as a typical one of those. Tall grass, lethal in the LiDAR grid but likely
+  // to the learner, stays admissible. The argmin is taken over the admissible ones.
   double admissible_quantile = 0.0;
   DirectiveCostParams directive;
   // The phi for unfamiliarity u (NaN: unknown, the fixed phi).
@@ -92,7 +95,16 @@ struct Plan {
   Eigen::Vector2d aim = Eigen::Vector2d::Zero();  // where the directive region points
   std::size_t admissible = 0;  // trajectories the rule left (all of them when it is off)
   bool clear = true;           // whether some trajectory passes no lethal cell
+  int least_lethal = 0;        // the least lethal count of any trajectory (0: clear)
 };
+
+// m from a position to its outer body discs along the heading: the discs of radius
+// width / 2 at 0 and +-offset cover a length x width rectangle but for its corners (each
+// 0.06 x width outside) and slivers of its sides between discs (2 cm deep for a 1.19 x
+// 1.10 m one, more for longer ones); 0 for a point or one as long as half its width.
+inline double bodyDiscOffset(double length, double width) {
+  return std::max(0.0, 0.5 * length - 0.25 * width);
+}
 
 // Costmap cost of world positions (hip_costmap's batched lookup, or any stand-in).
 using CostmapLookup = std::function<void(const std::vector<Eigen::Vector2d>&, std::vector<float>&)>;
@@ -106,7 +118,9 @@ class HybridPlanner {
   // dropped and phi is taken as 1 (costmap-only), as when the learner is down.
   // `cost_to_go` (may be null: the paper's planner) turns the directive region
   // towards it and adds its term; `unfamiliarity` sets phi when adaptive_phi; `lethal`
-  // (may be null: no rule) holds the grid's lethal cells for admissible_quantile. Ties of the total
+  // (may be null: no rule) holds the grid's lethal cells for admissible_quantile, grown by
+  // footprint_width / 2 (inflateObstacles), so that a disc's centre on a blocked cell
+  // means the disc touches a lethal one. Ties of the total
   // go to the trajectory whose end is nearest the goal, then to the lowest index, so the choice is
   // deterministic.
   Plan plan(const TrajectoryLibrary& library, const Pose2D& robot, const Eigen::Vector2d& goal,

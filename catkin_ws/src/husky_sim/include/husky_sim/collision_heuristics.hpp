@@ -30,6 +30,7 @@ struct Event {
   // Contact: the label of the touched part's class; SimFault: what went wrong
   // ("below_terrain", "non_finite_state"); others empty
   std::string label = {};
+  int part = -1;  // Contact: the touched part's index in World::primitives(); others -1
 };
 
 struct CollisionHeuristicsParams {

@@ -87,6 +87,8 @@ class Event:
     def value(self) -> float: ...  # the quantity that crossed its threshold (contact: 0)
     @property
     def label(self) -> str: ...  # contact: the touched part's class label; else ''
+    @property
+    def part(self) -> int: ...  # contact: its index in world_info().primitives; else -1
 
 class FrameResult:
     """What one step() produced; read-only."""

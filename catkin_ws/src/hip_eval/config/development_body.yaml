@@ -1,0 +1,19 @@
+# Mapped collisions (bench/contact_study.py found most of them at the robot's sides,
+# with every trajectory through lethal cells): the body's footprint and the rule's
+# reference, on development layouts 50-59 only. "hip" and "costmap" run hip_planner.yaml
+# as committed with this file (the 1.19 x 0.87 m footprint); `body` is the simulated
+# Husky's 0.99 x 0.90 m collision body padded by 0.1 m; `strict` the 0.75 quantile.
+# python -m hip_eval campaign catkin_ws/src/hip_eval/config/development_body.yaml \
+#     --out docs/results/development_body.jsonl
+episodes: 100
+first_seed: 0
+first_layout: 50
+per_layout: 10
+groups:
+  - worlds: [in_distribution, out_of_distribution]
+    conditions:
+      - "hip"
+      - "hip,planner_variant=body"
+      - "hip,planner_variant=body+strict"
+      - "costmap"
+      - "costmap,planner_variant=body"
