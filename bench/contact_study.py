@@ -140,6 +140,8 @@ def main() -> None:
     parser.add_argument("--episodes", type=int, default=100)
     parser.add_argument("--worlds", nargs="+", default=["in_distribution", "out_of_distribution"])
     parser.add_argument("--out", default="/tmp/contacts.jsonl")
+    parser.add_argument("--history", action="store_true",
+                        help="print every replan before an episode's first mapped contact")
     args = parser.parse_args()
     specs = campaign.episodes(args.worlds, [args.condition], args.episodes, first_layout=50)
     assert all(50 <= s.layout <= 59 for s in specs), "development layouts only"
@@ -149,13 +151,32 @@ def main() -> None:
             from hip_eval.episode import simulator
 
             info = simulator(spec.world, spec.layout).world_info()
-            rows = []
+            rows, replans = [], []
 
             def on_event(ctx, spec=spec, info=info, rows=rows):
                 if ctx["event"].type == "contact":
                     rows.append(describe(ctx, spec, info))
 
-            record = run_episode(spec, on_event=on_event)
+            def on_replan(ctx, replans=replans):
+                costs, index = ctx["navigator"].last_costs()
+                if not len(costs):
+                    return False
+                state = ctx["sim"].state()
+                replans.append((round(ctx["navigator"].status.elapsed, 1),
+                                round(ctx["sim"].rigid_clearance(state.x, state.y), 2),
+                                int((costs[:, 5] == 0).sum()), int(costs[:, 5].min()),
+                                int(costs[index, 5]), int(costs[:, 6].sum()),
+                                ctx["navigator"].status.message[:60]))  # fmt: skip
+
+            record = run_episode(spec, on_event=on_event,
+                                 on_replan=on_replan if args.history else None)  # fmt: skip
+            first = next((r for r in rows if r["mapped"]), None)
+            if args.history and first:
+                print("  replans (t, centre clearance, clear, least, chosen lethal, admissible, "
+                      "status) up to the first mapped contact at", first["t"])  # fmt: skip
+                for line in replans:
+                    if line[0] <= first["t"]:
+                        print("   ", *line)
             for row in rows:
                 row["outcome"] = record["failure"] or "succeeded"
                 out.write(json.dumps(row) + "\n")

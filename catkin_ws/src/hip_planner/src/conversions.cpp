@@ -194,6 +194,20 @@ double termOf(const TrajectoryCost& c, const std::string& term) {
   return c.total;
 }
 
+// A marker with the fields every one of ours sets: header, namespace, id, type, and an
+// identity orientation.
+visualization_msgs::Marker marker(const ros::Time& stamp, const std::string& frame,
+                                  const std::string& ns, int type, int id = 0) {
+  visualization_msgs::Marker m;
+  m.header.stamp = stamp;
+  m.header.frame_id = frame;
+  m.ns = ns;
+  m.id = id;
+  m.type = type;
+  m.pose.orientation.w = 1.0;
+  return m;
+}
+
 }  // namespace
 
 visualization_msgs::MarkerArray libraryMarkers(const TrajectoryLibrary& library, const Plan& last,
@@ -212,13 +226,9 @@ visualization_msgs::MarkerArray libraryMarkers(const TrajectoryLibrary& library,
       hi = std::max(hi, v);
     }
     for (std::size_t k = 0; k < library.size(); ++k) {
-      visualization_msgs::Marker m;
-      m.header.stamp = stamp;
-      m.header.frame_id = frame;
-      m.ns = term == "total" ? std::string("library") : "library/" + term;
-      m.id = static_cast<int>(k);
-      m.type = visualization_msgs::Marker::LINE_STRIP;
-      m.pose.orientation.w = 1.0;
+      visualization_msgs::Marker m =
+          marker(stamp, frame, term == "total" ? std::string("library") : "library/" + term,
+                 visualization_msgs::Marker::LINE_STRIP, static_cast<int>(k));
       m.scale.x = k == last.index ? 0.08 : 0.02;
       const double v = termOf(last.costs[k], term);
       m.color = costColor(hi > lo && std::isfinite(v) ? (v - lo) / (hi - lo) : 0.0);
@@ -238,15 +248,11 @@ visualization_msgs::MarkerArray libraryMarkers(const TrajectoryLibrary& library,
       array.markers.push_back(m);
     }
   }
-  visualization_msgs::Marker aim;
-  aim.header.stamp = stamp;
-  aim.header.frame_id = frame;
-  aim.ns = "aim";
-  aim.type = visualization_msgs::Marker::SPHERE;
+  visualization_msgs::Marker aim =
+      marker(stamp, frame, "aim", visualization_msgs::Marker::SPHERE);
   aim.pose.position.x = last.aim.x();
   aim.pose.position.y = last.aim.y();
   aim.pose.position.z = height;
-  aim.pose.orientation.w = 1.0;
   aim.scale.x = aim.scale.y = aim.scale.z = 0.3;
   aim.color.r = aim.color.g = 1.0f;
   aim.color.a = 0.9f;
@@ -272,24 +278,17 @@ visualization_msgs::MarkerArray recoveryMarkers(const Navigator& navigator, cons
                                                 double height, const ros::Time& stamp,
                                                 const std::string& frame) {
   visualization_msgs::MarkerArray array;
-  visualization_msgs::Marker clear;  // the previous goal's discs go
-  clear.header.stamp = stamp;
-  clear.header.frame_id = frame;
-  clear.ns = "recovery/blocked";
+  // The previous goal's discs go.
+  visualization_msgs::Marker clear = marker(stamp, frame, "recovery/blocked", 0);
   clear.action = visualization_msgs::Marker::DELETEALL;
   array.markers.push_back(clear);
   const std::vector<BlockedDisc>& discs = navigator.recovery().blocked();
   for (std::size_t k = 0; k < discs.size(); ++k) {
-    visualization_msgs::Marker m;
-    m.header.stamp = stamp;
-    m.header.frame_id = frame;
-    m.ns = "recovery/blocked";
-    m.id = static_cast<int>(k);
-    m.type = visualization_msgs::Marker::CYLINDER;
+    visualization_msgs::Marker m = marker(stamp, frame, "recovery/blocked",
+                                          visualization_msgs::Marker::CYLINDER, static_cast<int>(k));
     m.pose.position.x = discs[k].centre.x();
     m.pose.position.y = discs[k].centre.y();
     m.pose.position.z = height / 2;
-    m.pose.orientation.w = 1.0;
     m.scale.x = m.scale.y = 2 * discs[k].radius;
     m.scale.z = height;
     m.color.r = 1.0f;
@@ -297,17 +296,13 @@ visualization_msgs::MarkerArray recoveryMarkers(const Navigator& navigator, cons
     m.color.a = 0.6f;
     array.markers.push_back(m);
   }
-  visualization_msgs::Marker text;
-  text.header.stamp = stamp;
-  text.header.frame_id = frame;
-  text.ns = "recovery";
-  text.type = visualization_msgs::Marker::TEXT_VIEW_FACING;
+  visualization_msgs::Marker text =
+      marker(stamp, frame, "recovery", visualization_msgs::Marker::TEXT_VIEW_FACING);
   const NavigatorStatus& s = navigator.status();
   if (s.recovering) {
     text.pose.position.x = pose.x;
     text.pose.position.y = pose.y;
     text.pose.position.z = height + 1.3;
-    text.pose.orientation.w = 1.0;
     text.scale.z = 0.35;
     text.color.r = 1.0f;
     text.color.g = 0.5f;

@@ -5,29 +5,20 @@
 #include <stdexcept>
 #include <string>
 
+#include "hip_planner/param_checks.hpp"
+
 namespace hip_planner {
 
 void DirectiveCostParams::validate() const {
-  auto positive = [](double value, const char* name) {
-    if (!(value > 0.0) || !std::isfinite(value)) {
-      throw std::invalid_argument(std::string("directive cost: ") + name +
-                                  " must be a positive number, got " + std::to_string(value));
-    }
+  const auto positive = [](double value, const char* name) {
+    requirePositive("directive cost", name, value);
   };
   positive(width, "width");
   positive(offset, "offset");
   positive(length, "length");
   positive(near_goal_radius, "near_goal_radius");
-  if (!(delta >= 0.0) || !std::isfinite(delta)) {
-    throw std::invalid_argument("directive cost: delta must be >= 0, got " + std::to_string(delta));
-  }
-  auto non_negative = [](double value, const char* name) {
-    if (!(value >= 0.0) || !std::isfinite(value)) {
-      throw std::invalid_argument(std::string("directive cost: ") + name + " must be >= 0, got " +
-                                  std::to_string(value));
-    }
-  };
-  non_negative(distance_weight, "distance_weight");
+  requireNonNegative("directive cost", "delta", delta);
+  requireNonNegative("directive cost", "distance_weight", distance_weight);
 }
 
 DirectiveCost::DirectiveCost(const DirectiveCostParams& params) : params_(params) {

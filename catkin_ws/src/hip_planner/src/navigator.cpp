@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "hip_planner/param_checks.hpp"
+
 namespace hip_planner {
 
 namespace {
@@ -64,12 +66,7 @@ const char* toString(Failure failure) {
 }
 
 void NavigatorParams::validate() const {
-  auto positive = [](double v, const char* name) {
-    if (!(v > 0) || !std::isfinite(v)) {
-      throw std::invalid_argument(std::string("navigator: ") + name + " must be positive, got " +
-                                  std::to_string(v));
-    }
-  };
+  const auto positive = [](double v, const char* name) { requirePositive("navigator", name, v); };
   positive(goal_radius, "goal_radius");
   positive(time_limit, "time_limit");
   positive(max_goal_distance, "max_goal_distance");
@@ -111,7 +108,7 @@ void Navigator::setGoal(const Eigen::Vector2d& goal, double time) {
     status_.distance_to_goal = (goal_ - Eigen::Vector2d(last_pose_->x, last_pose_->y)).norm();
   last_plan_ = Plan();
   last_cost_to_go_.reset();
-  recovery_.reset(time);
+  recovery_.reset();
   global_lethal_.clear();
   if (!goal.allFinite()) {
     finish(
@@ -231,8 +228,9 @@ bool Navigator::recover(double time, const Pose2D& pose, double commanded_speed,
     last_replan_ = -1;  // the attempt ended: replan at once, around the disc it marked
     return false;
   }
-  const std::string why = recovery_.check(time, pose, commanded_speed);
-  if (why.empty()) return false;
+  const RecoveryTrigger trigger = recovery_.check(time, pose, commanded_speed);
+  if (!trigger) return false;
+  const std::string& why = trigger.why;
   const int limit = params_.recovery.max_attempts;
   if (recovery_.attempts() >= limit) {
     finish(EpisodeState::Failed, Failure::NoProgress,
@@ -248,7 +246,7 @@ bool Navigator::recover(double time, const Pose2D& pose, double commanded_speed,
       break;
     }
   }
-  const bool stalled = why.rfind("stalled", 0) == 0;  // else no progress: no backing up
+  const bool stalled = trigger.kind == RecoveryTrigger::Kind::Stalled;  // else: no backing up
   recovery_.begin(time, pose, towards, stalled);
   ++status_.recoveries;
   char what[200];

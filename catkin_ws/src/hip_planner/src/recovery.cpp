@@ -5,33 +5,28 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "hip_planner/param_checks.hpp"
+
 namespace hip_planner {
 
 void RecoveryParams::validate() const {
-  auto positive = [](double v, const char* name) {
-    if (!(v > 0) || !std::isfinite(v)) {
-      throw std::invalid_argument(std::string("recovery: ") + name + " must be positive, got " +
-                                  std::to_string(v));
-    }
-  };
+  const auto positive = [](double v, const char* name) { requirePositive("recovery", name, v); };
   positive(stall_window, "stall_window");
   positive(stall_distance, "stall_distance");
-  if (!(stall_command >= 0) || !std::isfinite(stall_command))
-    throw std::invalid_argument("recovery: stall_command must be >= 0");
+  requireNonNegative("recovery", "stall_command", stall_command);
   positive(progress_window, "progress_window");
   positive(progress_distance, "progress_distance");
   positive(backup_distance, "backup_distance");
   positive(backup_speed, "backup_speed");
   positive(backup_timeout, "backup_timeout");
   positive(blocked_radius, "blocked_radius");
-  if (!(blocked_ahead >= 0) || !std::isfinite(blocked_ahead))
-    throw std::invalid_argument("recovery: blocked_ahead must be >= 0");
+  requireNonNegative("recovery", "blocked_ahead", blocked_ahead);
   if (max_attempts < 0) throw std::invalid_argument("recovery: max_attempts must be >= 0");
 }
 
 Recovery::Recovery(const RecoveryParams& params) : params_(params) { params_.validate(); }
 
-void Recovery::reset(double) {
+void Recovery::reset() {
   samples_.clear();
   blocked_.clear();
   attempts_ = 0;
@@ -57,7 +52,7 @@ double Recovery::meanCommand(double time, double window) const {
   return n ? sum / n : 0.0;
 }
 
-std::string Recovery::check(double time, const Pose2D& pose, double commanded_speed) {
+RecoveryTrigger Recovery::check(double time, const Pose2D& pose, double commanded_speed) {
   if (!params_.enabled || backing_up_) return {};
   samples_.push_back({time, {pose.x, pose.y}, commanded_speed});
   const double keep = std::max(params_.stall_window, params_.progress_window) + 1.0;
@@ -68,12 +63,12 @@ std::string Recovery::check(double time, const Pose2D& pose, double commanded_sp
       meanCommand(time, params_.stall_window) >= params_.stall_command) {
     std::snprintf(why, sizeof why, "stalled: %.2f m in %.1f s at %.2f m/s commanded", stalled,
                   params_.stall_window, meanCommand(time, params_.stall_window));
-    return why;
+    return {RecoveryTrigger::Kind::Stalled, why};
   }
   const double moved = displacement(time, params_.progress_window);
   if (moved >= 0 && moved < params_.progress_distance) {
     std::snprintf(why, sizeof why, "no progress: %.2f m in %.1f s", moved, params_.progress_window);
-    return why;
+    return {RecoveryTrigger::Kind::NoProgress, why};
   }
   return {};
 }

@@ -18,51 +18,53 @@ RecoveryParams on() {
 
 TEST(Recovery, OffNeverTriggers) {
   Recovery r;  // enabled = false
-  r.reset(0.0);
-  for (int k = 0; k <= 100; ++k) EXPECT_TRUE(r.check(0.1 * k, Pose2D{0, 0, 0}, 1.0).empty());
+  r.reset();
+  for (int k = 0; k <= 100; ++k) EXPECT_FALSE(r.check(0.1 * k, Pose2D{0, 0, 0}, 1.0));
 }
 
 TEST(Recovery, AStallTriggersOnceItsWindowIsFull) {
   Recovery r(on());
-  r.reset(0.0);
-  std::string why;
+  r.reset();
+  RecoveryTrigger trigger;
   double t = 0;
-  for (; t < 1.45; t += 0.1) EXPECT_TRUE(r.check(t, Pose2D{0.001 * t, 0, 0}, 0.5).empty()) << t;
-  for (; why.empty() && t < 3.0; t += 0.1) why = r.check(t, Pose2D{0.001 * t, 0, 0}, 0.5);
+  for (; t < 1.45; t += 0.1) EXPECT_FALSE(r.check(t, Pose2D{0.001 * t, 0, 0}, 0.5)) << t;
+  for (; !trigger && t < 3.0; t += 0.1) trigger = r.check(t, Pose2D{0.001 * t, 0, 0}, 0.5);
   EXPECT_NEAR(t, 1.6, 0.06);  // the first check 1.5 s after the first sample
-  EXPECT_EQ(why.rfind("stalled", 0), 0u) << why;
+  EXPECT_EQ(trigger.kind, RecoveryTrigger::Kind::Stalled);
+  EXPECT_EQ(trigger.why.rfind("stalled", 0), 0u) << trigger.why;
 }
 
 TEST(Recovery, TurningOnTheSpotIsNoStall) {
   // Commanded 0.1 m/s (a turn in place, or slowing at the goal): below stall_command.
   Recovery r(on());
-  r.reset(0.0);
-  for (int k = 0; k <= 50; ++k) EXPECT_TRUE(r.check(0.1 * k, Pose2D{0, 0, 0.2 * k}, 0.1).empty());
+  r.reset();
+  for (int k = 0; k <= 50; ++k) EXPECT_FALSE(r.check(0.1 * k, Pose2D{0, 0, 0.2 * k}, 0.1));
 }
 
 TEST(Recovery, DrivingOnNeverTriggersButDitheringDoes) {
   Recovery r(on());
-  r.reset(0.0);
+  r.reset();
   for (int k = 0; k <= 200; ++k) {  // 20 s at 0.5 m/s
-    EXPECT_TRUE(r.check(0.1 * k, Pose2D{0.05 * k, 0, 0}, 0.5).empty()) << k;
+    EXPECT_FALSE(r.check(0.1 * k, Pose2D{0.05 * k, 0, 0}, 0.5)) << k;
   }
   // Circling, 0.9 m radius at 0.5 m/s: 1.15 m over 2.5 s (not stalled), 1.8 m at
   // most over 6 s (no progress).
-  std::string why;
+  RecoveryTrigger trigger;
   double t = 20.0;
-  for (int k = 1; k <= 80 && why.empty(); ++k) {
+  for (int k = 1; k <= 80 && !trigger; ++k) {
     t = 20.0 + 0.1 * k;
     const double a = 0.5 * 0.1 * k / 0.9;
-    why = r.check(t, Pose2D{10.0 + 0.9 * std::sin(a), 0.9 - 0.9 * std::cos(a), a}, 0.5);
+    trigger = r.check(t, Pose2D{10.0 + 0.9 * std::sin(a), 0.9 - 0.9 * std::cos(a), a}, 0.5);
   }
-  EXPECT_EQ(why.rfind("no progress", 0), 0u) << why;
+  EXPECT_EQ(trigger.kind, RecoveryTrigger::Kind::NoProgress);
+  EXPECT_EQ(trigger.why.rfind("no progress", 0), 0u) << trigger.why;
   EXPECT_GT(t, 24.0);  // not before the circling has cut the window's displacement
   EXPECT_LT(t, 26.05);
 }
 
 TEST(Recovery, BacksUpAlongTheDrivenPathAndMarksWhereItStalled) {
   Recovery r(on());
-  r.reset(0.0);
+  r.reset();
   // Drove north 3 m along x = 0, then east 0.5 m, facing east; then stalled.
   double t = 0;
   for (int k = 0; k <= 30; ++k, t += 0.1) r.check(t, Pose2D{0, 0.1 * k, M_PI / 2}, 1.0);
@@ -90,12 +92,12 @@ TEST(Recovery, BacksUpAlongTheDrivenPathAndMarksWhereItStalled) {
   // straight on west.
   EXPECT_LT(std::hypot(pose.x, pose.y - 2.7), 0.15) << pose.x << ", " << pose.y;
   // The windows restart where the attempt ended.
-  EXPECT_TRUE(r.check(t, pose, 0.5).empty());
+  EXPECT_FALSE(r.check(t, pose, 0.5));
 }
 
 TEST(Recovery, AnAttemptThatCannotBackUpEndsAtItsTimeout) {
   Recovery r(on());
-  r.reset(0.0);
+  r.reset();
   const Pose2D wedged{0, 0, 0};
   r.begin(0.0, wedged);
   double t = 0;
@@ -105,7 +107,7 @@ TEST(Recovery, AnAttemptThatCannotBackUpEndsAtItsTimeout) {
 
 TEST(Recovery, StampsItsDiscsIntoAGridAndForgetsThemAtANewGoal) {
   Recovery r(on());
-  r.reset(0.0);
+  r.reset();
   r.begin(0.0, Pose2D{1.0, 1.0, 0});  // disc at (1.8, 1.0), radius 0.5
   OccupancyGrid g;
   g.resolution = 0.1;
@@ -121,7 +123,7 @@ TEST(Recovery, StampsItsDiscsIntoAGridAndForgetsThemAtANewGoal) {
   EXPECT_NE(s.cell(i, j), 0);
   s.cellOf({1.0, 1.0}, i, j);
   EXPECT_EQ(s.cell(i, j), 0);  // not under the robot
-  r.reset(5.0);
+  r.reset();
   EXPECT_TRUE(r.blocked().empty());
   EXPECT_EQ(r.attempts(), 0);
 }
@@ -137,12 +139,12 @@ TEST(Recovery, ParamsAreValidated) {
 
 TEST(Recovery, WithoutBackingUpAnAttemptMarksTowardsWhereItDroveAndIsOver) {
   Recovery r(on());
-  r.reset(0.0);
+  r.reset();
   r.begin(0.0, Pose2D{0, 0, 0}, Eigen::Vector2d(0, 2), /*back_up=*/false);
   EXPECT_FALSE(r.backingUp());
   EXPECT_EQ(r.attempts(), 1);
   ASSERT_EQ(r.blocked().size(), 1u);
   EXPECT_NEAR(r.blocked()[0].centre.x(), 0.0, 1e-9);  // towards (0, 2), not the heading
   EXPECT_NEAR(r.blocked()[0].centre.y(), r.params().blocked_ahead, 1e-9);
-  EXPECT_TRUE(r.check(0.1, Pose2D{0, 0, 0}, 1.0).empty());  // the windows restarted
+  EXPECT_FALSE(r.check(0.1, Pose2D{0, 0, 0}, 1.0));  // the windows restarted
 }

@@ -88,16 +88,17 @@ FrameResult Simulator::step(double v, double w) {
   }
   ++frame_;
   const double t = time();
-  if (const auto fault = bodyFault(physics_->state(), world_->terrain(), options_.fall_margin)) {
-    const Eigen::Vector2d lost = physics_->state().pose.translation().head<2>();
+  RobotState s = physics_->state();
+  if (const auto fault = bodyFault(s, world_->terrain(), options_.fall_margin)) {
+    const Eigen::Vector2d lost = s.pose.translation().head<2>();
     // Where it was last sound may be where it started to fall: the start is not.
     physics_->reset(start_position_, start_yaw_);
     judging_ = false;
     result.events.push_back({EventType::SimFault, t, lost.allFinite() ? lost : start_position_,
                              fault->depth, fault->reason});
     touched.clear();
+    s = physics_->state();
   }
-  const RobotState s = physics_->state();
   const Eigen::Vector2d xy = s.pose.translation().head<2>();
 
   // Wheel odometry: integrate the measured forward speed and yaw rate.

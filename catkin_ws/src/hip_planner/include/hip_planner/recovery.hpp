@@ -40,6 +40,14 @@ struct RecoveryParams {
   void validate() const;         // throws std::invalid_argument naming the field
 };
 
+// Why an attempt starts: a stall (drove against something: back up first) or no progress
+// (dithering: backing up would undo progress); none while the robot gets on.
+struct RecoveryTrigger {
+  enum class Kind { None, Stalled, NoProgress } kind = Kind::None;
+  std::string why;  // for the status, e.g. "stalled: 0.05 m in 1.5 s at 0.60 m/s commanded"
+  explicit operator bool() const { return kind != Kind::None; }
+};
+
 struct BlockedDisc {
   Eigen::Vector2d centre;  // odom frame
   double radius;
@@ -49,12 +57,12 @@ class Recovery {
  public:
   explicit Recovery(const RecoveryParams& params = {});
 
-  // A new goal at `time`: no attempts, no discs, the windows restart.
-  void reset(double time);
+  // A new goal: no attempts, no discs, the windows restart.
+  void reset();
   // Records the pose at `time` and the forward speed commanded since the last check, and
-  // says why a trigger fires now (empty: none). Each window must span its whole length
-  // since the goal or the last attempt's end.
-  std::string check(double time, const Pose2D& pose, double commanded_speed);
+  // says which trigger fires now, if any. Each window must span its whole length since
+  // the goal or the last attempt's end.
+  RecoveryTrigger check(double time, const Pose2D& pose, double commanded_speed);
   // Starts an attempt: marks the disc blocked_ahead from `pose` towards `towards` (where
   // the robot was driving; its heading when absent or too near) and, with `back_up`,
   // backs up (else the attempt is over at once and the windows restart).
