@@ -71,8 +71,9 @@ def near_lethal(grid, xy, map_odom, info, radius=1.5) -> dict:
     if not len(cells):
         return out
     classes = info.classes
-    rigid = [p for p in info.primitives if p.rigid]
-    grass = [p for p in info.primitives if not classes[p.class_index].rigid]
+    near = [p for p in info.primitives if np.hypot(*(p.base[:2] - np.asarray(xy))) < radius + 3]
+    rigid = [p for p in near if p.rigid]
+    grass = [p for p in near if not classes[p.class_index].rigid]
     on_rigid = (
         footprint_distance(cells, rigid).min(0) <= resolution
         if rigid

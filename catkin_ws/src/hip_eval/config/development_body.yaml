@@ -17,3 +17,8 @@ groups:
       - "hip,planner_variant=body+strict"
       - "costmap"
       - "costmap,planner_variant=body"
+  # Then (`body05`): the same body padded 0.05 m across.
+  - worlds: [in_distribution, out_of_distribution]
+    conditions:
+      - "hip,planner_variant=body05"
+      - "costmap,planner_variant=body05"
