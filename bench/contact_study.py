@@ -1,18 +1,17 @@
 #!/usr/bin/env python3
-"""Where do HIP's mapped collisions come from? Runs a condition on the development
-layouts (50-59 only) and describes every contact with a rigid part.
+"""Where do mapped collisions come from? Runs a condition on the development layouts
+(50-59 only), one process a world, and describes every contact with a rigid part.
 
     tools/run.sh python bench/contact_study.py [--condition hip] [--episodes 100] \
-        [--worlds in_distribution out_of_distribution] [--out /tmp/contacts.jsonl]
+        [--summary bench/results/contact_study.json] [--history]
 
-For each contact it writes one JSON line and then prints the counts by cause:
-- `recovering`: recovery was backing the robot up;
-- `plan_hits`: the plan the PID followed itself passes the touched part with the
-  Husky's real body (0.99 x 0.67 m, the simulator's truth): the planner chose it;
-  of these, `seen` when the dense check of the padded footprint finds lethal cells of
-  the grid of the last replan under it, and the planner's own lethal count for it;
-- `tracking`: the plan clears the part and the robot left it (its distance from the
-  plan's path, the tracking error).
+Each contact is a line of <out>_<world>.jsonl: whether the part was mapped (lethal at
+the last replan), recovery backing up, the robot's speeds, the bearing of the part, the
+chassis' clearance of its footprint (> 0: a wheel touched), the last plan's lethal
+counts (the least of the library, the chosen one's), the plan's clearance of the part
+with the simulated body (0.99 x 0.90 m) along it, the tracking error, and the lethal
+cells near the robot by what lies under them (rigid part, grass, neither). The summary
+names what each episode's first mapped collision came from (first_cause).
 """
 
 from __future__ import annotations
@@ -20,6 +19,7 @@ from __future__ import annotations
 import argparse
 import json
 import math
+import multiprocessing
 from collections import Counter
 
 import numpy as np
@@ -29,10 +29,10 @@ from hip_eval import campaign
 from hip_eval.episode import run_episode
 from hip_eval.world_stats import footprint_distance
 from hip_learner.frames import pose_of, to_world_frame
+from timing import measured_at
 
-BODY = (0.99, 0.67)  # m, the Husky's footprint with its wheels
-CHASSIS = (0.987, 0.571)  # m, what touches in husky_sim (HuskyGeometry's chassis box)
-PADDED = (1.19, 0.87)  # m, hip_planner.yaml's footprint
+BODY = (0.987, 0.901)  # m, husky_sim's collision body: chassis length, across the wheels
+CHASSIS = (0.987, 0.571)  # m, its chassis box alone
 
 
 def rectangle_points(positions, start_yaw: float, size, step=0.05, start=None) -> np.ndarray:
@@ -90,7 +90,7 @@ def near_lethal(grid, xy, map_odom, info, radius=1.5) -> dict:
     return out
 
 
-def describe(ctx, spec, info) -> dict:
+def describe(ctx, spec, info, footprint) -> dict:
     sim, nav, event = ctx["sim"], ctx["navigator"], ctx["event"]
     state, odom = sim.state(), sim.odometry()
     map_odom = pose_of(sim.map_to_odom())
@@ -130,33 +130,42 @@ def describe(ctx, spec, info) -> dict:
         row["plan_clearance"] = round(float(footprint_distance(body, [touched]).min()), 3)
         if ctx["grid_at_replan"] is not None:
             row["dense_lethal"] = lethal_under(
-                rectangle_points(plan, yaw0, PADDED, start=(x0, y0)), ctx["grid_at_replan"]
+                rectangle_points(plan, yaw0, footprint, start=(x0, y0)), ctx["grid_at_replan"]
             )
     return row
 
 
-def main() -> None:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--condition", default="hip")
-    parser.add_argument("--episodes", type=int, default=100)
-    parser.add_argument("--worlds", nargs="+", default=["in_distribution", "out_of_distribution"])
-    parser.add_argument("--out", default="/tmp/contacts.jsonl")
-    parser.add_argument("--history", action="store_true",
-                        help="print every replan before an episode's first mapped contact")
-    args = parser.parse_args()
-    specs = campaign.episodes(args.worlds, [args.condition], args.episodes, first_layout=50)
-    assert all(50 <= s.layout <= 59 for s in specs), "development layouts only"
-    counts: Counter = Counter()
-    with open(args.out, "w") as out:
-        for spec in specs:
-            from hip_eval.episode import simulator
+def first_cause(row: dict) -> str:
+    """What an episode's first mapped contact came from."""
+    if row["recovering"]:
+        return "recovery backing up"
+    if row["min_lethal"] > 0:  # every trajectory through lethal cells: the rule is blind
+        near = row.get("near_lethal", {})
+        return "boxed in, mostly grass" if near.get("grass", 0) > near.get("rigid", 0) else \
+            "boxed in, mostly rigid parts"
+    if row["chosen_lethal"] > 0:
+        return "a lethal trajectory the learner admitted"
+    if row.get("plan_clearance", 1) > 0:
+        return "the plan clear of it: tracking, turning"
+    return "the plan through it, unseen by the body check"
 
+
+def run_world(world: str, condition: str, episodes: int, history: bool, out_path: str) -> dict:
+    from hip_eval.episode import navigator_params, simulator
+
+    specs = campaign.episodes([world], [condition], episodes, first_layout=50)
+    assert all(50 <= s.layout <= 59 for s in specs), "development layouts only"
+    summary = {"episodes": 0, "succeeded": 0, "with_mapped_collision": 0, "first_causes": Counter()}
+    with open(out_path, "w") as out:
+        for spec in specs:
             info = simulator(spec.world, spec.layout).world_info()
+            params = navigator_params(spec)
+            footprint = (params["footprint_length"], params["footprint_width"])
             rows, replans = [], []
 
-            def on_event(ctx, spec=spec, info=info, rows=rows):
+            def on_event(ctx, spec=spec, info=info, rows=rows, footprint=footprint):
                 if ctx["event"].type == "contact":
-                    rows.append(describe(ctx, spec, info))
+                    rows.append(describe(ctx, spec, info, footprint))
 
             def on_replan(ctx, replans=replans):
                 costs, index = ctx["navigator"].last_costs()
@@ -170,9 +179,14 @@ def main() -> None:
                                 ctx["navigator"].status.message[:60]))  # fmt: skip
 
             record = run_episode(spec, on_event=on_event,
-                                 on_replan=on_replan if args.history else None)  # fmt: skip
+                                 on_replan=on_replan if history else None)  # fmt: skip
             first = next((r for r in rows if r["mapped"]), None)
-            if args.history and first:
+            summary["episodes"] += 1
+            summary["succeeded"] += record["success"]
+            if first:
+                summary["with_mapped_collision"] += 1
+                summary["first_causes"][first_cause(first)] += 1
+            if history and first:
                 print("  replans (t, centre clearance, clear, least, chosen lethal, admissible, "
                       "status) up to the first mapped contact at", first["t"])  # fmt: skip
                 for line in replans:
@@ -181,21 +195,41 @@ def main() -> None:
             for row in rows:
                 row["outcome"] = record["failure"] or "succeeded"
                 out.write(json.dumps(row) + "\n")
-                if not row["mapped"]:
-                    cause = "unmapped"
-                elif row["recovering"]:
-                    cause = "recovering"
-                elif row.get("plan_clearance", 1) <= 0:
-                    cause = "plan_hits," + ("seen" if row.get("dense_lethal") else "unseen")
-                    cause += ",planner_lethal" if row["chosen_lethal"] else ",planner_clear"
-                else:
-                    cause = "tracking"
-                counts[(spec.world, cause)] += 1
             out.flush()
             print(spec.world, spec.layout, spec.seed, record["outcome"], len(rows), "contacts",
-                  sum(r["mapped"] for r in rows), "mapped", flush=True)  # fmt: skip
-    for key, n in sorted(counts.items()):
-        print(*key, n)
+                  sum(r["mapped"] for r in rows), "mapped",
+                  f"({first_cause(first)})" if first else "", flush=True)  # fmt: skip
+    summary["first_causes"] = dict(summary["first_causes"].most_common())
+    return summary
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--condition", default="hip")
+    parser.add_argument("--episodes", type=int, default=100)
+    parser.add_argument("--worlds", nargs="+", default=["in_distribution", "out_of_distribution"])
+    parser.add_argument("--out", default="/tmp/contacts", help="one <out>_<world>.jsonl a world")
+    parser.add_argument("--summary", default=None, help="e.g. bench/results/contact_study.json")
+    parser.add_argument("--history", action="store_true",
+                        help="print every replan before an episode's first mapped contact")
+    args = parser.parse_args()
+    # One process a world (the machine's cores), each its own episodes in order.
+    with multiprocessing.get_context("spawn").Pool(len(args.worlds)) as pool:
+        jobs = {w: pool.apply_async(run_world, (w, args.condition, args.episodes, args.history,
+                                                f"{args.out}_{w}.jsonl"))
+                for w in args.worlds}  # fmt: skip
+        worlds = {w: job.get() for w, job in jobs.items()}
+    result = {"what": "the first mapped collision of each episode, by what it came from "
+                      "(bench/contact_study.py)",
+              "condition": args.condition, "layouts": "50-59 (development)",
+              "worlds": worlds, "commit": measured_at(),
+              "command": "tools/run.sh python bench/contact_study.py --summary "
+                         "bench/results/contact_study.json"}  # fmt: skip
+    print(json.dumps(result, indent=1))
+    if args.summary:
+        with open(args.summary, "w") as f:
+            json.dump(result, f, indent=1)
+            f.write("\n")
 
 
 if __name__ == "__main__":

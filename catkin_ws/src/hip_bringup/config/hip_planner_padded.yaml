@@ -1,5 +1,6 @@
 # Variant of hip_planner.yaml as development_padded.yaml measured it: the footprint padded
-# by 0.1 m on every side. Since then the shipped values (kept so that those records replay).
+# by 0.1 m on every side; the shipped values until development_body.yaml (kept so that
+# records replay). The A200's own outline padded: the footprint for a real Husky.
 footprint_length: 1.19
 footprint_width: 0.87
 cost_to_go_inflation: 0.435

@@ -7,9 +7,9 @@ std_msgs/Header header
 uint8 STUCK=1     # stationary for longer than the stuck window (4 s)
 uint8 TRAPPED=2   # moved less than 3 m in 10 s
 uint8 CAPSIZED=3  # roll or pitch beyond the capsize threshold
-uint8 CONTACT=4   # ground truth: the chassis touched a rigid object (simulator only)
+uint8 CONTACT=4   # ground truth: the body (chassis or a wheel) touched a rigid object (simulator only)
 uint8 SIM_FAULT=8 # the simulator lost the body (fell through the terrain, or a non-finite
-                  # state) and put it back at rest where it last was sound (simulator only;
+                  # state) and put it back at rest at the episode's start (simulator only;
                   # the code of the planner's failure SIM_FAULT)
 uint8 type
 

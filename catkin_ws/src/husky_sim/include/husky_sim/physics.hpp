@@ -49,7 +49,8 @@ class Physics {
   void step(double v_cmd, double w_cmd);
 
   RobotState state() const;
-  // Primitives (World::primitives() indices) the chassis touched during the last step.
+  // Primitives (World::primitives() indices) the body (chassis or a wheel) touched during
+  // the last step.
   const std::vector<int>& contacts() const { return contacts_; }
   double dt() const { return dt_; }
   const HuskySpec& husky() const { return husky_; }
