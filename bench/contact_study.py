@@ -23,13 +23,13 @@ import multiprocessing
 from collections import Counter
 
 import numpy as np
+from timing import measured_at
 
 from hip_costmap import LETHAL_COST
 from hip_eval import campaign
 from hip_eval.episode import run_episode
 from hip_eval.world_stats import footprint_distance
 from hip_learner.frames import pose_of, to_world_frame
-from timing import measured_at
 
 BODY = (0.987, 0.901)  # m, husky_sim's collision body: chassis length, across the wheels
 CHASSIS = (0.987, 0.571)  # m, its chassis box alone
@@ -141,8 +141,11 @@ def first_cause(row: dict) -> str:
         return "recovery backing up"
     if row["min_lethal"] > 0:  # every trajectory through lethal cells: the rule is blind
         near = row.get("near_lethal", {})
-        return "boxed in, mostly grass" if near.get("grass", 0) > near.get("rigid", 0) else \
-            "boxed in, mostly rigid parts"
+        return (
+            "boxed in, mostly grass"
+            if near.get("grass", 0) > near.get("rigid", 0)
+            else "boxed in, mostly rigid parts"
+        )
     if row["chosen_lethal"] > 0:
         return "a lethal trajectory the learner admitted"
     if row.get("plan_clearance", 1) > 0:
@@ -210,8 +213,11 @@ def main() -> None:
     parser.add_argument("--worlds", nargs="+", default=["in_distribution", "out_of_distribution"])
     parser.add_argument("--out", default="/tmp/contacts", help="one <out>_<world>.jsonl a world")
     parser.add_argument("--summary", default=None, help="e.g. bench/results/contact_study.json")
-    parser.add_argument("--history", action="store_true",
-                        help="print every replan before an episode's first mapped contact")
+    parser.add_argument(
+        "--history",
+        action="store_true",
+        help="print every replan before an episode's first mapped contact",
+    )
     args = parser.parse_args()
     # One process a world (the machine's cores), each its own episodes in order.
     with multiprocessing.get_context("spawn").Pool(len(args.worlds)) as pool:
