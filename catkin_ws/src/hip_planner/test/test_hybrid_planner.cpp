@@ -298,3 +298,57 @@ TEST(HybridPlanner, LethalCellsTheLearnerFindsPassableStayAdmissible) {
   EXPECT_FALSE(boxed.clear);
   EXPECT_EQ(boxed.admissible, 3u);
 }
+
+TEST(HybridPlanner, TheBodyDiscsSeeARockBetweenTheFootprintsPoints) {
+  // A single 0.1 m lethal cell 0.25 m left of the straight trajectory, at x = 1.0: under
+  // the 1.19 x 1.00 m body, between the 3 x 3 points the costmap term reads (across 0 and
+  // +-0.5 m).
+  HybridPlannerParams params;
+  params.footprint_length = 1.19;
+  params.footprint_width = 1.0;
+  params.admissible_quantile = 0.5;
+  OccupancyGrid rock = bushAhead();
+  rock.data.assign(rock.data.size(), 0);
+  int i, j;
+  ASSERT_TRUE(rock.cellOf({1.0, 0.25}, i, j));
+  rock.cell(i, j) = 1;
+  const OccupancyGrid grown = inflateObstacles(rock, 0.5 * params.footprint_width);
+  const std::vector<double> log_q{-9.0, -5.0, -6.0};  // the learner likes it least
+  const Plan plan = HybridPlanner(params).plan(fan(), {0, 0, 0}, {20, 0}, costOf(rock), log_q,
+                                               nullptr, NAN, &grown);
+  EXPECT_EQ(plan.costs[0].costmap, 0.0);  // the points miss it
+  EXPECT_GT(plan.costs[0].lethal, 0);     // the discs do not
+  EXPECT_FALSE(plan.costs[0].admissible);
+  EXPECT_NE(plan.index, 0u);
+  EXPECT_TRUE(plan.clear);
+}
+
+TEST(HybridPlanner, WithNothingClearTheLeastLethalAreTheReference) {
+  // Lethal cells across the whole way at x in [1.2, 1.6] (tall grass, say): every
+  // trajectory passes 3 positions there. A bush on the left one adds a fourth, and the
+  // goal lies to the left, so only its end is in the directive region.
+  HybridPlannerParams params;
+  params.directive.delta = 16.0;
+  params.directive.width = 1.0;
+  OccupancyGrid g = bushAhead();
+  for (int j = 0; j < g.height; ++j)
+    for (int i = 0; i < g.width; ++i) {
+      const Eigen::Vector2d c = g.cellCenter(i, j);
+      g.cell(i, j) = (c.x() > 1.2 && c.x() < 1.6) || (c - Eigen::Vector2d(0.866, 0.5)).norm() < 0.1;
+    }
+  const std::vector<double> log_q{-6.0, -30.0, -5.0};  // the left one, through the bush, least
+  const Eigen::Vector2d goal(20 * std::cos(M_PI / 6), 20 * std::sin(M_PI / 6));
+  const Plan off =
+      HybridPlanner(params).plan(fan(), {0, 0, 0}, goal, costOf(g), log_q, nullptr, NAN, &g);
+  EXPECT_FALSE(off.clear);
+  EXPECT_EQ(off.least_lethal, 3);
+  EXPECT_EQ(off.costs[1].lethal, 4);
+  EXPECT_EQ(off.admissible, 3u);  // the rule off: all
+  params.admissible_quantile = 0.5;
+  const Plan on =
+      HybridPlanner(params).plan(fan(), {0, 0, 0}, goal, costOf(g), log_q, nullptr, NAN, &g);
+  EXPECT_FALSE(on.costs[1].admissible);  // more lethal than the least, and less likely
+  EXPECT_TRUE(on.costs[0].admissible);
+  EXPECT_TRUE(on.costs[2].admissible);
+  EXPECT_NE(on.index, 1u);
+}
