@@ -22,3 +22,9 @@ groups:
     conditions:
       - "hip,planner_variant=body05"
       - "costmap,planner_variant=body05"
+  # Then (`early`, with the shipped 1.19 x 1.00 m footprint): trapped ends most failures,
+  # many at 10-12 s after one recovery attempt; no progress triggers sooner.
+  - worlds: [in_distribution, out_of_distribution]
+    conditions:
+      - "hip,planner_variant=early"
+      - "costmap,planner_variant=early"

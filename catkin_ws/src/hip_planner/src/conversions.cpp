@@ -248,8 +248,7 @@ visualization_msgs::MarkerArray libraryMarkers(const TrajectoryLibrary& library,
       array.markers.push_back(m);
     }
   }
-  visualization_msgs::Marker aim =
-      marker(stamp, frame, "aim", visualization_msgs::Marker::SPHERE);
+  visualization_msgs::Marker aim = marker(stamp, frame, "aim", visualization_msgs::Marker::SPHERE);
   aim.pose.position.x = last.aim.x();
   aim.pose.position.y = last.aim.y();
   aim.pose.position.z = height;
@@ -284,8 +283,9 @@ visualization_msgs::MarkerArray recoveryMarkers(const Navigator& navigator, cons
   array.markers.push_back(clear);
   const std::vector<BlockedDisc>& discs = navigator.recovery().blocked();
   for (std::size_t k = 0; k < discs.size(); ++k) {
-    visualization_msgs::Marker m = marker(stamp, frame, "recovery/blocked",
-                                          visualization_msgs::Marker::CYLINDER, static_cast<int>(k));
+    visualization_msgs::Marker m =
+        marker(stamp, frame, "recovery/blocked", visualization_msgs::Marker::CYLINDER,
+               static_cast<int>(k));
     m.pose.position.x = discs[k].centre.x();
     m.pose.position.y = discs[k].centre.y();
     m.pose.position.z = height / 2;
