@@ -1,8 +1,10 @@
 # Mapped collisions (bench/contact_study.py found most of them at the robot's sides,
 # with every trajectory through lethal cells): the body's footprint and the rule's
-# reference, on development layouts 50-59 only. "hip" and "costmap" run hip_planner.yaml
-# as committed with this file (the 1.19 x 0.87 m footprint); `body` is the simulated
-# Husky's 0.99 x 0.90 m collision body padded by 0.1 m; `strict` the 0.75 quantile.
+# reference, on development layouts 50-59 only. The records of "hip" and "costmap" ran
+# at c706803 and fabfd24, when hip_planner.yaml had the 1.19 x 0.87 m footprint (today's
+# planner_variant=padded; since 939f445 it ships body05's values, so those two rerun
+# otherwise now); `body` is the simulated Husky's 0.99 x 0.90 m collision body padded by
+# 0.1 m; `strict` the 0.75 quantile.
 # python -m hip_eval campaign catkin_ws/src/hip_eval/config/development_body.yaml \
 #     --out docs/results/development_body.jsonl
 episodes: 100
