@@ -30,3 +30,9 @@ groups:
     conditions:
       - "hip,planner_variant=early"
       - "costmap,planner_variant=early"
+  # Then (`clearance`, a costmap variant): most first mapped collisions begin boxed in,
+  # every trajectory through lethal cells; a cost for passing near obstacles.
+  - worlds: [in_distribution, out_of_distribution]
+    conditions:
+      - "hip,costmap_variant=clearance"
+      - "costmap,costmap_variant=clearance"
