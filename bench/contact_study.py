@@ -27,7 +27,7 @@ from timing import measured_at
 
 from hip_costmap import LETHAL_COST
 from hip_eval import campaign
-from hip_eval.episode import run_episode
+from hip_eval.episode import lethal_cell_centres, run_episode
 from hip_eval.world_stats import footprint_distance
 from hip_learner.frames import pose_of, to_world_frame
 
@@ -63,9 +63,8 @@ def lethal_under(points: np.ndarray, grid) -> int:
 
 def near_lethal(grid, xy, map_odom, info, radius=1.5) -> dict:
     """The grid's lethal cells within `radius` of the robot, by what lies under them."""
-    raw, origin, resolution = grid
-    rows, cols = np.nonzero(raw == LETHAL_COST)
-    cells = to_world_frame(origin + resolution * (np.stack([cols, rows], 1) + 0.5), map_odom)
+    resolution = grid[2]
+    cells = lethal_cell_centres(grid, map_odom)
     cells = cells[np.linalg.norm(cells - np.asarray(xy), axis=1) < radius]
     out = {"rigid": 0, "grass": 0, "other": 0}
     if not len(cells):

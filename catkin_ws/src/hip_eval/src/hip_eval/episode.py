@@ -165,21 +165,25 @@ def start_and_goal(spec: EpisodeSpec, sim: husky_sim.Simulator | None = None):
     return sim, start, goal, (float(goal_odom[0]), float(goal_odom[1]))
 
 
-def touched_part_was_lethal(info, part, raw_grid, map_odom) -> bool:
-    """Whether the rigid part `part` (an index of info.primitives, as a contact event
-    names it) had a lethal cell of `raw_grid` (C', its origin and resolution, in the
-    odom frame placed at `map_odom`) within half a cell of its footprint."""
-    from hip_eval.world_stats import footprint_distance
-
-    touched = info.primitives[part]
+def lethal_cell_centres(raw_grid, map_odom) -> np.ndarray:
+    """(N, 2) map-frame centres of the lethal cells of `raw_grid` (C', its origin and
+    resolution, in the odom frame placed at `map_odom`)."""
     raw, origin, resolution = raw_grid
     rows, cols = np.nonzero(raw == LETHAL_COST)
-    if not len(rows):
+    return to_world_frame(origin + resolution * (np.stack([cols, rows], 1) + 0.5), map_odom)
+
+
+def touched_part_was_lethal(info, part, raw_grid, map_odom) -> bool:
+    """Whether the rigid part `part` (an index of info.primitives, as a contact event
+    names it) had a lethal cell of `raw_grid` (lethal_cell_centres' arguments) within half
+    a cell of its footprint."""
+    from hip_eval.world_stats import footprint_distance
+
+    cells = lethal_cell_centres(raw_grid, map_odom)
+    if not len(cells):
         return False
-    cells = origin + resolution * (np.stack([cols, rows], 1) + 0.5)
-    return bool(
-        (footprint_distance(to_world_frame(cells, map_odom), [touched]) <= 0.5 * resolution).any()
-    )
+    touched = info.primitives[part]
+    return bool((footprint_distance(cells, [touched]) <= 0.5 * raw_grid[2]).any())
 
 
 def model_path(spec: EpisodeSpec) -> Path | None:
