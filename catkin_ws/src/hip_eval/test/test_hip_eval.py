@@ -421,6 +421,16 @@ def test_a_learner_whose_scorer_refuses_gets_the_costmap_it_falls_back_on(monkey
     assert built["learner_missing_replans"] == 1  # the refusal
 
 
+def test_a_recovery_replans_on_the_grid_every_update_would_have_given():
+    # Grid updates no replan reads are skipped; a recovery attempt replans between the
+    # replans due, and used to read an update older than the ROS stack's.
+    spec = EpisodeSpec(world="in_distribution", layout=51, seed=19, method="hip")
+    fast = run_episode(spec)
+    assert fast["recoveries"] >= 1
+    built = run_episode(spec, on_replan=lambda context: False)  # every update made
+    assert _without_wall(fast) == _without_wall(built)
+
+
 def test_holm_adjusts_a_family_step_down_and_keeps_the_order():
     adjusted = stats.holm({"a": 0.01, "b": 0.04, "c": 0.03, "d": 0.005})
     assert adjusted == pytest.approx({"a": 0.03, "b": 0.06, "c": 0.06, "d": 0.02})

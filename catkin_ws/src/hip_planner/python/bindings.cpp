@@ -265,6 +265,14 @@ PYBIND11_MODULE(_core, m) {
       .def_property_readonly("replanned", &Navigator::replanned)
       .def("replan_due", &Navigator::replanDue, py::arg("time"),
            "Whether an update at `time` replans (unless it ends the episode first).")
+      .def(
+          "may_replan_at",
+          [](const Navigator& n, double time, const Eigen::Vector3d& pose) {
+            return n.mayReplanAt(time, Pose2D{pose(0), pose(1), pose(2)});
+          },
+          py::arg("time"), py::arg("pose"),
+          "Whether update(time, pose) may replan: one is due, or a recovery attempt begins "
+          "or may end (never False when it does).")
       .def_property_readonly("status", &Navigator::status,
                              "The episode's NavigatorStatus now (a copy).")
       .def(

@@ -274,6 +274,16 @@ bool Navigator::replanDue(double time) const {
   return last_replan_ < 0 || time - last_replan_ >= period - 1e-6;
 }
 
+bool Navigator::mayReplanAt(double time, const Pose2D& pose) const {
+  if (!active()) return false;
+  // As recover() decides (it runs only after a first plan).
+  if (params_.recovery.enabled && scoresLibrary(params_.method) && status_.replans > 0) {
+    if (recovery_.backingUp()) return true;  // the attempt may end now
+    if (recovery_.wouldTrigger(time, pose, last_command_.v)) return true;
+  }
+  return replanDue(time);
+}
+
 void Navigator::replan(double time, const Pose2D& pose, const Perception& perception) {
   const Clock::time_point start = Clock::now();
   replanned_ = true;

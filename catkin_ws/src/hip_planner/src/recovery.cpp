@@ -73,6 +73,12 @@ RecoveryTrigger Recovery::check(double time, const Pose2D& pose, double commande
   return {};
 }
 
+RecoveryTrigger Recovery::wouldTrigger(double time, const Pose2D& pose,
+                                       double commanded_speed) const {
+  Recovery copy = *this;  // a few seconds of samples
+  return copy.check(time, pose, commanded_speed);
+}
+
 void Recovery::begin(double time, const Pose2D& pose, const std::optional<Eigen::Vector2d>& towards,
                      bool back_up) {
   const Eigen::Vector2d here(pose.x, pose.y);

@@ -550,6 +550,42 @@ TEST(Navigator, RecoveryBacksUpFromWhatItCannotSeeMarksItThenGivesUp) {
   }
 }
 
+TEST(Navigator, MayReplanAtForeseesTheReplansOfRecoveryThatReplanDueDoesNot) {
+  // The unseen wall of the test above, with no stalls (backing up takes longer than a
+  // replan period): an attempt after no progress replans at once, between the replans
+  // due once a second.
+  auto open = std::make_shared<OccupancyGrid>();
+  open->origin = {-10, -10};
+  open->resolution = 0.1;
+  open->width = open->height = 200;
+  open->data.assign(200 * 200, 0);
+  Perception p = openGround();
+  p.lethal = open;
+  NavigatorParams params = with(Method::Costmap);
+  params.recovery.enabled = true;
+  params.recovery.stall_command = 100.0;  // m/s: never stalled
+  Navigator nav(params, arcs());
+  nav.setGoal({8, 0}, 0.0);
+  Unicycle robot;
+  int unforeseen_by_due = 0, quiet = 0, steps = 0;
+  for (; steps < 600 && nav.active(); ++steps) {
+    const bool may = nav.mayReplanAt(robot.time, robot.pose);
+    EXPECT_EQ(may, nav.mayReplanAt(robot.time, robot.pose));  // asking changes nothing
+    const bool due = nav.replanDue(robot.time);
+    const Pose2D before = robot.pose;
+    robot.step(nav, p);
+    if (robot.pose.x > 2.5) robot.pose = before;  // the wall stops it
+    if (nav.replanned()) {
+      EXPECT_TRUE(may) << "an unforeseen replan at " << robot.time;
+    }
+    unforeseen_by_due += nav.replanned() && !due;
+    quiet += !may;
+  }
+  EXPECT_GT(nav.status().recoveries, 0u);
+  EXPECT_GT(unforeseen_by_due, 0);  // the replans the harness used to miss
+  EXPECT_GT(quiet, steps / 2);      // not at every step: the answer is not trivial
+}
+
 TEST(Navigator, TheGlobalCostToGoRemembersAWallThatLeftTheWindow) {
   // A wall across y = 0 for x in [-5, 5]: the robot saw it from near the origin, then
   // the window (40 x 40 m around the robot, as the costmap's) moved 20 m north, where

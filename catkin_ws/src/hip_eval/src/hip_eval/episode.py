@@ -387,26 +387,28 @@ def _episode(spec, threads, on_replan, trace, builds_costmap: bool, wall: float,
     # function of the pose it was due at alone, and only updates read the map).
     scans: list[tuple[np.ndarray, np.ndarray, np.ndarray]] = []
 
-    def insert_scans() -> None:
-        for base_pose, to_odom, odom_base in scans:
+    def insert_scans(count: int | None = None) -> None:
+        # The first `count` (all) of the scans due, in order.
+        for base_pose, to_odom, odom_base in scans[:count]:
             points, _, _ = sim.lidar(base_pose)
             world = (points @ to_odom[:3, :3].T + to_odom[:3, 3]).astype(np.float32)
             costmap.insert_scan(world, to_odom[:3, 3], odom_base)
-        scans.clear()
-
-    def _read_before_next(tick: int) -> bool:
-        # Only a replan reads the grid, and updating it changes nothing else: an update
-        # that no replan reads before the next one (half of them at 2 Hz against 1 Hz)
-        # is skipped. The control steps until then are the frames from `tick` on.
-        first = -(-tick // FRAMES_PER_CONTROL) * FRAMES_PER_CONTROL
-        return any(
-            navigator.replan_due((sim.frame + f - tick) * sim.frame_dt)
-            for f in range(first, tick + grid_every, FRAMES_PER_CONTROL)
-        )
+        del scans[:count]
 
     # The grid's C' at its last update and at the last replan (what that replan saw):
     # a contact with a rigid part that was lethal there is a mapped collision.
     grid_raw = raw_at_replan = pose_at_replan = None
+    due_update = None  # the scans an update made at the last 2 Hz tick would insert
+
+    def update_grid(count: int) -> None:
+        nonlocal grid_raw, lethal, due_update
+        insert_scans(count)
+        costmap.update_grid()
+        grid_raw = (costmap.raw(), np.asarray(costmap.origin), costmap.resolution)
+        if wants_lethal:
+            lethal = lethal_cells(costmap.raw(), costmap.origin, costmap.resolution)
+        due_update = None
+
     contacts = mapped_collisions = 0
     last_touched = -1  # the part of the last contact event
     stuck_on_mapped = None  # a stuck failure: against a part lethal at the last replan?
@@ -424,6 +426,10 @@ def _episode(spec, threads, on_replan, trace, builds_costmap: bool, wall: float,
         history.add(sim.time, odom.x, odom.y, odom.yaw)
         min_clearance = min(min_clearance, sim.rigid_clearance(state.x, state.y))
         if frame % FRAMES_PER_CONTROL == 0:
+            if due_update is not None and navigator.may_replan_at(
+                sim.time, (odom.x, odom.y, odom.yaw)
+            ):
+                update_grid(due_update)  # the last update's grid, which this replan reads
             map_odom = pose_of(sim.map_to_odom())
             plans_before = navigator.status.replans
             command = navigator.update(
@@ -460,17 +466,16 @@ def _episode(spec, threads, on_replan, trace, builds_costmap: bool, wall: float,
             odom_base = sim.odom_to_base()
             to_odom = odom_base @ np.linalg.inv(sim.state().pose) @ sim.lidar_pose()
             scans.append((sim.state().pose, to_odom, odom_base))
-        if (
-            builds_costmap
-            and frame % grid_every == 0
-            and (not have_grid or on_replan is not None or _read_before_next(frame))
-        ):
-            insert_scans()
-            costmap.update_grid()
-            grid_raw = (costmap.raw(), np.asarray(costmap.origin), costmap.resolution)
-            if wants_lethal:
-                lethal = lethal_cells(costmap.raw(), costmap.origin, costmap.resolution)
-        have_grid = have_grid or (builds_costmap and frame % grid_every == 0)
+        if builds_costmap and frame % grid_every == 0:
+            # Only a replan reads the grid, and updating it changes nothing else: an
+            # update is made when a replan may read it (most are not: 2 Hz against 1 Hz),
+            # from the scans due by now.
+            due_update = None
+            if on_replan is not None:
+                update_grid(len(scans))
+            else:
+                due_update = len(scans)
+            have_grid = True
         for event in result.events:
             mapped = False
             if event.type == "contact":

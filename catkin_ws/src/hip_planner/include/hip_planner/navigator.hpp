@@ -172,6 +172,10 @@ class Navigator {
   // Whether an update at `time` replans, unless it ends the episode first: what the
   // perception a replan reads is needed for.
   bool replanDue(double time) const;
+  // Whether an update at `time` from `pose` may replan: one is due, or a recovery attempt
+  // begins or may end (both replan at once). Never false when it replans; true in a few
+  // cases that end the goal instead. A harness that skips work no replan reads asks this.
+  bool mayReplanAt(double time, const Pose2D& pose) const;
   const NavigatorStatus& status() const { return status_; }
   const Plan& lastPlan() const { return last_plan_; }  // library methods: every term
   // The cost-to-go of the last library replan (none: not used or no grid yet).

@@ -72,6 +72,8 @@ class Recovery {
   // has backed up backup_distance, or at backup_timeout.
   Command command(double time, const Pose2D& pose);
 
+  // What check() would say now, without recording the pose.
+  RecoveryTrigger wouldTrigger(double time, const Pose2D& pose, double commanded_speed) const;
   bool backingUp() const { return backing_up_; }
   int attempts() const { return attempts_; }
   const std::vector<BlockedDisc>& blocked() const { return blocked_; }
