@@ -11,7 +11,9 @@ and its distance from the robot's centre to the part's footprint; over the repla
 its last 10 s, the share boxed in, with no trajectory clear of lethal cells, and the
 share with the directive region's aim more than 90 degrees off the heading) and the
 counts by (world, failure, nearest class within 1 m or "none", boxed in for most of
-the last 10 s or not).
+the last 10 s or not), each with the means over its episodes' last 10 s of the chosen
+trajectories' length (2 s long), the path driven and the net displacement, and the
+share of its episodes with a contact.
 """
 
 from __future__ import annotations
@@ -19,7 +21,9 @@ from __future__ import annotations
 import argparse
 import json
 import math
-from collections import Counter
+from collections import defaultdict
+
+import numpy as np
 
 import husky_sim
 from hip_eval import campaign, stats
@@ -50,10 +54,10 @@ def main() -> None:
     records = [json.loads(line) for line in open(args.records) if line.strip()]
     failed = [r for r in records if stats.condition_name(r) == args.condition and not r["success"]
               and args.world in (None, r["world"])]  # fmt: skip
-    counts: Counter = Counter()
+    groups: dict[tuple, list[tuple]] = defaultdict(list)
     for r in failed[: args.limit]:
         spec = campaign.spec_of(r)
-        replans = []  # (elapsed, boxed in, aim behind) of the library replans
+        replans = []  # (elapsed, boxed in, aim behind, chosen length) of the library replans
 
         def on_replan(ctx, replans=replans):
             nav = ctx["navigator"]
@@ -62,23 +66,36 @@ def main() -> None:
                 x, y, yaw = ctx["pose"]
                 aim = nav.last_aim()
                 off = (math.atan2(aim[1] - y, aim[0] - x) - yaw + math.pi) % (2 * math.pi)
+                plan = np.vstack([[x, y], nav.plan()])
+                length = float(np.linalg.norm(np.diff(plan, axis=0), axis=1).sum())
                 replans.append((nav.status.elapsed, costs[:, 5].min() > 0,
-                                abs(off - math.pi) > math.pi / 2))  # fmt: skip
+                                abs(off - math.pi) > math.pi / 2, length))  # fmt: skip
 
         replay = run_episode(spec, trace=True, on_replan=on_replan)
         x, y = replay["trace"][-1]
         parts = nearest_parts(r["world"], r["layout"], x, y)
         near = parts[0][1] if parts and parts[0][0] < 1.0 else "none"
         same = "as recorded" if replay["failure"] == r["failure"] else "DIFFERS"
-        last = [p for p in replans if p[0] >= replay["time"] - 10.0] or [(0, False, False)]
+        last = [p for p in replans if p[0] >= replay["time"] - 10.0] or [(0, False, False, 0)]
         boxed = sum(p[1] for p in last) / len(last)
         behind = sum(p[2] for p in last) / len(last)
+        chosen = sum(p[3] for p in last) / len(last)
+        trace = np.asarray(replay["trace"][-100:])  # control steps at 10 Hz: the last 10 s
+        driven = float(np.linalg.norm(np.diff(trace, axis=0), axis=1).sum())
+        net = float(np.linalg.norm(trace[-1] - trace[0]))
         print(f"{r['world']} {r['layout']} {r['seed']} {replay['failure']} ({same}) at "
               f"{replay['time']:.1f} s: nearest {parts[0][1]} at {parts[0][0]:.2f} m; "
-              f"last 10 s boxed in {boxed:.0%}, aim behind {behind:.0%}", flush=True)  # fmt: skip
-        counts[(r["world"], replay["failure"], near, "boxed in" if boxed > 0.5 else "-")] += 1
-    for key, n in sorted(counts.items()):
-        print(*key, n)
+              f"last 10 s boxed in {boxed:.0%}, aim behind {behind:.0%}, chosen "
+              f"{chosen:.2f} m, driven {driven:.1f} m, net {net:.1f} m", flush=True)  # fmt: skip
+        key = (r["world"], replay["failure"], near, "boxed in" if boxed > 0.5 else "-")
+        groups[key].append((chosen, driven, net, replay["contacts"] > 0))
+    both: dict[tuple, list[tuple]] = defaultdict(list)
+    for key, rows in groups.items():
+        both[("both worlds", *key[1:])] += rows
+    print("world failure nearest boxed episodes: chosen, driven, net (m), with a contact")
+    for key, rows in [*sorted(groups.items()), *sorted(both.items())]:
+        means = np.mean(rows, axis=0)
+        print(*key, len(rows), ":", *(f"{m:.2f}" for m in means[:3]), f"{means[3]:.0%}")
 
 
 if __name__ == "__main__":
