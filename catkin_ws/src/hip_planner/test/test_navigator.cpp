@@ -65,6 +65,19 @@ Perception openGround() {
   return p;
 }
 
+// An obstacle no sensor reports: the robot cannot pass x = 3 for |y| < 10 (a wall below
+// the LiDAR's lowest beam; the caller stops the robot there). The grids say open ground.
+Perception unseenWall() {
+  auto open = std::make_shared<OccupancyGrid>();
+  open->origin = {-10, -10};
+  open->resolution = 0.1;
+  open->width = open->height = 200;
+  open->data.assign(200 * 200, 0);
+  Perception p = openGround();
+  p.lethal = open;
+  return p;
+}
+
 }  // namespace
 
 TEST(Navigator, StraightReachesTheGoalAndCountsItsReplans) {
@@ -498,15 +511,7 @@ TEST(Navigator, CostmapAndHipRouteAroundAWallTheLearnerDoesNotSee) {
 }
 
 TEST(Navigator, RecoveryBacksUpFromWhatItCannotSeeMarksItThenGivesUp) {
-  // An obstacle no sensor reports: the robot cannot pass x = 3 for |y| < 10 (a wall
-  // below the LiDAR's lowest beam). The grids say open ground.
-  auto open = std::make_shared<OccupancyGrid>();
-  open->origin = {-10, -10};
-  open->resolution = 0.1;
-  open->width = open->height = 200;
-  open->data.assign(200 * 200, 0);
-  Perception p = openGround();
-  p.lethal = open;
+  const Perception p = unseenWall();
   for (const bool enabled : {false, true}) {
     NavigatorParams params = with(Method::Costmap);
     params.planner.cost_to_go_lookahead = 4.5;
@@ -554,13 +559,7 @@ TEST(Navigator, MayReplanAtForeseesTheReplansOfRecoveryThatReplanDueDoesNot) {
   // The unseen wall of the test above, with no stalls (backing up takes longer than a
   // replan period): an attempt after no progress replans at once, between the replans
   // due once a second.
-  auto open = std::make_shared<OccupancyGrid>();
-  open->origin = {-10, -10};
-  open->resolution = 0.1;
-  open->width = open->height = 200;
-  open->data.assign(200 * 200, 0);
-  Perception p = openGround();
-  p.lethal = open;
+  const Perception p = unseenWall();
   NavigatorParams params = with(Method::Costmap);
   params.recovery.enabled = true;
   params.recovery.stall_command = 100.0;  // m/s: never stalled
