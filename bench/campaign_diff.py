@@ -12,26 +12,15 @@ names them ('hip,adaptive_phi=1' is the shipped HIP, 'hip' fixed phi 0.75).
 from __future__ import annotations
 
 import argparse
-import json
-from collections import defaultdict
 from pathlib import Path
 
-from hip_eval.stats import condition_name, sign_test
+from hip_eval.campaign import read_records
+from hip_eval.stats import _outcomes, mapped_collisions, sign_test
 
 
-def load(path: Path) -> dict:
-    """(world, condition) -> {(layout, seed): record}."""
-    runs: dict = defaultdict(dict)
-    with path.open() as f:
-        for line in f:
-            if line.strip():
-                r = json.loads(line)
-                runs[(r["world"], condition_name(r))][(r.get("layout"), r.get("seed"))] = r
-    return runs
-
-
-def collided(r: dict) -> bool:
-    return bool(r.get("mapped_collisions"))
+def collisions(records: list[dict], world: str, condition: str) -> str:
+    hits = mapped_collisions(records, world, condition)
+    return f"{hits['episodes']} of {hits['of']}" if hits else "-"
 
 
 def main(argv: list[str] | None = None) -> None:
@@ -39,21 +28,20 @@ def main(argv: list[str] | None = None) -> None:
     parser.add_argument("first", type=Path)
     parser.add_argument("second", type=Path)
     args = parser.parse_args(argv)
-    a, b = load(args.first), load(args.second)
+    a, b = read_records(args.first), read_records(args.second)
     print(f"{'world':24} {'condition':48} {'goals':>9}  only first/second   p  "
-          "mapped-collision episodes")  # fmt: skip
-    for key in sorted(a.keys() & b.keys()):
-        shared = a[key].keys() & b[key].keys()
-        first = sum(bool(a[key][k]["success"]) for k in shared)
-        second = sum(bool(b[key][k]["success"]) for k in shared)
-        only_a = sum(a[key][k]["success"] and not b[key][k]["success"] for k in shared)
-        only_b = sum(b[key][k]["success"] and not a[key][k]["success"] for k in shared)
-        hits_a = sum(collided(a[key][k]) for k in shared)
-        hits_b = sum(collided(b[key][k]) for k in shared)
-        world, condition = key
-        p = sign_test(only_a, only_b)
-        print(f"{world:24} {condition:48} {first:>4}/{second:<4} {only_a:>5} / {only_b:<5} "
-              f"{p:8.2g}  {hits_a} / {hits_b} of {len(shared)}")  # fmt: skip
+          "mapped-collision episodes (first; second)")  # fmt: skip
+    for world in sorted({r["world"] for r in a} & {r["world"] for r in b}):
+        in_a, in_b = _outcomes(a, world), _outcomes(b, world)
+        for condition in sorted(in_a.keys() & in_b.keys()):
+            first, second = in_a[condition], in_b[condition]
+            shared = first.keys() & second.keys()
+            only_a = sum(first[k] and not second[k] for k in shared)
+            only_b = sum(second[k] and not first[k] for k in shared)
+            goals = f"{sum(first[k] for k in shared):>4}/{sum(second[k] for k in shared):<4}"
+            print(f"{world:24} {condition:48} {goals} {only_a:>5} / {only_b:<5} "
+                  f"{sign_test(only_a, only_b):8.2g}  {collisions(a, world, condition)}; "
+                  f"{collisions(b, world, condition)}")  # fmt: skip
 
 
 if __name__ == "__main__":
