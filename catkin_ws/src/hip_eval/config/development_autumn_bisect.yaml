@@ -1,0 +1,17 @@
+# Bisecting campaign v3's autumn loss on the 300 pairs of development_autumn_300.yaml
+# (autumn world, layouts 50-59, 30 a layout). Group 1, Costmap-only, runs with campaign
+# v2's code (a worktree of 13296ec, `--groups 1`) and today's: it uses neither the
+# admissibility rule nor the learner, so a loss there lies in the footprint, the
+# cost-to-go's inflation or the harness. Group 2 runs today's HIP with v2's footprint and
+# inflation (`padded`) and without the admissibility rule (`admissible_off`).
+# python -m hip_eval campaign <this file> --out docs/results/development_autumn_bisect.jsonl
+# (v2's code: --groups 1 --out docs/results/development_autumn_bisect_13296ec.jsonl)
+episodes: 300
+first_seed: 0
+first_layout: 50
+per_layout: 30
+groups:
+  - worlds: [in_distribution_autumn]
+    conditions: [costmap]
+  - worlds: [in_distribution_autumn]
+    conditions: ["hip,planner_variant=padded", "hip,planner_variant=admissible_off"]
