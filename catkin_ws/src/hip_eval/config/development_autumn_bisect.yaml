@@ -3,7 +3,8 @@
 # v2's code (a worktree of 13296ec, `--groups 1`) and today's: it uses neither the
 # admissibility rule nor the learner, so a loss there lies in the footprint, the
 # cost-to-go's inflation or the harness. Group 2 runs today's HIP with v2's footprint and
-# inflation (`padded`) and without the admissibility rule (`admissible_off`).
+# inflation (`padded`) and without the admissibility rule (`admissible_off`). Group 3:
+# Costmap-only with v2's footprint and inflation.
 # python -m hip_eval campaign <this file> --out docs/results/development_autumn_bisect.jsonl
 # (v2's code: --groups 1 --out docs/results/development_autumn_bisect_13296ec.jsonl)
 episodes: 300
@@ -15,3 +16,5 @@ groups:
     conditions: [costmap]
   - worlds: [in_distribution_autumn]
     conditions: ["hip,planner_variant=padded", "hip,planner_variant=admissible_off"]
+  - worlds: [in_distribution_autumn]
+    conditions: ["costmap,planner_variant=padded"]
