@@ -4,7 +4,8 @@
 # admissibility rule nor the learner, so a loss there lies in the footprint, the
 # cost-to-go's inflation or the harness. Group 2 runs today's HIP with v2's footprint and
 # inflation (`padded`) and without the admissibility rule (`admissible_off`). Group 3:
-# Costmap-only with v2's footprint and inflation.
+# Costmap-only with v2's footprint and inflation. Group 4: Costmap-only with one half of
+# `padded` each, v2's inflation (`inflation_v2`) or v2's width (`width_v2`).
 # python -m hip_eval campaign <this file> --out docs/results/development_autumn_bisect.jsonl
 # (v2's code: --groups 1 --out docs/results/development_autumn_bisect_13296ec.jsonl)
 episodes: 300
@@ -18,3 +19,5 @@ groups:
     conditions: ["hip,planner_variant=padded", "hip,planner_variant=admissible_off"]
   - worlds: [in_distribution_autumn]
     conditions: ["costmap,planner_variant=padded"]
+  - worlds: [in_distribution_autumn]
+    conditions: ["costmap,planner_variant=inflation_v2", "costmap,planner_variant=width_v2"]
