@@ -21,19 +21,20 @@ learned_cap: 64.0        # nats: -log q above it counts as it (ours); 0: no cap 
 cost_to_go_lookahead: 4.5  # m along it the directive region aims at; 0: at the goal (the paper's)
 cost_to_go_weight: 0.0     # per m of cost-to-go gained by a trajectory's end, times phi; 0: none
 cost_to_go_blocked_cost: 4.0  # extra m per m through a cell the robot cannot enter; 0: never crossed
-cost_to_go_inflation: 0.5  # m the lethal cells grow by for it: half the padded footprint's
-                           # width (the costmap's inscribed radius is 0: the footprint holds the body)
+cost_to_go_inflation: 0.435  # m the lethal cells grow by for it: half the padded footprint's
+                             # width (the costmap's inscribed radius is 0: the footprint holds the body)
 cost_to_go_global: 0     # 1: over everything mapped since the goal, kept in the odom frame, not
                          # the 40 m window alone (hip_planner/global_lethal_layer.hpp); off: no
                          # measured effect on development layouts (docs/PLANNER.md)
 # m: a trajectory position costs the dearest cell under this footprint along its heading
 # (ours), and the admissibility rule counts the positions where it touches a lethal cell:
-# the simulated Husky's collision body, 0.99 m long and 0.90 m across its wheel spheres
-# (husky_sim/physics.hpp), padded by 0.1 m along and 0.05 m a side (move_base's
-# footprint_padding; development_body.yaml). On a real A200 (0.99 x 0.67 m): 1.19 x 0.87.
-# 0 x 0: the cell under its centre (the paper's).
+# the A200's 0.99 x 0.67 m padded by 0.1 m a side (move_base's footprint_padding). The
+# simulated body is 0.90 m across its wheel spheres, but covering it (1.19 x 1.00 m,
+# hip_planner_body05.yaml, campaign v3's) cost goals on 300 development pairs a world
+# (development_autumn_bisect.yaml, docs/PLANNER.md). 0 x 0: the cell under its centre
+# (the paper's).
 footprint_length: 1.19
-footprint_width: 1.00
+footprint_width: 0.87
 # Direction never buys a collision (ours; HIP only; 0: off, the paper's): a trajectory whose
 # footprint touches lethal cells at more positions than the least any trajectory does (0
 # while a clear one exists) is left out when the learner scores it below this quantile of

@@ -1,8 +1,9 @@
 # The evaluation campaign on the dense benchmark worlds and the appearance world: HIP as
 # shipped (adaptive phi) against its parts, Straight and both oracles, and the phi sweep.
-# `make eval` runs it (resumable) into docs/results/campaign_v3.jsonl. Run it once, with
-# frozen code and models; campaign_v2.jsonl is its run before the footprint's body discs
-# and the grid update for recovery's replans. The first campaign (fixed phi; Random, BC,
+# `make eval` runs it (resumable) into docs/results/campaign_v4.jsonl. Run it once, with
+# frozen code and models; campaign_v3.jsonl is its run with the 1.19 x 1.00 m footprint
+# (planner_variant=body05 replays it), campaign_v2.jsonl before the footprint's body
+# discs and the grid update for recovery's replans. The first campaign (fixed phi; Random, BC,
 # the Learner's modality ablation) is docs/results/campaign.jsonl, run by this file at its
 # commit; campaign_sparse.yaml is the same on the sparse worlds.
 # Episode k of a world: seed first_seed + k, layout first_layout + k // per_layout
