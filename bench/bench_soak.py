@@ -11,9 +11,12 @@ node's resident memory (/proc) each 10 s and reads the costmap's 10-s reports
 
 Writes bench/results/soak.json: goals sent / reached / failed by reason, per-node
 RSS at the start, after 5 minutes and at the end, costmap insert_ms at the start
-and end, and the summary fields rss_growth_max (largest end / 5-minute RSS over
-the nodes; target <= 1.10), insert_ms_ratio (mean of the last 5 minutes' reports
-over the first 5 minutes'; target <= 1.2), node_restarts (a node that died or
+and end, every report (wall s, insert ms, voxels, where the robot was, and how many
+passable and rigid parts lie within the LiDAR's 10 m there, so that a slower late
+window can be told apart from a grassier one: `scene`), and the summary fields
+rss_growth_max (largest end / 5-minute RSS over the nodes; target <= 1.10),
+insert_ms_ratio (mean of the last 5 minutes' reports over the first 5 minutes';
+target <= 1.2), node_restarts (a node that died or
 changed process; target 0) and error_lines (target 0).
 """
 
@@ -61,6 +64,15 @@ def mean(values: list[float]) -> float | None:
     return round(float(np.mean(values)), 3) if values else None
 
 
+def parts_near(info, x: float, y: float, radius: float = 10.0) -> dict:
+    """The passable and rigid parts whose base lies within `radius` of (x, y)."""
+    near = {"passable": 0, "rigid": 0}
+    for p in info.primitives:
+        if math.hypot(p.base[0] - x, p.base[1] - y) <= radius:
+            near["rigid" if p.rigid else "passable"] += 1
+    return near
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--minutes", type=float, default=30.0)
@@ -102,7 +114,7 @@ def main() -> None:
     launch.start()
     rng = np.random.default_rng(args.seed)
     goals = {"sent": 0, "reached": 0, "failed": {}, "resets": 0}
-    reports: list[tuple[float, float, int]] = []  # (wall s, insert ms, voxels)
+    reports: list[tuple[float, float, int, float, float]] = []  # wall s, ms, voxels, x, y
     errors: list[str] = []
     samples: list[tuple[float, dict]] = []  # (wall s, {node: rss MB})
     statuses: list[EpisodeStatus] = []
@@ -112,7 +124,9 @@ def main() -> None:
         if msg.name == "/hip_costmap":
             match = REPORT.search(msg.msg)
             if match:
-                reports.append((time.time() - start, float(match[1]), int(match[2])))
+                at = truth[-1].pose.pose.position if truth else None
+                x, y = (at.x, at.y) if at else (math.nan, math.nan)
+                reports.append((time.time() - start, float(match[1]), int(match[2]), x, y))
         if msg.level >= Log.ERROR and msg.name != "/hip_soak":
             errors.append(f"{msg.name}: {msg.msg}"[:300])
 
@@ -188,8 +202,19 @@ def main() -> None:
     at5 = rss_at(5.0)
     growth = {n: round(final[n] / at5[n], 3) if final[n] and at5.get(n) else None for n in NODES}
     duration = 60.0 * args.minutes
-    early = [ms for t, ms, _ in reports if t <= 300.0]
-    late = [ms for t, ms, _ in reports if t >= duration - 300.0]
+    early = [ms for t, ms, *_ in reports if t <= 300.0]
+    late = [ms for t, ms, *_ in reports if t >= duration - 300.0]
+    info = sim.world_info()
+    series = [
+        {"t": round(t, 1), "insert_ms": ms, "voxels": voxels, "x": round(x, 2),
+         "y": round(y, 2), **parts_near(info, x, y)}
+        for t, ms, voxels, x, y in reports if math.isfinite(x)
+    ]  # fmt: skip
+
+    def scene(first: float, last: float) -> dict:
+        window = [r for r in series if first <= r["t"] <= last]
+        return {key: mean([r[key] for r in window]) for key in ("insert_ms", "passable", "rigid")}
+
     result = {
         "minutes": args.minutes,
         "goals": goals,
@@ -202,6 +227,12 @@ def main() -> None:
             "start": reports[0][2] if reports else None,
             "end": reports[-1][2] if reports else None,
         },
+        # The first and last 5 minutes: insert time and the parts within 10 m of the robot.
+        "scene": {
+            "first_5_min": scene(0.0, 300.0),
+            "last_5_min": scene(duration - 300.0, duration),
+        },
+        "reports": series,
         "node_restarts": restarts + sum(1 for n in NODES if first_pids[n] is None),
         "error_lines": len(errors),
         "errors": errors[:20],
