@@ -12,6 +12,14 @@ counts (the least of the library, the chosen one's), the plan's clearance of the
 with the simulated body (0.99 x 0.90 m) along it, the tracking error, and the lethal
 cells near the robot by what lies under them (rigid part, grass, neither). The summary
 names what each episode's first mapped collision came from (first_cause).
+
+With `--boxed`, every replan where no trajectory is clear of lethal cells (boxed in) is
+classed by what the lethal cells within 1.5 m mostly are in the simulator's truth
+(grass or rigid parts), and the summary gains `boxed`: by outcome, the mean share of an
+episode's replans boxed in by each; by class, the boxed replans, the share followed by
+a mapped contact within 2 s, and the median of the least learned cost (-log q, capped)
+among the least-lethal trajectories: whether the learner tells the two apart, as a
+response to being boxed in before the contact would need.
 """
 
 from __future__ import annotations
@@ -152,7 +160,49 @@ def first_cause(row: dict) -> str:
     return "the plan through it, unseen by the body check"
 
 
-def run_world(world: str, condition: str, episodes: int, history: bool, out_path: str) -> dict:
+def boxed_kind(ctx, info) -> tuple[str, float] | None:
+    """At a replan boxed in: 'grass' or 'rigid' (what the lethal cells within 1.5 m of the
+    robot mostly are), and the least learned cost among the least-lethal trajectories."""
+    costs, _ = ctx["navigator"].last_costs()
+    if not len(costs) or costs[:, 5].min() == 0:
+        return None
+    sim, grid = ctx["sim"], ctx["costmap"]
+    state = sim.state()
+    raw = (grid.raw(), grid.origin, grid.resolution)
+    near = near_lethal(raw, (state.x, state.y), pose_of(sim.map_to_odom()), info)
+    least = costs[costs[:, 5] == costs[:, 5].min()]
+    return ("grass" if near["grass"] > near["rigid"] else "rigid"), float(np.min(least[:, 1]))
+
+
+def boxed_summary(episodes: list[tuple[str, list, list]]) -> dict:
+    """episodes: (outcome, every replan as (t, kind or None, least learned), mapped contact
+    times)."""
+    by_outcome: dict = {}
+    for outcome, boxed, _ in episodes:
+        entry = by_outcome.setdefault(outcome, {"episodes": 0, "grass": [], "rigid": []})
+        entry["episodes"] += 1
+        for kind in ("grass", "rigid"):
+            entry[kind].append(sum(k == kind for _, k, _ in boxed) / max(len(boxed), 1))
+    for entry in by_outcome.values():
+        for kind in ("grass", "rigid"):
+            entry[f"replans_boxed_by_{kind}"] = round(float(np.mean(entry.pop(kind))), 3)
+    by_kind = {}
+    for kind in ("grass", "rigid"):
+        rows = [(t, learned, hits) for _, boxed, hits in episodes
+                for t, k, learned in boxed if k == kind]  # fmt: skip
+        followed = [any(t < h <= t + 2.0 for h in hits) for t, _, hits in rows]
+        learned = [v for _, v, _ in rows if math.isfinite(v)]
+        by_kind[kind] = {
+            "replans": len(rows),
+            "mapped_contact_within_2_s": round(float(np.mean(followed)), 3) if rows else None,
+            "least_learned_median": round(float(np.median(learned)), 2) if learned else None,
+        }
+    return {"by_outcome": by_outcome, "by_kind": by_kind}
+
+
+def run_world(
+    world: str, condition: str, episodes: int, history: bool, out_path: str, boxed: bool = False
+) -> dict:
     from hip_eval.episode import navigator_params, simulator
 
     specs = campaign.episodes([world], [condition], episodes, first_layout=50)
@@ -163,16 +213,19 @@ def run_world(world: str, condition: str, episodes: int, history: bool, out_path
             info = simulator(spec.world, spec.layout).world_info()
             params = navigator_params(spec)
             footprint = (params["footprint_length"], params["footprint_width"])
-            rows, replans = [], []
+            rows, replans, boxed_at = [], [], []
 
             def on_event(ctx, spec=spec, info=info, rows=rows, footprint=footprint):
                 if ctx["event"].type == "contact":
                     rows.append(describe(ctx, spec, info, footprint))
 
-            def on_replan(ctx, replans=replans):
+            def on_replan(ctx, replans=replans, boxed_at=boxed_at, info=info):
                 costs, index = ctx["navigator"].last_costs()
                 if not len(costs):
                     return False
+                if boxed:  # every replan: (t, None, nan) where not boxed in
+                    kind = boxed_kind(ctx, info) or (None, math.nan)
+                    boxed_at.append((ctx["navigator"].status.elapsed, *kind))
                 state = ctx["sim"].state()
                 replans.append((round(ctx["navigator"].status.elapsed, 1),
                                 round(ctx["sim"].rigid_clearance(state.x, state.y), 2),
@@ -181,7 +234,11 @@ def run_world(world: str, condition: str, episodes: int, history: bool, out_path
                                 ctx["navigator"].status.message[:60]))  # fmt: skip
 
             record = run_episode(spec, on_event=on_event,
-                                 on_replan=on_replan if history else None)  # fmt: skip
+                                 on_replan=on_replan if history or boxed else None)  # fmt: skip
+            if boxed:
+                hits = [r["t"] for r in rows if r["mapped"]]
+                outcome = "succeeded" if record["success"] else "failed"
+                summary.setdefault("_boxed", []).append((outcome, boxed_at, hits))
             first = next((r for r in rows if r["mapped"]), None)
             summary["episodes"] += 1
             summary["succeeded"] += record["success"]
@@ -202,6 +259,8 @@ def run_world(world: str, condition: str, episodes: int, history: bool, out_path
                   sum(r["mapped"] for r in rows), "mapped",
                   f"({first_cause(first)})" if first else "", flush=True)  # fmt: skip
     summary["first_causes"] = dict(summary["first_causes"].most_common())
+    if boxed:
+        summary["boxed"] = boxed_summary(summary.pop("_boxed", []))
     return summary
 
 
@@ -217,11 +276,14 @@ def main() -> None:
         action="store_true",
         help="print every replan before an episode's first mapped contact",
     )
+    parser.add_argument(
+        "--boxed", action="store_true", help="class every boxed-in replan (module docstring)"
+    )
     args = parser.parse_args()
     # One process a world (the machine's cores), each its own episodes in order.
     with multiprocessing.get_context("spawn").Pool(len(args.worlds)) as pool:
         jobs = {w: pool.apply_async(run_world, (w, args.condition, args.episodes, args.history,
-                                                f"{args.out}_{w}.jsonl"))
+                                                f"{args.out}_{w}.jsonl", args.boxed))
                 for w in args.worlds}  # fmt: skip
         worlds = {w: job.get() for w, job in jobs.items()}
     result = {"what": "the first mapped collision of each episode, by what it came from "
