@@ -28,6 +28,7 @@ import argparse
 import json
 import math
 import multiprocessing
+import sys
 from collections import Counter
 
 import numpy as np
@@ -290,8 +291,7 @@ def main() -> None:
                       "(bench/contact_study.py)",
               "condition": args.condition, "layouts": "50-59 (development)",
               "worlds": worlds, "commit": measured_at(),
-              "command": "tools/run.sh python bench/contact_study.py --summary "
-                         "bench/results/contact_study.json"}  # fmt: skip
+              "command": "tools/run.sh python bench/contact_study.py " + " ".join(sys.argv[1:])}  # fmt: skip
     print(json.dumps(result, indent=1))
     if args.summary:
         with open(args.summary, "w") as f:
