@@ -287,11 +287,12 @@ def main() -> None:
                                                 f"{args.out}_{w}.jsonl", args.boxed))
                 for w in args.worlds}  # fmt: skip
         worlds = {w: job.get() for w, job in jobs.items()}
+    command = " ".join(["tools/run.sh python bench/contact_study.py", *sys.argv[1:]])
     result = {"what": "the first mapped collision of each episode, by what it came from "
                       "(bench/contact_study.py)",
               "condition": args.condition, "layouts": "50-59 (development)",
               "worlds": worlds, "commit": measured_at(),
-              "command": "tools/run.sh python bench/contact_study.py " + " ".join(sys.argv[1:])}  # fmt: skip
+              "command": command}  # fmt: skip
     print(json.dumps(result, indent=1))
     if args.summary:
         with open(args.summary, "w") as f:
