@@ -18,8 +18,9 @@ classed by what the lethal cells within 1.5 m mostly are in the simulator's trut
 (grass or rigid parts), and the summary gains `boxed`: by outcome, the mean share of an
 episode's replans boxed in by each; by class, the boxed replans, the share followed by
 a mapped contact within 2 s, and the median of the least learned cost (-log q, capped)
-among the least-lethal trajectories: whether the learner tells the two apart, as a
-response to being boxed in before the contact would need.
+among the least-lethal trajectories, and that cost's ROC AUC for a rigid box against a
+grass one: whether the learner tells the two apart, as a response to being boxed in
+before the contact would need.
 """
 
 from __future__ import annotations
@@ -198,7 +199,15 @@ def boxed_summary(episodes: list[tuple[str, list, list]]) -> dict:
             "mapped_contact_within_2_s": round(float(np.mean(followed)), 3) if rows else None,
             "least_learned_median": round(float(np.median(learned)), 2) if learned else None,
         }
-    return {"by_outcome": by_outcome, "by_kind": by_kind}
+    # How well the least learned cost tells a grass box (lower: liked) from a rigid one.
+    scored = [(k == "rigid", v) for _, boxed, _ in episodes for _, k, v in boxed
+              if k and math.isfinite(v)]  # fmt: skip
+    auc = None
+    if len({r for r, _ in scored}) == 2:
+        from sklearn.metrics import roc_auc_score
+
+        auc = round(float(roc_auc_score([r for r, _ in scored], [v for _, v in scored])), 3)
+    return {"by_outcome": by_outcome, "by_kind": by_kind, "rigid_by_learned_cost_auc": auc}
 
 
 def run_world(
