@@ -144,8 +144,9 @@ bench-eval: setup
 
 # The evaluation campaign (resumable): HIP, its parts, Straight, both oracles, the phi sweep.
 # EPISODES=20 for a shorter run, GROUPS=1 for the file's first group only (the main
-# comparison; the rest resumes later); per-episode records in docs/results/campaign_v4.jsonl
-# (campaign_v3.jsonl: the same file at b66bb47 and fd11146, with the 1.19 x 1.00 m
+# comparison; the rest resumes later); per-episode records in docs/results/campaign_v5.jsonl,
+# the conditions the ramp's new start leaves as they were taken from campaign_v4.jsonl (HIP
+# with the ramp from 0.75; campaign_v3.jsonl: at b66bb47 and fd11146, with the 1.19 x 1.00 m
 # footprint; campaign_v2.jsonl: at 13296ec and 3dbfc0e, before the body discs and the grid
 # update for recovery's replans).
 EPISODES ?=
@@ -153,7 +154,8 @@ GROUPS ?=
 WORKERS ?= $(shell nproc)
 eval: setup
 	tools/run.sh python -m hip_eval campaign catkin_ws/src/hip_eval/config/campaign.yaml \
-	  --out docs/results/campaign_v4.jsonl --workers $(WORKERS) $(if $(EPISODES),--episodes $(EPISODES)) \
+	  --out docs/results/campaign_v5.jsonl --reuse docs/results/campaign_v4.jsonl \
+	  --workers $(WORKERS) $(if $(EPISODES),--episodes $(EPISODES)) \
 	  $(if $(GROUPS),--groups $(GROUPS))
 
 # The benchmark worlds' crossing statistics on development layouts 50-59 (their calibration)

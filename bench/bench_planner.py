@@ -47,9 +47,12 @@ def measure(scene: str) -> dict:
     from hip_eval.episode import EpisodeSpec
     from hip_eval.ros_episode import sim_launch
     from hip_msgs.msg import EpisodeStatus
+    from hip_planner import DEFAULT_PHI
 
     world, layout, seed, what = SCENES[scene]
-    spec = EpisodeSpec(world, layout, seed, "hip")
+    # at the paper's phi*, the workload bench/results/planner.json measured (hip_planner.yaml's
+    # phi has changed since)
+    spec = EpisodeSpec(world, layout, seed, "hip", phi=DEFAULT_PHI)
     samples: dict[int, tuple[float, float]] = {}
     last = EpisodeStatus()
     with sim_launch(spec):

@@ -35,7 +35,13 @@ def measure(variant: str) -> dict:
 
     for seed in range(6):
         spec = EpisodeSpec(
-            "in_distribution_sparse", 50 + seed // 2, seed, "hip", costmap_variant=variant
+            # phi 0.75, which the learned term's weight 0.25 above assumes
+            "in_distribution_sparse",
+            50 + seed // 2,
+            seed,
+            "hip",
+            phi=0.75,
+            costmap_variant=variant,
         )
         run_episode(spec, on_replan=grab)
     r = np.array(rows, dtype=float)

@@ -106,8 +106,19 @@ def test_every_key_the_launch_tree_sets_is_read_by_the_node(node):
         assert keys <= NODE_KEYS_READ[node](), (variant, sorted(keys))
 
 
-def test_the_planner_yaml_states_hips_phi():
+def test_an_episode_without_a_phi_runs_the_phi_the_node_would():
+    # The node takes phi from hip_planner.yaml and its variant; so does an evaluation
+    # spec that states none, and its record says which ran. The shipped ramp starts
+    # below the paper's phi*, which the paper variant keeps.
     import yaml
 
+    from hip_eval.episode import EpisodeSpec, navigator_params, with_phi
+
     shipped = yaml.safe_load((bringup() / "config" / "hip_planner.yaml").read_text())
-    assert shipped["phi"] == DEFAULT_PHI
+    spec = with_phi(EpisodeSpec("tiny", 0, 0, "hip"))
+    assert spec.phi == shipped["phi"] != DEFAULT_PHI
+    assert navigator_params(EpisodeSpec("tiny", 0, 0, "hip"))["phi"] == shipped["phi"]
+    assert with_phi(EpisodeSpec("tiny", 0, 0, "hip", planner_variant="paper")).phi == DEFAULT_PHI
+    assert with_phi(EpisodeSpec("tiny", 0, 0, "hip", phi=0.5)).phi == 0.5  # stated: kept
+    # phi is HIP's alone: the other methods' specs keep the records' DEFAULT_PHI
+    assert with_phi(EpisodeSpec("tiny", 0, 0, "costmap")).phi == DEFAULT_PHI

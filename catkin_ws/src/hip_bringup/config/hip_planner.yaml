@@ -1,7 +1,9 @@
 # hip_planner/hip_planner_node. Paper eq. 1:
 #   L = C_directive + (1 - phi) (-log q) + phi sum C_costmap
 method: hip              # hip | costmap | learner | straight | random | bc | oracle
-phi: 0.75                # paper's phi*; costmap forces 1, learner 0
+# where adaptive phi starts (below); the paper's phi* 0.75 is the paper variant's and the core's
+# default (DEFAULT_PHI); 0.25 from 600 development pairs a world (docs/PLANNER.md, "Adaptive phi")
+phi: 0.25                # costmap forces 1, learner 0
 replan_rate: 1.0         # Hz (paper f_L)
 control_rate: 10.0       # Hz of cmd_vel (in lockstep the simulator advances on it)
 # Directive cost: delta when a trajectory ends outside a rectangle along the

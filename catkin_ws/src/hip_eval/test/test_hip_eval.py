@@ -7,7 +7,13 @@ from dataclasses import asdict
 import pytest
 
 from hip_eval import campaign, stats
-from hip_eval.episode import EpisodeSpec, costmap_params, navigator_params, run_episode
+from hip_eval.episode import (
+    EpisodeSpec,
+    costmap_params,
+    navigator_params,
+    run_episode,
+    with_phi,
+)
 
 # These tests check the harness, not the benchmark: they run on the sparse world, whose
 # episodes take a third of the dense benchmark worlds' time.
@@ -32,7 +38,7 @@ def test_planner_and_costmap_settings_parse_and_name_their_condition():
     )
     assert c == {"method": "hip", "cost_to_go_lookahead": 4.5, "adaptive_phi": True,
                  "costmap_variant": "grass_lethal+alpha_per_cell"}  # fmt: skip
-    spec = EpisodeSpec(world=SPARSE, layout=100, seed=0, **c)
+    spec = with_phi(EpisodeSpec(world=SPARSE, layout=100, seed=0, **c))  # as campaigns state it
     name = stats.condition_name(asdict(spec))
     assert "cost_to_go_lookahead=4.5" in name and "adaptive_phi=1" in name
     assert navigator_params(spec)["cost_to_go_lookahead"] == 4.5
@@ -317,11 +323,11 @@ def test_a_campaign_runs_on_a_local_ray_instance(tmp_path):
 
 
 def test_the_report_tables_hold_every_method_and_the_paper_numbers(tmp_path):
-    from hip_eval import report
+    from hip_eval import figures, report
 
-    # HIP as shipped (adaptive phi, from hip_planner.yaml) succeeds once in two; with
+    # HIP as campaign v4 shipped it (adaptive phi from 0.75) succeeds once in two; with
     # phi fixed at 0.75 (its spec's adaptive_phi 0, or a record from before the field)
-    # it fails where the shipped one succeeded.
+    # it fails where the adaptive one succeeded.
     records = [
         {"world": "in_distribution", "layout": 100, "seed": seed, "method": m, "phi": 0.75,
          "model": "dim_rgbd.pt", "success": s, "failure": "none" if s else "trapped",
@@ -337,16 +343,22 @@ def test_the_report_tables_hold_every_method_and_the_paper_numbers(tmp_path):
     assert [stats.condition_name(r) for r in records[1:]] == [
         "hip,adaptive_phi=1", "hip,adaptive_phi=1", "learner", "hip",
         "hip,costmap_variant=paper,planner_variant=paper"]  # fmt: skip
-    text = report.tables(records)
+    v4 = "hip,adaptive_phi=1"  # the condition these records call HIP
+    text = report.tables(records, v4)
     assert "| HIP | 1/2 = 0.50" in text
+    # By default HIP is what hip_planner.yaml ships: the ramp from its phi.
+    assert figures.SHIPPED_HIP == f"hip,phi={figures.planner_config()['phi']:g},adaptive_phi=1"
+    shipped = [dict(r, phi=0.25) if stats.condition_name(r) == v4 else r for r in records]
+    assert "| HIP | 1/2 = 0.50" in report.tables(shipped)
+    assert "| HIP | 1/2 = 0.50" not in report.tables(records)
     assert "success of Oracle (paper's) (in distribution)" in text
-    strong = report.tables(records + [dict(records[0], oracle_max_slope=34.4, success=False)])
+    strong = report.tables(records + [dict(records[0], oracle_max_slope=34.4, success=False)], v4)
     assert "| Oracle + slopes | 0/1 = 0.00" in strong and "no oracle (in distribution)" in strong
     assert "| in distribution | 2 | 0.75 | 1.50 | 0.50 | 0.50 |" in text
     assert "| adaptive φ (0.75, rising to 0.95 on unfamiliar scenes) | 1/2 = 0.50" in text
     assert "| 0.75 | 0/1 = 0.00" in text  # the sweep's fixed 0.75
     assert "| eq. 1 as the paper writes it (φ = 0.75) | 1/1 = 1.00" in text
-    assert "### HIP (adaptive φ) against each condition" in text
+    assert "### HIP (adaptive φ from 0.75) against each condition" in text
     assert "| HIP φ = 0.75 fixed | 1 / 0 of 1" in text
     assert "| RGB-D | 0/1 = 0.00" in text and "| 0.76 |" in text
     assert "| Learner (φ = 0) | 1 / 0 of 1, p = 1 |" in text  # HIP's pair against it
@@ -359,7 +371,7 @@ def test_the_report_tables_hold_every_method_and_the_paper_numbers(tmp_path):
     doc.write_text("intro\n<!-- tables -->\nold\n<!-- /tables -->\nprose\n")
     results = tmp_path / "r.jsonl"
     results.write_text("\n".join(json.dumps(r) for r in records))
-    report.main([str(results), "--doc", str(doc), "--images", str(tmp_path)])
+    report.main([str(results), "--doc", str(doc), "--images", str(tmp_path), "--hip", v4])
     new = doc.read_text()
     assert new.startswith("intro\n") and new.endswith("prose\n") and "\nold\n" not in new
     assert (tmp_path / "results_success.png").exists()
@@ -367,14 +379,14 @@ def test_the_report_tables_hold_every_method_and_the_paper_numbers(tmp_path):
     # a second campaign's tables in the same document, between their own markers
     doc.write_text(new + "<!-- dense -->\n<!-- /dense -->\n")
     report.main([str(results), "--doc", str(doc), "--images", str(tmp_path),
-                 "--marker", "dense", "--prefix", "dense"])  # fmt: skip
+                 "--marker", "dense", "--prefix", "dense", "--hip", v4])  # fmt: skip
     assert doc.read_text().count("| HIP | 1/2 = 0.50") == 2
     assert (tmp_path / "dense_phi.png").exists()
     # one world of a file holding two benchmarks; a world it lacks is an error naming it
     other = [dict(r, world="in_distribution_sparse", success=False) for r in records]
     results.write_text("\n".join(json.dumps(r) for r in records + other))
     report.main([str(results), "--doc", str(doc), "--images", str(tmp_path),
-                 "--worlds", "in_distribution_sparse"])  # fmt: skip
+                 "--worlds", "in_distribution_sparse", "--hip", v4])  # fmt: skip
     only = doc.read_text().split("<!-- tables -->")[1].split("<!-- /tables -->")[0]
     assert "| HIP | 0/2 = 0.00" in only and "(sparse)" in only
     assert "in distribution (success" not in only
@@ -424,7 +436,8 @@ def test_a_learner_whose_scorer_refuses_gets_the_costmap_it_falls_back_on(monkey
 def test_a_recovery_replans_on_the_grid_every_update_would_have_given():
     # Grid updates no replan reads are skipped; a recovery attempt replans between the
     # replans due, and used to read an update older than the ROS stack's.
-    spec = EpisodeSpec(world="in_distribution", layout=51, seed=19, method="hip")
+    # (phi stated: the episode with a recovery was found with the paper's phi*)
+    spec = EpisodeSpec(world="in_distribution", layout=51, seed=19, method="hip", phi=0.75)
     fast = run_episode(spec)
     assert fast["recoveries"] >= 1
     built = run_episode(spec, on_replan=lambda context: False)  # every update made
@@ -475,3 +488,21 @@ def test_mapped_collisions_are_counted_per_condition_and_world():
     assert stats.mapped_collisions(records, "w", "hip") == {
         "of": 2, "episodes": 1, "mapped": 2, "contacts": 4, "stuck_on_mapped": 1}  # fmt: skip
     assert stats.mapped_collisions(records, "w", "learner") is None
+
+
+def test_a_rerun_campaign_takes_the_episodes_of_unchanged_conditions_from_an_earlier_one(
+    tmp_path,
+):
+    specs = campaign.episodes(["tiny"], ["hip", "costmap"], 3)
+    earlier = tmp_path / "v1.jsonl"
+    old = [dict(asdict(s), success=True, outcome="succeeded", code_version="v1")
+           for s in specs if s.method == "costmap"]  # fmt: skip
+    old += [dict(old[0], seed=99)]  # not an episode of this campaign
+    old[1]["outcome"] = "error"  # raised: to run again
+    earlier.write_text("\n".join(json.dumps(r) for r in old))
+    out = tmp_path / "v2.jsonl"
+    assert campaign.carry_over(specs, out, [earlier]) == 2
+    assert campaign.carry_over(specs, out, [earlier]) == 0  # already there
+    left = [s for s in specs if campaign.key_of(asdict(s)) not in campaign.done_keys(out)]
+    assert sorted((s.method, s.seed) for s in left) == [
+        ("costmap", 1), ("hip", 0), ("hip", 1), ("hip", 2)]  # fmt: skip

@@ -12,8 +12,8 @@ from nav_msgs.msg import Path
 from stack_watch import StackWatch, phi_of
 from std_srvs.srv import SetBool
 
+from hip_eval.episode import planner_config
 from hip_msgs.msg import EpisodeStatus
-from hip_planner import DEFAULT_PHI
 
 
 class HipStackCheck(unittest.TestCase):
@@ -45,7 +45,7 @@ class HipStackCheck(unittest.TestCase):
         missed = [(s.replans, s.message) for s in early if not s.learner_available]
         self.assertFalse(missed, "replans without the learner")
         self.assertEqual(active.method, "hip")
-        self.assertAlmostEqual(rospy.get_param("/hip_planner/phi"), DEFAULT_PHI)  # the YAML's
+        self.assertAlmostEqual(rospy.get_param("/hip_planner/phi"), planner_config()["phi"])
         self.assertTrue(rospy.get_param("/hip_planner/adaptive_phi"))  # shipped on
         self.assertAlmostEqual(active.phi, phi_of(active), places=5)
         self.assertLess(abs(active.goal.x - 11.0), 0.1)  # in odom, which starts at the start

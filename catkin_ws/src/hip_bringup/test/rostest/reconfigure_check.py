@@ -10,8 +10,8 @@ import rospy
 import rostest
 from stack_watch import StackWatch, phi_of
 
+from hip_eval.episode import planner_config
 from hip_msgs.msg import EpisodeStatus
-from hip_planner import DEFAULT_PHI
 
 
 class ReconfigureCheck(unittest.TestCase):
@@ -20,7 +20,7 @@ class ReconfigureCheck(unittest.TestCase):
         watch = StackWatch(self, "/reconfigure_check")
         client = dynamic_reconfigure.client.Client("/hip_planner", timeout=60.0)
         config = client.get_configuration(timeout=10.0)
-        self.assertAlmostEqual(config["phi"], DEFAULT_PHI)  # from hip_planner.yaml
+        self.assertAlmostEqual(config["phi"], planner_config()["phi"])  # from hip_planner.yaml
         active = watch.drive_with_the_learner(-8.0, 8.0)
         self.assertTrue(config["adaptive_phi"])
         self.assertAlmostEqual(active.phi, phi_of(active), places=5)

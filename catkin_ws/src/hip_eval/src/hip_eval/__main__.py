@@ -36,6 +36,15 @@ def main(argv: list[str] | None = None) -> int | None:
     )
     camp.add_argument("--workers", type=int, default=os.cpu_count() or 1)
     camp.add_argument("--ray-address", help="run the episodes on this Ray cluster instead")
+    camp.add_argument(
+        "--reuse",
+        type=Path,
+        nargs="+",
+        default=[],
+        help="earlier results files: their episodes of this campaign's specs are taken as "
+        "they ran, not run again (only for conditions the code change leaves as they were; "
+        "check them with `replay`)",
+    )
     rep = sub.add_parser("replay", help="rerun a seeded sample of recorded episodes, compare")
     rep.add_argument("results", type=Path)
     rep.add_argument("--sample", type=int, default=20)
@@ -71,6 +80,12 @@ def main(argv: list[str] | None = None) -> int | None:
             specs = campaign.from_config(args.config, args.episodes, args.groups)
         except ValueError as error:
             parser.error(str(error))
+        for path in args.reuse:
+            if not path.is_file():
+                parser.error(f"{path}: no such results file to reuse")
+        if args.reuse:
+            taken = campaign.carry_over(specs, args.out, args.reuse)
+            print(f"{taken} episodes taken from {', '.join(map(str, args.reuse))}")
         print(json.dumps(campaign.run(specs, args.out, args.workers, args.ray_address)))
     elif args.command == "replay":
         result = campaign.replay(

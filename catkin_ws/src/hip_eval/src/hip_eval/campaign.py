@@ -23,7 +23,7 @@ from collections.abc import Iterable, Iterator
 from dataclasses import MISSING, asdict, fields
 from pathlib import Path
 
-from hip_eval.episode import EpisodeSpec, model_path, run_episode
+from hip_eval.episode import EpisodeSpec, model_path, run_episode, with_phi
 from hip_eval.threads import SINGLE_THREADED
 
 SPEC_KEYS = [f.name for f in fields(EpisodeSpec)]
@@ -70,8 +70,12 @@ def episodes(
     """Every (world, condition, episode) as a spec, episode-major so that partial results
     cover all conditions evenly."""
     parsed = [parse_condition(c) for c in conditions]
+    # phi stated (the YAML's where the condition has none), as the records state it, so
+    # that a results file resumes
     return [
-        EpisodeSpec(world=w, layout=first_layout + k // per_layout, seed=first_seed + k, **c)
+        with_phi(
+            EpisodeSpec(world=w, layout=first_layout + k // per_layout, seed=first_seed + k, **c)
+        )
         for k in range(count)
         for w in worlds
         for c in parsed
@@ -142,6 +146,26 @@ def read_records(*paths: Path) -> list[dict]:
 def done_keys(path: Path) -> set[tuple]:
     """The specs already in a results file."""
     return {key_of(r) for r in read_records(path)}
+
+
+def carry_over(specs: list[EpisodeSpec], out: Path, sources: Iterable[Path]) -> int:
+    """Appends to `out` the records of earlier results files (`sources`) whose spec is
+    among `specs` and not yet in `out`, and returns how many: a campaign rerun after a
+    change that leaves some of its conditions as they were takes their episodes as they
+    ran. Each keeps its code_version; `hip_eval replay` on them checks that this code
+    still gives them. Records of episodes that raised are left to run again."""
+    wanted = {key_of(asdict(s)) for s in specs} - done_keys(out)
+    taken = []
+    for record in read_records(*sources):
+        key = key_of(record)
+        if key in wanted and record.get("outcome") != "error":
+            taken.append(record)
+            wanted.discard(key)
+    if taken:
+        out.parent.mkdir(parents=True, exist_ok=True)
+        with out.open("a") as f:
+            f.writelines(json.dumps(r) + "\n" for r in taken)
+    return len(taken)
 
 
 def _error(spec: EpisodeSpec, message: str) -> dict:

@@ -16,7 +16,7 @@ from __future__ import annotations
 import copy
 import math
 import time
-from dataclasses import asdict, dataclass
+from dataclasses import asdict, dataclass, replace
 from functools import lru_cache
 from pathlib import Path
 
@@ -53,7 +53,9 @@ class EpisodeSpec:
     layout: int  # layout seed (evaluation layouts are >= 100)
     seed: int  # episode seed: start pose and goal
     method: str  # hip | costmap | learner | straight | random | bc | oracle
-    phi: float = DEFAULT_PHI  # HIP's (the paper's phi*); hip_planner.yaml states it too
+    # HIP's; None: hip_planner.yaml's with the planner variant's over it, as the node
+    # takes it (records always state the phi that ran: with_phi)
+    phi: float | None = None
     model: str = "dim_rgbd.pt"  # in the models folder
     bc_model: str = "bc_rgbd.pt"
     # '' | grass_lethal | grass_passable | alpha_per_cell, or several joined by '+'
@@ -233,14 +235,34 @@ OVERRIDES = (
 )  # fmt: skip
 
 
+def _planner_yaml(variant: str) -> tuple[dict, list[str]]:
+    """hip_planner.yaml with each hip_planner_<name>.yaml of the variant over it, and the
+    files read."""
+    planner = planner_config()
+    files = ["hip_planner.yaml"]
+    for name in filter(None, variant.split("+")):
+        planner.update(_yaml(f"hip_planner_{name}.yaml"))
+        files.append(f"hip_planner_{name}.yaml")
+    return planner, files
+
+
+def with_phi(spec: EpisodeSpec) -> EpisodeSpec:
+    """The spec with its phi stated: a HIP spec without one takes the phi of
+    hip_planner.yaml and its variant, as the node does. phi is HIP's alone (Costmap-only
+    forces 1, the Learner 0); the other methods' specs state DEFAULT_PHI, as every record
+    did before phi followed the YAML, so that their results files still resume."""
+    if spec.phi is not None:
+        return spec
+    if spec.method != "hip":
+        return replace(spec, phi=DEFAULT_PHI)
+    return replace(spec, phi=float(_planner_yaml(spec.planner_variant)[0].get("phi", DEFAULT_PHI)))
+
+
 def navigator_params(spec: EpisodeSpec, frame_rate_hz: float = 30.0) -> dict:
     """hip_planner.yaml's and action_space.yaml's Navigator keys with the spec's method,
     phi, seed and time limit; hold_frames count frames of the world's frame_rate_hz."""
-    planner = planner_config()
-    files = ["hip_planner.yaml"]
-    for name in filter(None, spec.planner_variant.split("+")):
-        planner.update(_yaml(f"hip_planner_{name}.yaml"))
-        files.append(f"hip_planner_{name}.yaml")
+    spec = with_phi(spec)
+    planner, files = _planner_yaml(spec.planner_variant)
     # As hip_planner_node warns of them: a misspelt key would silently keep its default.
     unknown = sorted(set(planner) - set(NAVIGATOR_KEYS) - set(NODE_KEYS))
     if unknown:
@@ -287,6 +309,7 @@ def run_episode(
     updated (none after its last update): none of this changes a decision. A caller's
     on_replan may look at the costmap, so it is always built and updated then."""
     wall = time.time()
+    spec = with_phi(spec)  # the record states the phi that ran
     builds = spec.method in ("hip", "costmap") or on_replan is not None
     try:
         return _episode(spec, threads, on_replan, trace, builds, wall, on_event)

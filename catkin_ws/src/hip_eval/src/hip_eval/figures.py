@@ -17,24 +17,46 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 from hip_eval import stats  # noqa: E402
+from hip_eval.campaign import parse_condition  # noqa: E402
 from hip_eval.episode import EpisodeSpec, planner_config, run_episode  # noqa: E402
 from hip_learner.frames import to_world_frame  # noqa: E402
 from hip_planner import DEFAULT_PHI  # noqa: E402
 
-ADAPTIVE_PHI = "hip,adaptive_phi=1"  # HIP with adaptive phi (stats.condition_name)
-# HIP as hip_planner.yaml ships it: the condition the report calls "HIP"
-SHIPPED_HIP = ADAPTIVE_PHI if planner_config()["adaptive_phi"] else "hip"
-METHODS = ["random", "straight", "bc", "costmap", "learner", SHIPPED_HIP, "oracle",
-           stats.STRONG_ORACLE]  # fmt: skip
-LABELS = {"random": "Random", "straight": "Straight", "bc": "BC", "costmap": "Costmap",
-          "learner": "Learner", SHIPPED_HIP: "HIP", "oracle": "Oracle (paper's)",
-          stats.STRONG_ORACLE: "Oracle + slopes"}  # fmt: skip
 PHIS = tuple(sorted({0.0, 0.25, 0.5, DEFAULT_PHI, 0.9, 1.0}))  # 0 the Learner, 1 Costmap-only
 
 
 def fixed_phi_condition(phi: float) -> str:
     """The campaign condition that ran HIP's equation with this fixed phi."""
     return {0.0: "learner", DEFAULT_PHI: "hip", 1.0: "costmap"}.get(phi, f"hip,phi={phi:g}")
+
+
+def adaptive_phi_condition(phi: float) -> str:
+    """The condition of HIP with adaptive phi that starts at this phi (stats.condition_name)."""
+    return "hip" + (f",phi={phi:g}" if phi != DEFAULT_PHI else "") + ",adaptive_phi=1"
+
+
+def ramp_start(condition: str) -> float:
+    """The phi a HIP condition starts from (its fixed phi, or where its ramp starts)."""
+    return float(parse_condition(condition).get("phi", DEFAULT_PHI))
+
+
+ADAPTIVE_PHI = adaptive_phi_condition(DEFAULT_PHI)  # from the paper's phi* (campaign v4's HIP)
+# HIP as hip_planner.yaml ships it: the condition the report calls "HIP" by default
+_SHIPPED = planner_config()
+SHIPPED_HIP = (adaptive_phi_condition if _SHIPPED["adaptive_phi"] else fixed_phi_condition)(
+    float(_SHIPPED["phi"])
+)
+
+
+def methods(hip: str = SHIPPED_HIP) -> list[str]:
+    """The methods of the figures and tables, with `hip` the condition called HIP."""
+    return ["random", "straight", "bc", "costmap", "learner", hip, "oracle", stats.STRONG_ORACLE]
+
+
+def labels(hip: str = SHIPPED_HIP) -> dict[str, str]:
+    return {"random": "Random", "straight": "Straight", "bc": "BC", "costmap": "Costmap",
+            "learner": "Learner", hip: "HIP", "oracle": "Oracle (paper's)",
+            stats.STRONG_ORACLE: "Oracle + slopes"}  # fmt: skip
 
 
 def adaptive_phi_ramp() -> dict[str, float]:
@@ -66,16 +88,17 @@ def benchmark_worlds(records: list[dict]) -> dict[str, str]:
     return {w: world_label(w) for w in names}
 
 
-def success_bars(summary: dict, out: Path, worlds: dict[str, str]) -> None:
+def success_bars(summary: dict, out: Path, worlds: dict[str, str], hip: str = SHIPPED_HIP) -> None:
     """Success normalised by the oracle, per method, in and out of distribution (Fig. 4): by
-    the strong oracle where it ran (stats.ORACLES)."""
+    the strong oracle where it ran (stats.ORACLES); `hip` is the condition called HIP."""
+    shown, names = methods(hip), labels(hip)
     fig, ax = plt.subplots(figsize=(8, 3.6))
     width = 0.38
     for j, world in enumerate(worlds):
         entries = summary.get(world, {})
         rates, errors = [], [[], []]
         normaliser = next((entries[o] for o in stats.ORACLES if o in entries), {})
-        for m in METHODS:
+        for m in shown:
             e = entries.get(m)
             oracle = normaliser.get("rate") or math.nan
             rate = e["rate"] / oracle if e else math.nan
@@ -83,9 +106,9 @@ def success_bars(summary: dict, out: Path, worlds: dict[str, str]) -> None:
             rates.append(rate)
             errors[0].append(max(rate - lo, 0.0))  # Wilson's bound at k = n rounds below 1
             errors[1].append(max(hi - rate, 0.0))
-        x = np.arange(len(METHODS)) + (j - 0.5) * width
+        x = np.arange(len(shown)) + (j - 0.5) * width
         ax.bar(x, rates, width, yerr=errors, capsize=3, label=worlds[world])
-    ax.set_xticks(np.arange(len(METHODS)), [LABELS[m] for m in METHODS])
+    ax.set_xticks(np.arange(len(shown)), [names[m] for m in shown])
     ax.set_ylabel("success / oracle's success")
     ax.axhline(1.0, color="grey", linewidth=0.8, linestyle=":")
     ax.legend(fontsize=8)
@@ -95,10 +118,12 @@ def success_bars(summary: dict, out: Path, worlds: dict[str, str]) -> None:
     plt.close(fig)
 
 
-def phi_sweep(summary: dict, out: Path, worlds: dict[str, str]) -> None:
-    """Success (raw, with intervals) against phi: 0 = learner, DEFAULT_PHI = hip, 1 = costmap."""
+def phi_sweep(summary: dict, out: Path, worlds: dict[str, str], hip: str = SHIPPED_HIP) -> None:
+    """Success (raw, with intervals) against phi: 0 = learner, DEFAULT_PHI = hip, 1 = costmap;
+    adaptive phi (`hip`'s ramp, else the paper's phi*'s) as a star."""
     fig, ax = plt.subplots(figsize=(5.5, 3.6))
-    adaptive_x = adaptive_phi_ramp()["phi"] + 0.05  # it starts there and rises: just right of it
+    ramp = hip if "adaptive_phi=1" in hip else ADAPTIVE_PHI
+    adaptive_x = ramp_start(ramp) + 0.05  # it starts there and rises: just right of it
     for world, label in worlds.items():
         entries = summary.get(world, {})
         points = []
@@ -111,7 +136,7 @@ def phi_sweep(summary: dict, out: Path, worlds: dict[str, str]) -> None:
             yerr = np.maximum([p[:, 1] - p[:, 2], p[:, 3] - p[:, 1]], 0.0)
             line = ax.errorbar(p[:, 0], p[:, 1], yerr=yerr,
                                marker="o", capsize=3, label=label)  # fmt: skip
-            adaptive = entries.get(ADAPTIVE_PHI)
+            adaptive = entries.get(ramp)
             if adaptive:
                 lo, hi = adaptive["ci95"]
                 ax.errorbar([adaptive_x], [adaptive["rate"]], color=line[0].get_color(),
@@ -127,10 +152,12 @@ def phi_sweep(summary: dict, out: Path, worlds: dict[str, str]) -> None:
     plt.close(fig)
 
 
-def unfamiliarity_histogram(records: list[dict], out: Path, worlds: dict[str, str]) -> bool:
+def unfamiliarity_histogram(
+    records: list[dict], out: Path, worlds: dict[str, str], hip: str = SHIPPED_HIP
+) -> bool:
     """Histogram of HIP's episodes by the learner's largest unfamiliarity in the episode,
     one per world; False (nothing drawn) without measured episodes."""
-    values = {w: [top for _, top in stats.unfamiliarity(records, w, SHIPPED_HIP)] for w in worlds}
+    values = {w: [top for _, top in stats.unfamiliarity(records, w, hip)] for w in worlds}
     if not any(values.values()):
         return False
     fig, ax = plt.subplots(figsize=(5.5, 3.2))
@@ -232,7 +259,7 @@ def compare_paths(world: str, layout: int, seed: int, methods: list[str], out: P
         path = np.array(r["trace"])
         verdict = "reached the goal" if r["success"] else r["failure"]
         ax.plot(path[:, 0], path[:, 1], color=colour, linewidth=2.2,
-                label=f"{LABELS.get(m, m)}: {verdict}, {r['time']:.0f} s")  # fmt: skip
+                label=f"{labels().get(m, m)}: {verdict}, {r['time']:.0f} s")  # fmt: skip
         ax.plot(*path[-1], marker="x", color=colour, markersize=9, markeredgewidth=2.5)
     ax.plot(start.x, start.y, marker="o", color="white", markeredgecolor="black",
             markersize=9, linestyle="none", label="start")  # fmt: skip

@@ -17,14 +17,16 @@ from hip_eval import stats
 from hip_eval.campaign import read_records
 from hip_eval.figures import (
     ADAPTIVE_PHI,
-    LABELS,
-    METHODS,
     PHIS,
     SHIPPED_HIP,
+    adaptive_phi_condition,
     adaptive_phi_ramp,
     benchmark_worlds,
     fixed_phi_condition,
+    labels,
+    methods,
     phi_sweep,
+    ramp_start,
     success_bars,
     unfamiliarity_histogram,
 )
@@ -36,12 +38,13 @@ PAPER_FORM = "hip,costmap_variant=paper,planner_variant=paper"  # eq. 1 as the p
 # HIP beyond the fixed-phi sweep: campaign.yaml's condition names (stats.condition_name).
 _RAMP = adaptive_phi_ramp()
 HIP_VARIANTS = {
-    ADAPTIVE_PHI: f"adaptive φ ({_RAMP['phi']:g}, rising to {_RAMP['phi_unfamiliar']:g}"
-    " on unfamiliar scenes)",
-    PAPER_FORM: f"eq. 1 as the paper writes it (φ = {_RAMP['phi']:g})",
+    adaptive_phi_condition(start): f"adaptive φ ({start:g}, rising to "
+    f"{_RAMP['phi_unfamiliar']:g} on unfamiliar scenes)"
+    for start in sorted({DEFAULT_PHI, _RAMP["phi"]}, reverse=True)
 }
-# The conditions HIP as shipped is compared with pair by pair.
-_COMPARED = {
+HIP_VARIANTS[PAPER_FORM] = f"eq. 1 as the paper writes it (φ = {DEFAULT_PHI:g})"
+# The conditions HIP is compared with pair by pair (all but itself).
+COMPARED = {
     "learner": "Learner (φ = 0)",
     "hip,phi=0.25": "HIP φ = 0.25",
     "hip,phi=0.5": "HIP φ = 0.5",
@@ -55,21 +58,24 @@ _COMPARED = {
     "oracle": "Oracle (paper's)",
     stats.STRONG_ORACLE: "Oracle + slopes",
 }
-COMPARED = {name: label for name, label in _COMPARED.items() if name != SHIPPED_HIP}
 # How an episode can fail, in code order: the navigator's failures but contact (the
 # simulator's ground truth never ends an episode), then a record that raised.
 FAILURES = [f for f in FAILURE_CODES if f not in ("none", "contact")] + ["error"]
 # The families of paired tests that docs/RESULTS.md reads together, each corrected as a
 # whole (Holm): (title, [(label, a, b)]), each test run in every benchmark world.
 PARTS = (("Learner", "learner"), ("Costmap-only", "costmap"))
-FAMILIES = (
-    ("HIP against its two parts", [(f"HIP / {n}", SHIPPED_HIP, c) for n, c in PARTS]),
-    ("every interior φ against both parts",
-     [(f"φ {phi:g} / {n}", fixed_phi_condition(phi), c)
-      for phi in PHIS if 0 < phi < 1 for n, c in PARTS]),
-    ("eq. 1 as the paper writes it against both parts",
-     [(f"paper form / {n}", PAPER_FORM, c) for n, c in PARTS]),
-)  # fmt: skip
+
+
+def families(hip: str) -> tuple:
+    """FAMILIES with `hip` the condition called HIP."""
+    return (
+        ("HIP against its two parts", [(f"HIP / {n}", hip, c) for n, c in PARTS]),
+        ("every interior φ against both parts",
+         [(f"φ {phi:g} / {n}", fixed_phi_condition(phi), c)
+          for phi in PHIS if 0 < phi < 1 for n, c in PARTS]),
+        ("eq. 1 as the paper writes it against both parts",
+         [(f"paper form / {n}", PAPER_FORM, c) for n, c in PARTS]),
+    )  # fmt: skip
 
 
 def _cell(e: dict | None) -> str:
@@ -93,12 +99,17 @@ def _times(e: dict | None) -> str:
     return f"{e['time']:.1f} s, {e['path_length']:.1f} m ({e['successes']})"
 
 
-def _adaptive_against_fixed(records: list[dict], summary: dict, worlds: dict) -> list[str]:
+def _adaptive_against_fixed(
+    records: list[dict], summary: dict, worlds: dict, hip: str
+) -> list[str]:
     """Adaptive phi should be at least as good as the best fixed phi: the paired
-    test against every fixed phi, the best of them on their shared pairs marked."""
-    if not any(ADAPTIVE_PHI in summary.get(w, {}) for w in worlds):
+    test against every fixed phi, the best of them on their shared pairs marked (the
+    ramp of `hip`, else the one from the paper's phi*)."""
+    adaptive = hip if "adaptive_phi=1" in hip else ADAPTIVE_PHI
+    if not any(adaptive in summary.get(w, {}) for w in worlds):
         return []
-    out = ["", "### Adaptive φ against each fixed φ on the same start/goal pairs", ""]
+    title = f"### Adaptive φ (from {ramp_start(adaptive):g}) against each fixed φ on the same pairs"
+    out = ["", title, ""]
     out += ["Pairs where only adaptive φ reached the goal / only the fixed φ did, and the "
             "sign test's p. (best): the fixed φ with the most successes on the pairs that "
             "every fixed φ and adaptive φ ran (chosen after the fact, which favours it).",
@@ -107,13 +118,13 @@ def _adaptive_against_fixed(records: list[dict], summary: dict, worlds: dict) ->
     best = {}
     for w in worlds:
         ran = [c for c in map(fixed_phi_condition, PHIS) if c in summary.get(w, {})]
-        pairs, successes = stats.shared_successes(records, w, ran + [ADAPTIVE_PHI])
+        pairs, successes = stats.shared_successes(records, w, ran + [adaptive])
         top = max(successes[c] for c in ran) if ran and pairs else None
         best[w] = {c for c in ran if successes[c] == top}
     for phi in PHIS:
         cells = []
         for w in worlds:
-            c = stats.paired(records, w, ADAPTIVE_PHI, fixed_phi_condition(phi))
+            c = stats.paired(records, w, adaptive, fixed_phi_condition(phi))
             cell = f"{c['a_only']} / {c['b_only']} of {c['pairs']}, p = {c['p']:.2g}"
             mark = " (best)" if fixed_phi_condition(phi) in best[w] else ""
             cells += [cell + mark if c["pairs"] else "–"]
@@ -121,7 +132,7 @@ def _adaptive_against_fixed(records: list[dict], summary: dict, worlds: dict) ->
     return out
 
 
-def _families(records: list[dict], worlds: dict) -> list[str]:
+def _families(records: list[dict], worlds: dict, hip: str) -> list[str]:
     """Each family of FAMILIES with every test's p and its Holm-adjusted p."""
     out = ["", "### Families of tests, corrected as a whole (Holm)", ""]
     out += ["Pairs where only the first reached the goal / only the second did, the sign "
@@ -129,7 +140,7 @@ def _families(records: list[dict], worlds: dict) -> list[str]:
             "a test holds at 0.05 for its whole family when the adjusted p is below it.",
             ""]  # fmt: skip
     out += ["| family | test | world | pairs | p | adjusted p |", "|---|---|---|---|---|---|"]
-    for title, tests in FAMILIES:
+    for title, tests in families(hip):
         found = {}
         for label, a, b in tests:
             for w, wname in worlds.items():
@@ -143,24 +154,26 @@ def _families(records: list[dict], worlds: dict) -> list[str]:
     return out
 
 
-def tables(records: list[dict]) -> str:
+def tables(records: list[dict], hip: str = SHIPPED_HIP) -> str:
+    """The tables, with `hip` the condition called HIP (the shipped one by default)."""
     summary = stats.summarise(records)
     worlds = benchmark_worlds(records)
-    methods = [m for m in METHODS if any(m in summary.get(w, {}) for w in worlds)]  # that ran
+    names = labels(hip)
+    ran = [m for m in methods(hip) if any(m in summary.get(w, {}) for w in worlds)]
     out = [f"Episodes in the results: {len(records)}.", ""]
     out += ["### Success by method", ""]
     out += ["| method | " + " | ".join(f"{w} (success [95% CI])" for w in worlds.values())
             + " | " + " | ".join(f"normalised, {w}" for w in worlds.values()) + " |"]  # fmt: skip
     out += ["|---" * (1 + 2 * len(worlds)) + "|"]
-    for m in methods:
+    for m in ran:
         cells = [_cell(summary.get(w, {}).get(m)) for w in worlds]
         norms = [_norm(summary.get(w, {}).get(m)) for w in worlds]
-        out += [f"| {LABELS[m]} | " + " | ".join(cells + norms) + " |"]
+        out += [f"| {names[m]} | " + " | ".join(cells + norms) + " |"]
     out += [
         "",
         "Normalised: success over the success of "
         + "; ".join(
-            f"{LABELS[n]} ({wname})" if n else f"no oracle ({wname})"
+            f"{names[n]} ({wname})" if n else f"no oracle ({wname})"
             for n, wname in ((_normaliser(summary, w), wname) for w, wname in worlds.items())
         )
         + " (the strong oracle where it ran: it also knows the slopes it would capsize on).",
@@ -174,26 +187,29 @@ def tables(records: list[dict]) -> str:
     for name, label in HIP_VARIANTS.items():
         out += [f"| {label} | " + " | ".join(_cell(summary.get(w, {}).get(name)) for w in worlds)
                 + " |"]  # fmt: skip
-    out += _adaptive_against_fixed(records, summary, worlds)
-    shipped = "adaptive φ" if SHIPPED_HIP == ADAPTIVE_PHI else f"φ = {_RAMP['phi']:g}"
+    out += _adaptive_against_fixed(records, summary, worlds, hip)
+    start = ramp_start(hip)
+    shipped = f"adaptive φ from {start:g}" if "adaptive_phi=1" in hip else f"φ = {start:g}"
     heading = f"### HIP ({shipped}) against each condition on the same start/goal pairs"
     out += ["", heading, ""]
     out += ["Pairs where only HIP reached the goal / only the other did, and the exact sign "
             "test's two-sided p (small: the two differ beyond chance).", ""]  # fmt: skip
     out += ["| against | " + " | ".join(worlds.values()) + " |", "|---" * (1 + len(worlds)) + "|"]
     for name, label in COMPARED.items():
+        if name == hip:
+            continue
         cells = []
         for w in worlds:
-            c = stats.paired(records, w, SHIPPED_HIP, name)
+            c = stats.paired(records, w, hip, name)
             cells += [f"{c['a_only']} / {c['b_only']} of {c['pairs']}, p = {c['p']:.2g}"
                       if c["pairs"] else "–"]  # fmt: skip
         out += [f"| {label} | " + " | ".join(cells) + " |"]
-    out += _families(records, worlds)
+    out += _families(records, worlds, hip)
     out += ["", "### Time to goal (successful episodes: mean time, mean path length)", ""]
     out += ["| method | " + " | ".join(worlds.values()) + " |", "|---" * (1 + len(worlds)) + "|"]
-    for m in methods:
+    for m in ran:
         cells = [_times(summary.get(w, {}).get(m)) for w in worlds]
-        out += [f"| {LABELS[m]} | " + " | ".join(cells) + " |"]
+        out += [f"| {names[m]} | " + " | ".join(cells) + " |"]
     out += ["", f"### The Learner's inputs ({next(iter(worlds.values()), '')})", ""]
     out += ["| input | success [95% CI] | normalised | paper (normalised) | time to goal |",
             "|---|---|---|---|---|"]  # fmt: skip
@@ -214,22 +230,22 @@ def tables(records: list[dict]) -> str:
     out += ["| world | episodes | median of the means | median of the largest "
             "| largest > 1 | largest > 2 |", "|---|---|---|---|---|---|"]  # fmt: skip
     for world, wname in worlds.items():
-        hip = stats.unfamiliarity(records, world, SHIPPED_HIP)
-        if hip:
-            tops = [top for _, top in hip]
-            out += [f"| {wname} | {len(hip)} "
-                    f"| {statistics.median(mean for mean, _ in hip):.2f} "
+        episodes = stats.unfamiliarity(records, world, hip)
+        if episodes:
+            tops = [top for _, top in episodes]
+            out += [f"| {wname} | {len(episodes)} "
+                    f"| {statistics.median(mean for mean, _ in episodes):.2f} "
                     f"| {statistics.median(tops):.2f} | {sum(t > 1 for t in tops) / len(tops):.2f} "
                     f"| {sum(t > 2 for t in tops) / len(tops):.2f} |"]  # fmt: skip
     out += ["", "### How episodes failed (share of each method's episodes)", ""]
     for world, wname in worlds.items():
         out += [f"{wname}:", "", "| method | " + " | ".join(FAILURES) + " |",
                 "|---" * (1 + len(FAILURES)) + "|"]  # fmt: skip
-        for m in methods:
+        for m in ran:
             e = summary.get(world, {}).get(m)
             if not e:
                 continue
-            out += [f"| {LABELS[m]} | "
+            out += [f"| {names[m]} | "
                     + " | ".join(f"{e['failures'].get(f, 0) / e['n']:.2f}" for f in FAILURES)
                     + " |"]  # fmt: skip
         out += [""]
@@ -246,6 +262,12 @@ def main(argv: list[str] | None = None) -> None:
     parser.add_argument(
         "--worlds", nargs="+", help="only these worlds' records (one campaign file, two benchmarks)"
     )
+    parser.add_argument(
+        "--hip",
+        default=SHIPPED_HIP,
+        help=f"the condition called HIP (default {SHIPPED_HIP!r}, as hip_planner.yaml ships it;"
+        " 'hip,adaptive_phi=1' for campaign_v4.jsonl and before)",
+    )
     args = parser.parse_args(argv)
     records = read_records(*args.results)
     if args.worlds:
@@ -261,12 +283,13 @@ def main(argv: list[str] | None = None) -> None:
         raise SystemExit(f"{args.doc} lacks the {start} ... {end} markers")
     head, rest = text.split(start, 1)
     _, tail = rest.split(end, 1)
-    args.doc.write_text(f"{head}{start}\n{tables(records)}\n{end}{tail}")
+    args.doc.write_text(f"{head}{start}\n{tables(records, args.hip)}\n{end}{tail}")
     summary = stats.summarise(records)
     worlds = benchmark_worlds(records)
-    success_bars(summary, args.images / f"{args.prefix}_success.png", worlds)
-    phi_sweep(summary, args.images / f"{args.prefix}_phi.png", worlds)
-    unfamiliarity_histogram(records, args.images / f"{args.prefix}_unfamiliarity.png", worlds)
+    success_bars(summary, args.images / f"{args.prefix}_success.png", worlds, args.hip)
+    phi_sweep(summary, args.images / f"{args.prefix}_phi.png", worlds, args.hip)
+    images = args.images / f"{args.prefix}_unfamiliarity.png"
+    unfamiliarity_histogram(records, images, worlds, args.hip)
     print(f"{args.doc}: {len(records)} episodes")
 
 

@@ -14,7 +14,14 @@ import time
 from contextlib import contextmanager
 from dataclasses import asdict
 
-from hip_eval.episode import OVERRIDES, EpisodeSpec, bringup, run_episode, start_and_goal
+from hip_eval.episode import (
+    OVERRIDES,
+    EpisodeSpec,
+    bringup,
+    run_episode,
+    start_and_goal,
+    with_phi,
+)
 from hip_planner import FAILURE_CODES, STATE_CODES
 
 
@@ -24,7 +31,7 @@ def launch_args(spec: EpisodeSpec, goal_odom: tuple[float, float], extra=()) -> 
         f"layout_seed:={spec.layout}",
         f"seed:={spec.seed}",
         f"method:={spec.method}",
-        f"phi:={spec.phi}",
+        f"phi:={with_phi(spec).phi}",
         f"goal_x:={goal_odom[0]:.3f}",
         f"goal_y:={goal_odom[1]:.3f}",
     ]
@@ -74,6 +81,7 @@ def run_ros_episode(spec: EpisodeSpec, wall_timeout: float = 600.0) -> dict:
     from hip_msgs.msg import EpisodeStatus
 
     wall = time.time()
+    spec = with_phi(spec)  # the record states the phi that ran
     with sim_launch(spec):
         rospy.init_node("hip_ros_episode", disable_signals=True)
         last: list[EpisodeStatus] = []

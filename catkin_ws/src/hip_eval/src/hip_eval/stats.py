@@ -37,9 +37,12 @@ def adaptive_phi(record: dict) -> bool:
 def condition_name(record: dict) -> str:
     """'hip', 'hip,phi=0.5', 'learner,model=dim_rgb.pt': the defaults are left out. Names
     say what ran, whatever the YAML's defaults: 'hip' is HIP with a fixed phi of 0.75,
-    'hip,adaptive_phi=1' HIP with adaptive phi (shipped: figures.SHIPPED_HIP)."""
+    'hip,adaptive_phi=1' HIP with adaptive phi from 0.75, 'hip,phi=0.25,adaptive_phi=1' from
+    0.25 (the shipped HIP: figures.SHIPPED_HIP). A spec that states no phi (None: the
+    YAML's, episode.with_phi) is named without one; every record states it."""
     name = record["method"]
-    if record["method"] in ("hip",) and record.get("phi", DEFAULT_PHI) != DEFAULT_PHI:
+    phi = record.get("phi")
+    if record["method"] in ("hip",) and phi is not None and phi != DEFAULT_PHI:
         name += f",phi={record['phi']:g}"
     if (
         record["method"] in ("hip", "learner")
