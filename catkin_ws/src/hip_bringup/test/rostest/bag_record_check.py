@@ -85,8 +85,11 @@ class BagRecordCheck(unittest.TestCase):
         cmd = rospy.Publisher("/cmd_vel", Twist, queue_size=1, tcp_nodelay=True)
         rospy.wait_for_service("/husky_sim/reset", timeout=30.0)
         bag = folder / "drive.bag"
+        # The recorder itself (rosrun execs it), not the `rosbag` wrapper: on SIGINT the
+        # wrapper passes the signal on and exits without waiting for the recorder, which on a
+        # loaded machine had not closed the bag yet (drive.bag.active) when this looked.
         recorder = subprocess.Popen(
-            ["rosbag", "record", "-O", str(bag), *TOPICS],
+            ["rosrun", "rosbag", "record", "-O", str(bag), *TOPICS],
             stdout=subprocess.DEVNULL, stderr=subprocess.STDOUT,
         )  # fmt: skip
         deadline = time.time() + 30.0
