@@ -348,6 +348,9 @@ def test_the_report_tables_hold_every_method_and_the_paper_numbers(tmp_path):
     assert "| HIP | 1/2 = 0.50" in text
     # By default HIP is what hip_planner.yaml ships: the ramp from its phi.
     assert figures.SHIPPED_HIP == f"hip,phi={figures.planner_config()['phi']:g},adaptive_phi=1"
+    # A condition's ramp is read from its settings, not found as a substring.
+    assert figures.is_adaptive(v4) and not figures.is_adaptive("hip,adaptive_phi=0")
+    assert not figures.is_adaptive("hip,phi=0.25") and figures.is_adaptive(figures.SHIPPED_HIP)
     shipped = [dict(r, phi=0.25) if stats.condition_name(r) == v4 else r for r in records]
     assert "| HIP | 1/2 = 0.50" in report.tables(shipped)
     assert "| HIP | 1/2 = 0.50" not in report.tables(records)

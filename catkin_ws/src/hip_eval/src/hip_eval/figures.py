@@ -40,6 +40,11 @@ def ramp_start(condition: str) -> float:
     return float(parse_condition(condition).get("phi", DEFAULT_PHI))
 
 
+def is_adaptive(condition: str) -> bool:
+    """Whether a condition runs adaptive phi (its adaptive_phi setting, not a substring)."""
+    return bool(parse_condition(condition).get("adaptive_phi", False))
+
+
 ADAPTIVE_PHI = adaptive_phi_condition(DEFAULT_PHI)  # from the paper's phi* (campaign v4's HIP)
 # HIP as hip_planner.yaml ships it: the condition the report calls "HIP" by default
 _SHIPPED = planner_config()
@@ -122,7 +127,7 @@ def phi_sweep(summary: dict, out: Path, worlds: dict[str, str], hip: str = SHIPP
     """Success (raw, with intervals) against phi: 0 = learner, DEFAULT_PHI = hip, 1 = costmap;
     adaptive phi (`hip`'s ramp, else the paper's phi*'s) as a star."""
     fig, ax = plt.subplots(figsize=(5.5, 3.6))
-    ramp = hip if "adaptive_phi=1" in hip else ADAPTIVE_PHI
+    ramp = hip if is_adaptive(hip) else ADAPTIVE_PHI
     adaptive_x = ramp_start(ramp) + 0.05  # it starts there and rises: just right of it
     for world, label in worlds.items():
         entries = summary.get(world, {})

@@ -23,6 +23,7 @@ from hip_eval.figures import (
     adaptive_phi_ramp,
     benchmark_worlds,
     fixed_phi_condition,
+    is_adaptive,
     labels,
     methods,
     phi_sweep,
@@ -105,7 +106,7 @@ def _adaptive_against_fixed(
     """Adaptive phi should be at least as good as the best fixed phi: the paired
     test against every fixed phi, the best of them on their shared pairs marked (the
     ramp of `hip`, else the one from the paper's phi*)."""
-    adaptive = hip if "adaptive_phi=1" in hip else ADAPTIVE_PHI
+    adaptive = hip if is_adaptive(hip) else ADAPTIVE_PHI
     if not any(adaptive in summary.get(w, {}) for w in worlds):
         return []
     title = f"### Adaptive φ (from {ramp_start(adaptive):g}) against each fixed φ on the same pairs"
@@ -189,7 +190,7 @@ def tables(records: list[dict], hip: str = SHIPPED_HIP) -> str:
                 + " |"]  # fmt: skip
     out += _adaptive_against_fixed(records, summary, worlds, hip)
     start = ramp_start(hip)
-    shipped = f"adaptive φ from {start:g}" if "adaptive_phi=1" in hip else f"φ = {start:g}"
+    shipped = f"adaptive φ from {start:g}" if is_adaptive(hip) else f"φ = {start:g}"
     heading = f"### HIP ({shipped}) against each condition on the same start/goal pairs"
     out += ["", heading, ""]
     out += ["Pairs where only HIP reached the goal / only the other did, and the exact sign "
