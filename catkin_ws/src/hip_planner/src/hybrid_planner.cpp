@@ -185,7 +185,9 @@ Plan HybridPlanner::plan(const TrajectoryLibrary& library, const Pose2D& robot,
   }
   // The rule (admissible_quantile): trajectories through more lethal cells than the least
   // any passes that the learner likes less than the quantile of those least ones are left
-  // out. The least is none while a clear trajectory exists.
+  // out. The least is none while a clear trajectory exists. Where phi is 1 (adaptive phi on
+  // a scene the learner has not seen, with phi_unfamiliar 1) the learner has no say in the
+  // rule either: HIP is then Costmap-only, as it is when the learner is down.
   const int least = k ? *std::min_element(lethal_positions.begin(), lethal_positions.end()) : 0;
   std::vector<double> least_scores;
   for (std::size_t i = 0; i < k; ++i) {
@@ -195,7 +197,8 @@ Plan HybridPlanner::plan(const TrajectoryLibrary& library, const Pose2D& robot,
   }
   plan.clear = least == 0;
   plan.least_lethal = least;
-  if (params_.admissible_quantile > 0 && lethal && plan.learner_used && !least_scores.empty()) {
+  if (params_.admissible_quantile > 0 && lethal && plan.learner_used && plan.phi < 1.0 &&
+      !least_scores.empty()) {
     const std::size_t q = static_cast<std::size_t>(
         std::floor(params_.admissible_quantile * static_cast<double>(least_scores.size() - 1)));
     std::nth_element(least_scores.begin(), least_scores.begin() + q, least_scores.end());

@@ -299,6 +299,32 @@ TEST(HybridPlanner, LethalCellsTheLearnerFindsPassableStayAdmissible) {
   EXPECT_EQ(boxed.admissible, 3u);
 }
 
+TEST(HybridPlanner, AtPhiOneTheLearnerHasNoSayInTheRule) {
+  // The scene of DirectionNeverBuysACollisionBothTermsSee, on which the rule leaves the
+  // straight trajectory out; but the learner is unfamiliar with it, and the ramp reaches 1
+  // there: HIP plans as Costmap-only does, the rule included.
+  HybridPlannerParams params;
+  params.directive.delta = 16.0;
+  params.directive.width = 1.0;
+  params.admissible_quantile = 0.5;
+  params.adaptive_phi = true;
+  params.phi_unfamiliar = 1.0;
+  const OccupancyGrid lethal = bushAhead();
+  const std::vector<double> log_q{-30.0, -5.0, -6.0};
+  const HybridPlanner planner(params);
+  const Plan familiar =
+      planner.plan(fan(), {0, 0, 0}, {20, 0}, costOf(lethal), log_q, nullptr, 0.5, &lethal);
+  EXPECT_FALSE(familiar.costs[0].admissible);
+  const Plan unfamiliar =
+      planner.plan(fan(), {0, 0, 0}, {20, 0}, costOf(lethal), log_q, nullptr, 2.5, &lethal);
+  EXPECT_DOUBLE_EQ(unfamiliar.phi, 1.0);
+  EXPECT_EQ(unfamiliar.admissible, 3u);
+  const Plan alone =
+      planner.plan(fan(), {0, 0, 0}, {20, 0}, costOf(lethal), std::nullopt, nullptr, 2.5, &lethal);
+  EXPECT_EQ(unfamiliar.index, alone.index);
+  EXPECT_DOUBLE_EQ(unfamiliar.costs[unfamiliar.index].total, alone.costs[alone.index].total);
+}
+
 TEST(HybridPlanner, TheBodyDiscsSeeARockBetweenTheFootprintsPoints) {
   // A single 0.1 m lethal cell 0.25 m left of the straight trajectory, at x = 1.0: under
   // the 1.19 x 1.00 m body, between the 3 x 3 points the costmap term reads (across 0 and
