@@ -154,7 +154,7 @@ GROUPS ?=
 WORKERS ?= $(shell nproc)
 eval: setup
 	tools/run.sh python -m hip_eval campaign catkin_ws/src/hip_eval/config/campaign.yaml \
-	  --out docs/results/campaign_v5.jsonl --reuse docs/results/campaign_v4.jsonl \
+	  --out docs/results/campaign_v6.jsonl --reuse docs/results/campaign_v5.jsonl \
 	  --workers $(WORKERS) $(if $(EPISODES),--episodes $(EPISODES)) \
 	  $(if $(GROUPS),--groups $(GROUPS))
 

@@ -8,7 +8,7 @@ import pytest
 from hip_costmap import NODE_KEYS as COSTMAP_NODE_KEYS
 from hip_costmap import param_names
 from hip_eval.episode import bringup
-from hip_planner import DEFAULT_PHI, METHODS, NAVIGATOR_KEYS, NODE_KEYS
+from hip_planner import DEFAULT_PHI, DEFAULT_PHI_UNFAMILIAR, METHODS, NAVIGATOR_KEYS, NODE_KEYS
 
 
 def roslaunch_nodes(*args: str) -> subprocess.CompletedProcess:
@@ -110,9 +110,13 @@ def test_an_episode_without_a_phi_runs_the_phi_the_node_would():
     # The node takes phi from hip_planner.yaml and its variant; so does an evaluation
     # spec that states none, and its record says which ran. The shipped ramp starts
     # below the paper's phi*, which the paper variant keeps.
+    from dataclasses import asdict
+
     import yaml
 
+    from hip_eval.campaign import key_of, spec_of
     from hip_eval.episode import EpisodeSpec, navigator_params, with_phi
+    from hip_eval.stats import condition_name
 
     shipped = yaml.safe_load((bringup() / "config" / "hip_planner.yaml").read_text())
     spec = with_phi(EpisodeSpec("tiny", 0, 0, "hip"))
@@ -120,5 +124,21 @@ def test_an_episode_without_a_phi_runs_the_phi_the_node_would():
     assert navigator_params(EpisodeSpec("tiny", 0, 0, "hip"))["phi"] == shipped["phi"]
     assert with_phi(EpisodeSpec("tiny", 0, 0, "hip", planner_variant="paper")).phi == DEFAULT_PHI
     assert with_phi(EpisodeSpec("tiny", 0, 0, "hip", phi=0.5)).phi == 0.5  # stated: kept
+    # Where the ramp rises to is stated too; records from before, which state none, ran
+    # DEFAULT_PHI_UNFAMILIAR or their variant's, and are named and matched as they ran.
+    assert with_phi(EpisodeSpec("tiny", 0, 0, "hip")).phi_unfamiliar == shipped["phi_unfamiliar"]
+    assert shipped["phi_unfamiliar"] != DEFAULT_PHI_UNFAMILIAR
+    assert (
+        with_phi(EpisodeSpec("tiny", 0, 0, "hip", planner_variant="ramp_v5")).phi_unfamiliar
+        == DEFAULT_PHI_UNFAMILIAR
+    )
+    assert with_phi(EpisodeSpec("tiny", 0, 0, "hip", adaptive_phi=False)).phi_unfamiliar is None
+    before = {**asdict(with_phi(EpisodeSpec("tiny", 0, 0, "hip"))), "phi_unfamiliar": None,
+              "adaptive_phi_used": True}  # fmt: skip
+    stated = with_phi(EpisodeSpec("tiny", 0, 0, "hip", phi_unfamiliar=DEFAULT_PHI_UNFAMILIAR))
+    assert spec_of(before).phi_unfamiliar == DEFAULT_PHI_UNFAMILIAR
+    assert key_of(before) == key_of(asdict(stated))
+    assert condition_name(before) == condition_name({**asdict(stated), "adaptive_phi_used": True})
+    assert "phi_unfamiliar" not in condition_name(before)
     # phi is HIP's alone: the other methods' specs keep the records' DEFAULT_PHI
     assert with_phi(EpisodeSpec("tiny", 0, 0, "costmap")).phi == DEFAULT_PHI

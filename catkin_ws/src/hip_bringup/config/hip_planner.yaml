@@ -46,7 +46,9 @@ admissible_quantile: 0.5
 # unfamiliarity_low to phi_unfamiliar at unfamiliarity_high (hip_learner.familiarity: 1 = the
 # training frames' 95th percentile; the scoring service reports it with each answer).
 adaptive_phi: true         # shipped on since the appearance study (docs/PLANNER.md)
-phi_unfamiliar: 0.95
+phi_unfamiliar: 1.0        # at 1 the learner has no say, in the sum nor in the rule: HIP plans as
+                           # Costmap-only on the scenes it knows least (development_costmap_
+                           # unfamiliar*.yaml; 0.95 until campaign v5)
 unfamiliarity_low: 1.0
 unfamiliarity_high: 2.0
 # Recovery behaviours (ours; HIP, Costmap, Learner; hip_planner/recovery.hpp): when the robot

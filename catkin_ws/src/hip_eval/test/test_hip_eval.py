@@ -347,11 +347,16 @@ def test_the_report_tables_hold_every_method_and_the_paper_numbers(tmp_path):
     text = report.tables(records, v4)
     assert "| HIP | 1/2 = 0.50" in text
     # By default HIP is what hip_planner.yaml ships: the ramp from its phi.
-    assert figures.SHIPPED_HIP == f"hip,phi={figures.planner_config()['phi']:g},adaptive_phi=1"
+    ramp = figures.adaptive_phi_ramp()
+    assert figures.SHIPPED_HIP == (
+        f"hip,phi={ramp['phi']:g},adaptive_phi=1,phi_unfamiliar={ramp['phi_unfamiliar']:g}"
+    )
     # A condition's ramp is read from its settings, not found as a substring.
     assert figures.is_adaptive(v4) and not figures.is_adaptive("hip,adaptive_phi=0")
     assert not figures.is_adaptive("hip,phi=0.25") and figures.is_adaptive(figures.SHIPPED_HIP)
-    shipped = [dict(r, phi=0.25) if stats.condition_name(r) == v4 else r for r in records]
+    assert figures.ramp_top(v4) == 0.95 and figures.ramp_top(figures.SHIPPED_HIP) == 1.0
+    shipped = [dict(r, phi=ramp["phi"], phi_unfamiliar=ramp["phi_unfamiliar"])
+               if stats.condition_name(r) == v4 else r for r in records]  # fmt: skip
     assert "| HIP | 1/2 = 0.50" in report.tables(shipped)
     assert "| HIP | 1/2 = 0.50" not in report.tables(records)
     assert "success of Oracle (paper's) (in distribution)" in text

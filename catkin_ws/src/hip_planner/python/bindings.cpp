@@ -73,7 +73,9 @@ PYBIND11_MODULE(_core, m) {
   m.attr("NAVIGATOR_KEYS") = navigatorParamNames();
   m.attr("NODE_KEYS") = nodeParamTable().names();     // hip_planner_node's own keys
   m.attr("DEFAULT_PHI") = HybridPlannerParams{}.phi;  // the paper's phi*
-  m.attr("METHODS") = methodNames();                  // the `method` parameter's values
+  // where adaptive phi rose to in every record that states no phi_unfamiliar
+  m.attr("DEFAULT_PHI_UNFAMILIAR") = HybridPlannerParams{}.phi_unfamiliar;
+  m.attr("METHODS") = methodNames();  // the `method` parameter's values
 
   py::class_<NavigatorStatus>(m, "NavigatorStatus",
                               "What hip_msgs/EpisodeStatus carries, for the in-process path.")

@@ -23,7 +23,13 @@ from collections.abc import Iterable, Iterator
 from dataclasses import MISSING, asdict, fields
 from pathlib import Path
 
-from hip_eval.episode import EpisodeSpec, model_path, run_episode, with_phi
+from hip_eval.episode import (
+    EpisodeSpec,
+    model_path,
+    run_episode,
+    variant_phi_unfamiliar,
+    with_phi,
+)
 from hip_eval.threads import SINGLE_THREADED
 
 SPEC_KEYS = [f.name for f in fields(EpisodeSpec)]
@@ -115,17 +121,24 @@ def from_config(
 
 def key_of(record: dict) -> tuple:
     """The spec a record was run with; fields added to EpisodeSpec after the record was
-    written take their defaults (so older results files still resume)."""
-    return tuple(record.get(k, SPEC_DEFAULTS.get(k)) for k in SPEC_KEYS)
+    written take their defaults (so older results files still resume), and a HIP record
+    without phi_unfamiliar the one it ran (spec_of)."""
+    values = {k: record.get(k, SPEC_DEFAULTS.get(k)) for k in SPEC_KEYS}
+    if values["method"] == "hip" and values["phi_unfamiliar"] is None:
+        values["phi_unfamiliar"] = variant_phi_unfamiliar(values["planner_variant"] or "")
+    return tuple(values[k] for k in SPEC_KEYS)
 
 
 def spec_of(record: dict) -> EpisodeSpec:
     """The spec that reruns a record as it ran, whatever the YAML says now: a HIP
     record's adaptive phi is stated (records from before `adaptive_phi_used` ran the
-    YAML's 0)."""
+    YAML's 0), and so is where it rose to (records from before campaign v6 state none:
+    they ran their variant's, else DEFAULT_PHI_UNFAMILIAR)."""
     spec = {k: record[k] for k in SPEC_KEYS if k in record}
     if record["method"] == "hip" and spec.get("adaptive_phi") is None:
         spec["adaptive_phi"] = bool(record.get("adaptive_phi_used", False))
+    if record["method"] == "hip" and spec.get("phi_unfamiliar") is None:
+        spec["phi_unfamiliar"] = variant_phi_unfamiliar(spec.get("planner_variant") or "")
     return EpisodeSpec(**spec)
 
 

@@ -33,6 +33,7 @@ from hip_learner.inference import LoadedModel
 from hip_learner.scoring import PoseHistory, ScoringError
 from hip_planner import (
     DEFAULT_PHI,
+    DEFAULT_PHI_UNFAMILIAR,
     FAILURE_CODES,
     NAVIGATOR_KEYS,
     NODE_KEYS,
@@ -250,12 +251,30 @@ def with_phi(spec: EpisodeSpec) -> EpisodeSpec:
     """The spec with its phi stated: a HIP spec without one takes the phi of
     hip_planner.yaml and its variant, as the node does. phi is HIP's alone (Costmap-only
     forces 1, the Learner 0); the other methods' specs state DEFAULT_PHI, as every record
-    did before phi followed the YAML, so that their results files still resume."""
-    if spec.phi is not None:
-        return spec
+    did before phi followed the YAML, so that their results files still resume.
+
+    So too where adaptive phi rises to: a HIP spec with adaptive phi and no
+    phi_unfamiliar takes the YAML's (records without one ran DEFAULT_PHI_UNFAMILIAR, or
+    their variant's: campaign.spec_of)."""
     if spec.method != "hip":
-        return replace(spec, phi=DEFAULT_PHI)
-    return replace(spec, phi=float(_planner_yaml(spec.planner_variant)[0].get("phi", DEFAULT_PHI)))
+        return spec if spec.phi is not None else replace(spec, phi=DEFAULT_PHI)
+    planner = _planner_yaml(spec.planner_variant)[0]
+    phi = spec.phi if spec.phi is not None else float(planner.get("phi", DEFAULT_PHI))
+    adaptive = spec.adaptive_phi if spec.adaptive_phi is not None else planner.get("adaptive_phi")
+    top = spec.phi_unfamiliar
+    if top is None and adaptive:
+        top = float(planner.get("phi_unfamiliar", DEFAULT_PHI_UNFAMILIAR))
+    return replace(spec, phi=phi, phi_unfamiliar=top)
+
+
+@lru_cache(maxsize=64)
+def variant_phi_unfamiliar(variant: str) -> float:
+    """Where adaptive phi rose to in a record that states none: its planner variant's
+    phi_unfamiliar, else DEFAULT_PHI_UNFAMILIAR (hip_planner.yaml's until campaign v6)."""
+    value = DEFAULT_PHI_UNFAMILIAR
+    for name in filter(None, variant.split("+")):
+        value = float(_yaml(f"hip_planner_{name}.yaml").get("phi_unfamiliar", value))
+    return value
 
 
 def navigator_params(spec: EpisodeSpec, frame_rate_hz: float = 30.0) -> dict:

@@ -20,7 +20,7 @@ from hip_eval import stats  # noqa: E402
 from hip_eval.campaign import parse_condition  # noqa: E402
 from hip_eval.episode import EpisodeSpec, planner_config, run_episode  # noqa: E402
 from hip_learner.frames import to_world_frame  # noqa: E402
-from hip_planner import DEFAULT_PHI  # noqa: E402
+from hip_planner import DEFAULT_PHI, DEFAULT_PHI_UNFAMILIAR  # noqa: E402
 
 PHIS = tuple(sorted({0.0, 0.25, 0.5, DEFAULT_PHI, 0.9, 1.0}))  # 0 the Learner, 1 Costmap-only
 
@@ -40,6 +40,11 @@ def ramp_start(condition: str) -> float:
     return float(parse_condition(condition).get("phi", DEFAULT_PHI))
 
 
+def ramp_top(condition: str) -> float:
+    """The phi an adaptive HIP condition rises to (its phi_unfamiliar, else the default)."""
+    return float(parse_condition(condition).get("phi_unfamiliar", DEFAULT_PHI_UNFAMILIAR))
+
+
 def is_adaptive(condition: str) -> bool:
     """Whether a condition runs adaptive phi (its adaptive_phi setting, not a substring)."""
     return bool(parse_condition(condition).get("adaptive_phi", False))
@@ -51,6 +56,8 @@ _SHIPPED = planner_config()
 SHIPPED_HIP = (adaptive_phi_condition if _SHIPPED["adaptive_phi"] else fixed_phi_condition)(
     float(_SHIPPED["phi"])
 )
+if _SHIPPED["adaptive_phi"] and float(_SHIPPED["phi_unfamiliar"]) != DEFAULT_PHI_UNFAMILIAR:
+    SHIPPED_HIP += f",phi_unfamiliar={float(_SHIPPED['phi_unfamiliar']):g}"  # as with_phi states it
 
 
 def methods(hip: str = SHIPPED_HIP) -> list[str]:

@@ -20,7 +20,6 @@ from hip_eval.figures import (
     PHIS,
     SHIPPED_HIP,
     adaptive_phi_condition,
-    adaptive_phi_ramp,
     benchmark_worlds,
     fixed_phi_condition,
     is_adaptive,
@@ -28,6 +27,7 @@ from hip_eval.figures import (
     methods,
     phi_sweep,
     ramp_start,
+    ramp_top,
     success_bars,
     unfamiliarity_histogram,
 )
@@ -37,11 +37,11 @@ from hip_planner import DEFAULT_PHI, FAILURE_CODES
 PAPER_ABLATION = {"dim_rgbd.pt": 0.76, "dim_rgb.pt": 0.60, "dim_depth.pt": 0.65}
 PAPER_FORM = "hip,costmap_variant=paper,planner_variant=paper"  # eq. 1 as the paper has it
 # HIP beyond the fixed-phi sweep: campaign.yaml's condition names (stats.condition_name).
-_RAMP = adaptive_phi_ramp()
+# Each ramp: campaign v4's (from the paper's phi*), v5's (from 0.25) and the shipped one.
 HIP_VARIANTS = {
-    adaptive_phi_condition(start): f"adaptive φ ({start:g}, rising to "
-    f"{_RAMP['phi_unfamiliar']:g} on unfamiliar scenes)"
-    for start in sorted({DEFAULT_PHI, _RAMP["phi"]}, reverse=True)
+    ramp: f"adaptive φ ({ramp_start(ramp):g}, rising to {ramp_top(ramp):g} on unfamiliar scenes)"
+    for ramp in dict.fromkeys((ADAPTIVE_PHI, adaptive_phi_condition(0.25), SHIPPED_HIP))
+    if is_adaptive(ramp)
 }
 HIP_VARIANTS[PAPER_FORM] = f"eq. 1 as the paper writes it (φ = {DEFAULT_PHI:g})"
 # The conditions HIP is compared with pair by pair (all but itself).

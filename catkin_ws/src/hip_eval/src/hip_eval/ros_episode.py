@@ -12,7 +12,7 @@ import subprocess
 import sys
 import time
 from contextlib import contextmanager
-from dataclasses import asdict
+from dataclasses import asdict, replace
 
 from hip_eval.episode import (
     OVERRIDES,
@@ -47,7 +47,10 @@ def launch_args(spec: EpisodeSpec, goal_odom: tuple[float, float], extra=()) -> 
             )
         if value:
             args.append(f"{key}:={value}")
-    overrides = [k for k in OVERRIDES if k != "time_limit" and getattr(spec, k) is not None]
+    # with_phi states the YAML's phi_unfamiliar, which the launch loads anyway
+    loaded = with_phi(replace(spec, phi_unfamiliar=None)).phi_unfamiliar
+    overrides = [k for k in OVERRIDES if k != "time_limit" and getattr(spec, k) is not None
+                 and not (k == "phi_unfamiliar" and spec.phi_unfamiliar == loaded)]  # fmt: skip
     if overrides:
         raise ValueError(f"{', '.join(overrides)}: set in process only; use a planner variant file")
     return args + list(extra)

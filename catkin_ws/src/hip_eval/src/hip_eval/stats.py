@@ -7,7 +7,7 @@ from collections import Counter, defaultdict
 
 from scipy.stats import binomtest
 
-from hip_planner import DEFAULT_PHI
+from hip_planner import DEFAULT_PHI, DEFAULT_PHI_UNFAMILIAR
 
 # The strong oracle (docs/PLANNER.md): the paper's global-map oracle whose map also blocks
 # ground steeper than the capsize angle (0.6 rad = 34.4 degrees). Where it ran, success is
@@ -62,6 +62,8 @@ def condition_name(record: dict) -> str:
     ):
         if key == "adaptive_phi":
             name += ",adaptive_phi=1" if adaptive_phi(record) else ""
+        elif key == "phi_unfamiliar" and record.get(key) == DEFAULT_PHI_UNFAMILIAR:
+            continue  # the ramp's top before campaign v6, which its records do not state
         elif record.get(key) is not None:
             name += f",{key}={float(record[key]):g}"
     if record.get("privileged"):

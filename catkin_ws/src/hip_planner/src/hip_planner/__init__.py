@@ -9,6 +9,7 @@ __path__ = extend_path(__path__, __name__)
 
 from hip_planner._core import (
     DEFAULT_PHI,
+    DEFAULT_PHI_UNFAMILIAR,
     FAILURE_CODES,
     METHODS,
     NAVIGATOR_KEYS,
@@ -23,6 +24,7 @@ from hip_planner._core import (
 
 __all__ = [
     "DEFAULT_PHI",
+    "DEFAULT_PHI_UNFAMILIAR",
     "FAILURE_CODES",
     "METHODS",
     "NAVIGATOR_KEYS",

@@ -10,6 +10,7 @@ STATE_CODES: dict[str, int]  # hip_msgs/EpisodeStatus state codes by name
 NAVIGATOR_KEYS: list[str]  # the keys Navigator(params) takes (navigator_params.hpp)
 NODE_KEYS: list[str]  # hip_planner_node's own keys (node_params.hpp)
 DEFAULT_PHI: float  # HybridPlannerParams' phi: the paper's phi*, HIP's
+DEFAULT_PHI_UNFAMILIAR: float  # HybridPlannerParams' phi_unfamiliar: where older ramps rose to
 METHODS: list[str]  # the `method` parameter's values (methods.hpp)
 
 class NavigatorStatus:
