@@ -76,13 +76,14 @@ def main() -> None:
     parser.add_argument("--out", type=Path, default=OUT)
     args = parser.parse_args()
     from hip_eval.episode import EpisodeSpec, run_episode
-    from hip_planner import DEFAULT_PHI
+    from hip_planner import DEFAULT_PHI, DEFAULT_PHI_UNFAMILIAR
 
     run_episode(EpisodeSpec("in_distribution", 50, 0, "hip", time_limit=5.0))  # warm-up: loads
-    # HIP at the paper's phi*, the workload bench/results/episode_profile.json measured
-    # (hip_planner.yaml's phi has changed since; only the phi that ran matters here)
-    specs = [EpisodeSpec(w, layout, seed, m, phi=DEFAULT_PHI) for layout, seed in EPISODES
-             for w in WORLDS for m in METHODS]  # fmt: skip
+    # HIP at the paper's phi*, its ramp to 0.95: the workload bench/results/episode_profile.json
+    # measured (hip_planner.yaml's phi and phi_unfamiliar have changed since)
+    specs = [EpisodeSpec(w, layout, seed, m, phi=DEFAULT_PHI,
+                         phi_unfamiliar=DEFAULT_PHI_UNFAMILIAR)
+             for layout, seed in EPISODES for w in WORLDS for m in METHODS]  # fmt: skip
     profile = cProfile.Profile()
     records, wall = [], 0.0
     for spec in specs:

@@ -50,9 +50,10 @@ def measure(scene: str) -> dict:
     from hip_planner import DEFAULT_PHI
 
     world, layout, seed, what = SCENES[scene]
-    # at the paper's phi*, the workload bench/results/planner.json measured (hip_planner.yaml's
-    # phi has changed since)
-    spec = EpisodeSpec(world, layout, seed, "hip", phi=DEFAULT_PHI)
+    # at the paper's phi*, its ramp to 0.95 (variant ramp_v5): the workload
+    # bench/results/planner.json measured (hip_planner.yaml's phi and phi_unfamiliar have
+    # changed since)
+    spec = EpisodeSpec(world, layout, seed, "hip", phi=DEFAULT_PHI, planner_variant="ramp_v5")
     samples: dict[int, tuple[float, float]] = {}
     last = EpisodeStatus()
     with sim_launch(spec):

@@ -130,9 +130,12 @@ def inside(args: argparse.Namespace) -> dict:
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--worlds", nargs="+", default=["in_distribution", "out_of_distribution"])
-    # HIP at 0.75, the workload ray_cluster.json measured (hip_planner.yaml's phi changed since)
+    # HIP at 0.75 to 0.95, the workload ray_cluster.json measured (hip_planner.yaml's phi and
+    # phi_unfamiliar changed since)
     parser.add_argument(
-        "--conditions", nargs="+", default=["hip,phi=0.75", "costmap", "learner", "oracle"]
+        "--conditions",
+        nargs="+",
+        default=["hip,phi=0.75,phi_unfamiliar=0.95", "costmap", "learner", "oracle"],
     )
     parser.add_argument("--episodes", type=int, default=5, help="per world and condition")
     parser.add_argument("--first-seed", type=int, default=500)

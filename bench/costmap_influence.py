@@ -41,6 +41,7 @@ def measure(variant: str) -> dict:
             seed,
             "hip",
             phi=0.75,
+            phi_unfamiliar=0.95,  # the ramp's top when costmap_influence.json was measured
             costmap_variant=variant,
         )
         run_episode(spec, on_replan=grab)
