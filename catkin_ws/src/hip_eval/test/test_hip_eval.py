@@ -489,12 +489,20 @@ def test_mapped_collisions_are_counted_per_condition_and_world():
     base = {"world": "w", "method": "hip", "success": False}
     records = [
         {**base, "mapped_collisions": 2, "contacts": 3, "stuck_on_mapped": True},
-        {**base, "mapped_collisions": 0, "contacts": 1, "stuck_on_mapped": None},
+        {
+            **base,
+            "mapped_collisions": 0,
+            "contacts": 1,
+            "stuck_on_mapped": None,
+            "failure": "trapped",
+        },
+        {**base, "mapped_collisions": 1, "contacts": 1, "failure": "trapped"},
         {**base, "method": "learner", "mapped_collisions": None},  # no costmap built
         {**base, "world": "other", "mapped_collisions": 5, "contacts": 5},
     ]
     assert stats.mapped_collisions(records, "w", "hip") == {
-        "of": 2, "episodes": 1, "mapped": 2, "contacts": 4, "stuck_on_mapped": 1}  # fmt: skip
+        "of": 3, "episodes": 2, "mapped": 3, "contacts": 5, "stuck_on_mapped": 1, "trapped": 2,
+        "trapped_after_one": 1}  # fmt: skip
     assert stats.mapped_collisions(records, "w", "learner") is None
 
 

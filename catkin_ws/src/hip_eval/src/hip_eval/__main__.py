@@ -108,7 +108,9 @@ def main(argv: list[str] | None = None) -> int | None:
                 if hits:
                     print(f"  {'':32s} mapped collisions in {hits['episodes']} of "
                           f"{hits['of']} episodes ({hits['mapped']} of {hits['contacts']} "
-                          f"contacts); stuck against one {hits['stuck_on_mapped']}")  # fmt: skip
+                          f"contacts); stuck against one {hits['stuck_on_mapped']}; "
+                          f"trapped after one {hits['trapped_after_one']} of "
+                          f"{hits['trapped']}")  # fmt: skip
                 u = stats.unfamiliarity(records, world, name)
                 if u:
                     median = statistics.median(m for m, _ in u)

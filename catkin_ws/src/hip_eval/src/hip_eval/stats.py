@@ -161,7 +161,8 @@ def unfamiliarity(records: list[dict], world: str, condition: str) -> list[tuple
 def mapped_collisions(records: list[dict], world: str, condition: str) -> dict | None:
     """Of `condition`'s episodes in `world` that recorded them (a costmap was built):
     how many touched a rigid part that was lethal in the last replan's grid, those
-    contacts among all, and the stuck failures against such a part."""
+    contacts among all, the stuck failures against such a part, and the trapped
+    failures with and without such a contact before them."""
     rs = [r for r in records if r["world"] == world and condition_name(r) == condition
           and r.get("mapped_collisions") is not None]  # fmt: skip
     if not rs:
@@ -172,4 +173,8 @@ def mapped_collisions(records: list[dict], world: str, condition: str) -> dict |
         "mapped": sum(r["mapped_collisions"] for r in rs),
         "contacts": sum(r.get("contacts", 0) for r in rs),
         "stuck_on_mapped": sum(bool(r.get("stuck_on_mapped")) for r in rs),
+        "trapped": sum(r.get("failure") == "trapped" for r in rs),
+        "trapped_after_one": sum(
+            r.get("failure") == "trapped" and r["mapped_collisions"] > 0 for r in rs
+        ),  # fmt: skip
     }
