@@ -123,10 +123,16 @@ def key_of(record: dict) -> tuple:
     """The spec a record was run with; fields added to EpisodeSpec after the record was
     written take their defaults (so older results files still resume), and a HIP record
     without phi_unfamiliar the one it ran (spec_of)."""
-    values = {k: record.get(k, SPEC_DEFAULTS.get(k)) for k in SPEC_KEYS}
-    if values["method"] == "hip" and values["phi_unfamiliar"] is None:
-        values["phi_unfamiliar"] = variant_phi_unfamiliar(values["planner_variant"] or "")
+    values = _top_as_ran({k: record.get(k, SPEC_DEFAULTS.get(k)) for k in SPEC_KEYS})
     return tuple(values[k] for k in SPEC_KEYS)
+
+
+def _top_as_ran(spec: dict) -> dict:
+    """A HIP spec's phi_unfamiliar stated: records from before campaign v6 state none, and
+    ran their planner variant's, else DEFAULT_PHI_UNFAMILIAR."""
+    if spec["method"] == "hip" and spec.get("phi_unfamiliar") is None:
+        spec["phi_unfamiliar"] = variant_phi_unfamiliar(spec.get("planner_variant") or "")
+    return spec
 
 
 def spec_of(record: dict) -> EpisodeSpec:
@@ -137,9 +143,7 @@ def spec_of(record: dict) -> EpisodeSpec:
     spec = {k: record[k] for k in SPEC_KEYS if k in record}
     if record["method"] == "hip" and spec.get("adaptive_phi") is None:
         spec["adaptive_phi"] = bool(record.get("adaptive_phi_used", False))
-    if record["method"] == "hip" and spec.get("phi_unfamiliar") is None:
-        spec["phi_unfamiliar"] = variant_phi_unfamiliar(spec.get("planner_variant") or "")
-    return EpisodeSpec(**spec)
+    return EpisodeSpec(**_top_as_ran(spec))
 
 
 def read_records(*paths: Path) -> list[dict]:

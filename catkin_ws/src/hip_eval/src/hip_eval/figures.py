@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import argparse
 import math
+from dataclasses import asdict
 from pathlib import Path
 
 import matplotlib
@@ -18,7 +19,7 @@ import numpy as np  # noqa: E402
 
 from hip_eval import stats  # noqa: E402
 from hip_eval.campaign import parse_condition  # noqa: E402
-from hip_eval.episode import EpisodeSpec, planner_config, run_episode  # noqa: E402
+from hip_eval.episode import EpisodeSpec, planner_config, run_episode, with_phi  # noqa: E402
 from hip_learner.frames import to_world_frame  # noqa: E402
 from hip_planner import DEFAULT_PHI, DEFAULT_PHI_UNFAMILIAR  # noqa: E402
 
@@ -51,13 +52,12 @@ def is_adaptive(condition: str) -> bool:
 
 
 ADAPTIVE_PHI = adaptive_phi_condition(DEFAULT_PHI)  # from the paper's phi* (campaign v4's HIP)
-# HIP as hip_planner.yaml ships it: the condition the report calls "HIP" by default
-_SHIPPED = planner_config()
-SHIPPED_HIP = (adaptive_phi_condition if _SHIPPED["adaptive_phi"] else fixed_phi_condition)(
-    float(_SHIPPED["phi"])
-)
-if _SHIPPED["adaptive_phi"] and float(_SHIPPED["phi_unfamiliar"]) != DEFAULT_PHI_UNFAMILIAR:
-    SHIPPED_HIP += f",phi_unfamiliar={float(_SHIPPED['phi_unfamiliar']):g}"  # as with_phi states it
+# HIP as hip_planner.yaml ships it: the condition the report calls "HIP" by default, named
+# as its records are (what with_phi states, as stats.condition_name names it)
+SHIPPED_HIP = stats.condition_name({
+    **asdict(with_phi(EpisodeSpec("in_distribution", 0, 0, "hip"))),
+    "adaptive_phi_used": bool(planner_config()["adaptive_phi"]),
+})  # fmt: skip
 
 
 def methods(hip: str = SHIPPED_HIP) -> list[str]:
