@@ -42,6 +42,7 @@ SETTINGS = {
     "planner_variant": str,
     "time_limit": float,
     "privileged": lambda v: bool(int(v)),  # a diagnostic: hip_eval.privileged
+    "privileged_grid": lambda v: bool(int(v)),  # a diagnostic too
     "cost_to_go_lookahead": float,
     "cost_to_go_weight": float,
     "adaptive_phi": lambda v: bool(int(v)),

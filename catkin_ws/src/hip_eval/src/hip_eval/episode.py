@@ -68,6 +68,9 @@ class EpisodeSpec:
     # A diagnostic, never a method (hip_eval.privileged): hip or learner whose learned
     # term also knows every rigid part from the simulator.
     privileged: bool = False
+    # A diagnostic too (hip_eval.privileged): hip or costmap whose cost grid tells grass
+    # from rigid parts perfectly (every cost and lethal cell away from a rigid part cleared).
+    privileged_grid: bool = False
     # The geometric look past the horizon (hip_planner/cost_to_go.hpp); None: the
     # value in hip_planner.yaml.
     cost_to_go_lookahead: float | None = None
@@ -415,8 +418,22 @@ def _episode(spec, threads, on_replan, trace, builds_costmap: bool, wall: float,
         except ScoringError as error:
             return f"control service refused: {error}"
 
+    grid_clearance = None
+    if spec.privileged_grid:
+        if spec.method not in ("hip", "costmap"):
+            raise ValueError(
+                f"privileged_grid is a diagnostic of hip and costmap, not {spec.method}"
+            )
+        from husky_sim.clearance import ClearanceMap
+
+        grid_clearance = clearance or ClearanceMap(sim)
+
     def costs(xy):
-        return costmap.costs(xy)
+        if grid_clearance is None:
+            return costmap.costs(xy)
+        from hip_eval.privileged import grass_free_costs
+
+        return grass_free_costs(costmap.costs(xy), xy, grid_clearance, pose_of(sim.map_to_odom()))
 
     # Which cells of the grid the robot cannot enter, for the cost-to-go of the
     # methods with a geometric term (as hip_planner_node reads raw_cost).
@@ -448,7 +465,13 @@ def _episode(spec, threads, on_replan, trace, builds_costmap: bool, wall: float,
         costmap.update_grid()
         grid_raw = (costmap.raw(), np.asarray(costmap.origin), costmap.resolution)
         if wants_lethal:
-            lethal = lethal_cells(costmap.raw(), costmap.origin, costmap.resolution)
+            raw = costmap.raw()
+            if grid_clearance is not None:
+                from hip_eval.privileged import grass_free_raw
+
+                raw = grass_free_raw(raw, costmap.origin, costmap.resolution, grid_clearance,
+                                     pose_of(sim.map_to_odom()))  # fmt: skip
+            lethal = lethal_cells(raw, costmap.origin, costmap.resolution)
         due_update = None
 
     contacts = mapped_collisions = 0

@@ -68,6 +68,8 @@ def condition_name(record: dict) -> str:
             name += f",{key}={float(record[key]):g}"
     if record.get("privileged"):
         name += ",privileged=1"  # a diagnostic, not a method
+    if record.get("privileged_grid"):
+        name += ",privileged_grid=1"  # the same
     return name
 
 
