@@ -14,7 +14,11 @@ RSS at the start, after 5 minutes and at the end, costmap insert_ms at the start
 and end, every report (wall s, insert ms, voxels, where the robot was, and how many
 passable and rigid parts lie within the LiDAR's 10 m there, so that a slower late
 window can be told apart from a grassier one: `scene`), and the summary fields
-rss_growth_max (largest end / 5-minute RSS over the nodes; target <= 1.10),
+rss_growth_max (largest end / 5-minute RSS over the nodes; target <= 1.10), beside it
+every 10-s RSS sample (`rss_series`) and each node's growth over the run's second half
+(`rss_growth_second_half`, end / half-time RSS) and its trend there
+(`rss_trend_mb_per_min`, least squares): a leak keeps growing to the end, an allocator
+high-water mark after a peak stays level,
 insert_ms_ratio (mean of the last 5 minutes' reports over the first 5 minutes';
 target <= 1.2), node_restarts (a node that died or
 changed process; target 0) and error_lines (target 0).
@@ -49,6 +53,16 @@ def rss_mb(pid: int | None) -> float | None:
     except OSError:
         return None
     return None
+
+
+def trend(points: list[tuple[float, float | None]]) -> float | None:
+    """MB per minute of the least-squares line through (wall s, MB) samples; None with
+    fewer than two."""
+    known = [(t, mb) for t, mb in points if mb is not None]
+    if len(known) < 2:
+        return None
+    t, mb = np.asarray(known, dtype=float).T
+    return round(float(np.polyfit(t / 60.0, mb, 1)[0]), 4)
 
 
 def pick_goal(sim, rng, x: float, y: float) -> tuple[float, float]:
@@ -201,6 +215,10 @@ def main() -> None:
 
     at5 = rss_at(5.0)
     growth = {n: round(final[n] / at5[n], 3) if final[n] and at5.get(n) else None for n in NODES}
+    half = rss_at(0.5 * args.minutes)
+    second_half = {
+        n: round(final[n] / half[n], 3) if final[n] and half.get(n) else None for n in NODES
+    }
     duration = 60.0 * args.minutes
     early = [ms for t, ms, *_ in reports if t <= 300.0]
     late = [ms for t, ms, *_ in reports if t >= duration - 300.0]
@@ -221,6 +239,11 @@ def main() -> None:
         "rss_mb": {"start": samples[0][1], "at_5_min": at5, "end": final},
         "rss_growth": growth,
         "rss_growth_max": max((g for g in growth.values() if g is not None), default=None),
+        "rss_growth_second_half": second_half,
+        "rss_trend_mb_per_min": {
+            n: trend([(t, s[n]) for t, s in samples if t >= 30.0 * args.minutes]) for n in NODES
+        },
+        "rss_series": [{"t": round(t, 1), **s} for t, s in samples],
         "insert_ms": {"start": mean(early), "end": mean(late)},
         "insert_ms_ratio": round(mean(late) / mean(early), 3) if early and late else None,
         "voxels": {

@@ -366,7 +366,7 @@ def test_the_report_tables_hold_every_method_and_the_paper_numbers(tmp_path):
     assert "| adaptive φ (0.75, rising to 0.95 on unfamiliar scenes) | 1/2 = 0.50" in text
     assert "| 0.75 | 0/1 = 0.00" in text  # the sweep's fixed 0.75
     assert "| eq. 1 as the paper writes it (φ = 0.75) | 1/1 = 1.00" in text
-    assert "### HIP (adaptive φ from 0.75) against each condition" in text
+    assert "### HIP (adaptive φ from 0.75 to 0.95) against each condition" in text
     assert "| HIP φ = 0.75 fixed | 1 / 0 of 1" in text
     assert "| RGB-D | 0/1 = 0.00" in text and "| 0.76 |" in text
     assert "| Learner (φ = 0) | 1 / 0 of 1, p = 1 |" in text  # HIP's pair against it

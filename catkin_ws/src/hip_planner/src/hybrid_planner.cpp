@@ -202,7 +202,7 @@ Plan HybridPlanner::plan(const TrajectoryLibrary& library, const Pose2D& robot,
     const std::size_t q = static_cast<std::size_t>(
         std::floor(params_.admissible_quantile * static_cast<double>(least_scores.size() - 1)));
     std::nth_element(least_scores.begin(), least_scores.begin() + q, least_scores.end());
-    const double reference = least_scores[q];
+    const double reference = plan.reference = least_scores[q];
     for (std::size_t i = 0; i < k; ++i) {
       plan.costs[i].admissible = lethal_positions[i] == least || (*log_likelihoods)[i] >= reference;
     }

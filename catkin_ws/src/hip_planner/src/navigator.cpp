@@ -110,6 +110,7 @@ void Navigator::setGoal(const Eigen::Vector2d& goal, double time) {
   last_cost_to_go_.reset();
   recovery_.reset();
   global_lethal_.clear();
+  learned_free_.clear();
   if (!goal.allFinite()) {
     finish(
         EpisodeState::Failed, Failure::Unreachable,
@@ -395,7 +396,8 @@ void Navigator::replan(double time, const Pose2D& pose, const Perception& percep
         (pp.cost_to_go_lookahead > 0 || pp.cost_to_go_weight > 0)) {
       // Where the robot's centre cannot be: the lethal cells grown by
       // cost_to_go_inflation (a costmap with an inscribed radius has grown them itself).
-      const std::shared_ptr<const OccupancyGrid> centre = grownBy(pp.cost_to_go_inflation);
+      std::shared_ptr<const OccupancyGrid> centre = grownBy(pp.cost_to_go_inflation);
+      if (method == Method::Hip && params_.learned_cost_to_go) centre = withLearnedFree(centre);
       if (params_.global_cost_to_go) {
         // Merged after inflation: a remembered obstacle within the inflation radius of
         // the window's border loses that band of its growth, 20 m from the robot.
@@ -434,12 +436,66 @@ void Navigator::replan(double time, const Pose2D& pose, const Perception& percep
       if (!status_.message.empty()) status_.message += "; ";
       status_.message += "learner: " + learner_note;
     }
+    if (method == Method::Hip && params_.learned_cost_to_go && scores && lethal &&
+        std::isfinite(last_plan_.reference))
+      rememberLearnedFree(pose, *scores, lethal->resolution);
     plan_ = last_plan_.trajectory;
     status_.phi = last_plan_.phi;
     status_.unfamiliarity = last_plan_.unfamiliarity;
   }
   tracker_.setPlan(plan_, pose, time);
   status_.plan_cycle_ms = msSince(start);
+}
+
+namespace {
+
+// A point's cell on the odom lattice of `resolution` (the lethal grid's: its origin lies
+// on that lattice, as the global layer relies on), packed into one key.
+std::uint64_t latticeKey(const Eigen::Vector2d& p, double resolution) {
+  const auto i = static_cast<std::int32_t>(std::floor(p.x() / resolution));
+  const auto j = static_cast<std::int32_t>(std::floor(p.y() / resolution));
+  return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(i)) << 32) |
+         static_cast<std::uint32_t>(j);
+}
+
+Eigen::Vector2d latticeCentre(std::uint64_t key, double resolution) {
+  const auto i = static_cast<std::int32_t>(static_cast<std::uint32_t>(key >> 32));
+  const auto j = static_cast<std::int32_t>(static_cast<std::uint32_t>(key & 0xffffffffu));
+  return {(i + 0.5) * resolution, (j + 0.5) * resolution};
+}
+
+}  // namespace
+
+void Navigator::rememberLearnedFree(const Pose2D& pose, const std::vector<double>& scores,
+                                    double resolution) {
+  if (resolution != learned_resolution_) learned_free_.clear();  // a reconfigured costmap
+  learned_resolution_ = resolution;
+  for (std::size_t i = 0; i < library_.size(); ++i) {
+    const TrajectoryCost& c = last_plan_.costs[i];
+    if (c.lethal == 0 || !(scores[i] >= last_plan_.reference)) continue;
+    // The centre's path, sampled at half a cell (the positions lie up to 0.1 m apart).
+    Eigen::Vector2d previous(pose.x, pose.y);
+    for (const Eigen::Vector2d& p : library_[i].placedAt(pose).positions) {
+      const int steps =
+          std::max(1, static_cast<int>(std::ceil((p - previous).norm() / (0.5 * resolution))));
+      for (int s = 1; s <= steps; ++s) {
+        const Eigen::Vector2d q = previous + (p - previous) * (static_cast<double>(s) / steps);
+        if (!recovery_.isBlocked(q)) learned_free_.insert(latticeKey(q, resolution));
+      }
+      previous = p;
+    }
+  }
+}
+
+std::shared_ptr<const OccupancyGrid> Navigator::withLearnedFree(
+    const std::shared_ptr<const OccupancyGrid>& grid) const {
+  if (learned_free_.empty() || grid->resolution != learned_resolution_) return grid;
+  auto out = std::make_shared<OccupancyGrid>(*grid);
+  for (const std::uint64_t key : learned_free_) {
+    int i, j;
+    if (out->cellOf(latticeCentre(key, learned_resolution_), i, j)) out->cell(i, j) = 0;
+  }
+  return out;
 }
 
 std::optional<Trajectory> Navigator::oraclePlan(const Pose2D& pose, const Perception& perception) {

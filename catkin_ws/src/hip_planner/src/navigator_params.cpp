@@ -64,6 +64,7 @@ const std::vector<std::pair<std::string, Setter>>& scalarKeys() {
       {"oracle_speed", [](NavigatorParams& p, double v) { p.oracle_speed = v; }},
       {"seed", [](NavigatorParams& p, double v) { p.seed = static_cast<unsigned long>(v); }},
       {"cost_to_go_global", [](NavigatorParams& p, double v) { p.global_cost_to_go = v != 0; }},
+      {"cost_to_go_learned", [](NavigatorParams& p, double v) { p.learned_cost_to_go = v != 0; }},
       {"recovery", [](NavigatorParams& p, double v) { p.recovery.enabled = v != 0; }},
       {"recovery_stall_window", [](NavigatorParams& p, double v) { p.recovery.stall_window = v; }},
       {"recovery_stall_distance",

@@ -645,3 +645,50 @@ TEST(Navigator, RecoverysDiscsCostAsLethalCellsWhenTheGridSaysWhatThatIs) {
     }
   }
 }
+
+TEST(Navigator, TheLearnersCostToGoFreesTheCellsItLetsATrajectoryThrough) {
+  // A band of lethal cells (tall grass, to the LiDAR) across the way for x in [1, 2.5],
+  // |y| <= 6; the goal beyond it. The learner likes the straight arc, through the band,
+  // more than any other: the rule lets it pass, and with learned_cost_to_go its cells
+  // are free for the cost-to-go from the next replan on.
+  auto band = std::make_shared<OccupancyGrid>();
+  band->origin = {-10, -10};
+  band->resolution = 0.1;
+  band->width = band->height = 200;
+  band->data.assign(band->cells(), 0);
+  int i, j;
+  for (double x = 1.0; x <= 2.5; x += 0.05) {
+    for (double y = -6; y <= 6; y += 0.05)
+      if (band->cellOf({x, y}, i, j)) band->cell(i, j) = 1;
+  }
+  const std::size_t straight = 4;  // yaw rate 0 (arcs(): -1 to 1 in steps of 0.25)
+  Perception p = openGround();
+  p.lethal = band;
+  p.score = [](const TrajectoryLibrary& l) {
+    LearnerScores s;
+    s.log_likelihoods = std::vector<double>(l.size(), -10.0);
+    (*s.log_likelihoods)[straight] = 0.0;
+    return s;
+  };
+  double to_go[2];
+  for (const bool learned : {false, true}) {
+    NavigatorParams params = with(Method::Hip);
+    params.planner.phi = 0.25;
+    params.planner.admissible_quantile = 0.5;
+    params.planner.cost_to_go_lookahead = 4.5;
+    params.planner.cost_to_go_blocked_cost = 4.0;
+    params.learned_cost_to_go = learned;
+    Navigator nav(params, arcs());
+    nav.setGoal({8, 0}, 0.0);
+    nav.update(0.0, Pose2D{0, 0, 0}, 0.1, p);
+    ASSERT_TRUE(nav.lastPlan().costs[straight].admissible);
+    ASSERT_GT(nav.lastPlan().costs[straight].lethal, 0);
+    EXPECT_EQ(nav.learnedFreeCells() > 0, learned);
+    nav.update(1.0, Pose2D{0, 0, 0}, 0.1, p);  // the next replan
+    ASSERT_TRUE(nav.lastCostToGo());
+    to_go[learned] = nav.lastCostToGo()->at({0.5, 0});
+  }
+  // The straight arc freed the band from x = 1 to its end at 2: a metre less through
+  // it, 4 m less to go (the Dijkstra's 8-connected steps add a little either way).
+  EXPECT_NEAR(to_go[0] - to_go[1], 4.0, 0.8) << to_go[0] << " " << to_go[1];
+}

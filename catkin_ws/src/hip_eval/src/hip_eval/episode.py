@@ -424,9 +424,9 @@ def _episode(spec, threads, on_replan, trace, builds_costmap: bool, wall: float,
             raise ValueError(
                 f"privileged_grid is a diagnostic of hip and costmap, not {spec.method}"
             )
-        from husky_sim.clearance import ClearanceMap
+        from hip_eval.privileged import grid_clearance as kept
 
-        grid_clearance = clearance or ClearanceMap(sim)
+        grid_clearance = kept(sim, float(costmap_config.get("max_slope", 0.0)))
 
     def costs(xy):
         if grid_clearance is None:

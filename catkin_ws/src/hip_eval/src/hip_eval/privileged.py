@@ -27,9 +27,10 @@ def privileged_scores(scores: np.ndarray, clearance: ClearanceMap, positions: np
 # `hip,privileged_grid=1` and `costmap,privileged_grid=1`: the cost grid of a LiDAR that
 # told grass from rigid parts (what no height band does: docs/SIMULATOR.md), an upper
 # bound for a cell-level grass classifier. Lethal cells farther than LETHAL_MARGIN from
-# every rigid part are cleared for the cost-to-go and the admissibility rule, and the
-# costmap term costs nothing farther than COST_MARGIN from one (its inflation beyond is
-# lost; the footprint's corners lie 0.74 m from its centre).
+# every rigid part and every cell of ground steeper than the costmap's max_slope (the
+# clearance map of `grid_clearance`) are cleared for the cost-to-go and the admissibility
+# rule, and the costmap term costs nothing farther than COST_MARGIN from them (its
+# inflation beyond is lost; the footprint's corners lie 0.74 m from its centre).
 LETHAL_MARGIN = 0.25  # m: a rigid part's own cells (0.1 m) and their band's
 COST_MARGIN = 0.5  # m
 
@@ -53,3 +54,9 @@ def grass_free_raw(raw: np.ndarray, origin, resolution: float, clearance: Cleara
     far = clearance.clearance(to_world_frame(centres, map_from_odom)) > LETHAL_MARGIN
     out[rows[far], cols[far]] = 0
     return out
+
+
+def grid_clearance(sim, max_slope_deg: float) -> ClearanceMap:
+    """What the privileged grid keeps: rigid parts, ground steeper than max_slope_deg (the
+    costmap's slope layer; 0: none) and what lies outside the geofence."""
+    return ClearanceMap(sim, max_slope_deg=max_slope_deg)

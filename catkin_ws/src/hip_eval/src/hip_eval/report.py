@@ -190,7 +190,8 @@ def tables(records: list[dict], hip: str = SHIPPED_HIP) -> str:
                 + " |"]  # fmt: skip
     out += _adaptive_against_fixed(records, summary, worlds, hip)
     start = ramp_start(hip)
-    shipped = f"adaptive φ from {start:g}" if is_adaptive(hip) else f"φ = {start:g}"
+    shipped = (f"adaptive φ from {start:g} to {ramp_top(hip):g}" if is_adaptive(hip)
+               else f"φ = {start:g}")  # fmt: skip
     heading = f"### HIP ({shipped}) against each condition on the same start/goal pairs"
     out += ["", heading, ""]
     out += ["Pairs where only HIP reached the goal / only the other did, and the exact sign "

@@ -96,6 +96,9 @@ struct Plan {
   std::size_t admissible = 0;  // trajectories the rule left (all of them when it is off)
   bool clear = true;           // whether some trajectory passes no lethal cell
   int least_lethal = 0;        // the least lethal count of any trajectory (0: clear)
+  // The rule's reference log-likelihood (the quantile of the least lethal ones' scores);
+  // NaN where the rule did not run (off, no learner, phi 1, no lethal grid).
+  double reference = NAN;
 };
 
 // m from a position to its outer body discs along the heading: the discs of radius

@@ -11,6 +11,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <unordered_set>
 #include <vector>
 
 #include "hip_planner/cost_to_go.hpp"
@@ -32,6 +33,13 @@ struct NavigatorParams {
   // Costmap, HIP: the cost-to-go plans over everything mapped since the goal
   // (GlobalLethalLayer), not the costmap's rolling window alone (ours; false: the window).
   bool global_cost_to_go = false;
+  // HIP: the learner has a say in the cost-to-go too (ours; false: the grid alone). The
+  // cells under a trajectory through lethal cells that the learner likes at least as
+  // much as the admissibility rule's reference (it would let it pass: tall grass, to
+  // the learner) are free for the cost-to-go from the next replan to the goal's end.
+  // The LiDAR marks grass lethal, so without it the region leads round a grass field
+  // the learner would cross.
+  bool learned_cost_to_go = false;
   double goal_radius = 1.0;   // m: within it the goal is reached
   double time_limit = 120.0;  // s from the goal to a Timeout failure
   // m: a goal farther from the robot is refused as Unreachable (a local planner with a
@@ -184,6 +192,8 @@ class Navigator {
   const Eigen::Vector2d& goal() const { return goal_; }
   const TrajectoryLibrary& library() const { return library_; }
   const Recovery& recovery() const { return recovery_; }
+  // learned_cost_to_go: how many cells the learner has freed for the cost-to-go.
+  std::size_t learnedFreeCells() const { return learned_free_.size(); }
   const NavigatorParams& params() const { return params_; }
 
  private:
@@ -199,6 +209,14 @@ class Navigator {
   PidTracker tracker_;
   Recovery recovery_;
   GlobalLethalLayer global_lethal_;  // global_cost_to_go: the inflated lethal cells mapped
+  // learned_cost_to_go: the cells (odom lattice of the lethal grid's resolution) the
+  // learner has let a trajectory through since the goal, and that resolution.
+  std::unordered_set<std::uint64_t> learned_free_;
+  double learned_resolution_ = 0;
+  void rememberLearnedFree(const Pose2D& pose, const std::vector<double>& scores,
+                           double resolution);
+  std::shared_ptr<const OccupancyGrid> withLearnedFree(
+      const std::shared_ptr<const OccupancyGrid>& grid) const;
   RandomDriver random_;
   std::optional<OccupancyGrid> global_map_;
   std::optional<Geofence> geofence_;

@@ -20,8 +20,11 @@ class ClearanceMap:
     cell's half-diagonal, 3.5 cm): the distance to the centre of the nearest blocked cell
     of the simulator's obstacle map, found by a distance transform."""
 
-    def __init__(self, sim, resolution: float = RESOLUTION):
-        grid, origin, res = sim.obstacle_map(resolution)
+    def __init__(self, sim, resolution: float = RESOLUTION, max_slope_deg: float = 0.0):
+        # With max_slope_deg: from the strong oracle's map, where ground steeper than that
+        # and cells outside the geofence block too (the privileged grid keeps them).
+        grid, origin, res = (sim.global_map(resolution, max_slope_deg) if max_slope_deg > 0
+                             else sim.obstacle_map(resolution))  # fmt: skip
         # A cell is blocked when a footprint comes within its half-diagonal of its centre,
         # and every footprint point lies in a blocked cell: so the distance to the nearest
         # blocked centre is the clearance to within that half-diagonal either way.
