@@ -29,7 +29,8 @@ cost_to_go_global: 0     # 1: over everything mapped since the goal, kept in the
                          # the 40 m window alone (hip_planner/global_lethal_layer.hpp); off: no
                          # measured effect on development layouts (docs/PLANNER.md)
 cost_to_go_learned: 0    # 1 (HIP): cells the learner let a trajectory through are free for the
-                         # cost-to-go until the goal ends (navigator.hpp; variant learned_ctg)
+                         # cost-to-go until the goal ends (navigator.hpp; variant learned_ctg);
+                         # off: no measured effect on development layouts (docs/PLANNER.md)
 # m: a trajectory position costs the dearest cell under this footprint along its heading
 # (ours), and the admissibility rule counts the positions where it touches a lethal cell:
 # the A200's 0.99 x 0.67 m padded by 0.1 m a side (move_base's footprint_padding). The
