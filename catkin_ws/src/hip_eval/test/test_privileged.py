@@ -14,7 +14,6 @@ from hip_eval.privileged import (
     PENALTY,
     grass_free_costs,
     grass_free_raw,
-    grid_clearance,
     privileged_scores,
 )
 from hip_learner.frames import to_world_frame
@@ -109,7 +108,7 @@ def test_privileged_grid_is_a_setting_of_the_geometric_methods_only():
 
 def test_the_privileged_grid_keeps_steep_ground_too(tiny):
     # tiny's steep knoll in the south-east corner: what the costmap's slope layer marks.
-    plain, kept = ClearanceMap(tiny), grid_clearance(tiny, 20.0)
+    plain, kept = ClearanceMap(tiny), ClearanceMap(tiny, max_slope_deg=20.0)
     knoll = np.stack(np.meshgrid(np.linspace(5, 9, 9), np.linspace(-9, -5, 9)), -1).reshape(-1, 2)
     assert (kept.clearance(knoll) < plain.clearance(knoll) - 0.5).any()
     assert (kept.clearance(knoll) <= plain.clearance(knoll) + 0.04).all()

@@ -424,15 +424,18 @@ def _episode(spec, threads, on_replan, trace, builds_costmap: bool, wall: float,
             raise ValueError(
                 f"privileged_grid is a diagnostic of hip and costmap, not {spec.method}"
             )
-        from hip_eval.privileged import grid_clearance as kept
+        from hip_eval.privileged import grass_free_costs, grass_free_raw
+        from husky_sim.clearance import ClearanceMap
 
-        grid_clearance = kept(sim, float(costmap_config.get("max_slope", 0.0)))
+        # What the privileged grid keeps: rigid parts, the slope layer's steep ground and
+        # what lies outside the geofence.
+        grid_clearance = ClearanceMap(
+            sim, max_slope_deg=float(costmap_config.get("max_slope", 0.0))
+        )
 
     def costs(xy):
         if grid_clearance is None:
             return costmap.costs(xy)
-        from hip_eval.privileged import grass_free_costs
-
         return grass_free_costs(costmap.costs(xy), xy, grid_clearance, pose_of(sim.map_to_odom()))
 
     # Which cells of the grid the robot cannot enter, for the cost-to-go of the
@@ -467,8 +470,6 @@ def _episode(spec, threads, on_replan, trace, builds_costmap: bool, wall: float,
         if wants_lethal:
             raw = costmap.raw()
             if grid_clearance is not None:
-                from hip_eval.privileged import grass_free_raw
-
                 raw = grass_free_raw(raw, costmap.origin, costmap.resolution, grid_clearance,
                                      pose_of(sim.map_to_odom()))  # fmt: skip
             lethal = lethal_cells(raw, costmap.origin, costmap.resolution)

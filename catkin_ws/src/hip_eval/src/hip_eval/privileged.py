@@ -54,9 +54,3 @@ def grass_free_raw(raw: np.ndarray, origin, resolution: float, clearance: Cleara
     far = clearance.clearance(to_world_frame(centres, map_from_odom)) > LETHAL_MARGIN
     out[rows[far], cols[far]] = 0
     return out
-
-
-def grid_clearance(sim, max_slope_deg: float) -> ClearanceMap:
-    """What the privileged grid keeps: rigid parts, ground steeper than max_slope_deg (the
-    costmap's slope layer; 0: none) and what lies outside the geofence."""
-    return ClearanceMap(sim, max_slope_deg=max_slope_deg)
