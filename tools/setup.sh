@@ -43,6 +43,14 @@ else
     log "creating venv $VENV"
     "$SYS_PYTHON" -m venv --system-site-packages "$VENV"
   fi
+  # The x86_64 torch pair pip takes is a CUDA build: the venv needs about 6.5 GB.
+  # Say so before pip fills the disk and fails half-way with ENOSPC.
+  need_kb=$((6500 * 1024))
+  free_kb=$(df -Pk "$VENV" | awk 'NR == 2 { print $4 }')
+  if [ "${free_kb:-0}" -lt "$need_kb" ]; then
+    echo "[setup] not enough disk for the venv: $VENV needs about 6.5 GB, its filesystem has $((free_kb / 1024)) MB free" >&2
+    exit 1
+  fi
   log "installing requirements.txt into $VENV (torch takes about a minute)"
   # (pip warns about every local wheel mirror that lacks a package: noise, filtered)
   "$VENV/bin/python" -m pip install -q --disable-pip-version-check -r "$ROOT/requirements.txt" 2>&1 \
