@@ -118,11 +118,24 @@ PYBIND11_MODULE(_core, m) {
             return result;
           },
           "C_costmap at positions (..., 2) in the map frame; nearest cell, outside = unknown cost.")
-      .def("occupied_voxels", [](const TraversabilityMap& m) {
-        std::vector<Eigen::Vector3d> out;
-        m.forEachOccupied([&](const Eigen::Vector3d& p) { out.push_back(p); });
-        return out;
-      });
+      .def("occupied_voxels",
+           [](const TraversabilityMap& m) {
+             std::vector<Eigen::Vector3d> out;
+             m.forEachOccupied([&](const Eigen::Vector3d& p) { out.push_back(p); });
+             return out;
+           })
+      .def(
+          "voxel_log_odds",
+          [](const TraversabilityMap& m) {
+            std::vector<float> flat;
+            m.forEachVoxel([&](const Eigen::Vector3d& p, float log_odds) {
+              flat.insert(flat.end(), {float(p.x()), float(p.y()), float(p.z()), log_odds});
+            });
+            py::array_t<float> out({py::ssize_t(flat.size() / 4), py::ssize_t(4)});
+            std::copy(flat.begin(), flat.end(), out.mutable_data());
+            return out;
+          },
+          "(N, 4) x, y, z (odom) and log-odds of every voxel held, occupied or not.");
 
   // OctoMap's plain insertion (as octomap_server does), for the benchmark's baseline.
   py::class_<octomap::OcTree>(m, "PlainOcTree")

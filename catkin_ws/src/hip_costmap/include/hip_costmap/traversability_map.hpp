@@ -64,6 +64,16 @@ class TraversabilityMap {
       fn(Eigen::Vector3d(t.keyToCoord(k[0]), t.keyToCoord(k[1]), t.keyToCoord(k[2])));
     });
   }
+  // fn(centre, log_odds) of every voxel the map holds, occupied or not (a voxel once
+  // hit and missed since keeps its lowered log-odds): what a cell's porosity reads.
+  template <typename Fn>
+  void forEachVoxel(Fn&& fn) const {
+    const octomap::OcTree& t = *tree_;
+    voxels_.forEach([&](std::uint64_t code, float log_odds) {
+      const octomap::OcTreeKey k = VoxelStore::keyOf(code);
+      fn(Eigen::Vector3d(t.keyToCoord(k[0]), t.keyToCoord(k[1]), t.keyToCoord(k[2])), log_odds);
+    });
+  }
 
   // The grid of the last updateGrid(): origin of cell (0, 0), size in cells.
   Eigen::Vector2d origin() const;
