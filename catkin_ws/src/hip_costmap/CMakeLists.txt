@@ -26,7 +26,9 @@ catkin_package(
 
 # ROS-free core: occupancy, traversability grid, inflation, normalisation.
 add_library(${PROJECT_NAME}_core
+  src/cell_features.cpp
   src/cost_grid.cpp
+  src/grass_classifier.cpp
   src/inflation.cpp
   src/costmap_params.cpp
   src/min_filter.cpp
@@ -73,7 +75,8 @@ install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_conversions
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
-  foreach(name inflation cost_grid traversability_map voxel_store warning_throttle)
+  foreach(name cell_features grass_classifier inflation cost_grid traversability_map voxel_store
+               warning_throttle)
     catkin_add_gtest(test_${name} test/test_${name}.cpp)
     target_link_libraries(test_${name} ${PROJECT_NAME}_core GTest::gtest_main)
   endforeach()

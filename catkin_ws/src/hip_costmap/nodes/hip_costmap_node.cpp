@@ -24,6 +24,7 @@
 #include <visualization_msgs/MarkerArray.h>
 
 #include <chrono>
+#include <cstdlib>
 #include <set>
 
 #include "hip_costmap/conversions.hpp"
@@ -74,6 +75,7 @@ class HipCostmapNode {
       }
     }
     map_ = std::make_unique<TraversabilityMap>(params);  // validates
+    if (!node.grass_model.empty()) loadGrassModel(node.grass_model);
     odom_frame_ = node.odom_frame;
     base_frame_ = node.base_frame;
     tf_timeout_ = node.tf_timeout;
@@ -85,6 +87,7 @@ class HipCostmapNode {
     grid_pub_ = pnh.advertise<nav_msgs::OccupancyGrid>("grid", 1);
     cost_pub_ = pnh.advertise<hip_msgs::CostGrid>("cost", 1);
     voxels_pub_ = pnh.advertise<visualization_msgs::MarkerArray>("occupied_voxels", 1);
+    passable_pub_ = pnh.advertise<nav_msgs::OccupancyGrid>("passable", 1);
     cloud_sub_ = nh.subscribe("lidar/points", 2, &HipCostmapNode::onCloud, this,
                               ros::TransportHints().tcpNoDelay());
     publish_timer_ =
@@ -237,7 +240,30 @@ class HipCostmapNode {
       grid_pub_.publish(occupancyGridMsg(map_->cost(), map_->raw(), stamp_, odom_frame_));
     }
     cost_pub_.publish(costGridMsg(map_->cost(), map_->raw(), stamp_, odom_frame_));
+    if (grass_ && passable_pub_.getNumSubscribers()) {
+      // The cells the grass classifier took out of the obstacle layer, at 100.
+      std::vector<std::uint8_t> marks(map_->passable().size(), hip_costmap::kFreeCost);
+      for (std::size_t k = 0; k < marks.size(); ++k)
+        if (map_->passable()[k]) marks[k] = hip_costmap::kLethalCost;
+      passable_pub_.publish(occupancyGridMsg(map_->cost(), marks, stamp_, odom_frame_));
+    }
     ++counted_.grids;
+  }
+
+  // A model that cannot be read is an error the node names and runs without: every
+  // band cell stays an obstacle, as with no model (the safe side).
+  void loadGrassModel(const std::string& name) {
+    std::string path = name;
+    const char* dir = std::getenv("HIP_MODELS_DIR");
+    if (path.front() != '/' && dir) path = std::string(dir) + "/" + path;
+    try {
+      grass_ = hip_costmap::GrassClassifier::load(path);
+      map_->setGrassClassifier(grass_);
+      ROS_INFO("hip_costmap: grass classifier %s (cells within %.1f m, passable below P %.3g)",
+               path.c_str(), grass_->range(), grass_->threshold());
+    } catch (const std::exception& e) {
+      ROS_ERROR("hip_costmap: %s; running without it: every band cell is an obstacle", e.what());
+    }
   }
 
   void publishVoxels(const ros::TimerEvent&) {
@@ -290,7 +316,8 @@ class HipCostmapNode {
   ros::ServiceServer reset_srv_;
   ros::Subscriber reset_sub_;
   ros::Time episode_start_;
-  ros::Publisher grid_pub_, cost_pub_, voxels_pub_;
+  ros::Publisher grid_pub_, cost_pub_, voxels_pub_, passable_pub_;
+  std::shared_ptr<const hip_costmap::GrassClassifier> grass_;
   ros::Subscriber cloud_sub_;
   ros::Timer publish_timer_, marker_timer_;
   ros::WallTimer report_timer_, diagnostics_timer_;

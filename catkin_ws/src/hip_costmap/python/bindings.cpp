@@ -45,7 +45,10 @@ PYBIND11_MODULE(_core, m) {
   m.doc() = "hip_costmap: LiDAR -> OctoMap -> traversability grid -> normalised cost (C++ core)";
   m.def("param_names", &paramNames);
   m.attr("NODE_KEYS") = nodeParamTable().names();  // hip_costmap_node's own keys
-  m.attr("LETHAL_COST") = kLethalCost;             // C' of a cell that holds an obstacle
+  m.attr("LETHAL_COST") = kLethalCost;
+  m.attr("CELL_FEATURES") =
+      std::vector<std::string>(cellFeatureNames().begin(),
+                               cellFeatureNames().end());  // C' of a cell that holds an obstacle
   m.def(
       "node_defaults",
       [] {
@@ -135,7 +138,58 @@ PYBIND11_MODULE(_core, m) {
             std::copy(flat.begin(), flat.end(), out.mutable_data());
             return out;
           },
-          "(N, 4) x, y, z (odom) and log-odds of every voxel held, occupied or not.");
+          "(N, 4) x, y, z (odom) and log-odds of every voxel held, occupied or not.")
+      .def(
+          "set_grass_classifier",
+          [](TraversabilityMap& m, std::shared_ptr<const GrassClassifier> c) {
+            m.setGrassClassifier(std::move(c));
+          },
+          py::arg("classifier").none(true),
+          "From the next update_grid, take the cells `classifier` calls passable out of the "
+          "obstacle layer (None: none).")
+      .def("passable", [](const TraversabilityMap& m) { return square(m.passable(), m.cells()); })
+      .def(
+          "cell_features",
+          [](const TraversabilityMap& m, double range) {
+            std::vector<int> cells;
+            std::vector<float> features;
+            m.cellFeatures(range, cells, features);
+            py::array_t<int> ij({py::ssize_t(cells.size()), py::ssize_t(2)});
+            int* d = ij.mutable_data();
+            for (std::size_t k = 0; k < cells.size(); ++k) {
+              d[2 * k] = cells[k] % m.cells();
+              d[2 * k + 1] = cells[k] / m.cells();
+            }
+            py::array_t<float> f({py::ssize_t(cells.size()), py::ssize_t(kCellFeatures)});
+            std::copy(features.begin(), features.end(), f.mutable_data());
+            return py::make_tuple(ij, f);
+          },
+          py::arg("range"),
+          "((M, 2) cells (i = column, j = row), (M, F) features): the band's obstacle cells "
+          "within `range` m of the robot at the last update_grid, what the grass classifier "
+          "reads (CELL_FEATURES).");
+
+  py::class_<GrassClassifier, std::shared_ptr<GrassClassifier>>(
+      m, "GrassClassifier", "Gradient-boosted trees: P(rigid) of an obstacle cell.")
+      .def(py::init([](const std::string& path) {
+             return std::const_pointer_cast<GrassClassifier>(GrassClassifier::load(path));
+           }),
+           py::arg("path"))
+      .def_property_readonly("threshold", &GrassClassifier::threshold)
+      .def_property_readonly("range", &GrassClassifier::range)
+      .def(
+          "rigid_probability",
+          [](const GrassClassifier& c,
+             const py::array_t<float, py::array::c_style | py::array::forcecast>& x) {
+            if (x.ndim() != 2 || x.shape(1) != kCellFeatures)
+              throw std::invalid_argument("features must be an M x " +
+                                          std::to_string(kCellFeatures) + " array");
+            py::array_t<double> out(x.shape(0));
+            for (py::ssize_t k = 0; k < x.shape(0); ++k)
+              out.mutable_data()[k] = c.rigidProbability(x.data() + k * kCellFeatures);
+            return out;
+          },
+          "(M,) P(rigid) of (M, F) features.");
 
   // OctoMap's plain insertion (as octomap_server does), for the benchmark's baseline.
   py::class_<octomap::OcTree>(m, "PlainOcTree")

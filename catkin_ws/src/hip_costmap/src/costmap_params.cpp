@@ -130,7 +130,8 @@ const hip_grid::ParamTable<CostmapNodeParams>& nodeParamTable() {
   static const hip_grid::ParamTable<CostmapNodeParams> table{
       {{"odom_frame", &CostmapNodeParams::odom_frame},
        {"base_frame", &CostmapNodeParams::base_frame},
-       {"reset_topic", &CostmapNodeParams::reset_topic}},
+       {"reset_topic", &CostmapNodeParams::reset_topic},
+       {"grass_model", &CostmapNodeParams::grass_model}},
       {{"tf_timeout", &CostmapNodeParams::tf_timeout},
        {"reset_jump_speed", &CostmapNodeParams::reset_jump_speed},
        {"publish_rate", &CostmapNodeParams::publish_rate},

@@ -43,6 +43,17 @@ std::vector<std::uint8_t> obstacleLayer(const std::vector<ColumnBits>& columns,
                                         const std::vector<std::uint8_t>& lowest,
                                         const std::vector<std::uint8_t>& top, int n,
                                         const CostmapParams& params) {
+  std::vector<std::uint8_t> ground;
+  std::vector<std::uint8_t> obstacles = bandObstacles(columns, lowest, top, n, params, ground);
+  if (params.max_slope > 0) markSlopes(ground, n, params, obstacles);
+  return obstacles;
+}
+
+std::vector<std::uint8_t> bandObstacles(const std::vector<ColumnBits>& columns,
+                                        const std::vector<std::uint8_t>& lowest,
+                                        const std::vector<std::uint8_t>& top, int n,
+                                        const CostmapParams& params,
+                                        std::vector<std::uint8_t>& ground) {
   const int tiles = (n + 7) / 8;
   const std::size_t cells = static_cast<std::size_t>(n) * n;
   // Local ground: the lowest level within ground_window. Where that is far above
@@ -54,7 +65,7 @@ std::vector<std::uint8_t> obstacleLayer(const std::vector<ColumnBits>& columns,
   const std::vector<std::uint8_t> wide =
       minFilter(lowest, n, static_cast<int>(std::lround(params.overhang_window / res)));
   const int step = static_cast<int>(std::lround(params.overhang_step / res));
-  std::vector<std::uint8_t> ground(cells);
+  ground.assign(cells, kNoLevel);
   for (std::size_t c = 0; c < cells; ++c) {
     ground[c] = (near[c] != kNoLevel && wide[c] != kNoLevel && near[c] - wide[c] > step) ? wide[c]
                                                                                          : near[c];
@@ -71,7 +82,6 @@ std::vector<std::uint8_t> obstacleLayer(const std::vector<ColumnBits>& columns,
           (columns[tiledIndex(i, j, tiles)] & levelMask(ground[c] + lo, ground[c] + hi)) ? 1 : 0;
     }
   }
-  if (params.max_slope > 0) markSlopes(ground, n, params, obstacles);
   return obstacles;
 }
 

@@ -232,6 +232,10 @@ void TraversabilityMap::clear() {
   known_.clear();
   obstacles_.clear();
   raw_.clear();
+  ground_.clear();
+  band_.clear();
+  passable_.clear();
+  robot_xy_.setZero();
   cost_ = CostGrid{};
 }
 
@@ -239,6 +243,7 @@ ScanStats TraversabilityMap::insertScan(const std::vector<Eigen::Vector3f>& poin
                                         const Eigen::Vector3d& sensor_origin,
                                         const Eigen::Isometry3d& robot_pose) {
   const Eigen::Vector3d robot = robot_pose.translation();
+  if (robot.allFinite()) robot_xy_ = robot.head<2>();
   if (!placed_ ||
       (robot.head<2>() - centre_.head<2>()).cwiseAbs().maxCoeff() > params_.recenter_distance ||
       std::abs(robot.z() - centre_.z()) > params_.recenter_distance) {
@@ -373,13 +378,101 @@ std::vector<std::uint8_t> TraversabilityMap::obstaclesOf(const octomap::OcTree& 
 
 void TraversabilityMap::updateGrid() {
   if (!placed_) recenter(Eigen::Vector3d::Zero());
-  obstacles_ = obstacleLayer(columns_, bottom_, top_, n_, params_);
+  band_ = bandObstacles(columns_, bottom_, top_, n_, params_, ground_);
+  obstacles_ = band_;
+  passable_.assign(obstacles_.size(), 0);
+  if (grass_) {
+    std::vector<int> cells;
+    std::vector<float> features;
+    cellFeatures(grass_->range(), cells, features);
+    for (std::size_t k = 0; k < cells.size(); ++k) {
+      if (grass_->rigidProbability(&features[k * kCellFeatures]) < grass_->threshold()) {
+        obstacles_[cells[k]] = 0;
+        passable_[cells[k]] = 1;
+      }
+    }
+  }
+  if (params_.max_slope > 0) markSlopes(ground_, n_, params_, obstacles_);
   std::vector<std::uint8_t> marks(obstacles_.size());
   for (std::size_t c = 0; c < marks.size(); ++c) {
     marks[c] = obstacles_[c] ? kLethalCost : (known_[c] ? kFreeCost : kUnknownCost);
   }
   raw_ = inflate(marks, n_, n_, params_.resolution, params_.inflation);
   cost_ = normalize(raw_, n_, n_, origin(), params_.resolution, params_.normalization);
+}
+
+void TraversabilityMap::setGrassClassifier(std::shared_ptr<const GrassClassifier> classifier) {
+  grass_ = std::move(classifier);
+}
+
+void TraversabilityMap::cellFeatures(double range, std::vector<int>& cells,
+                                     std::vector<float>& features) const {
+  cells.clear();
+  features.clear();
+  if (band_.empty() || !(range > 0)) return;
+  const double res = params_.resolution;
+  const Eigen::Vector2d corner = origin();
+  const int ci = static_cast<int>(std::floor((robot_xy_.x() - corner.x()) / res));
+  const int cj = static_cast<int>(std::floor((robot_xy_.y() - corner.y()) / res));
+  // The cells within range, and 6 more (the widest window's half) around them.
+  const int r = static_cast<int>(std::ceil(range / res)) + 6;
+  const int i0 = std::max(ci - r, 0), j0 = std::max(cj - r, 0);
+  const int i1 = std::min(ci + r + 1, n_), j1 = std::min(cj + r + 1, n_);
+  if (i0 >= i1 || j0 >= j1) return;
+  PatchColumns p;
+  p.w = i1 - i0;
+  p.h = j1 - j0;
+  const std::size_t size = static_cast<std::size_t>(p.w) * p.h;
+  p.top.assign(size, 0.0f);
+  p.occupied.assign(size, 0.0f);
+  p.passed.assign(size, 0.0f);
+  p.log_odds.assign(size, 0.0f);
+  p.obstacle.assign(size, 0);
+  const int lo = static_cast<int>(std::ceil(params_.band_min / res - 1e-9));
+  const int hi = static_cast<int>(std::floor(params_.band_max / res + 1e-9));
+  for (int j = j0; j < j1; ++j) {
+    for (int i = i0; i < i1; ++i) {
+      const int c = j * n_ + i, pc = (j - j0) * p.w + (i - i0);
+      p.obstacle[pc] = band_[c];
+      if (ground_[c] == kNoLevel) continue;
+      const ColumnBits occupied =
+          columns_[tiled(i, j)] & levelMask(ground_[c] + lo, ground_[c] + hi);
+      const int highest = highestLevel(occupied);
+      if (highest >= 0) p.top[pc] = static_cast<float>((highest - ground_[c]) * res);
+    }
+  }
+  // One pass over the voxels: per band level, occupied (its log-odds summed) or passed.
+  const octomap::OcTree& tree = *tree_;
+  const float threshold = tree.getOccupancyThresLog();
+  voxels_.forEach([&](std::uint64_t code, float log_odds) {
+    int i, j, level;
+    if (!cellOf(keyOf(code), i, j, level) || i < i0 || j < j0 || i >= i1 || j >= j1) return;
+    const int g = ground_[j * n_ + i];
+    if (g == kNoLevel || level < g + lo || level > g + hi) return;
+    const int pc = (j - j0) * p.w + (i - i0);
+    if (log_odds >= threshold) {
+      p.occupied[pc] += 1.0f;
+      p.log_odds[pc] += log_odds;
+    } else {
+      p.passed[pc] += 1.0f;
+    }
+  });
+  for (std::size_t c = 0; c < size; ++c) {
+    if (p.occupied[c] > 0) p.log_odds[c] /= p.occupied[c];
+  }
+  std::vector<int> patch_cells;
+  std::vector<float> ranges;
+  for (int j = j0; j < j1; ++j) {
+    for (int i = i0; i < i1; ++i) {
+      if (!band_[j * n_ + i]) continue;
+      const double d = (corner + res * Eigen::Vector2d(i + 0.5, j + 0.5) - robot_xy_).norm();
+      if (d > range) continue;
+      cells.push_back(j * n_ + i);
+      patch_cells.push_back((j - j0) * p.w + (i - i0));
+      ranges.push_back(static_cast<float>(d));
+    }
+  }
+  hip_costmap::cellFeatures(p, patch_cells, ranges, features);
 }
 
 }  // namespace hip_costmap

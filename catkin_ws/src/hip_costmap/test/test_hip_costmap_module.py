@@ -47,3 +47,29 @@ def test_wall_is_lethal_and_costs_are_bounded():
     cost = costmap.cost()
     assert np.isfinite(cost).all() and cost.max() <= 6.4
     assert (costmap.raw() == 254).sum() == costmap.obstacles().sum()
+
+
+def test_a_written_grass_model_reads_back_to_scikit_learns_probabilities(tmp_path):
+    from hip_costmap.grass_model import GrassModelConfig, fit, threshold_keeping, write
+
+    rng = np.random.default_rng(0)
+    x = rng.normal(size=(3000, len(hip_costmap.CELL_FEATURES))).astype(np.float32)
+    # Rigid where the blob is large and the pass-through share low: a nonlinear rule.
+    area, passed = (hip_costmap.CELL_FEATURES.index(n) for n in ("blob_area", "pass_share_5"))
+    y = ((x[:, area] > 0.2) & (x[:, passed] < 0.5)).astype(int)
+    model = fit(x, y, GrassModelConfig(max_iter=30))
+    p = model.predict_proba(x.astype(np.float64))[:, 1]
+    threshold = threshold_keeping(p, y, 0.99)
+    assert (p[y == 1] >= threshold).mean() >= 0.99
+    write(model, tmp_path / "grass.txt", threshold, 8.0)
+    classifier = hip_costmap.GrassClassifier(str(tmp_path / "grass.txt"))
+    np.testing.assert_allclose(classifier.rigid_probability(x), p, atol=1e-9)
+    assert classifier.threshold == threshold and classifier.range == 8.0
+    assert ((p < threshold) == (y == 0)).mean() > 0.9  # it learned the rule
+
+
+def test_a_grass_model_with_other_features_is_refused_by_name(tmp_path):
+    path = tmp_path / "grass.txt"
+    path.write_text("hip_grass_classifier 1\nfeatures range top\n")
+    with pytest.raises(RuntimeError, match="grass classifier .*grass.txt: feature .range. where"):
+        hip_costmap.GrassClassifier(str(path))

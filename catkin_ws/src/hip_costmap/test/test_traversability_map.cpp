@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <limits>
 
 #include "hip_costmap/traversability_map.hpp"
@@ -356,6 +357,73 @@ TEST(TraversabilityMap, TheFastUpdateAgreesWithPlainOctomapInsertion) {
   EXPECT_EQ(ours[cellOf(map, -2.0, 2.0)], 1);
   EXPECT_EQ(ours[cellOf(map, 2.05, 0.55)], 0);
   EXPECT_EQ(theirs[cellOf(map, 2.05, 0.55)], 0);
+}
+
+namespace {
+
+// A classifier that calls every cell within `range` m passable (P(rigid) = sigmoid(-10)).
+std::shared_ptr<const GrassClassifier> everythingPassable(double range) {
+  const std::string path = ::testing::TempDir() + "all_passable.txt";
+  std::ofstream out(path);
+  out << "hip_grass_classifier 1\nfeatures";
+  for (const char* name : cellFeatureNames()) out << " " << name;
+  out << "\nrange " << range << "\nthreshold 0.5\nbaseline -10\ntrees 1\nnodes 1\n-1 0 0 0 0\n";
+  out.close();
+  return GrassClassifier::load(path);
+}
+
+}  // namespace
+
+TEST(TraversabilityMap, TheGrassClassifierFreesOnlyBandCellsWithinItsRange) {
+  std::vector<Eigen::Vector3f> pts;
+  addGround(pts, 8.0);
+  addWall(pts, 2.05, -0.5, 0.5, 0.8);   // within 3 m
+  addWall(pts, -5.05, -0.5, 0.5, 0.8);  // beyond
+  TraversabilityMap plain(smallParams()), classified(smallParams());
+  for (TraversabilityMap* map : {&plain, &classified}) {
+    map->insertScan(pts, kSensor, robotAt(0, 0));
+  }
+  classified.setGrassClassifier(everythingPassable(3.0));
+  plain.updateGrid();
+  classified.updateGrid();
+  const int near = cellOf(plain, 2.05, 0.0), far = cellOf(plain, -5.05, 0.0);
+  EXPECT_EQ(plain.obstacles()[near], 1);
+  EXPECT_EQ(plain.raw()[near], kLethalCost);
+  EXPECT_EQ(classified.obstacles()[near], 0);
+  EXPECT_EQ(classified.passable()[near], 1);
+  EXPECT_EQ(classified.raw()[near], kFreeCost);  // and no inflation around it
+  EXPECT_EQ(classified.obstacles()[far], 1);     // out of range: still an obstacle
+  EXPECT_EQ(classified.passable()[far], 0);
+  // What it read: the near wall's cells, every one within range, with its features.
+  std::vector<int> cells;
+  std::vector<float> features;
+  classified.cellFeatures(3.0, cells, features);
+  ASSERT_FALSE(cells.empty());
+  EXPECT_NE(std::find(cells.begin(), cells.end(), near), cells.end());
+  EXPECT_EQ(std::find(cells.begin(), cells.end(), far), cells.end());
+  EXPECT_EQ(features.size(), cells.size() * kCellFeatures);
+  // Unset again, the grid is the plain one.
+  classified.setGrassClassifier(nullptr);
+  classified.updateGrid();
+  EXPECT_EQ(classified.raw(), plain.raw());
+}
+
+TEST(TraversabilityMap, TheGrassClassifierLeavesSteepGroundAnObstacle) {
+  // A 40 degree ramp from x = 1.5 m: its cells are slope obstacles, whatever the model.
+  std::vector<Eigen::Vector3f> pts;
+  for (double x = -4; x <= 4; x += 0.05) {
+    for (double y = -2; y <= 2; y += 0.1) {
+      const double z = x > 1.5 ? std::tan(40 * M_PI / 180) * (x - 1.5) : 0.0;
+      if (std::hypot(x, y) >= 0.8) pts.emplace_back(x, y, z);
+    }
+  }
+  CostmapParams params = smallParams();
+  params.max_slope = 20.0;
+  TraversabilityMap map(params);
+  map.insertScan(pts, kSensor, robotAt(0, 0));
+  map.setGrassClassifier(everythingPassable(5.0));
+  map.updateGrid();
+  EXPECT_EQ(map.obstacles()[cellOf(map, 2.5, 0.0)], 1);
 }
 
 TEST(CostmapParams, NamedAccessAndValidation) {

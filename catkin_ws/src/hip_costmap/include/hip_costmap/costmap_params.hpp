@@ -70,7 +70,10 @@ struct CostmapNodeParams {
   std::string odom_frame = "odom";
   std::string base_frame = "base_link";
   std::string reset_topic = "/husky_sim/episode_start";  // "" none
-  double tf_timeout = 0.5;                               // s a cloud waits for its transform
+  // The grass classifier's model file (grass_classifier.hpp; relative: to
+  // $HIP_MODELS_DIR); "" none, the default: every band cell is an obstacle.
+  std::string grass_model = "";
+  double tf_timeout = 0.5;        // s a cloud waits for its transform
   double reset_jump_speed = 5.0;  // m/s: a faster jump of the robot clears the map
   double publish_rate = 2.0;      // Hz of the grid and cost
   double marker_rate = 0.5;       // Hz of the occupied-voxel markers

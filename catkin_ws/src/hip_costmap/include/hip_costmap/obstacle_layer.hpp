@@ -12,6 +12,14 @@
 
 namespace hip_costmap {
 
+// The height band's obstacles alone (no slopes), with each cell's local ground level
+// (kNoLevel: none) in `ground`: what obstacleLayer marks slopes on.
+std::vector<std::uint8_t> bandObstacles(const std::vector<ColumnBits>& columns,
+                                        const std::vector<std::uint8_t>& lowest,
+                                        const std::vector<std::uint8_t>& top, int n,
+                                        const CostmapParams& params,
+                                        std::vector<std::uint8_t>& ground);
+
 // 1 per obstacle cell of an n x n grid (row-major). `columns` in tiledIndex order;
 // `lowest` and `top`: per cell (row-major) the lowest and highest occupied level
 // (kNoLevel: none).

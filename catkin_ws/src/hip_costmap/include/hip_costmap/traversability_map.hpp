@@ -22,6 +22,7 @@
 #include "hip_costmap/column_bits.hpp"
 #include "hip_costmap/cost_grid.hpp"
 #include "hip_costmap/costmap_params.hpp"
+#include "hip_costmap/grass_classifier.hpp"
 #include "hip_costmap/voxel_store.hpp"
 
 namespace hip_costmap {
@@ -86,6 +87,17 @@ class TraversabilityMap {
   const CostGrid& cost() const { return cost_; }
   const CostmapParams& params() const { return params_; }
 
+  // With a classifier, the band's obstacle cells within its range of the robot that it
+  // calls passable (tall grass) leave the obstacle layer at each updateGrid (slopes
+  // stay); null: none do (the default).
+  void setGrassClassifier(std::shared_ptr<const GrassClassifier> classifier);
+  // 1 where the last updateGrid's classifier took a cell out of the obstacle layer.
+  const std::vector<std::uint8_t>& passable() const { return passable_; }
+  // The features (cell_features.hpp) of the last updateGrid's band obstacle cells
+  // within `range` of the robot (its last scan's pose): their grid indices (j * n + i)
+  // in `cells`, kCellFeatures values each in `features`. What the classifier reads.
+  void cellFeatures(double range, std::vector<int>& cells, std::vector<float>& features) const;
+
   // The obstacle layer the same rule gives for any octree (e.g. one built by plain
   // octomap insertion), on this map's current grid: for comparisons.
   std::vector<std::uint8_t> obstaclesOf(const octomap::OcTree& tree) const;
@@ -131,6 +143,11 @@ class TraversabilityMap {
   std::vector<std::uint8_t> top_, bottom_;
   void markColumn(int i, int j);
   std::vector<std::uint8_t> known_, obstacles_, raw_;
+  // The last updateGrid's local ground levels and band obstacles (before the grass
+  // classifier), and what the classifier took out.
+  std::vector<std::uint8_t> ground_, band_, passable_;
+  std::shared_ptr<const GrassClassifier> grass_;
+  Eigen::Vector2d robot_xy_ = Eigen::Vector2d::Zero();  // the last scan's
   CostGrid cost_;
 };
 

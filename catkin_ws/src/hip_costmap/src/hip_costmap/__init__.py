@@ -8,8 +8,10 @@ from pkgutil import extend_path
 __path__ = extend_path(__path__, __name__)
 
 from hip_costmap._core import (
+    CELL_FEATURES,
     LETHAL_COST,
     NODE_KEYS,
+    GrassClassifier,
     PlainOcTree,
     TraversabilityMap,
     default_params,
@@ -19,6 +21,8 @@ from hip_costmap._core import (
 )
 
 __all__ = [
+    "CELL_FEATURES",
+    "GrassClassifier",
     "LETHAL_COST",
     "NODE_KEYS",
     "PlainOcTree",

@@ -25,7 +25,14 @@ import rospkg
 import yaml
 
 import husky_sim
-from hip_costmap import LETHAL_COST, TraversabilityMap, default_params, node_defaults, param_names
+from hip_costmap import (
+    LETHAL_COST,
+    GrassClassifier,
+    TraversabilityMap,
+    default_params,
+    node_defaults,
+    param_names,
+)
 from hip_costmap import NODE_KEYS as COSTMAP_NODE_KEYS
 from hip_learner.data import ActionSpace
 from hip_learner.frames import pose_of, to_robot_frame, to_world_frame
@@ -233,6 +240,27 @@ def costmap_params(variant: str) -> dict:
     return {k: float(v) for k, v in params.items() if k in param_names()}
 
 
+def grass_model_path(variant: str) -> Path | None:
+    """The variant's grass classifier model (hip_costmap_node's grass_model, relative to
+    models/), or None where it names none."""
+    name = ""
+    for f in ["hip_costmap.yaml"] + [
+        f"hip_costmap_{v}.yaml" for v in filter(None, variant.split("+"))
+    ]:
+        name = str(_yaml(f).get("grass_model", name))
+    if not name:
+        return None
+    path = Path(name) if Path(name).is_absolute() else models_dir() / name
+    if not path.is_file():
+        raise FileNotFoundError(f"costmap variant {variant!r}: grass model {path} is missing")
+    return path
+
+
+@lru_cache(maxsize=4)
+def _grass_classifier(path: str) -> GrassClassifier:
+    return GrassClassifier(path)
+
+
 # EpisodeSpec fields that override hip_planner.yaml's key of the same name when set.
 OVERRIDES = (
     "time_limit", "cost_to_go_lookahead", "cost_to_go_weight", "adaptive_phi", "phi_unfamiliar",
@@ -351,6 +379,9 @@ def _episode(spec, threads, on_replan, trace, builds_costmap: bool, wall: float,
     navigator.set_goal(goal_odom[0], goal_odom[1], sim.time)
     costmap_config = costmap_params(spec.costmap_variant)
     costmap = TraversabilityMap(costmap_config)
+    grass_model = grass_model_path(spec.costmap_variant)
+    if grass_model is not None:
+        costmap.set_grass_classifier(_grass_classifier(str(grass_model)))
     # What the grid gives a lethal cell (its CostGrid's max_cost, as the node passes it).
     lethal_cost = costmap_config.get("alpha", default_params()["alpha"])
     publish_rate = _yaml("hip_costmap.yaml").get("publish_rate", node_defaults()["publish_rate"])

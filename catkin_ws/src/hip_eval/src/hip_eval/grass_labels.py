@@ -1,0 +1,227 @@
+"""Labels for the costmap's grass classifier, gathered by the robot itself, and its
+training (hip_costmap.grass_model).
+
+    python -m hip_eval.grass_labels collect --out /tmp/grass_labels [--episodes 100]
+    python -m hip_eval.grass_labels train /tmp/grass_labels --out models/grass_cells.txt
+
+`collect` drives each condition (Random and HIP by default) on the training layouts of
+the in-distribution world (0-9: the learner's; never development or evaluation ones)
+with the costmap built, and at every replan keeps the features of the band's obstacle
+cells within RANGE (TraversabilityMap.cell_features). After the episode each kept cell
+is labelled from what the robot met, not from the simulator's object list:
+
+- passable (0): the robot's body later or earlier covered the cell (its odometry path,
+  BODY_INSIDE of the body) with no contact within CONTACT_QUIET seconds: it drove through;
+- rigid (1): the cell lay within CONTACT_RING outside the body at a contact (a bump) and
+  the robot never drove through it;
+- the rest stay unlabelled and are dropped.
+
+One file an episode (resumable: a file that is there is not run again). `train` fits the
+trees on every labelled cell, picks the threshold that keeps `rigid_kept` of the rigid
+training cells lethal, and writes the model with a card beside it.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import sys
+from pathlib import Path
+
+import numpy as np
+
+RANGE = 8.0  # m: the cells classified around the robot (the model file's range)
+PER_REPLAN = 400  # labelled cells kept a replan at most (seeded subsample)
+BODY_INSIDE = (0.85, 0.75)  # m: a cell under this much of the 0.99 x 0.90 m body is driven over
+BODY = (0.99, 0.90)  # m: husky_sim's collision body
+CONTACT_RING = 0.25  # m outside the body at a contact
+CONTACT_QUIET = 1.0  # s
+TRAINING_LAYOUTS = range(0, 10)
+
+
+def _cell_keys(xy: np.ndarray, resolution: float) -> np.ndarray:
+    """int64 keys of the grid cells holding the (N, 2) odom points."""
+    ij = np.floor(np.asarray(xy) / resolution).astype(np.int64)
+    return ij[:, 0] * 1_000_003 + ij[:, 1]
+
+
+def _rectangle(x: float, y: float, yaw: float, size, step: float, grow: float = 0.0):
+    along = np.arange(-size[0] / 2 - grow, size[0] / 2 + grow + 1e-9, step)
+    across = np.arange(-size[1] / 2 - grow, size[1] / 2 + grow + 1e-9, step)
+    a, b = (g.ravel() for g in np.meshgrid(along, across))
+    c, s = math.cos(yaw), math.sin(yaw)
+    return np.stack([x + a * c - b * s, y + a * s + b * c], 1), a, b
+
+
+def driven_over(path: np.ndarray, times: np.ndarray, contacts: list[float], resolution: float):
+    """Keys of the cells the body covered (BODY_INSIDE) at path steps with no contact
+    within CONTACT_QUIET s; path (N, 2) odom points, heading from the motion."""
+    keys = set()
+    heading = 0.0
+    contact_t = np.asarray(contacts, dtype=float)
+    for k in range(len(path)):
+        if k > 0 and np.linalg.norm(path[k] - path[k - 1]) > 0.01:
+            heading = math.atan2(*(path[k] - path[k - 1])[::-1])
+        if len(contact_t) and np.min(np.abs(contact_t - times[k])) < CONTACT_QUIET:
+            continue
+        points, _, _ = _rectangle(*path[k], heading, BODY_INSIDE, resolution / 2)
+        keys.update(_cell_keys(points, resolution).tolist())
+    return keys
+
+
+def bumped(poses: list[tuple], resolution: float):
+    """Keys of the cells within CONTACT_RING outside the body at each contact pose."""
+    keys = set()
+    for x, y, yaw in poses:
+        points, a, b = _rectangle(x, y, yaw, BODY, resolution / 2, grow=CONTACT_RING)
+        outside = (np.abs(a) > BODY[0] / 2) | (np.abs(b) > BODY[1] / 2)
+        keys.update(_cell_keys(points[outside], resolution).tolist())
+    return keys
+
+
+def collect_episode(spec) -> dict:
+    """The labelled cells of one episode: x (M, F) features, y (M,) labels, and the
+    episode's record."""
+    from hip_eval.episode import FRAMES_PER_CONTROL, run_episode
+    from hip_learner.frames import to_robot_frame
+
+    rng = np.random.default_rng(spec.seed)
+    seen = []  # (keys, features) a replan
+    contacts, contact_poses = [], []
+    frame = {}
+
+    def on_replan(ctx):
+        m = ctx["costmap"]
+        frame.setdefault("map_from_odom", ctx["map_from_odom"])
+        frame["resolution"] = m.resolution
+        cells, features = m.cell_features(RANGE)
+        centres = np.asarray(m.origin)[:2] + m.resolution * (cells + 0.5)
+        seen.append((_cell_keys(centres, m.resolution), features))
+        return False
+
+    def on_event(ctx):
+        if ctx["event"].type == "contact":
+            odom = ctx["sim"].odometry()
+            contacts.append(ctx["sim"].time)
+            contact_poses.append((odom.x, odom.y, odom.yaw))
+
+    record = run_episode(spec, on_replan=on_replan, on_event=on_event, trace=True)
+    out = {"x": np.zeros((0, 20), np.float32), "y": np.zeros(0, np.int8)}
+    if not seen:
+        return {**out, "record": record}
+    resolution = frame["resolution"]
+    # The path in the odom frame: the worlds' odometry is exact, so the trace (true map
+    # frame) through the episode's fixed map -> odom is what the robot's odometry read.
+    path = to_robot_frame(np.asarray(record["trace"], float), frame["map_from_odom"])
+    dt = FRAMES_PER_CONTROL / 30.0
+    times = dt * np.arange(len(path))
+    passable = driven_over(path, times, contacts, resolution)
+    rigid = bumped(contact_poses, resolution) - passable
+    xs, ys = [], []
+    for keys, features in seen:
+        y = np.full(len(keys), -1, np.int8)
+        y[np.isin(keys, list(passable))] = 0
+        y[np.isin(keys, list(rigid))] = 1
+        keep = np.nonzero(y >= 0)[0]
+        if len(keep) > PER_REPLAN:
+            keep = np.sort(rng.choice(keep, PER_REPLAN, replace=False))
+        xs.append(features[keep])
+        ys.append(y[keep])
+    return {"x": np.concatenate(xs), "y": np.concatenate(ys), "record": record}
+
+
+def collect(out: Path, conditions: list[str], episodes: int, workers: int = 2) -> None:
+    """collect_episode for `episodes` episodes a condition on TRAINING_LAYOUTS, one .npz
+    an episode in `out` (an existing one is kept: resumable)."""
+    import multiprocessing
+
+    from hip_eval import campaign
+
+    per_layout = max(1, episodes // len(TRAINING_LAYOUTS))
+    specs = campaign.episodes(["in_distribution"], conditions, episodes, first_seed=0,
+                              first_layout=0, per_layout=per_layout)  # fmt: skip
+    assert all(s.layout in TRAINING_LAYOUTS for s in specs), "training layouts only"
+    out.mkdir(parents=True, exist_ok=True)
+    todo = [s for s in specs if not _episode_file(out, s).exists()]
+    print(f"{len(specs) - len(todo)} of {len(specs)} episodes already in {out}", flush=True)
+    with multiprocessing.get_context("spawn").Pool(workers) as pool:
+        for k, (spec, counts) in enumerate(pool.imap(_collect_one, [(out, s) for s in todo])):
+            print(f"[{k + 1}/{len(todo)}] {spec.method} layout {spec.layout} seed {spec.seed}: "
+                  f"{counts}", flush=True)  # fmt: skip
+
+
+def _episode_file(out: Path, spec) -> Path:
+    return out / f"{spec.method}_{spec.layout:03d}_{spec.seed:05d}.npz"
+
+
+def _collect_one(args):
+    out, spec = args
+    cells = collect_episode(spec)
+    path = _episode_file(out, spec)
+    tmp = path.with_suffix(".tmp.npz")
+    np.savez_compressed(tmp, x=cells["x"], y=cells["y"],
+                        outcome=cells["record"]["outcome"])  # fmt: skip
+    tmp.rename(path)  # whole or absent
+    y = cells["y"]
+    return spec, {"passable": int((y == 0).sum()), "rigid": int((y == 1).sum()),
+                  "outcome": cells["record"]["outcome"]}  # fmt: skip
+
+
+def load(folder: Path) -> tuple[np.ndarray, np.ndarray, list[str]]:
+    files = sorted(folder.glob("*.npz"))
+    files = [f for f in files if not f.name.endswith(".tmp.npz")]
+    if not files:
+        raise FileNotFoundError(f"{folder}: no labelled episodes (run `collect` first)")
+    data = [np.load(f) for f in files]
+    return (np.concatenate([d["x"] for d in data]), np.concatenate([d["y"] for d in data]),
+            [f.name for f in files])  # fmt: skip
+
+
+def train(folder: Path, out: Path, rigid_kept: float) -> dict:
+    from hip_costmap import GrassClassifier
+    from hip_costmap.grass_model import GrassModelConfig, fit, threshold_keeping, write
+
+    x, y, files = load(folder)
+    config = GrassModelConfig(rigid_kept=rigid_kept)
+    model = fit(x, y, config)
+    p = model.predict_proba(x.astype(np.float64))[:, 1]
+    threshold = threshold_keeping(p, y, rigid_kept)
+    write(model, out, threshold, RANGE)
+    # The C++ reads it back to the same probabilities.
+    cpp = GrassClassifier(str(out)).rigid_probability(x[:2000])
+    if not np.allclose(cpp, p[:2000], atol=1e-9):
+        raise RuntimeError(f"{out}: the C++ classifier disagrees with scikit-learn")
+    summary = {"episodes": len(files), "cells": int(len(y)), "rigid": int(y.sum()),
+               "passable": int((y == 0).sum()), "threshold": threshold,
+               "rigid_kept": rigid_kept,
+               "passable_freed_on_training": round(float((p[y == 0] < threshold).mean()), 3),
+               "config": config.__dict__}  # fmt: skip
+    out.with_suffix(".json").write_text(json.dumps(summary, indent=1) + "\n")
+    return summary
+
+
+def main(argv: list[str] | None = None) -> None:
+    parser = argparse.ArgumentParser(prog="python -m hip_eval.grass_labels",
+                                     description=__doc__.splitlines()[0])  # fmt: skip
+    sub = parser.add_subparsers(dest="command", required=True)
+    c = sub.add_parser("collect", help="drive the training layouts, label cells")
+    c.add_argument("--out", type=Path, required=True, help="folder, one .npz an episode")
+    c.add_argument("--conditions", nargs="+", default=["random", "hip"])
+    c.add_argument("--episodes", type=int, default=100, help="per condition")
+    c.add_argument("--workers", type=int, default=2)
+    t = sub.add_parser("train", help="fit the classifier on collected cells")
+    t.add_argument("folder", type=Path)
+    t.add_argument(
+        "--out", type=Path, required=True, help="model file, e.g. models/grass_cells.txt"
+    )
+    t.add_argument("--rigid-kept", type=float, default=0.99)
+    args = parser.parse_args(argv)
+    if args.command == "collect":
+        collect(args.out, args.conditions, args.episodes, args.workers)
+    else:
+        print(json.dumps(train(args.folder, args.out, args.rigid_kept), indent=1))
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,31 @@
+"""The grass classifier's self-supervised labels: what the robot drove over, what it bumped."""
+
+import numpy as np
+
+from hip_eval.grass_labels import _cell_keys, bumped, driven_over
+
+RES = 0.1
+
+
+def key(x, y):
+    return int(_cell_keys(np.array([[x, y]]), RES)[0])
+
+
+def test_cells_under_the_body_are_driven_over_unless_a_contact_was_near():
+    path = np.stack([np.arange(0, 3.01, 0.1), np.zeros(31)], 1)  # 1 m/s along x
+    times = np.arange(31) * 0.1
+    over = driven_over(path, times, [], RES)
+    assert key(1.55, 0.05) in over and key(1.55, 0.35) in over  # under the body
+    assert key(1.55, 0.65) not in over  # beside it (the body is 0.90 m wide)
+    assert key(4.05, 0.05) not in over  # ahead of where it stopped
+    # A bump at t = 1.5 s: the steps within 1 s of it label nothing (x in 0.5..2.5).
+    quiet = driven_over(path, times, [1.5], RES)
+    assert key(1.55, 0.05) not in quiet and key(0.05, 0.05) in quiet and key(3.05, 0.05) in quiet
+
+
+def test_a_bump_labels_the_ring_around_the_body_not_under_it():
+    ring = bumped([(0.0, 0.0, 0.0)], RES)
+    assert key(0.65, 0.05) in ring  # just ahead of the 0.99 m body
+    assert key(0.05, 0.55) in ring  # beside it
+    assert key(0.05, 0.05) not in ring  # under it
+    assert key(1.05, 0.05) not in ring  # beyond the 0.25 m ring
