@@ -73,7 +73,9 @@ def labels(info, centres_map, resolution):
 def collect(world: str, condition: str, episodes: int) -> dict:
     from hip_eval.episode import run_episode, simulator
 
-    specs = campaign.episodes([world], [condition], episodes, first_layout=50)
+    # Every development layout, episodes // 10 each.
+    specs = campaign.episodes([world], [condition], episodes, first_layout=50,
+                              per_layout=max(1, episodes // 10))  # fmt: skip
     assert all(50 <= s.layout <= 59 for s in specs), "development layouts only"
     rows = {"x": [], "y": [], "layout": [], "group": [], "part": []}
     for spec in specs:

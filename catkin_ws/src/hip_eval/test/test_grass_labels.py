@@ -2,7 +2,7 @@
 
 import numpy as np
 
-from hip_eval.grass_labels import _cell_keys, bumped, driven_over
+from hip_eval.grass_labels import _cell_keys, bumped, contact_directions, driven_over
 
 RES = 0.1
 
@@ -24,8 +24,21 @@ def test_cells_under_the_body_are_driven_over_unless_a_contact_was_near():
 
 
 def test_a_bump_labels_the_ring_around_the_body_not_under_it():
-    ring = bumped([(0.0, 0.0, 0.0)], RES)
+    ring = bumped([(0.0, 0.0, 0.0, 0)], RES)
     assert key(0.65, 0.05) in ring  # just ahead of the 0.99 m body
     assert key(0.05, 0.55) in ring  # beside it
     assert key(0.05, 0.05) not in ring  # under it
     assert key(1.05, 0.05) not in ring  # beyond the 0.25 m ring
+
+
+def test_a_bump_driving_forward_labels_ahead_of_the_body_and_reversing_behind_it():
+    path = np.stack([np.arange(0, 2.01, 0.1), np.zeros(21)], 1)
+    times = np.arange(21) * 0.1
+    (forward,) = contact_directions(path, times, [(2.0, 2.0, 0.0, 0.0)])
+    (backward,) = contact_directions(path[::-1], times, [(2.0, 0.0, 0.0, 0.0)])
+    assert forward[3] == 1 and backward[3] == -1
+    ahead = bumped([forward], RES)
+    assert key(2.65, 0.05) in ahead and key(1.35, 0.05) not in ahead
+    assert key(2.05, 0.55) not in ahead  # beside it
+    behind = bumped([backward], RES)
+    assert key(-0.65, 0.05) in behind and key(0.65, 0.05) not in behind

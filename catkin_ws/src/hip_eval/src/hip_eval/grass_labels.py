@@ -12,8 +12,8 @@ is labelled from what the robot met, not from the simulator's object list:
 
 - passable (0): the robot's body later or earlier covered the cell (its odometry path,
   BODY_INSIDE of the body) with no contact within CONTACT_QUIET seconds: it drove through;
-- rigid (1): the cell lay within CONTACT_RING outside the body at a contact (a bump) and
-  the robot never drove through it;
+- rigid (1): the cell lay within CONTACT_RING ahead of the body at a contact (a bump;
+  behind it reversing, all round it standing) and the robot never drove through it;
 - the rest stay unlabelled and are dropped.
 
 One file an episode (resumable: a file that is there is not run again). `train` fits the
@@ -71,13 +71,31 @@ def driven_over(path: np.ndarray, times: np.ndarray, contacts: list[float], reso
 
 
 def bumped(poses: list[tuple], resolution: float):
-    """Keys of the cells within CONTACT_RING outside the body at each contact pose."""
+    """Keys of the cells within CONTACT_RING outside the body at each contact pose
+    (x, y, yaw, direction): ahead of its front where it was driving forward (direction
+    1), behind its back reversing (-1), all round where it was not moving (0)."""
     keys = set()
-    for x, y, yaw in poses:
+    for x, y, yaw, direction in poses:
         points, a, b = _rectangle(x, y, yaw, BODY, resolution / 2, grow=CONTACT_RING)
-        outside = (np.abs(a) > BODY[0] / 2) | (np.abs(b) > BODY[1] / 2)
+        if direction:
+            outside = direction * a > BODY[0] / 2
+        else:
+            outside = (np.abs(a) > BODY[0] / 2) | (np.abs(b) > BODY[1] / 2)
         keys.update(_cell_keys(points[outside], resolution).tolist())
     return keys
+
+
+def contact_directions(path: np.ndarray, times: np.ndarray, contacts: list[tuple]) -> list:
+    """(x, y, yaw, direction) of each contact (time, x, y, yaw): the sign of the body's
+    forward motion over the CONTACT_QUIET / 2 s before it along the odometry path (0
+    where it moved less than 5 cm)."""
+    out = []
+    for t, x, y, yaw in contacts:
+        k = int(np.clip(np.searchsorted(times, t), 0, len(path) - 1))
+        j = int(np.clip(np.searchsorted(times, t - CONTACT_QUIET / 2), 0, len(path) - 1))
+        forward = float(np.dot(path[k] - path[j], [math.cos(yaw), math.sin(yaw)]))
+        out.append((x, y, yaw, 0 if abs(forward) < 0.05 else int(np.sign(forward))))
+    return out
 
 
 def collect_episode(spec) -> dict:
@@ -104,7 +122,7 @@ def collect_episode(spec) -> dict:
         if ctx["event"].type == "contact":
             odom = ctx["sim"].odometry()
             contacts.append(ctx["sim"].time)
-            contact_poses.append((odom.x, odom.y, odom.yaw))
+            contact_poses.append((ctx["sim"].time, odom.x, odom.y, odom.yaw))
 
     record = run_episode(spec, on_replan=on_replan, on_event=on_event, trace=True)
     out = {"x": np.zeros((0, 20), np.float32), "y": np.zeros(0, np.int8)}
@@ -117,7 +135,7 @@ def collect_episode(spec) -> dict:
     dt = FRAMES_PER_CONTROL / 30.0
     times = dt * np.arange(len(path))
     passable = driven_over(path, times, contacts, resolution)
-    rigid = bumped(contact_poses, resolution) - passable
+    rigid = bumped(contact_directions(path, times, contact_poses), resolution) - passable
     xs, ys = [], []
     for keys, features in seen:
         y = np.full(len(keys), -1, np.int8)
@@ -198,7 +216,46 @@ def train(folder: Path, out: Path, rigid_kept: float) -> dict:
                "passable_freed_on_training": round(float((p[y == 0] < threshold).mean()), 3),
                "config": config.__dict__}  # fmt: skip
     out.with_suffix(".json").write_text(json.dumps(summary, indent=1) + "\n")
+    out.with_suffix(".md").write_text(card(out, summary, folder))
     return summary
+
+
+def card(out: Path, s: dict, folder: Path) -> str:
+    """The model card beside the model: how it was made, from the training's summary."""
+    from hip_costmap import CELL_FEATURES
+    from hip_eval.episode import _code_version
+
+    conditions = sorted({name.split("_")[0] for name in (p.name for p in folder.glob("*.npz"))})
+    return f"""# {out.name}
+
+- kind: the costmap's grass classifier (hip_costmap.GrassClassifier, grass_classifier.hpp):
+  gradient-boosted trees over an obstacle cell's {len(CELL_FEATURES)} features
+  (cell_features.hpp), P(rigid); loaded by the costmap variant `grass_classifier`
+- labels: the robot's own, never the simulator's object list (hip_eval.grass_labels):
+  passable where its body drove over a cell with no contact within {CONTACT_QUIET} s,
+  rigid within {CONTACT_RING} m ahead of the body at a contact (behind it reversing) and
+  never driven over
+- data: {s['episodes']} episodes of {', '.join(conditions)} on training layouts
+  {TRAINING_LAYOUTS.start}-{TRAINING_LAYOUTS.stop - 1} of `in_distribution`, cells within
+  {RANGE} m at every replan (at most {PER_REPLAN} a replan): {s['cells']} cells,
+  {s['rigid']} rigid and {s['passable']} passable
+- trees: {s['config']['max_iter']}, learning rate {s['config']['learning_rate']},
+  at most {s['config']['max_leaf_nodes']} leaves, seed {s['config']['seed']}
+- threshold: P(rigid) {s['threshold']:.4g}, which keeps {s['rigid_kept']:.0%} of the rigid
+  training cells lethal; it frees {s['passable_freed_on_training']:.1%} of the passable ones
+- range: cells within {RANGE} m of the robot are classified
+- code version: {_code_version()}
+- how well it tells grass from rigid parts on development layouts, against the
+  simulator's labels: bench/results/grass_cells.json (`bench/grass_cells.py`)
+
+Reproduce:
+
+```sh
+tools/run.sh python -m hip_eval.grass_labels collect --out /tmp/grass_labels --episodes 200
+tools/run.sh python -m hip_eval.grass_labels train /tmp/grass_labels --out {out} \
+    --rigid-kept {s['rigid_kept']}
+```
+"""
 
 
 def main(argv: list[str] | None = None) -> None:
