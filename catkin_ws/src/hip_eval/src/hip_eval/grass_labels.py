@@ -199,7 +199,9 @@ def load(folder: Path) -> tuple[np.ndarray, np.ndarray, list[str]]:
 def train(folder: Path, out: Path, rigid_kept: float) -> dict:
     from hip_costmap import GrassClassifier
     from hip_costmap.grass_model import GrassModelConfig, fit, threshold_keeping, write
+    from hip_eval.episode import _code_version
 
+    version = _code_version()  # before the model file changes it
     x, y, files = load(folder)
     config = GrassModelConfig(rigid_kept=rigid_kept)
     model = fit(x, y, config)
@@ -216,14 +218,13 @@ def train(folder: Path, out: Path, rigid_kept: float) -> dict:
                "passable_freed_on_training": round(float((p[y == 0] < threshold).mean()), 3),
                "config": config.__dict__}  # fmt: skip
     out.with_suffix(".json").write_text(json.dumps(summary, indent=1) + "\n")
-    out.with_suffix(".md").write_text(card(out, summary, folder))
+    out.with_suffix(".md").write_text(card(out, summary, folder, version))
     return summary
 
 
-def card(out: Path, s: dict, folder: Path) -> str:
+def card(out: Path, s: dict, folder: Path, version: str) -> str:
     """The model card beside the model: how it was made, from the training's summary."""
     from hip_costmap import CELL_FEATURES
-    from hip_eval.episode import _code_version
 
     conditions = sorted({name.split("_")[0] for name in (p.name for p in folder.glob("*.npz"))})
     return f"""# {out.name}
@@ -235,16 +236,16 @@ def card(out: Path, s: dict, folder: Path) -> str:
   passable where its body drove over a cell with no contact within {CONTACT_QUIET} s,
   rigid within {CONTACT_RING} m ahead of the body at a contact (behind it reversing) and
   never driven over
-- data: {s['episodes']} episodes of {', '.join(conditions)} on training layouts
+- data: {s["episodes"]} episodes of {", ".join(conditions)} on training layouts
   {TRAINING_LAYOUTS.start}-{TRAINING_LAYOUTS.stop - 1} of `in_distribution`, cells within
-  {RANGE} m at every replan (at most {PER_REPLAN} a replan): {s['cells']} cells,
-  {s['rigid']} rigid and {s['passable']} passable
-- trees: {s['config']['max_iter']}, learning rate {s['config']['learning_rate']},
-  at most {s['config']['max_leaf_nodes']} leaves, seed {s['config']['seed']}
-- threshold: P(rigid) {s['threshold']:.4g}, which keeps {s['rigid_kept']:.0%} of the rigid
-  training cells lethal; it frees {s['passable_freed_on_training']:.1%} of the passable ones
+  {RANGE} m at every replan (at most {PER_REPLAN} a replan): {s["cells"]} cells,
+  {s["rigid"]} rigid and {s["passable"]} passable
+- trees: {s["config"]["max_iter"]}, learning rate {s["config"]["learning_rate"]},
+  at most {s["config"]["max_leaf_nodes"]} leaves, seed {s["config"]["seed"]}
+- threshold: P(rigid) {s["threshold"]:.4g}, which keeps {s["rigid_kept"]:.0%} of the rigid
+  training cells lethal; it frees {s["passable_freed_on_training"]:.1%} of the passable ones
 - range: cells within {RANGE} m of the robot are classified
-- code version: {_code_version()}
+- code version: {version}
 - how well it tells grass from rigid parts on development layouts, against the
   simulator's labels: bench/results/grass_cells.json (`bench/grass_cells.py`)
 
@@ -252,8 +253,7 @@ Reproduce:
 
 ```sh
 tools/run.sh python -m hip_eval.grass_labels collect --out /tmp/grass_labels --episodes 200
-tools/run.sh python -m hip_eval.grass_labels train /tmp/grass_labels --out {out} \
-    --rigid-kept {s['rigid_kept']}
+tools/run.sh python -m hip_eval.grass_labels train /tmp/grass_labels --out {out} --rigid-kept {s["rigid_kept"]}
 ```
 """
 
