@@ -15,6 +15,9 @@ spends its time (more grass returns per scan):
 - grid_agreement: the share of 2D cells on which our obstacle layer equals the
   one the same projection rule gives for the plain octree, after the drive;
   obstacle_iou: the same comparison restricted to cells either calls an obstacle.
+- (dense only) update_grid_ms and update_grid_with_grass_classifier_ms: the grid update
+  alone on two maps given the same scans, without and with the grass classifier
+  (models/grass_cells.txt, cells within 8 m), medians, and their ratio.
 """
 
 from __future__ import annotations
@@ -60,6 +63,30 @@ def measure(params: dict, scans: list) -> dict:
     }
 
 
+def grass_classifier_cost(params: dict, scans: list) -> dict:
+    """update_grid alone with and without the grass classifier (models/grass_cells.txt),
+    on maps that took the same scans: median ms each and their ratio, same run."""
+    plain = hip_costmap.TraversabilityMap(params)
+    classified = hip_costmap.TraversabilityMap(params)
+    classified.set_grass_classifier(
+        hip_costmap.GrassClassifier(str(ROOT / "models" / "grass_cells.txt"))
+    )
+    plain_ms, classified_ms, freed = [], [], []
+    for points, origin, pose in scans:
+        for m, times in ((plain, plain_ms), (classified, classified_ms)):
+            m.insert_scan(points, origin, pose)
+            start = time.perf_counter()
+            m.update_grid()
+            times.append(1e3 * (time.perf_counter() - start))
+        freed.append(int(classified.passable().sum()))
+    return {
+        "update_grid_ms": round(float(np.median(plain_ms)), 3),
+        "update_grid_with_grass_classifier_ms": round(float(np.median(classified_ms)), 3),
+        "grass_classifier_ratio": round(float(np.median(classified_ms) / np.median(plain_ms)), 2),
+        "cells_freed_median": int(np.median(freed)),
+    }
+
+
 def main() -> None:
     os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
     import costmap_band_sweep as sweep
@@ -70,6 +97,7 @@ def main() -> None:
     args = parser.parse_args()
     os.sched_setaffinity(0, {min(os.sched_getaffinity(0))})
     params = sweep.load_params(sweep.CONFIG / "hip_costmap.yaml")
+    dense = sweep.record(layout=50, seed=1, seconds=args.seconds, world=DENSE)[1]
     result = {
         **measure(params, sweep.record(layout=0, seed=1, seconds=args.seconds)[1]),
         "targets": {
@@ -77,9 +105,7 @@ def main() -> None:
             "speedup_vs_octomap": ">= 10",
             "grid_agreement": ">= 0.98",
         },
-        "dense": measure(
-            params, sweep.record(layout=50, seed=1, seconds=args.seconds, world=DENSE)[1]
-        ),
+        "dense": {**measure(params, dense), **grass_classifier_cost(params, dense)},
         "params": params,
         "cores_used": 1,
         "commit": measured_at(),
