@@ -175,18 +175,21 @@ def main() -> None:
     if args.reuse:
         z = np.load(args.cache)
         data = {w: {k: z[f"{w}/{k}"] for k in keys} for w in args.worlds}
+        collected_at = str(z["commit"]) if "commit" in z else "unknown"
     else:
         with multiprocessing.get_context("spawn").Pool(2) as pool:
             jobs = {w: pool.apply_async(collect, (w, args.condition, args.episodes))
                     for w in args.worlds}  # fmt: skip
             data = {w: job.get() for w, job in jobs.items()}
-        np.savez_compressed(args.cache, **{f"{w}/{k}": d[k] for w, d in data.items() for k in keys})
+        collected_at = measured_at()
+        np.savez_compressed(args.cache, commit=collected_at,
+                            **{f"{w}/{k}": d[k] for w, d in data.items() for k in keys})  # fmt: skip
     result = {"what": "grass against rigid obstacle cells from the LiDAR map's shape "
                       "(bench/grass_cells.py)",
               "condition": args.condition, "layouts": "50-59 (development)",
               "episodes_per_world": args.episodes, "features": list(CELL_FEATURES),
               "results": study(data, args.worlds[0], args.model or None),
-              "commit": measured_at(),
+              "cells_collected_at": collected_at, "commit": measured_at(),
               "command": " ".join(["tools/run.sh python bench/grass_cells.py",
                                    *sys.argv[1:]])}  # fmt: skip
     print(json.dumps(result, indent=1))
