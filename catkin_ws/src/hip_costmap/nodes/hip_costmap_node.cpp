@@ -75,7 +75,7 @@ class HipCostmapNode {
       }
     }
     map_ = std::make_unique<TraversabilityMap>(params);  // validates
-    if (!node.grass_model.empty()) loadGrassModel(node.grass_model);
+    if (!node.grass_model.empty()) loadGrassModel(node.grass_model, node.grass_threshold);
     odom_frame_ = node.odom_frame;
     base_frame_ = node.base_frame;
     tf_timeout_ = node.tf_timeout;
@@ -98,6 +98,9 @@ class HipCostmapNode {
     diagnostics_.setHardwareID("hip_costmap");
     diagnostics_.add("clouds", this, &HipCostmapNode::diagnoseClouds);
     diagnostics_.add("grid", this, &HipCostmapNode::diagnoseGrid);
+    if (!node.grass_model.empty()) {
+      diagnostics_.add("grass classifier", this, &HipCostmapNode::diagnoseGrass);
+    }
     diagnostics_timer_ =
         nh.createWallTimer(ros::WallDuration(1.0), [this](const ros::WallTimerEvent&) {
           diagnostics_.force_update();
@@ -189,6 +192,20 @@ class HipCostmapNode {
     d.add("grids per wall second", perWallSecond(counted_.grids));
   }
 
+  // With a grass model configured: ERROR while it could not be read (the node runs
+  // without it), else what it does.
+  void diagnoseGrass(Diagnostic& d) {
+    if (!grass_) {
+      d.summary(Level::ERROR, grass_error_ + "; every band cell is an obstacle");
+      return;
+    }
+    d.summaryf(Level::OK, "cells within %.1f m passable below P(rigid) %.3g", grass_->range(),
+               grass_->threshold());
+    std::size_t freed = 0;
+    for (std::uint8_t p : map_->passable()) freed += p;
+    d.add("cells let through", freed);
+  }
+
   void warn(const std::string& what) {
     ++counted_.refused;
     last_refusal_ = what;
@@ -252,16 +269,18 @@ class HipCostmapNode {
 
   // A model that cannot be read is an error the node names and runs without: every
   // band cell stays an obstacle, as with no model (the safe side).
-  void loadGrassModel(const std::string& name) {
+  void loadGrassModel(const std::string& name, double threshold) {
     std::string path = name;
     const char* dir = std::getenv("HIP_MODELS_DIR");
     if (path.front() != '/' && dir) path = std::string(dir) + "/" + path;
     try {
       grass_ = hip_costmap::GrassClassifier::load(path);
+      if (threshold >= 0) grass_ = grass_->withThreshold(threshold);
       map_->setGrassClassifier(grass_);
       ROS_INFO("hip_costmap: grass classifier %s (cells within %.1f m, passable below P %.3g)",
                path.c_str(), grass_->range(), grass_->threshold());
     } catch (const std::exception& e) {
+      grass_error_ = e.what();
       ROS_ERROR("hip_costmap: %s; running without it: every band cell is an obstacle", e.what());
     }
   }
@@ -318,6 +337,7 @@ class HipCostmapNode {
   ros::Time episode_start_;
   ros::Publisher grid_pub_, cost_pub_, voxels_pub_, passable_pub_;
   std::shared_ptr<const hip_costmap::GrassClassifier> grass_;
+  std::string grass_error_;  // why the configured model could not be read
   ros::Subscriber cloud_sub_;
   ros::Timer publish_timer_, marker_timer_;
   ros::WallTimer report_timer_, diagnostics_timer_;

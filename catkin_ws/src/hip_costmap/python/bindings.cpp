@@ -178,6 +178,12 @@ PYBIND11_MODULE(_core, m) {
       .def_property_readonly("threshold", &GrassClassifier::threshold)
       .def_property_readonly("range", &GrassClassifier::range)
       .def(
+          "with_threshold",
+          [](const GrassClassifier& c, double threshold) {
+            return std::const_pointer_cast<GrassClassifier>(c.withThreshold(threshold));
+          },
+          py::arg("threshold"), "The same trees with another threshold.")
+      .def(
           "rigid_probability",
           [](const GrassClassifier& c,
              const py::array_t<float, py::array::c_style | py::array::forcecast>& x) {

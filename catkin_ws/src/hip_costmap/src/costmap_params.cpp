@@ -135,7 +135,8 @@ const hip_grid::ParamTable<CostmapNodeParams>& nodeParamTable() {
       {{"tf_timeout", &CostmapNodeParams::tf_timeout},
        {"reset_jump_speed", &CostmapNodeParams::reset_jump_speed},
        {"publish_rate", &CostmapNodeParams::publish_rate},
-       {"marker_rate", &CostmapNodeParams::marker_rate}},
+       {"marker_rate", &CostmapNodeParams::marker_rate},
+       {"grass_threshold", &CostmapNodeParams::grass_threshold}},
       {}};
   return table;
 }

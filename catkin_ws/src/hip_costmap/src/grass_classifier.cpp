@@ -4,6 +4,7 @@
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+#include <string>
 #include <type_traits>
 
 namespace hip_costmap {
@@ -94,6 +95,15 @@ std::shared_ptr<const GrassClassifier> GrassClassifier::load(const std::string& 
         r.fail("a node's children must follow it within its tree");
     }
   }
+  return c;
+}
+
+std::shared_ptr<const GrassClassifier> GrassClassifier::withThreshold(double threshold) const {
+  if (!(threshold >= 0 && threshold <= 1))
+    throw std::invalid_argument("grass classifier threshold must be in [0, 1], got " +
+                                std::to_string(threshold));
+  auto c = std::make_shared<GrassClassifier>(*this);
+  c->threshold_ = threshold;
   return c;
 }
 

@@ -70,3 +70,14 @@ TEST(GrassClassifier, RefusesAFileItCannotTrustNamingWhy) {
   const std::string bad_threshold = "range 6.0\nthreshold 1.5\nbaseline 0\ntrees 1\nnodes 1\n";
   EXPECT_NE(message(modelFile(bad_threshold)).find("threshold"), std::string::npos);
 }
+
+TEST(GrassClassifier, AnotherThresholdKeepsTheTrees) {
+  const auto c = GrassClassifier::load(modelFile(kStump));
+  const auto loose = c->withThreshold(0.9);
+  float features[kCellFeatures] = {};
+  features[17] = 80.0f;
+  EXPECT_DOUBLE_EQ(loose->rigidProbability(features), c->rigidProbability(features));
+  EXPECT_DOUBLE_EQ(loose->threshold(), 0.9);
+  EXPECT_DOUBLE_EQ(c->threshold(), 0.2);
+  EXPECT_THROW(c->withThreshold(1.5), std::invalid_argument);
+}

@@ -42,3 +42,13 @@ def test_a_bump_driving_forward_labels_ahead_of_the_body_and_reversing_behind_it
     assert key(2.05, 0.55) not in ahead  # beside it
     behind = bumped([backward], RES)
     assert key(-0.65, 0.05) in behind and key(0.65, 0.05) not in behind
+
+
+def test_a_costmap_variant_names_its_grass_classifier_and_threshold():
+    from hip_eval.episode import grass_classifier
+
+    assert grass_classifier("") is None  # the default: none
+    shipped = grass_classifier("grass_classifier")
+    assert 0 < shipped.threshold < 1 and shipped.range == 8.0
+    loose = grass_classifier("grass_classifier+grass_threshold_95")
+    assert loose.threshold > shipped.threshold  # fewer rigid cells kept: more freed

@@ -73,6 +73,7 @@ struct CostmapNodeParams {
   // The grass classifier's model file (grass_classifier.hpp; relative: to
   // $HIP_MODELS_DIR); "" none, the default: every band cell is an obstacle.
   std::string grass_model = "";
+  double grass_threshold = -1.0;  // P(rigid) below which a cell is passable; < 0: the model's
   double tf_timeout = 0.5;        // s a cloud waits for its transform
   double reset_jump_speed = 5.0;  // m/s: a faster jump of the robot clears the map
   double publish_rate = 2.0;      // Hz of the grid and cost

@@ -26,6 +26,8 @@ class GrassClassifier {
   double threshold() const { return threshold_; }
   // m from the robot: only obstacle cells this near are classified (the training's).
   double range() const { return range_; }
+  // The same trees with another threshold (in [0, 1]; throws std::invalid_argument).
+  std::shared_ptr<const GrassClassifier> withThreshold(double threshold) const;
 
  private:
   struct Node {

@@ -66,7 +66,7 @@ class EpisodeSpec:
     phi: float | None = None
     model: str = "dim_rgbd.pt"  # in the models folder
     bc_model: str = "bc_rgbd.pt"
-    # '' | grass_lethal | grass_passable | alpha_per_cell, or several joined by '+'
+    # '' | grass_lethal | grass_passable | alpha_per_cell | grass_classifier, or several joined by '+'
     costmap_variant: str = ""
     # hip_planner_<name>.yaml over hip_planner.yaml ('' none; several joined by '+')
     planner_variant: str = ""
@@ -240,25 +240,28 @@ def costmap_params(variant: str) -> dict:
     return {k: float(v) for k, v in params.items() if k in param_names()}
 
 
-def grass_model_path(variant: str) -> Path | None:
-    """The variant's grass classifier model (hip_costmap_node's grass_model, relative to
-    models/), or None where it names none."""
-    name = ""
-    for f in ["hip_costmap.yaml"] + [
+def grass_classifier(variant: str) -> GrassClassifier | None:
+    """The variant's grass classifier (hip_costmap_node's grass_model, relative to
+    models/, and grass_threshold, < 0: the model's own), or None where it names none."""
+    node = node_defaults()
+    files = ["hip_costmap.yaml"] + [
         f"hip_costmap_{v}.yaml" for v in filter(None, variant.split("+"))
-    ]:
-        name = str(_yaml(f).get("grass_model", name))
+    ]
+    for f in files:
+        node.update({k: v for k, v in _yaml(f).items() if k in ("grass_model", "grass_threshold")})
+    name = str(node["grass_model"])
     if not name:
         return None
     path = Path(name) if Path(name).is_absolute() else models_dir() / name
     if not path.is_file():
         raise FileNotFoundError(f"costmap variant {variant!r}: grass model {path} is missing")
-    return path
+    return _grass_classifier(str(path), float(node["grass_threshold"]))
 
 
 @lru_cache(maxsize=4)
-def _grass_classifier(path: str) -> GrassClassifier:
-    return GrassClassifier(path)
+def _grass_classifier(path: str, threshold: float) -> GrassClassifier:
+    classifier = GrassClassifier(path)
+    return classifier if threshold < 0 else classifier.with_threshold(threshold)
 
 
 # EpisodeSpec fields that override hip_planner.yaml's key of the same name when set.
@@ -379,9 +382,9 @@ def _episode(spec, threads, on_replan, trace, builds_costmap: bool, wall: float,
     navigator.set_goal(goal_odom[0], goal_odom[1], sim.time)
     costmap_config = costmap_params(spec.costmap_variant)
     costmap = TraversabilityMap(costmap_config)
-    grass_model = grass_model_path(spec.costmap_variant)
-    if grass_model is not None:
-        costmap.set_grass_classifier(_grass_classifier(str(grass_model)))
+    grass = grass_classifier(spec.costmap_variant)
+    if grass is not None:
+        costmap.set_grass_classifier(grass)
     # What the grid gives a lethal cell (its CostGrid's max_cost, as the node passes it).
     lethal_cost = costmap_config.get("alpha", default_params()["alpha"])
     publish_rate = _yaml("hip_costmap.yaml").get("publish_rate", node_defaults()["publish_rate"])
