@@ -182,8 +182,8 @@ def main() -> None:
                     for w in args.worlds}  # fmt: skip
             data = {w: job.get() for w, job in jobs.items()}
         collected_at = measured_at()
-        np.savez_compressed(args.cache, commit=collected_at,
-                            **{f"{w}/{k}": d[k] for w, d in data.items() for k in keys})  # fmt: skip
+        arrays = {f"{w}/{k}": d[k] for w, d in data.items() for k in keys}
+        np.savez_compressed(args.cache, commit=collected_at, **arrays)
     result = {"what": "grass against rigid obstacle cells from the LiDAR map's shape "
                       "(bench/grass_cells.py)",
               "condition": args.condition, "layouts": "50-59 (development)",

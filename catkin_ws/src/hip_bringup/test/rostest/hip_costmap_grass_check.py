@@ -39,7 +39,7 @@ class GrassClassifierCheck(unittest.TestCase):
         self.assertEqual(passable.info.width, grid.info.width)
         self.assertEqual(len(passable.data), len(grid.data))
         self.assertTrue(set(passable.data) <= {0, 100})
-        for name, (x, y, r) in RIGID.items():  # what it let through is not a rigid part
+        for name, (x, y, _) in RIGID.items():  # what it let through is not a rigid part
             self.assertNotIn(100, cell_values(passable, x, y, radius=0.1), name)
 
     def test_a_missing_model_is_named_and_the_node_runs_without_it(self):

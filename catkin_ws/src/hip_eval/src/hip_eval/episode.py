@@ -66,7 +66,8 @@ class EpisodeSpec:
     phi: float | None = None
     model: str = "dim_rgbd.pt"  # in the models folder
     bc_model: str = "bc_rgbd.pt"
-    # '' | grass_lethal | grass_passable | alpha_per_cell | grass_classifier, or several joined by '+'
+    # '' | grass_lethal | grass_passable | alpha_per_cell | grass_classifier | ..., or
+    # several joined by '+'
     costmap_variant: str = ""
     # hip_planner_<name>.yaml over hip_planner.yaml ('' none; several joined by '+')
     planner_variant: str = ""

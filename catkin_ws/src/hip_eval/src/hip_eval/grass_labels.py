@@ -217,7 +217,8 @@ def train(folder: Path, out: Path, rigid_kept: float) -> dict:
                "rigid_kept": rigid_kept,
                "passable_freed_on_training": round(float((p[y == 0] < threshold).mean()), 3),
                # for costmap variants that set grass_threshold
-               "threshold_at_rigid_kept": {k: threshold_keeping(p, y, k) for k in (0.9, 0.95, 0.99)},
+               "threshold_at_rigid_kept": {k: threshold_keeping(p, y, k)
+                                           for k in (0.9, 0.95, 0.99)},
                "config": config.__dict__}  # fmt: skip
     out.with_suffix(".json").write_text(json.dumps(summary, indent=1) + "\n")
     out.with_suffix(".md").write_text(card(out, summary, folder, version))
@@ -255,7 +256,8 @@ Reproduce:
 
 ```sh
 tools/run.sh python -m hip_eval.grass_labels collect --out /tmp/grass_labels --episodes 200
-tools/run.sh python -m hip_eval.grass_labels train /tmp/grass_labels --out {out} --rigid-kept {s["rigid_kept"]}
+tools/run.sh python -m hip_eval.grass_labels train /tmp/grass_labels --out {out} \\
+    --rigid-kept {s["rigid_kept"]}
 ```
 """
 
