@@ -39,6 +39,7 @@ void CostmapParams::validate() const {
           "overhang_window must be in [ground_window, size/4)");
   require(overhang_step > band_max, "overhang_step must exceed band_max");
   require(max_slope >= 0 && max_slope < 90, "max_slope must be in [0, 90) degrees");
+  require(grass_memory == 0 || grass_memory == 1, "grass_memory must be 0 or 1");
   require(slope_baseline >= 2 * resolution && slope_baseline < size / 4,
           "slope_baseline must be in [2 * resolution, size/4)");
   inflation.validate();
@@ -72,7 +73,8 @@ std::vector<std::pair<std::string, double CostmapParams::*>> plainFields() {
           {"overhang_window", &CostmapParams::overhang_window},
           {"overhang_step", &CostmapParams::overhang_step},
           {"max_slope", &CostmapParams::max_slope},
-          {"slope_baseline", &CostmapParams::slope_baseline}};
+          {"slope_baseline", &CostmapParams::slope_baseline},
+          {"grass_memory", &CostmapParams::grass_memory}};
 }
 
 double* field(CostmapParams& p, const std::string& name) {

@@ -126,6 +126,11 @@ void TraversabilityMap::recenter(const Eigen::Vector3d& robot) {
   centre_ = robot;
   placed_ = true;
   known_ = std::move(known);
+  for (auto it = verdicts_.begin(); it != verdicts_.end();) {
+    const int i = static_cast<int>(it->first >> 16) - key[0];
+    const int j = static_cast<int>(it->first & 0xffffu) - key[1];
+    it = (i < 0 || j < 0 || i >= n_ || j >= n_) ? verdicts_.erase(it) : std::next(it);
+  }
   cropToWindow();
   refreshColumns();
 }
@@ -235,6 +240,7 @@ void TraversabilityMap::clear() {
   ground_.clear();
   band_.clear();
   passable_.clear();
+  verdicts_.clear();
   robot_xy_.setZero();
   cost_ = CostGrid{};
 }
@@ -386,9 +392,25 @@ void TraversabilityMap::updateGrid() {
     std::vector<float> features;
     cellFeatures(grass_->range(), cells, features);
     for (std::size_t k = 0; k < cells.size(); ++k) {
-      if (grass_->rigidProbability(&features[k * kCellFeatures]) < grass_->threshold()) {
+      const bool grass =
+          grass_->rigidProbability(&features[k * kCellFeatures]) < grass_->threshold();
+      if (grass) {
         obstacles_[cells[k]] = 0;
         passable_[cells[k]] = 1;
+      }
+      if (params_.grass_memory > 0) verdicts_[cellKey(cells[k] % n_, cells[k] / n_)] = grass;
+    }
+    if (params_.grass_memory > 0 && !verdicts_.empty()) {
+      // Band cells out of range keep the verdict they had when last in range.
+      std::vector<std::uint8_t> judged(obstacles_.size(), 0);
+      for (const int c : cells) judged[c] = 1;
+      for (int c = 0; c < n_ * n_; ++c) {
+        if (!band_[c] || judged[c]) continue;
+        const auto it = verdicts_.find(cellKey(c % n_, c / n_));
+        if (it != verdicts_.end() && it->second) {
+          obstacles_[c] = 0;
+          passable_[c] = 1;
+        }
       }
     }
   }
@@ -399,6 +421,12 @@ void TraversabilityMap::updateGrid() {
   }
   raw_ = inflate(marks, n_, n_, params_.resolution, params_.inflation);
   cost_ = normalize(raw_, n_, n_, origin(), params_.resolution, params_.normalization);
+}
+
+std::uint32_t TraversabilityMap::cellKey(int i, int j) const {
+  // octomap's keys are 16 bits an axis
+  return (static_cast<std::uint32_t>(origin_key_[0] + i) << 16) |
+         static_cast<std::uint32_t>(origin_key_[1] + j);
 }
 
 void TraversabilityMap::setGrassClassifier(std::shared_ptr<const GrassClassifier> classifier) {

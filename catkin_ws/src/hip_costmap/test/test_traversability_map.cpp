@@ -408,6 +408,35 @@ TEST(TraversabilityMap, TheGrassClassifierFreesOnlyBandCellsWithinItsRange) {
   EXPECT_EQ(classified.raw(), plain.raw());
 }
 
+TEST(TraversabilityMap, GrassMemoryKeepsAVerdictOnceTheCellIsOutOfRange) {
+  std::vector<Eigen::Vector3f> pts;
+  addGround(pts, 8.0);
+  addWall(pts, 2.05, -0.5, 0.5, 0.8);  // 2 m from the first pose, 5 m from the second
+  CostmapParams remembering = smallParams();
+  remembering.grass_memory = 1.0;
+  TraversabilityMap forgetful(smallParams()), memory(remembering);
+  const Eigen::Vector3d away = kSensor + Eigen::Vector3d(-3.0, 0.0, 0.0);
+  const std::vector<Eigen::Vector3f> nothing_new{Eigen::Vector3f(-3.0f, 1.0f, 0.0f)};
+  for (TraversabilityMap* map : {&forgetful, &memory}) {
+    map->setGrassClassifier(everythingPassable(3.0));
+    map->insertScan(pts, kSensor, robotAt(0, 0));
+    map->updateGrid();
+    EXPECT_EQ(map->passable()[cellOf(*map, 2.05, 0.0)], 1);
+    map->insertScan(nothing_new, away, robotAt(-3.0, 0));  // the wall now out of range
+    map->updateGrid();
+  }
+  const int wall = cellOf(memory, 2.05, 0.0);
+  EXPECT_EQ(forgetful.obstacles()[wall], 1);
+  EXPECT_EQ(memory.obstacles()[wall], 0);
+  EXPECT_EQ(memory.passable()[wall], 1);
+  EXPECT_EQ(memory.raw()[wall], kFreeCost);
+  // A reset forgets it.
+  memory.clear();
+  memory.insertScan(pts, away, robotAt(-3.0, 0));
+  memory.updateGrid();
+  EXPECT_EQ(memory.obstacles()[cellOf(memory, 2.05, 0.0)], 1);
+}
+
 TEST(TraversabilityMap, TheGrassClassifierLeavesSteepGroundAnObstacle) {
   // A 40 degree ramp from x = 1.5 m: its cells are slope obstacles, whatever the model.
   std::vector<Eigen::Vector3f> pts;

@@ -49,6 +49,11 @@ struct CostmapParams {
   // Husky capsizes on the steep knolls, which no height band marks); 0: off.
   double max_slope = 0.0;       // degrees
   double slope_baseline = 1.0;  // m
+  // With a grass classifier (setGrassClassifier): 1 keeps each cell's last verdict made
+  // within the classifier's range, so grass it freed stays free for the cost-to-go once
+  // the robot has moved on (a cell is judged again whenever it is back in range); 0:
+  // cells out of range are obstacles, whatever was seen of them.
+  double grass_memory = 0.0;
   InflationParams inflation;
   NormalizationParams normalization;
 

@@ -17,6 +17,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "hip_costmap/column_bits.hpp"
@@ -147,6 +148,10 @@ class TraversabilityMap {
   // classifier), and what the classifier took out.
   std::vector<std::uint8_t> ground_, band_, passable_;
   std::shared_ptr<const GrassClassifier> grass_;
+  // grass_memory: each cell's last verdict within range (1 passable, 0 rigid), by its
+  // absolute cell key (cellKey); cells the window leaves are forgotten.
+  std::unordered_map<std::uint32_t, std::uint8_t> verdicts_;
+  std::uint32_t cellKey(int i, int j) const;
   Eigen::Vector2d robot_xy_ = Eigen::Vector2d::Zero();  // the last scan's
   CostGrid cost_;
 };
