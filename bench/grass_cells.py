@@ -2,11 +2,11 @@
 """Can the LiDAR map alone tell tall grass from rigid parts, cell by cell? The study behind
 the costmap's grass classifier (docs/PLANNER.md, "Telling grass from rigid parts").
 
-    tools/run.sh python bench/grass_cells.py [--episodes 50] [--condition hip] \
+    tools/run.sh python bench/grass_cells.py [--episodes 50] [--condition hip] [--range 8] \
         [--model models/grass_cells.txt] [--summary bench/results/grass_cells.json]
 
 Drives `condition` on the development layouts (50-59 only) of each world and, at every
-second replan, takes band obstacle cells within RANGE of the robot with the features the
+second replan, takes band obstacle cells within --range of the robot with the features the
 costmap computes (TraversabilityMap.cell_features, cell_features.hpp), labelled by the
 simulator's truth: rigid (a rigid part's footprint within a cell) or grass (a tuft's
 within a cell and no rigid part within 0.3 m); other cells (slopes, canopies' shadows)
@@ -36,13 +36,13 @@ from hip_eval import campaign
 from hip_eval.world_stats import footprint_distance
 from hip_learner.frames import to_world_frame
 
-RANGE = 8.0  # m: the grass model's range (hip_eval.grass_labels.RANGE)
+RANGE = 8.0  # m: the grass model's range, by default (hip_eval.grass_labels.RANGE)
 NEAR = 3.5  # m: the cells a 2 s trajectory and its footprint reach
 PER_REPLAN = 300  # labelled cells kept a replan (seeded subsample)
 WORLDS = ["in_distribution", "out_of_distribution", "in_distribution_autumn"]
 
 
-def labels(info, centres_map, resolution):
+def labels(info, centres_map, resolution, range_m=RANGE):
     """(label (M,): 1 rigid, 0 grass, -1 neither, part (M,): the nearest rigid part)."""
     rigid = [k for k, p in enumerate(info.primitives) if p.rigid]
     grass = [k for k, p in enumerate(info.primitives)
@@ -54,7 +54,7 @@ def labels(info, centres_map, resolution):
     centre = centres_map.mean(0)
 
     def near(ids):
-        return [k for k in ids if np.hypot(*(info.primitives[k].base[:2] - centre)) < RANGE + 4]
+        return [k for k in ids if np.hypot(*(info.primitives[k].base[:2] - centre)) < range_m + 4]
 
     rigid, grass = near(rigid), near(grass)
     d_rigid = (footprint_distance(centres_map, [info.primitives[k] for k in rigid])
@@ -70,7 +70,7 @@ def labels(info, centres_map, resolution):
     return out, part
 
 
-def collect(world: str, condition: str, episodes: int) -> dict:
+def collect(world: str, condition: str, episodes: int, range_m: float) -> dict:
     from hip_eval.episode import run_episode, simulator
 
     # Every development layout, episodes // 10 each.
@@ -88,10 +88,11 @@ def collect(world: str, condition: str, episodes: int) -> dict:
             if count[0] % 2:
                 return False
             m = ctx["costmap"]
-            cells, feats = m.cell_features(RANGE)
+            cells, feats = m.cell_features(range_m)
             pick = np.sort(rng.choice(len(cells), min(len(cells), 2 * PER_REPLAN), replace=False))
             centres = np.asarray(m.origin)[:2] + m.resolution * (cells[pick] + 0.5)
-            label, part = labels(info, to_world_frame(centres, ctx["map_from_odom"]), m.resolution)
+            label, part = labels(info, to_world_frame(centres, ctx["map_from_odom"]), m.resolution,
+                                 range_m)  # fmt: skip
             keep = np.nonzero(label >= 0)[0][:PER_REPLAN]
             rows["x"].append(feats[pick][keep])
             rows["y"].append(label[keep])
@@ -166,6 +167,7 @@ def main() -> None:
     parser.add_argument("--condition", default="hip")
     parser.add_argument("--episodes", type=int, default=50, help="per world")
     parser.add_argument("--worlds", nargs="+", default=WORLDS)
+    parser.add_argument("--range", type=float, default=RANGE, help="m: cells collected")
     parser.add_argument("--model", default="models/grass_cells.txt", help="'' for none")
     parser.add_argument("--cache", default="/tmp/grass_cells.npz", help="collected cells")
     parser.add_argument("--reuse", action="store_true", help="study the cache, collect nothing")
@@ -178,7 +180,7 @@ def main() -> None:
         collected_at = str(z["commit"]) if "commit" in z else "unknown"
     else:
         with multiprocessing.get_context("spawn").Pool(2) as pool:
-            jobs = {w: pool.apply_async(collect, (w, args.condition, args.episodes))
+            jobs = {w: pool.apply_async(collect, (w, args.condition, args.episodes, args.range))
                     for w in args.worlds}  # fmt: skip
             data = {w: job.get() for w, job in jobs.items()}
         collected_at = measured_at()
@@ -187,7 +189,8 @@ def main() -> None:
     result = {"what": "grass against rigid obstacle cells from the LiDAR map's shape "
                       "(bench/grass_cells.py)",
               "condition": args.condition, "layouts": "50-59 (development)",
-              "episodes_per_world": args.episodes, "features": list(CELL_FEATURES),
+              "episodes_per_world": args.episodes, "range": args.range,
+              "features": list(CELL_FEATURES),
               "results": study(data, args.worlds[0], args.model or None),
               "cells_collected_at": collected_at, "commit": measured_at(),
               "command": " ".join(["tools/run.sh python bench/grass_cells.py",

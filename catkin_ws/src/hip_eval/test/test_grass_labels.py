@@ -1,6 +1,7 @@
 """The grass classifier's self-supervised labels: what the robot drove over, what it bumped."""
 
 import numpy as np
+import pytest
 
 from hip_eval.grass_labels import _cell_keys, bumped, contact_directions, driven_over
 
@@ -52,3 +53,14 @@ def test_a_costmap_variant_names_its_grass_classifier_and_threshold():
     assert 0 < shipped.threshold < 1 and shipped.range == 8.0
     loose = grass_classifier("grass_classifier+grass_threshold_95")
     assert loose.threshold > shipped.threshold  # fewer rigid cells kept: more freed
+
+
+def test_a_label_folder_holds_one_range(tmp_path):
+    from hip_eval.grass_labels import RANGE, _check_range, folder_range
+
+    assert folder_range(tmp_path) == RANGE  # a folder from before ranges were written
+    _check_range(tmp_path, 16.0)
+    assert folder_range(tmp_path) == 16.0
+    _check_range(tmp_path, 16.0)  # resuming
+    with pytest.raises(ValueError, match="within 16.0 m, not 8.0 m"):
+        _check_range(tmp_path, 8.0)

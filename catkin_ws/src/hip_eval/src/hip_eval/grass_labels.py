@@ -1,14 +1,15 @@
 """Labels for the costmap's grass classifier, gathered by the robot itself, and its
 training (hip_costmap.grass_model).
 
-    python -m hip_eval.grass_labels collect --out /tmp/grass_labels [--episodes 100]
+    python -m hip_eval.grass_labels collect --out /tmp/grass_labels [--episodes 100] [--range 8]
     python -m hip_eval.grass_labels train /tmp/grass_labels --out models/grass_cells.txt
 
 `collect` drives each condition (Random and HIP by default) on the training layouts of
 the in-distribution world (0-9: the learner's; never development or evaluation ones)
 with the costmap built, and at every replan keeps the features of the band's obstacle
-cells within RANGE (TraversabilityMap.cell_features). After the episode each kept cell
-is labelled from what the robot met, not from the simulator's object list:
+cells within --range (RANGE by default; TraversabilityMap.cell_features). After the
+episode each kept cell is labelled from what the robot met, not from the simulator's
+object list:
 
 - passable (0): the robot's body later or earlier covered the cell (its odometry path,
   BODY_INSIDE of the body) with no contact within CONTACT_QUIET seconds: it drove through;
@@ -31,7 +32,7 @@ from pathlib import Path
 
 import numpy as np
 
-RANGE = 8.0  # m: the cells classified around the robot (the model file's range)
+RANGE = 8.0  # m: the cells classified around the robot, by default (the model file's range)
 PER_REPLAN = 400  # labelled cells kept a replan at most (seeded subsample)
 BODY_INSIDE = (0.85, 0.75)  # m: a cell under this much of the 0.99 x 0.90 m body is driven over
 BODY = (0.99, 0.90)  # m: husky_sim's collision body
@@ -98,9 +99,9 @@ def contact_directions(path: np.ndarray, times: np.ndarray, contacts: list[tuple
     return out
 
 
-def collect_episode(spec) -> dict:
-    """The labelled cells of one episode: x (M, F) features, y (M,) labels, and the
-    episode's record."""
+def collect_episode(spec, range_m: float = RANGE) -> dict:
+    """The labelled cells within range_m of one episode: x (M, F) features, y (M,)
+    labels, and the episode's record."""
     from hip_eval.episode import FRAMES_PER_CONTROL, run_episode
     from hip_learner.frames import to_robot_frame
 
@@ -113,7 +114,7 @@ def collect_episode(spec) -> dict:
         m = ctx["costmap"]
         frame.setdefault("map_from_odom", ctx["map_from_odom"])
         frame["resolution"] = m.resolution
-        cells, features = m.cell_features(RANGE)
+        cells, features = m.cell_features(range_m)
         centres = np.asarray(m.origin)[:2] + m.resolution * (cells + 0.5)
         seen.append((_cell_keys(centres, m.resolution), features))
         return False
@@ -149,9 +150,11 @@ def collect_episode(spec) -> dict:
     return {"x": np.concatenate(xs), "y": np.concatenate(ys), "record": record}
 
 
-def collect(out: Path, conditions: list[str], episodes: int, workers: int = 2) -> None:
+def collect(out: Path, conditions: list[str], episodes: int, workers: int = 2,
+            range_m: float = RANGE) -> None:  # fmt: skip
     """collect_episode for `episodes` episodes a condition on TRAINING_LAYOUTS, one .npz
-    an episode in `out` (an existing one is kept: resumable)."""
+    an episode in `out` (an existing one is kept: resumable; one of another range is
+    refused)."""
     import multiprocessing
 
     from hip_eval import campaign
@@ -161,10 +164,13 @@ def collect(out: Path, conditions: list[str], episodes: int, workers: int = 2) -
                               first_layout=0, per_layout=per_layout)  # fmt: skip
     assert all(s.layout in TRAINING_LAYOUTS for s in specs), "training layouts only"
     out.mkdir(parents=True, exist_ok=True)
+    _check_range(out, range_m)
     todo = [s for s in specs if not _episode_file(out, s).exists()]
     print(f"{len(specs) - len(todo)} of {len(specs)} episodes already in {out}", flush=True)
     with multiprocessing.get_context("spawn").Pool(workers) as pool:
-        for k, (spec, counts) in enumerate(pool.imap(_collect_one, [(out, s) for s in todo])):
+        for k, (spec, counts) in enumerate(
+            pool.imap(_collect_one, [(out, s, range_m) for s in todo])
+        ):
             print(f"[{k + 1}/{len(todo)}] {spec.method} layout {spec.layout} seed {spec.seed}: "
                   f"{counts}", flush=True)  # fmt: skip
 
@@ -173,9 +179,24 @@ def _episode_file(out: Path, spec) -> Path:
     return out / f"{spec.method}_{spec.layout:03d}_{spec.seed:05d}.npz"
 
 
+def _check_range(out: Path, range_m: float) -> None:
+    """A folder holds cells of one range: its `range` file says which."""
+    marker = out / "range"
+    if marker.exists() and float(marker.read_text()) != range_m:
+        raise ValueError(f"{out} holds cells within {marker.read_text().strip()} m, "
+                         f"not {range_m} m: collect into another folder")  # fmt: skip
+    marker.write_text(f"{range_m!r}\n")
+
+
+def folder_range(folder: Path) -> float:
+    """The range a folder's cells were collected within (RANGE before it said)."""
+    marker = folder / "range"
+    return float(marker.read_text()) if marker.exists() else RANGE
+
+
 def _collect_one(args):
-    out, spec = args
-    cells = collect_episode(spec)
+    out, spec, range_m = args
+    cells = collect_episode(spec, range_m)
     path = _episode_file(out, spec)
     tmp = path.with_suffix(".tmp.npz")
     np.savez_compressed(tmp, x=cells["x"], y=cells["y"],
@@ -203,17 +224,18 @@ def train(folder: Path, out: Path, rigid_kept: float) -> dict:
 
     version = _code_version()  # before the model file changes it
     x, y, files = load(folder)
+    range_m = folder_range(folder)
     config = GrassModelConfig(rigid_kept=rigid_kept)
     model = fit(x, y, config)
     p = model.predict_proba(x.astype(np.float64))[:, 1]
     threshold = threshold_keeping(p, y, rigid_kept)
-    write(model, out, threshold, RANGE)
+    write(model, out, threshold, range_m)
     # The C++ reads it back to the same probabilities.
     cpp = GrassClassifier(str(out)).rigid_probability(x[:2000])
     if not np.allclose(cpp, p[:2000], atol=1e-9):
         raise RuntimeError(f"{out}: the C++ classifier disagrees with scikit-learn")
     summary = {"episodes": len(files), "cells": int(len(y)), "rigid": int(y.sum()),
-               "passable": int((y == 0).sum()), "threshold": threshold,
+               "passable": int((y == 0).sum()), "threshold": threshold, "range": range_m,
                "rigid_kept": rigid_kept,
                "passable_freed_on_training": round(float((p[y == 0] < threshold).mean()), 3),
                # for costmap variants that set grass_threshold
@@ -241,13 +263,13 @@ def card(out: Path, s: dict, folder: Path, version: str) -> str:
   never driven over
 - data: {s["episodes"]} episodes of {", ".join(conditions)} on training layouts
   {TRAINING_LAYOUTS.start}-{TRAINING_LAYOUTS.stop - 1} of `in_distribution`, cells within
-  {RANGE} m at every replan (at most {PER_REPLAN} a replan): {s["cells"]} cells,
+  {s["range"]} m at every replan (at most {PER_REPLAN} a replan): {s["cells"]} cells,
   {s["rigid"]} rigid and {s["passable"]} passable
 - trees: {s["config"]["max_iter"]}, learning rate {s["config"]["learning_rate"]},
   at most {s["config"]["max_leaf_nodes"]} leaves, seed {s["config"]["seed"]}
 - threshold: P(rigid) {s["threshold"]:.4g}, which keeps {s["rigid_kept"]:.0%} of the rigid
   training cells lethal; it frees {s["passable_freed_on_training"]:.1%} of the passable ones
-- range: cells within {RANGE} m of the robot are classified
+- range: cells within {s["range"]} m of the robot are classified
 - code version: {version}
 - how well it tells grass from rigid parts on development layouts, against the
   simulator's labels: bench/results/grass_cells.json (`bench/grass_cells.py`)
@@ -255,7 +277,8 @@ def card(out: Path, s: dict, folder: Path, version: str) -> str:
 Reproduce:
 
 ```sh
-tools/run.sh python -m hip_eval.grass_labels collect --out /tmp/grass_labels --episodes 200
+tools/run.sh python -m hip_eval.grass_labels collect --out /tmp/grass_labels --episodes 200 \\
+    --range {s["range"]}
 tools/run.sh python -m hip_eval.grass_labels train /tmp/grass_labels --out {out} \\
     --rigid-kept {s["rigid_kept"]}
 ```
@@ -271,6 +294,7 @@ def main(argv: list[str] | None = None) -> None:
     c.add_argument("--conditions", nargs="+", default=["random", "hip"])
     c.add_argument("--episodes", type=int, default=100, help="per condition")
     c.add_argument("--workers", type=int, default=2)
+    c.add_argument("--range", type=float, default=RANGE, help="m: cells kept around the robot")
     t = sub.add_parser("train", help="fit the classifier on collected cells")
     t.add_argument("folder", type=Path)
     t.add_argument(
@@ -279,7 +303,7 @@ def main(argv: list[str] | None = None) -> None:
     t.add_argument("--rigid-kept", type=float, default=0.99)
     args = parser.parse_args(argv)
     if args.command == "collect":
-        collect(args.out, args.conditions, args.episodes, args.workers)
+        collect(args.out, args.conditions, args.episodes, args.workers, args.range)
     else:
         print(json.dumps(train(args.folder, args.out, args.rigid_kept), indent=1))
 
