@@ -33,7 +33,7 @@ import sys
 from collections import Counter
 
 import numpy as np
-from timing import measured_at
+from timing import measured_at, report
 
 from hip_costmap import LETHAL_COST
 from hip_eval import campaign
@@ -303,11 +303,7 @@ def main() -> None:
               "condition": args.condition, "layouts": "50-59 (development)",
               "worlds": worlds, "commit": measured_at(),
               "command": command}  # fmt: skip
-    print(json.dumps(result, indent=1))
-    if args.summary:
-        with open(args.summary, "w") as f:
-            json.dump(result, f, indent=1)
-            f.write("\n")
+    report(result, args.summary)
 
 
 if __name__ == "__main__":

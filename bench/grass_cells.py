@@ -24,12 +24,11 @@ cells freed and the share of (replan, rigid part) pairs that lose half their cel
 from __future__ import annotations
 
 import argparse
-import json
 import multiprocessing
 import sys
 
 import numpy as np
-from timing import measured_at
+from timing import measured_at, report
 
 from hip_costmap import CELL_FEATURES
 from hip_eval import campaign
@@ -195,11 +194,7 @@ def main() -> None:
               "cells_collected_at": collected_at, "commit": measured_at(),
               "command": " ".join(["tools/run.sh python bench/grass_cells.py",
                                    *sys.argv[1:]])}  # fmt: skip
-    print(json.dumps(result, indent=1))
-    if args.summary:
-        with open(args.summary, "w") as f:
-            json.dump(result, f, indent=1)
-            f.write("\n")
+    report(result, args.summary)
 
 
 if __name__ == "__main__":

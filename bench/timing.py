@@ -1,6 +1,7 @@
 """Helpers shared by the benchmarks: medians within one run (never asserted) and the commit
 a result was measured at."""
 
+import json
 import statistics
 import subprocess
 import time
@@ -32,6 +33,13 @@ def measured_at() -> str:
     changed = git("status", "--porcelain", "--untracked-files=no", "--", "catkin_ws", "bench",
                   "models", "tools", "Makefile", ":!bench/results", ":!*.md")  # fmt: skip
     return head + ("+changes" if changed else "")
+
+
+def report(result: dict, summary: str | None) -> None:
+    """Prints a study's result as JSON, and writes it to `summary` (its --summary) if given."""
+    print(json.dumps(result, indent=1))
+    if summary:
+        Path(summary).write_text(json.dumps(result, indent=1) + "\n")
 
 
 # What the workspace's setup.bash adds to an environment: a tree's tools/run.sh adds its
