@@ -226,37 +226,42 @@ def _library(path: str) -> TrajectoryLibrary:
     return TrajectoryLibrary.load(path)
 
 
-def costmap_params(variant: str) -> dict:
-    """hip_costmap.yaml with a variant's file over it; "a+b" applies a's, then b's."""
-    params = _yaml("hip_costmap.yaml")
-    files = ["hip_costmap.yaml"]
-    for name in filter(None, variant.split("+")):
-        params.update(_yaml(f"hip_costmap_{name}.yaml"))
-        files.append(f"hip_costmap_{name}.yaml")
-    # As hip_costmap_node warns of them: a misspelt key would silently keep its default.
-    unknown = sorted(set(params) - set(param_names()) - set(COSTMAP_NODE_KEYS))
+def _costmap_yaml(variant: str) -> dict:
+    """hip_costmap.yaml with a variant's files over it ("a+b": a's, then b's), every key;
+    a key that neither the costmap nor hip_costmap_node reads is refused, as the node
+    warns of it (a misspelt key would silently keep its default)."""
+    files = ["hip_costmap.yaml"] + [
+        f"hip_costmap_{v}.yaml" for v in filter(None, variant.split("+"))
+    ]
+    merged = {}
+    for f in files:
+        merged.update(_yaml(f))
+    unknown = sorted(set(merged) - set(param_names()) - set(COSTMAP_NODE_KEYS))
     if unknown:
         raise ValueError(f"{' + '.join(files)}: unknown keys {unknown}: neither the costmap's "
                          "nor hip_costmap_node's")  # fmt: skip
-    return {k: float(v) for k, v in params.items() if k in param_names()}
+    return merged
+
+
+def costmap_params(variant: str) -> dict:
+    """The costmap's parameters of hip_costmap.yaml with a variant's files over it."""
+    return {k: float(v) for k, v in _costmap_yaml(variant).items() if k in param_names()}
 
 
 def grass_classifier(variant: str) -> GrassClassifier | None:
     """The variant's grass classifier (hip_costmap_node's grass_model, relative to
     models/, and grass_threshold, < 0: the model's own), or None where it names none."""
+    merged = _costmap_yaml(variant)
     node = node_defaults()
-    files = ["hip_costmap.yaml"] + [
-        f"hip_costmap_{v}.yaml" for v in filter(None, variant.split("+"))
-    ]
-    for f in files:
-        node.update({k: v for k, v in _yaml(f).items() if k in ("grass_model", "grass_threshold")})
-    name = str(node["grass_model"])
+    name = str(merged.get("grass_model", node["grass_model"]))
     if not name:
         return None
     path = Path(name) if Path(name).is_absolute() else models_dir() / name
     if not path.is_file():
         raise FileNotFoundError(f"costmap variant {variant!r}: grass model {path} is missing")
-    return _grass_classifier(str(path), float(node["grass_threshold"]))
+    return _grass_classifier(
+        str(path), float(merged.get("grass_threshold", node["grass_threshold"]))
+    )
 
 
 @lru_cache(maxsize=4)
