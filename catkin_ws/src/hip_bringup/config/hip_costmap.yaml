@@ -38,6 +38,15 @@ overhang_step: 1.5       # within this window sees a canopy, not the ground
 # obstacle; the worlds' knolls reach 27-50 degrees, their gentle hills stay below 14.
 max_slope: 20.0          # 0: off
 slope_baseline: 1.0      # m
+# Grass against rigid parts (ours; hip_costmap_node's keys): band cells within the model's
+# range (8 m) that the classifier calls grass by the map's shape leave the obstacle layer,
+# neither lethal nor inflated (grass_classifier.hpp; labels the robot gathered itself on
+# training layouts, models/grass_cells.md). The threshold keeps 95 % of the rigid
+# training cells lethal (models/grass_cells.json, threshold_at_rigid_kept), the best of
+# three on development layouts (docs/PLANNER.md). "" for grass_model: no classifier
+# (hip_costmap_no_grass.yaml; campaign v6 and earlier ran so).
+grass_model: grass_cells.txt   # in models/ ($HIP_MODELS_DIR)
+grass_threshold: 0.08314108574016715  # P(rigid) below which a cell is passable
 # costmap_2d inflation: 254 lethal, 253 within the inscribed radius, then
 # 252 * exp(-w (d - r_inscribed)) out to the inflation radius
 inscribed_radius: 0.0    # m: none, the planner's footprint holds the body (its half width

@@ -33,9 +33,12 @@ std::vector<Eigen::Vector3f> pointsFrom(
 }
 
 template <typename T>
-py::array_t<T> square(const std::vector<T>& v, int n) {
+py::array_t<T> square(const std::vector<T>& v, int n, T before_update = T{}) {
+  // Before the first update_grid the layers are empty: `before_update` everywhere, not
+  // whatever the memory held.
   py::array_t<T> out({n, n});
-  std::copy(v.begin(), v.end(), out.mutable_data());
+  std::fill_n(out.mutable_data(), static_cast<std::size_t>(n) * n, before_update);
+  std::copy_n(v.begin(), std::min(v.size(), static_cast<std::size_t>(n) * n), out.mutable_data());
   return out;
 }
 
@@ -99,7 +102,8 @@ PYBIND11_MODULE(_core, m) {
       .def_property_readonly("resolution", &TraversabilityMap::resolution)
       .def_property_readonly("cells", &TraversabilityMap::cells)
       .def("obstacles", [](const TraversabilityMap& m) { return square(m.obstacles(), m.cells()); })
-      .def("raw", [](const TraversabilityMap& m) { return square(m.raw(), m.cells()); })
+      .def("raw",
+           [](const TraversabilityMap& m) { return square(m.raw(), m.cells(), kUnknownCost); })
       .def("cost", [](const TraversabilityMap& m) { return square(m.cost().data, m.cells()); })
       .def("cost_at",
            [](const TraversabilityMap& m, double x, double y) { return m.cost().at(x, y); })

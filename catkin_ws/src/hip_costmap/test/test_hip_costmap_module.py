@@ -26,6 +26,15 @@ def test_unknown_parameter_is_named():
         hip_costmap.TraversabilityMap({"band_mni": 0.3})
 
 
+def test_layers_read_before_the_first_update_are_defined():
+    # Empty until update_grid: unknown and nothing found, not whatever the memory held.
+    costmap = hip_costmap.TraversabilityMap({"size": 20.0})
+    n = costmap.cells
+    assert costmap.raw().shape == (n, n) and (costmap.raw() == 255).all()
+    for layer in (costmap.obstacles(), costmap.passable(), costmap.cost()):
+        assert layer.shape == (n, n) and not layer.any()
+
+
 def test_wall_is_lethal_and_costs_are_bounded():
     costmap = hip_costmap.TraversabilityMap({"size": 20.0, "band_min": 0.25})
     ground = [

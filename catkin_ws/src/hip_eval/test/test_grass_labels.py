@@ -48,11 +48,12 @@ def test_a_bump_driving_forward_labels_ahead_of_the_body_and_reversing_behind_it
 def test_a_costmap_variant_names_its_grass_classifier_and_threshold():
     from hip_eval.episode import grass_classifier
 
-    assert grass_classifier("") is None  # the default: none
-    shipped = grass_classifier("grass_classifier")
-    assert 0 < shipped.threshold < 1 and shipped.range == 8.0
-    loose = grass_classifier("grass_classifier+grass_threshold_95")
-    assert loose.threshold > shipped.threshold  # fewer rigid cells kept: more freed
+    assert grass_classifier("no_grass") is None and grass_classifier("paper") is None
+    own = grass_classifier("grass_classifier")  # the model's own threshold
+    assert 0 < own.threshold < 1 and own.range == 8.0
+    shipped = grass_classifier("")  # the 95 % threshold
+    assert shipped.threshold > own.threshold  # fewer rigid cells kept: more freed
+    assert grass_classifier("grass_classifier+grass_threshold_95").threshold == shipped.threshold
 
 
 def test_a_label_folder_holds_one_range(tmp_path):
