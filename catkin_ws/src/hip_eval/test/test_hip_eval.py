@@ -444,8 +444,10 @@ def test_a_learner_whose_scorer_refuses_gets_the_costmap_it_falls_back_on(monkey
 def test_a_recovery_replans_on_the_grid_every_update_would_have_given():
     # Grid updates no replan reads are skipped; a recovery attempt replans between the
     # replans due, and used to read an update older than the ROS stack's.
-    # (phi stated: the episode with a recovery was found with the paper's phi*)
-    spec = EpisodeSpec(world="in_distribution", layout=51, seed=19, method="hip", phi=0.75)
+    # (phi and costmap stated: the episode with a recovery was found with the paper's phi*
+    # and the costmap before the grass classifier)
+    spec = EpisodeSpec(world="in_distribution", layout=51, seed=19, method="hip", phi=0.75,
+                       costmap_variant="no_grass")  # fmt: skip
     fast = run_episode(spec)
     assert fast["recoveries"] >= 1
     built = run_episode(spec, on_replan=lambda context: False)  # every update made
