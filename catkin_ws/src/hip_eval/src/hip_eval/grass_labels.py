@@ -256,7 +256,8 @@ def card(out: Path, s: dict, folder: Path, version: str) -> str:
 
 - kind: the costmap's grass classifier (hip_costmap.GrassClassifier, grass_classifier.hpp):
   gradient-boosted trees over an obstacle cell's {len(CELL_FEATURES)} features
-  (cell_features.hpp), P(rigid); loaded by the costmap variant `grass_classifier`
+  (cell_features.hpp), P(rigid); loaded by hip_costmap_node's `grass_model` (a costmap
+  variant's file, or hip_costmap.yaml)
 - labels: the robot's own, never the simulator's object list (hip_eval.grass_labels):
   passable where its body drove over a cell with no contact within {CONTACT_QUIET} s,
   rigid within {CONTACT_RING} m ahead of the body at a contact (behind it reversing) and
