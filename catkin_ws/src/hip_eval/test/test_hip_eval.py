@@ -524,3 +524,10 @@ def test_a_rerun_campaign_takes_the_episodes_of_unchanged_conditions_from_an_ear
     left = [s for s in specs if campaign.key_of(asdict(s)) not in campaign.done_keys(out)]
     assert sorted((s.method, s.seed) for s in left) == [
         ("costmap", 1), ("hip", 0), ("hip", 1), ("hip", 2)]  # fmt: skip
+    # Only the conditions named: the change left the costmap as it was, not HIP.
+    both = [dict(asdict(s), success=True, outcome="succeeded", code_version="v1") for s in specs]
+    earlier.write_text("\n".join(json.dumps(r) for r in both))
+    out = tmp_path / "v3.jsonl"
+    assert campaign.carry_over(specs, out, [earlier], conditions=["costmap"]) == 3
+    assert {r["method"] for r in campaign.read_records(out)} == {"costmap"}
+    assert campaign.carry_over(specs, out, [earlier], conditions=["hip,phi=0.5"]) == 0

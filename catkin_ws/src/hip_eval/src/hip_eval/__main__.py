@@ -45,6 +45,12 @@ def main(argv: list[str] | None = None) -> int | None:
         "they ran, not run again (only for conditions the code change leaves as they were; "
         "check them with `replay`)",
     )
+    camp.add_argument(
+        "--reuse-conditions",
+        nargs="+",
+        help="take from --reuse only the episodes of these conditions (as the campaign file "
+        "writes them): the ones the change leaves as they were",
+    )
     rep = sub.add_parser("replay", help="rerun a seeded sample of recorded episodes, compare")
     rep.add_argument("results", type=Path)
     rep.add_argument("--sample", type=int, default=20)
@@ -84,7 +90,7 @@ def main(argv: list[str] | None = None) -> int | None:
             if not path.is_file():
                 parser.error(f"{path}: no such results file to reuse")
         if args.reuse:
-            taken = campaign.carry_over(specs, args.out, args.reuse)
+            taken = campaign.carry_over(specs, args.out, args.reuse, args.reuse_conditions)
             print(f"{taken} episodes taken from {', '.join(map(str, args.reuse))}")
         print(json.dumps(campaign.run(specs, args.out, args.workers, args.ray_address)))
     elif args.command == "replay":

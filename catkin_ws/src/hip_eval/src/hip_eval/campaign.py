@@ -166,12 +166,22 @@ def done_keys(path: Path) -> set[tuple]:
     return {key_of(r) for r in read_records(path)}
 
 
-def carry_over(specs: list[EpisodeSpec], out: Path, sources: Iterable[Path]) -> int:
+def carry_over(specs: list[EpisodeSpec], out: Path, sources: Iterable[Path],
+               conditions: Iterable[str] | None = None) -> int:  # fmt: skip
     """Appends to `out` the records of earlier results files (`sources`) whose spec is
-    among `specs` and not yet in `out`, and returns how many: a campaign rerun after a
-    change that leaves some of its conditions as they were takes their episodes as they
-    ran. Each keeps its code_version; `hip_eval replay` on them checks that this code
-    still gives them. Records of episodes that raised are left to run again."""
+    among `specs` (and, if given, of one of `conditions`) and not yet in `out`, and
+    returns how many: a campaign rerun after a change that leaves some of its conditions
+    as they were takes their episodes as they ran. Each keeps its code_version; `hip_eval
+    replay` on them checks that this code still gives them. Records of episodes that
+    raised are left to run again."""
+    if conditions is not None:
+        # A condition names the same spec whatever the world and episode: the specs of
+        # these conditions at the campaign's own episodes.
+        parsed = [parse_condition(c) for c in conditions]
+        mine = {(s.world, s.layout, s.seed) for s in specs}
+        allowed = {key_of(asdict(with_phi(EpisodeSpec(world=w, layout=layout, seed=seed, **c))))
+                   for w, layout, seed in mine for c in parsed}  # fmt: skip
+        specs = [s for s in specs if key_of(asdict(s)) in allowed]
     wanted = {key_of(asdict(s)) for s in specs} - done_keys(out)
     taken = []
     for record in read_records(*sources):
