@@ -2,7 +2,10 @@
 """How often the costmap term changes HIP's choice (the φ sweep's flatness, measured).
 
 Writes bench/results/costmap_influence.json. Six HIP episodes on development layouts
-50-52 with each costmap normalisation; at every replan with the learner: the dearest
+50-52 in the sparse campaign's form (the paper's planner, planner_variant=paper, and its
+costmap, costmap_variant=paper) with each costmap normalisation: the paper's formula
+(grid_softmax: 1, the paper variant's) and its stated intent (alpha_per_cell over the
+paper variant). At every replan with the learner: the dearest
 trajectory's costmap sum, whether any trajectory's exceeds 0.1, whether the chosen
 trajectory differs from the Learner-only argmin (directive + learned), and the spread
 of 0.25 x learned among the trajectories inside the directive region.
@@ -21,7 +24,7 @@ from hip_eval.episode import EpisodeSpec, run_episode
 ROOT = Path(__file__).resolve().parents[1]
 
 
-def measure(variant: str) -> dict:
+def measure(costmap_variant: str) -> dict:
     rows = []
 
     def grab(ctx):
@@ -41,8 +44,8 @@ def measure(variant: str) -> dict:
             seed,
             "hip",
             phi=0.75,
-            phi_unfamiliar=0.95,  # the ramp's top when costmap_influence.json was measured
-            costmap_variant=variant,
+            planner_variant="paper",  # fixed phi, as in the sparse campaign
+            costmap_variant=costmap_variant,
         )
         run_episode(spec, on_replan=grab)
     r = np.array(rows, dtype=float)
@@ -58,8 +61,10 @@ def measure(variant: str) -> dict:
 
 def main() -> None:
     result = {
-        "grid_softmax (paper's formula, default)": measure(""),
-        "alpha_per_cell (paper's stated intent)": measure("alpha_per_cell"),
+        "grid_softmax (paper's formula; costmap_variant=paper)": measure("paper"),
+        "alpha_per_cell (paper's stated intent; paper+alpha_per_cell)": measure(
+            "paper+alpha_per_cell"
+        ),
         "commit": measured_at(),
         "command": "tools/run.sh python bench/costmap_influence.py",
     }
