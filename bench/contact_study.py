@@ -276,8 +276,8 @@ def run_world(
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    # campaign v4's HIP (adaptive phi from 0.75 to 0.95), which contact_study*.json measured
-    parser.add_argument("--condition", default="hip,phi=0.75,phi_unfamiliar=0.95")
+    # the shipped HIP (contact_study.json; contact_study_boxed.json measured campaign v3's)
+    parser.add_argument("--condition", default="hip")
     parser.add_argument("--episodes", type=int, default=100)
     parser.add_argument("--worlds", nargs="+", default=["in_distribution", "out_of_distribution"])
     parser.add_argument("--out", default="/tmp/contacts", help="one <out>_<world>.jsonl a world")
