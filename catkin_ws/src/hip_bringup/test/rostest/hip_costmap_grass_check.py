@@ -19,16 +19,27 @@ class GrassClassifierCheck(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
         rospy.init_node("hip_costmap_grass_check")
+        # One subscriber for the whole check, keeping each status by name: two nodes
+        # publish on /diagnostics, and a fresh subscriber's first message is often the
+        # same node's each time (the one it connects to first), so waiting for single
+        # messages could miss the other node for as long as one waited.
+        cls.statuses = {}
+        cls.diagnostics = rospy.Subscriber("/diagnostics", DiagnosticArray, cls.keep)
+
+    @classmethod
+    def keep(cls, array: DiagnosticArray) -> None:
+        for status in array.status:
+            cls.statuses[status.name.lstrip("/")] = status
 
     def grass_status(self, node: str) -> DiagnosticStatus:
-        """The node's "grass classifier" status on /diagnostics (30 s of wall time: the
-        simulation may run faster)."""
-        deadline = time.time() + 30.0
+        """The node's "grass classifier" status on /diagnostics (60 s of wall time: the
+        simulation may run faster, and under load the nodes start late)."""
+        deadline = time.time() + 60.0
         while time.time() < deadline:
-            array = rospy.wait_for_message("/diagnostics", DiagnosticArray, timeout=30.0)
-            for status in array.status:
-                if status.name.lstrip("/") == f"{node}: grass classifier":
-                    return status
+            status = self.statuses.get(f"{node}: grass classifier")
+            if status is not None:
+                return status
+            time.sleep(0.1)
         self.fail(f"no grass classifier status from {node}")
 
     def test_rigid_parts_stay_lethal_and_the_passable_cells_are_published(self):
