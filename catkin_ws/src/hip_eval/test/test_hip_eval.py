@@ -338,8 +338,8 @@ def test_the_report_tables_hold_every_method_and_the_paper_numbers(tmp_path):
     records += [dict(records[1], adaptive_phi=False, success=False),
                 dict(records[1], costmap_variant="paper", planner_variant="paper",
                      adaptive_phi_used=False)]  # fmt: skip
-    for r, u in zip(records[1:3], (0.5, 2.5), strict=True):
-        r.update(unfamiliarity_mean=u / 2, unfamiliarity_max=u)
+    for r, u, hits in zip(records[1:3], (0.5, 2.5), (1, 0), strict=True):
+        r.update(unfamiliarity_mean=u / 2, unfamiliarity_max=u, mapped_collisions=hits)
     assert [stats.condition_name(r) for r in records[1:]] == [
         "hip,adaptive_phi=1", "hip,adaptive_phi=1", "learner", "hip",
         "hip,costmap_variant=paper,planner_variant=paper"]  # fmt: skip
@@ -359,11 +359,20 @@ def test_the_report_tables_hold_every_method_and_the_paper_numbers(tmp_path):
                if stats.condition_name(r) == v4 else r for r in records]  # fmt: skip
     assert "| HIP | 1/2 = 0.50" in report.tables(shipped)
     assert "| HIP | 1/2 = 0.50" not in report.tables(records)
+    # campaign v6's HIP run again (no grass classifier) is a row only where it ran
+    assert "without the grass classifier" not in report.tables(shipped)
+    no_grass = dict(shipped[1], costmap_variant="no_grass", success=False)
+    assert stats.condition_name(no_grass) == report.NO_GRASS
+    assert ("| HIP without the grass classifier (campaign v6's) | 1 / 0 of 1, p = 1 |"
+            in report.tables(shipped + [no_grass]))  # fmt: skip
     assert "success of Oracle (paper's) (in distribution)" in text
     strong = report.tables(records + [dict(records[0], oracle_max_slope=34.4, success=False)], v4)
     assert "| Oracle + slopes | 0/1 = 0.00" in strong and "no oracle (in distribution)" in strong
     assert "| in distribution | 2 | 0.75 | 1.50 | 0.50 | 0.50 |" in text
     assert "| adaptive φ (0.75, rising to 0.95 on unfamiliar scenes) | 1/2 = 0.50" in text
+    assert "adaptive φ (0.25, rising" not in text  # a ramp with no records has no row
+    # mapped collisions: measured where a costmap was built, said to be not measured elsewhere
+    assert "| HIP | 1 of 2 (50%) |" in text and "| Learner | not measured |" in text
     assert "| 0.75 | 0/1 = 0.00" in text  # the sweep's fixed 0.75
     assert "| eq. 1 as the paper writes it (φ = 0.75) | 1/1 = 1.00" in text
     assert "### HIP (adaptive φ from 0.75 to 0.95) against each condition" in text

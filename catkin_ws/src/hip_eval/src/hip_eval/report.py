@@ -44,6 +44,8 @@ HIP_VARIANTS = {
     if is_adaptive(ramp)
 }
 HIP_VARIANTS[PAPER_FORM] = f"eq. 1 as the paper writes it (φ = {DEFAULT_PHI:g})"
+# The shipped HIP without the costmap's grass classifier: campaign v6's HIP, run again.
+NO_GRASS = SHIPPED_HIP.replace(",adaptive_phi", ",costmap_variant=no_grass,adaptive_phi", 1)
 # The conditions HIP is compared with pair by pair (all but itself).
 COMPARED = {
     "learner": "Learner (φ = 0)",
@@ -52,6 +54,7 @@ COMPARED = {
     "hip": f"HIP φ = {DEFAULT_PHI:g} fixed",
     "hip,phi=0.9": "HIP φ = 0.9",
     **{name: f"HIP, {label}" for name, label in HIP_VARIANTS.items()},
+    NO_GRASS: "HIP without the grass classifier (campaign v6's)",
     "costmap": "Costmap (φ = 1)",
     "straight": "Straight",
     "bc": "BC",
@@ -92,6 +95,17 @@ def _norm(e: dict | None) -> str:
 
 def _normaliser(summary: dict, world: str) -> str | None:
     return next((e["normaliser"] for e in summary.get(world, {}).values()), None)
+
+
+def _ran(summary: dict, worlds: dict, name: str) -> bool:
+    """Whether `name` has records in any of `worlds` (rows without any are left out)."""
+    return any(name in summary.get(w, {}) for w in worlds)
+
+
+def _mapped(hits: dict | None) -> str:
+    if hits is None:
+        return "not measured"  # no costmap: nothing was lethal to it
+    return f"{hits['episodes']} of {hits['of']} ({hits['episodes'] / hits['of']:.0%})"
 
 
 def _times(e: dict | None) -> str:
@@ -186,6 +200,8 @@ def tables(records: list[dict], hip: str = SHIPPED_HIP) -> str:
         out += [f"| {phi:g} | " + " | ".join(_cell(summary.get(w, {}).get(name)) for w in worlds)
                 + " |"]  # fmt: skip
     for name, label in HIP_VARIANTS.items():
+        if not _ran(summary, worlds, name):
+            continue
         out += [f"| {label} | " + " | ".join(_cell(summary.get(w, {}).get(name)) for w in worlds)
                 + " |"]  # fmt: skip
     out += _adaptive_against_fixed(records, summary, worlds, hip)
@@ -198,7 +214,7 @@ def tables(records: list[dict], hip: str = SHIPPED_HIP) -> str:
             "test's two-sided p (small: the two differ beyond chance).", ""]  # fmt: skip
     out += ["| against | " + " | ".join(worlds.values()) + " |", "|---" * (1 + len(worlds)) + "|"]
     for name, label in COMPARED.items():
-        if name == hip:
+        if name == hip or not _ran(summary, worlds, name):
             continue
         cells = []
         for w in worlds:
@@ -211,6 +227,18 @@ def tables(records: list[dict], hip: str = SHIPPED_HIP) -> str:
     out += ["| method | " + " | ".join(worlds.values()) + " |", "|---" * (1 + len(worlds)) + "|"]
     for m in ran:
         cells = [_times(summary.get(w, {}).get(m)) for w in worlds]
+        out += [f"| {names[m]} | " + " | ".join(cells) + " |"]
+    out += [
+        "",
+        "### Mapped collisions (episodes that touched a part lethal at the last replan)",
+        "",
+    ]
+    out += ["Episodes with a contact with a rigid part that was lethal in the cost grid of "
+            "the last replan before it. Methods that build no costmap (the Learner, Straight, "
+            "the oracles) have nothing mapped to measure it against.", ""]  # fmt: skip
+    out += ["| method | " + " | ".join(worlds.values()) + " |", "|---" * (1 + len(worlds)) + "|"]
+    for m in ran:
+        cells = [_mapped(stats.mapped_collisions(records, w, m)) for w in worlds]
         out += [f"| {names[m]} | " + " | ".join(cells) + " |"]
     out += ["", f"### The Learner's inputs ({next(iter(worlds.values()), '')})", ""]
     out += ["| input | success [95% CI] | normalised | paper (normalised) | time to goal |",
