@@ -72,6 +72,14 @@ recovery_backup_timeout: 2.0   # s: an attempt that cannot back up so far ends t
 recovery_blocked_radius: 0.5   # m: the disc marked lethal
 recovery_blocked_ahead: 0.8    # m from the robot's centre towards where it drove: the disc's centre
 recovery_max_attempts: 3       # per goal
+# Boxed in (HIP only, needs the admissibility rule): after recovery_boxed_replans replans in a
+# row with no trajectory clear of lethal cells (the least lethal passing recovery_boxed_min_lethal
+# positions or more), back out along the driven path as after a stall, instead of driving the
+# least lethal; at most recovery_boxed_max_attempts a goal, apart from recovery_max_attempts,
+# and never a failure. 0: off (hip_planner_boxed.yaml; docs/PLANNER.md has the measurements).
+recovery_boxed_replans: 0
+recovery_boxed_min_lethal: 1
+recovery_boxed_max_attempts: 2
 goal_radius: 1.0         # m: within it the goal is reached
 time_limit: 120.0        # s from the goal to a TIMEOUT failure
 max_goal_distance: 100.0 # m: a farther (or non-finite) goal fails at once as UNREACHABLE

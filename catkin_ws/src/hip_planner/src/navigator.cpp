@@ -109,6 +109,7 @@ void Navigator::setGoal(const Eigen::Vector2d& goal, double time) {
   last_plan_ = Plan();
   last_cost_to_go_.reset();
   recovery_.reset();
+  boxed_due_ = false;
   global_lethal_.clear();
   learned_free_.clear();
   if (!goal.allFinite()) {
@@ -208,6 +209,7 @@ Command Navigator::update(double time, const Pose2D& pose, double dt,
   if (!active()) return {};  // recovery gave up
   if (replanDue(time)) replan(time, pose, perception);
   if (!active()) return {};  // the replan ended it (an unreachable goal)
+  if (boxed_due_) return last_command_ = backOut(time, pose);
   switch (params_.method) {
     case Method::Random:
       return random_.command(time);
@@ -238,17 +240,8 @@ bool Navigator::recover(double time, const Pose2D& pose, double commanded_speed,
            why + " after " + std::to_string(limit) + " recovery attempts");
     return false;
   }
-  // Where it was driving: the plan's first position blocked_ahead from the robot.
-  std::optional<Eigen::Vector2d> towards;
-  const Eigen::Vector2d here(pose.x, pose.y);
-  for (const Eigen::Vector2d& p : plan_.positions) {
-    if ((p - here).norm() >= params_.recovery.blocked_ahead) {
-      towards = p;
-      break;
-    }
-  }
   const bool stalled = trigger.kind == RecoveryTrigger::Kind::Stalled;  // else: no backing up
-  recovery_.begin(time, pose, towards, stalled);
+  recovery_.begin(time, pose, drivingTowards(pose), stalled);
   ++status_.recoveries;
   char what[200];
   if (stalled) {
@@ -268,6 +261,33 @@ bool Navigator::recover(double time, const Pose2D& pose, double commanded_speed,
   tracker_.stop();
   command = recovery_.command(time, pose);
   return true;
+}
+
+std::optional<Eigen::Vector2d> Navigator::drivingTowards(const Pose2D& pose) const {
+  // The plan's first position blocked_ahead from the robot.
+  const Eigen::Vector2d here(pose.x, pose.y);
+  for (const Eigen::Vector2d& p : plan_.positions) {
+    if ((p - here).norm() >= params_.recovery.blocked_ahead) return p;
+  }
+  return std::nullopt;
+}
+
+Command Navigator::backOut(double time, const Pose2D& pose) {
+  boxed_due_ = false;
+  recovery_.beginBoxed(time, pose, drivingTowards(pose));
+  ++status_.recoveries;
+  char what[240];
+  std::snprintf(what, sizeof what,
+                "recovery, boxed in %d of %d (no trajectory clear of lethal cells at %d replans "
+                "in a row, the least lethal passes %d positions): backing up %.1f m, replanning "
+                "around it",
+                recovery_.boxedAttempts(), params_.recovery.boxed_max_attempts,
+                params_.recovery.boxed_replans, last_plan_.least_lethal,
+                params_.recovery.backup_distance);
+  status_.message = what;
+  status_.recovering = true;
+  tracker_.stop();
+  return recovery_.command(time, pose);
 }
 
 bool Navigator::replanDue(double time) const {
@@ -420,6 +440,9 @@ void Navigator::replan(double time, const Pose2D& pose, const Perception& percep
     last_plan_ =
         planner_.plan(library_, pose, goal_, costmap, scores,
                       last_cost_to_go_ ? &*last_cost_to_go_ : nullptr, unfamiliarity, body.get());
+    // Boxed in for long enough: back out (update() starts it) rather than drive the least lethal.
+    if (method == Method::Hip && body && params_.recovery.enabled)
+      boxed_due_ = recovery_.boxedDue(last_plan_.least_lethal);
     if (!last_plan_.clear) {
       if (!status_.message.empty()) status_.message += "; ";
       status_.message += "no trajectory clear of lethal cells";

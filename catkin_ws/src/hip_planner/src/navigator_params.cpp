@@ -86,6 +86,12 @@ const std::vector<std::pair<std::string, Setter>>& scalarKeys() {
        [](NavigatorParams& p, double v) { p.recovery.blocked_ahead = v; }},
       {"recovery_max_attempts",
        [](NavigatorParams& p, double v) { p.recovery.max_attempts = static_cast<int>(v); }},
+      {"recovery_boxed_replans",
+       [](NavigatorParams& p, double v) { p.recovery.boxed_replans = static_cast<int>(v); }},
+      {"recovery_boxed_min_lethal",
+       [](NavigatorParams& p, double v) { p.recovery.boxed_min_lethal = static_cast<int>(v); }},
+      {"recovery_boxed_max_attempts",
+       [](NavigatorParams& p, double v) { p.recovery.boxed_max_attempts = static_cast<int>(v); }},
   };
   return keys;
 }
@@ -127,7 +133,8 @@ NavigatorParams navigatorParamsFrom(const std::map<std::string, ParamValue>& val
       const double v = scalar(key, value);
       if ((key == "replan_rate" || key == "bc_rate") && !(v > 0.0)) refuse(key, "must be > 0 Hz");
       if (key == "seed" && v < 0.0) refuse(key, "must be >= 0");
-      if (key == "recovery_max_attempts" && (v < 0.0 || v != std::floor(v)))
+      if ((key == "recovery_max_attempts" || key.rfind("recovery_boxed_", 0) == 0) &&
+          (v < 0.0 || v != std::floor(v)))
         refuse(key, "must be a whole number >= 0");
       set(p, v);
       known = true;

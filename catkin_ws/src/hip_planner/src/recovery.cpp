@@ -22,6 +22,10 @@ void RecoveryParams::validate() const {
   positive(blocked_radius, "blocked_radius");
   requireNonNegative("recovery", "blocked_ahead", blocked_ahead);
   if (max_attempts < 0) throw std::invalid_argument("recovery: max_attempts must be >= 0");
+  if (boxed_replans < 0) throw std::invalid_argument("recovery: boxed_replans must be >= 0");
+  if (boxed_min_lethal < 1) throw std::invalid_argument("recovery: boxed_min_lethal must be >= 1");
+  if (boxed_max_attempts < 0)
+    throw std::invalid_argument("recovery: boxed_max_attempts must be >= 0");
 }
 
 Recovery::Recovery(const RecoveryParams& params) : params_(params) { params_.validate(); }
@@ -29,7 +33,7 @@ Recovery::Recovery(const RecoveryParams& params) : params_(params) { params_.val
 void Recovery::reset() {
   samples_.clear();
   blocked_.clear();
-  attempts_ = 0;
+  attempts_ = boxed_attempts_ = boxed_run_ = 0;
   backing_up_ = false;
 }
 
@@ -79,8 +83,34 @@ RecoveryTrigger Recovery::wouldTrigger(double time, const Pose2D& pose,
   return copy.check(time, pose, commanded_speed);
 }
 
+bool Recovery::boxedDue(int least_lethal) {
+  if (!params_.enabled || params_.boxed_replans == 0 || backing_up_) return false;
+  boxed_run_ = least_lethal >= params_.boxed_min_lethal ? boxed_run_ + 1 : 0;
+  if (boxed_run_ < params_.boxed_replans || boxed_attempts_ >= params_.boxed_max_attempts)
+    return false;
+  // Only along a driven path: boxed in where the goal found it (tall grass round the
+  // start), backing up would be into the unknown and cost the progress it has not made.
+  double driven = 0;
+  for (std::size_t k = 1; k < samples_.size(); ++k)
+    driven += (samples_[k].position - samples_[k - 1].position).norm();
+  return driven >= params_.backup_distance;
+}
+
 void Recovery::begin(double time, const Pose2D& pose, const std::optional<Eigen::Vector2d>& towards,
                      bool back_up) {
+  ++attempts_;
+  start(time, pose, towards, back_up);
+}
+
+void Recovery::beginBoxed(double time, const Pose2D& pose,
+                          const std::optional<Eigen::Vector2d>& towards) {
+  ++boxed_attempts_;
+  start(time, pose, towards, true);
+}
+
+void Recovery::start(double time, const Pose2D& pose, const std::optional<Eigen::Vector2d>& towards,
+                     bool back_up) {
+  boxed_run_ = 0;
   const Eigen::Vector2d here(pose.x, pose.y);
   const Eigen::Vector2d heading(std::cos(pose.yaw), std::sin(pose.yaw));
   Eigen::Vector2d ahead = heading;
@@ -97,7 +127,6 @@ void Recovery::begin(double time, const Pose2D& pose, const std::optional<Eigen:
       break;
     }
   }
-  ++attempts_;
   if (!back_up) {
     samples_.clear();  // the windows restart here
     samples_.push_back({time, here, 0.0});

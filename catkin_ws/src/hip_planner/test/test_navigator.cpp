@@ -65,16 +65,21 @@ Perception openGround() {
   return p;
 }
 
+// A lethal grid of 20 x 20 m at 0.1 m, centred on the odom origin, with nothing lethal.
+std::shared_ptr<OccupancyGrid> emptyGrid() {
+  auto g = std::make_shared<OccupancyGrid>();
+  g->origin = {-10, -10};
+  g->resolution = 0.1;
+  g->width = g->height = 200;
+  g->data.assign(g->cells(), 0);
+  return g;
+}
+
 // An obstacle no sensor reports: the robot cannot pass x = 3 for |y| < 10 (a wall below
 // the LiDAR's lowest beam; the caller stops the robot there). The grids say open ground.
 Perception unseenWall() {
-  auto open = std::make_shared<OccupancyGrid>();
-  open->origin = {-10, -10};
-  open->resolution = 0.1;
-  open->width = open->height = 200;
-  open->data.assign(200 * 200, 0);
   Perception p = openGround();
-  p.lethal = open;
+  p.lethal = emptyGrid();
   return p;
 }
 
@@ -478,11 +483,7 @@ TEST(NavigatorParams, UnknownKeysAndWrongShapesAreRefusedByName) {
 
 TEST(Navigator, CostmapAndHipRouteAroundAWallTheLearnerDoesNotSee) {
   // A wall across the way at x = 3 m, y in [-3, 3], in a 20 m grid.
-  auto wall = std::make_shared<OccupancyGrid>();
-  wall->origin = {-10, -10};
-  wall->resolution = 0.1;
-  wall->width = wall->height = 200;
-  wall->data.assign(200 * 200, 0);
+  auto wall = emptyGrid();
   for (int j = 70; j < 130; ++j) wall->cell(130, j) = 1;
   Perception perception = openGround();
   perception.lethal = wall;
@@ -552,6 +553,61 @@ TEST(Navigator, RecoveryBacksUpFromWhatItCannotSeeMarksItThenGivesUp) {
     EXPECT_NE(nav.status().message.find("after 2 recovery attempts"), std::string::npos)
         << nav.status().message;
     EXPECT_EQ(nav.recovery().blocked().size(), 2u);
+  }
+}
+
+TEST(Navigator, HipBoxedInBacksOutAlongItsPathInsteadOfDrivingTheLeastLethal) {
+  // A pocket of lethal cells open behind the robot: across the way at x in [1.2, 1.4],
+  // and along both sides at |y| in [1.2, 1.4] back to x = -4. The robot drives in from
+  // x = -1.5 (a path to back along); near the end every arc touches the pocket.
+  auto wall = emptyGrid();
+  int i, j;
+  for (double x = -4; x <= 1.4; x += 0.05) {
+    for (double y = -1.4; y <= 1.4; y += 0.05) {
+      const bool side = std::abs(y) >= 1.2, front = x >= 1.2;
+      if ((side || front) && wall->cellOf({x, y}, i, j)) wall->cell(i, j) = 1;
+    }
+  }
+  Perception p = openGround();
+  p.lethal = wall;
+  p.score = [](const TrajectoryLibrary& l) {
+    LearnerScores s;
+    s.log_likelihoods = std::vector<double>(l.size(), -5.0);
+    return s;
+  };
+  for (const int boxed_replans : {0, 2}) {
+    NavigatorParams params = with(Method::Hip);
+    params.planner.phi = 0.25;
+    params.planner.admissible_quantile = 0.5;
+    params.planner.footprint_length = 1.19;
+    params.planner.footprint_width = 0.87;
+    params.recovery.enabled = true;
+    params.recovery.boxed_replans = boxed_replans;
+    params.recovery.boxed_max_attempts = 2;
+    Navigator nav(params, arcs());
+    nav.setGoal({8, 0}, 0.0);
+    Unicycle robot;
+    robot.pose = Pose2D{-1.5, 0, 0};
+    bool said = false, reversed = false, boxed = false;
+    for (int k = 0; k < 150 && nav.active(); ++k) {
+      const Pose2D before = robot.pose;
+      const Command c = robot.step(nav, p);
+      if (robot.pose.x > 0.6) robot.pose = before;  // the wall stops the body
+      boxed = boxed || (nav.status().replans > 0 && !nav.lastPlan().clear);
+      said = said || nav.status().message.find("boxed in") != std::string::npos;
+      reversed = reversed ||
+                 (c.v < 0 && nav.recovery().boxedAttempts() > 0 && nav.recovery().attempts() == 0);
+    }
+    EXPECT_TRUE(boxed);
+    if (boxed_replans == 0) {
+      EXPECT_FALSE(said);
+      EXPECT_EQ(nav.recovery().boxedAttempts(), 0);
+      continue;
+    }
+    EXPECT_TRUE(said);
+    EXPECT_TRUE(reversed);                         // backed up before any stall
+    EXPECT_EQ(nav.recovery().boxedAttempts(), 2);  // then spent: it drives the least lethal
+    EXPECT_TRUE(nav.active() || nav.status().failure != Failure::None);
   }
 }
 
@@ -651,11 +707,7 @@ TEST(Navigator, TheLearnersCostToGoFreesTheCellsItLetsATrajectoryThrough) {
   // |y| <= 6; the goal beyond it. The learner likes the straight arc, through the band,
   // more than any other: the rule lets it pass, and with learned_cost_to_go its cells
   // are free for the cost-to-go from the next replan on.
-  auto band = std::make_shared<OccupancyGrid>();
-  band->origin = {-10, -10};
-  band->resolution = 0.1;
-  band->width = band->height = 200;
-  band->data.assign(band->cells(), 0);
+  auto band = emptyGrid();
   int i, j;
   for (double x = 1.0; x <= 2.5; x += 0.05) {
     for (double y = -6; y <= 6; y += 0.05)

@@ -128,12 +128,62 @@ TEST(Recovery, StampsItsDiscsIntoAGridAndForgetsThemAtANewGoal) {
   EXPECT_EQ(r.attempts(), 0);
 }
 
+TEST(Recovery, BoxedInIsDueAfterReplansInARowAndCountedApart) {
+  RecoveryParams p = on();
+  p.boxed_replans = 2;
+  p.boxed_min_lethal = 3;
+  p.boxed_max_attempts = 1;
+  Recovery r(p);
+  r.reset();
+  // Driven 0.5 m since the goal: no path to back along yet.
+  double t = 0, x = 0;
+  const auto drive = [&r, &t, &x](double metres) {  // east at 1 m/s, a sample each 0.1 m
+    for (const double end = x + metres; x < end - 1e-9; x += 0.1, t += 0.1)
+      r.check(t, Pose2D{x, 0, 0}, 1.0);
+  };
+  drive(0.6);  // samples 0 .. 0.5 m: no path of backup_distance to back along yet
+  EXPECT_FALSE(r.boxedDue(5));
+  EXPECT_FALSE(r.boxedDue(5));
+  EXPECT_FALSE(r.boxedDue(5));
+  drive(0.5);                   // 1 m driven
+  EXPECT_FALSE(r.boxedDue(0));  // a clear trajectory: the run restarts
+  EXPECT_FALSE(r.boxedDue(5));
+  EXPECT_FALSE(r.boxedDue(2));  // below boxed_min_lethal: as clear
+  EXPECT_FALSE(r.boxedDue(4));
+  EXPECT_TRUE(r.boxedDue(3));
+  r.beginBoxed(0.0, Pose2D{0, 0, 0}, Eigen::Vector2d(2, 0));
+  EXPECT_TRUE(r.backingUp());
+  EXPECT_EQ(r.boxedAttempts(), 1);
+  EXPECT_EQ(r.attempts(), 0);  // max_attempts is for stalls and no progress
+  EXPECT_EQ(r.blocked().size(), 1u);
+  EXPECT_FALSE(r.boxedDue(5));                            // not while it backs up
+  while (r.backingUp()) r.command(3.0, Pose2D{0, 0, 0});  // wedged: ends at its timeout
+  EXPECT_FALSE(r.boxedDue(5));
+  EXPECT_FALSE(r.boxedDue(5));  // its one attempt is spent
+  drive(1.0);
+  EXPECT_FALSE(r.boxedDue(5));  // driven again, but its one attempt is spent
+  r.reset();
+  EXPECT_EQ(r.boxedAttempts(), 0);
+  drive(1.0);
+  EXPECT_FALSE(r.boxedDue(5));
+  EXPECT_TRUE(r.boxedDue(5));
+  p.boxed_replans = 0;  // off
+  Recovery off(p);
+  for (int k = 0; k < 5; ++k) EXPECT_FALSE(off.boxedDue(9));
+}
+
 TEST(Recovery, ParamsAreValidated) {
   RecoveryParams p = on();
   p.backup_speed = 0;
   EXPECT_THROW(Recovery{p}, std::invalid_argument);
   p = on();
   p.max_attempts = -1;
+  EXPECT_THROW(Recovery{p}, std::invalid_argument);
+  p = on();
+  p.boxed_min_lethal = 0;
+  EXPECT_THROW(Recovery{p}, std::invalid_argument);
+  p = on();
+  p.boxed_replans = -1;
   EXPECT_THROW(Recovery{p}, std::invalid_argument);
 }
 

@@ -202,6 +202,10 @@ class Navigator {
   void finish(EpisodeState state, Failure failure, const std::string& why);
   // Recovery's part of an update: whether it drives now (then `command` is its).
   bool recover(double time, const Pose2D& pose, double commanded_speed, Command& command);
+  // Where the robot was driving: the plan's first position blocked_ahead away, if any.
+  std::optional<Eigen::Vector2d> drivingTowards(const Pose2D& pose) const;
+  // Starts a boxed-in attempt (the replan found one due) and gives its first command.
+  Command backOut(double time, const Pose2D& pose);
 
   NavigatorParams params_;
   TrajectoryLibrary library_;
@@ -226,6 +230,7 @@ class Navigator {
   double goal_time_ = 0, last_replan_ = -1;
   std::optional<Pose2D> last_pose_;
   bool replanned_ = false;
+  bool boxed_due_ = false;  // the last replan found a boxed-in attempt due
   Plan last_plan_;
   std::optional<CostToGo> last_cost_to_go_;
   Trajectory plan_;

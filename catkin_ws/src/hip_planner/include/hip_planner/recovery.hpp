@@ -37,7 +37,17 @@ struct RecoveryParams {
   double blocked_radius = 0.5;   // m: the disc marked blocked
   double blocked_ahead = 0.8;    // m from the robot's centre towards where it drove, its centre
   int max_attempts = 3;          // per goal
-  void validate() const;         // throws std::invalid_argument naming the field
+  // Boxed in (HIP only; 0: off): after boxed_replans replans in a row at which no
+  // trajectory is clear of lethal cells, the least lethal passing boxed_min_lethal
+  // positions or more, back out along the driven path instead of driving the least
+  // lethal one, and mark the disc towards it; only once it has driven backup_distance
+  // since the goal or the last attempt. Up to boxed_max_attempts a goal, apart
+  // from max_attempts: once they are spent the robot drives the least lethal as before,
+  // and being boxed in never fails a goal.
+  int boxed_replans = 0;
+  int boxed_min_lethal = 1;
+  int boxed_max_attempts = 2;
+  void validate() const;  // throws std::invalid_argument naming the field
 };
 
 // Why an attempt starts: a stall (drove against something: back up first) or no progress
@@ -68,6 +78,13 @@ class Recovery {
   // backs up (else the attempt is over at once and the windows restart).
   void begin(double time, const Pose2D& pose,
              const std::optional<Eigen::Vector2d>& towards = std::nullopt, bool back_up = true);
+  // Called at each replan with the least lethal count of its library (0: a trajectory is
+  // clear): whether a boxed-in attempt is due now (boxed_replans in a row, attempts left,
+  // and backup_distance driven since the goal or the last attempt: a path to back along).
+  bool boxedDue(int least_lethal);
+  // Starts a boxed-in attempt: as begin() with backing up, but counted apart
+  // (boxedAttempts(), not attempts()).
+  void beginBoxed(double time, const Pose2D& pose, const std::optional<Eigen::Vector2d>& towards);
   // The reverse command while an attempt backs up; ends it (backingUp() false) once it
   // has backed up backup_distance, or at backup_timeout.
   Command command(double time, const Pose2D& pose);
@@ -76,6 +93,7 @@ class Recovery {
   RecoveryTrigger wouldTrigger(double time, const Pose2D& pose, double commanded_speed) const;
   bool backingUp() const { return backing_up_; }
   int attempts() const { return attempts_; }
+  int boxedAttempts() const { return boxed_attempts_; }
   const std::vector<BlockedDisc>& blocked() const { return blocked_; }
   // A copy of `grid` with the blocked discs' cells set (a grid in the odom frame).
   OccupancyGrid stamped(const OccupancyGrid& grid) const;
@@ -91,11 +109,16 @@ class Recovery {
   // Net displacement over the last `window` s; negative while the samples span less.
   double displacement(double time, double window) const;
   double meanCommand(double time, double window) const;  // over the same samples
+  // begin()'s and beginBoxed()'s work: the disc, the back-up target, the windows.
+  void start(double time, const Pose2D& pose, const std::optional<Eigen::Vector2d>& towards,
+             bool back_up);
 
   RecoveryParams params_;
   std::deque<Sample> samples_;  // since the goal or the last attempt, newest last
   std::vector<BlockedDisc> blocked_;
   int attempts_ = 0;
+  int boxed_attempts_ = 0;
+  int boxed_run_ = 0;  // replans in a row boxed in, with boxed_min_lethal or more
   bool backing_up_ = false;
   double backup_start_time_ = 0;
   Eigen::Vector2d backup_start_ = Eigen::Vector2d::Zero();
