@@ -1,0 +1,5 @@
+# Variant of hip_planner.yaml: the strictest form of the admissibility rule. A trajectory
+# through more lethal positions than the least any passes is admissible only when the
+# learner scores it at least as high as every least-lethal one (q = 1: their maximum).
+# For development comparisons (development_grass_quantile1.yaml).
+admissible_quantile: 1.0
