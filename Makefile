@@ -142,18 +142,18 @@ bench-ray: setup
 bench-eval: setup
 	tools/run.sh python bench/bench_eval.py
 
-# The evaluation campaign (resumable): HIP, its parts, Straight, both oracles, campaign v6's
-# HIP (no grass classifier), the phi sweep. EPISODES=20 for a shorter run, GROUPS=1 for
-# the file's first group only (the main comparison; the rest resumes later); per-episode
-# records in docs/results/campaign_v7.jsonl, the conditions the grass classifier leaves as
-# they were taken from campaign_v6.jsonl (earlier campaigns: docs/RESULTS.md).
+# The evaluation campaign (resumable): HIP, its parts, Straight, both oracles, the phi
+# sweep. EPISODES=20 for a shorter run, GROUPS=1 for the file's first group only (the
+# main comparison; the rest resumes later); per-episode records in
+# docs/results/campaign_v8.jsonl, the conditions the admissibility rule leaves as they
+# were taken from campaign_v7.jsonl (earlier campaigns: docs/RESULTS.md).
 EPISODES ?=
 GROUPS ?=
 WORKERS ?= $(shell nproc)
 eval: setup
 	tools/run.sh python -m hip_eval campaign catkin_ws/src/hip_eval/config/campaign.yaml \
-	  --out docs/results/campaign_v7.jsonl --reuse docs/results/campaign_v6.jsonl \
-	  --reuse-conditions learner straight oracle "oracle,oracle_max_slope=34.4" \
+	  --out docs/results/campaign_v8.jsonl --reuse docs/results/campaign_v7.jsonl \
+	  --reuse-conditions learner costmap straight oracle "oracle,oracle_max_slope=34.4" \
 	  "hip,planner_variant=paper,costmap_variant=paper" \
 	  --workers $(WORKERS) $(if $(EPISODES),--episodes $(EPISODES)) \
 	  $(if $(GROUPS),--groups $(GROUPS))

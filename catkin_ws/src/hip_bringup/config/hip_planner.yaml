@@ -43,8 +43,10 @@ footprint_width: 0.87
 # Direction never buys a collision (ours; HIP only; 0: off, the paper's): a trajectory whose
 # footprint touches lethal cells at more positions than the least any trajectory does (0
 # while a clear one exists) is left out when the learner scores it below this quantile of
-# its scores of those least-lethal ones (hybrid_planner.hpp).
-admissible_quantile: 0.5
+# its scores of those least-lethal ones (hybrid_planner.hpp). 1 (their maximum) since
+# campaign v7: fewer mapped collisions, goals level, on development pairs (docs/PLANNER.md,
+# "Two answers to the first causes"); 0.5 before it (hip_planner_quantile05.yaml).
+admissible_quantile: 1.0
 # Adaptive phi (ours; HIP only): phi rises linearly from `phi` at the learner's unfamiliarity
 # unfamiliarity_low to phi_unfamiliar at unfamiliarity_high (hip_learner.familiarity: 1 = the
 # training frames' 95th percentile; the scoring service reports it with each answer).
