@@ -65,3 +65,31 @@ def test_a_label_folder_holds_one_range(tmp_path):
     _check_range(tmp_path, 16.0)  # resuming
     with pytest.raises(ValueError, match="within 16.0 m, not 8.0 m"):
         _check_range(tmp_path, 8.0)
+
+
+def test_cleaning_keeps_a_bumps_rigid_looking_cells_and_drops_the_grass_beside_them():
+    from hip_eval.grass_labels import clean
+
+    # 10 episodes; in each, driven-over grass (feature 0 low), and one bump whose ring
+    # held 4 cells of the part (feature 0 high) and 6 of grass beside it, all labelled
+    # rigid. Trees fitted on the other episodes see the part's cells as the rigid ones.
+    rng = np.random.default_rng(0)
+    xs, ys, bumps, truth = [], [], [], []
+    for episode in range(10):
+        grass = rng.normal(0.0, 0.3, (60, 20))
+        part = rng.normal(3.0, 0.3, (4, 20))
+        beside = rng.normal(0.0, 0.3, (6, 20))
+        xs += [grass, part, beside]
+        ys += [np.zeros(60, np.int8), np.ones(10, np.int8)]
+        bumps += [np.stack([np.full(70, episode), [-1] * 60 + [0] * 10], 1)]
+        truth += [np.zeros(60), np.ones(4), np.zeros(6)]
+    x, y = np.concatenate(xs).astype(np.float32), np.concatenate(ys)
+    bump, truth = np.concatenate(bumps).astype(np.int32), np.concatenate(truth)
+    cleaned = clean(x, y, bump, keep=0.5)
+    assert (cleaned[truth == 1] == 1).all()  # the part's cells stay rigid
+    assert (cleaned[(y == 1) & (truth == 0)] == -1).mean() > 0.9  # the grass beside: dropped
+    assert (cleaned[y == 0] == 0).all()  # driven over: untouched
+    with pytest.raises(ValueError, match="without their bump"):
+        clean(x, y, np.stack([bump[:, 0], np.full(len(y), -1)], 1), keep=0.5)
+    with pytest.raises(ValueError, match="keep must be"):
+        clean(x, y, bump, keep=0.0)

@@ -71,18 +71,20 @@ def driven_over(path: np.ndarray, times: np.ndarray, contacts: list[float], reso
     return keys
 
 
-def bumped(poses: list[tuple], resolution: float):
-    """Keys of the cells within CONTACT_RING outside the body at each contact pose
-    (x, y, yaw, direction): ahead of its front where it was driving forward (direction
-    1), behind its back reversing (-1), all round where it was not moving (0)."""
-    keys = set()
-    for x, y, yaw, direction in poses:
+def bumped(poses: list[tuple], resolution: float) -> dict[int, int]:
+    """{key: contact} of the cells within CONTACT_RING outside the body at each contact
+    pose (x, y, yaw, direction): ahead of its front where it was driving forward
+    (direction 1), behind its back reversing (-1), all round where it was not moving (0).
+    A cell in the rings of several contacts belongs to the first (its index in poses)."""
+    keys: dict[int, int] = {}
+    for contact, (x, y, yaw, direction) in enumerate(poses):
         points, a, b = _rectangle(x, y, yaw, BODY, resolution / 2, grow=CONTACT_RING)
         if direction:
             outside = direction * a > BODY[0] / 2
         else:
             outside = (np.abs(a) > BODY[0] / 2) | (np.abs(b) > BODY[1] / 2)
-        keys.update(_cell_keys(points[outside], resolution).tolist())
+        for key in _cell_keys(points[outside], resolution).tolist():
+            keys.setdefault(key, contact)
     return keys
 
 
@@ -126,7 +128,8 @@ def collect_episode(spec, range_m: float = RANGE) -> dict:
             contact_poses.append((ctx["sim"].time, odom.x, odom.y, odom.yaw))
 
     record = run_episode(spec, on_replan=on_replan, on_event=on_event, trace=True)
-    out = {"x": np.zeros((0, 20), np.float32), "y": np.zeros(0, np.int8)}
+    out = {"x": np.zeros((0, 20), np.float32), "y": np.zeros(0, np.int8),
+           "group": np.zeros(0, np.int32), "key": np.zeros(0, np.int64)}  # fmt: skip
     if not seen:
         return {**out, "record": record}
     resolution = frame["resolution"]
@@ -136,8 +139,9 @@ def collect_episode(spec, range_m: float = RANGE) -> dict:
     dt = FRAMES_PER_CONTROL / 30.0
     times = dt * np.arange(len(path))
     passable = driven_over(path, times, contacts, resolution)
-    rigid = bumped(contact_directions(path, times, contact_poses), resolution) - passable
-    xs, ys = [], []
+    ring = bumped(contact_directions(path, times, contact_poses), resolution)
+    rigid = {k: c for k, c in ring.items() if k not in passable}
+    xs, ys, groups, cells = [], [], [], []
     for keys, features in seen:
         y = np.full(len(keys), -1, np.int8)
         y[np.isin(keys, list(passable))] = 0
@@ -147,7 +151,10 @@ def collect_episode(spec, range_m: float = RANGE) -> dict:
             keep = np.sort(rng.choice(keep, PER_REPLAN, replace=False))
         xs.append(features[keep])
         ys.append(y[keep])
-    return {"x": np.concatenate(xs), "y": np.concatenate(ys), "record": record}
+        groups.append(np.array([rigid.get(int(k), -1) for k in keys[keep]], np.int32))
+        cells.append(keys[keep])
+    return {"x": np.concatenate(xs), "y": np.concatenate(ys), "group": np.concatenate(groups),
+            "key": np.concatenate(cells), "record": record}  # fmt: skip
 
 
 def collect(out: Path, conditions: list[str], episodes: int, workers: int = 2,
@@ -199,8 +206,8 @@ def _collect_one(args):
     cells = collect_episode(spec, range_m)
     path = _episode_file(out, spec)
     tmp = path.with_suffix(".tmp.npz")
-    np.savez_compressed(tmp, x=cells["x"], y=cells["y"],
-                        outcome=cells["record"]["outcome"])  # fmt: skip
+    np.savez_compressed(tmp, x=cells["x"], y=cells["y"], group=cells["group"],
+                        key=cells["key"], outcome=cells["record"]["outcome"])  # fmt: skip
     tmp.rename(path)  # whole or absent
     y = cells["y"]
     return spec, {"passable": int((y == 0).sum()), "rigid": int((y == 1).sum()),
@@ -208,24 +215,74 @@ def _collect_one(args):
 
 
 def load(folder: Path) -> tuple[np.ndarray, np.ndarray, list[str]]:
+    x, y, _, files = load_groups(folder)
+    return x, y, files
+
+
+def load_groups(folder: Path) -> tuple[np.ndarray, np.ndarray, np.ndarray, list[str]]:
+    """x, y and each cell's bump: (M, 2) episode (its file's index) and contact (-1 for a
+    passable cell, and for every cell of a file collected before contacts were kept)."""
     files = sorted(folder.glob("*.npz"))
     files = [f for f in files if not f.name.endswith(".tmp.npz")]
     if not files:
         raise FileNotFoundError(f"{folder}: no labelled episodes (run `collect` first)")
     data = [np.load(f) for f in files]
+    bump = [np.stack([np.full(len(d["y"]), k, np.int32),
+                      d["group"] if "group" in d else np.full(len(d["y"]), -1, np.int32)], 1)
+            for k, d in enumerate(data)]  # fmt: skip
     return (np.concatenate([d["x"] for d in data]), np.concatenate([d["y"] for d in data]),
-            [f.name for f in files])  # fmt: skip
+            np.concatenate(bump), [f.name for f in files])  # fmt: skip
 
 
-def train(folder: Path, out: Path, rigid_kept: float) -> dict:
+def clean(
+    x: np.ndarray, y: np.ndarray, bump: np.ndarray, keep: float, config=None, folds: int = 5
+) -> np.ndarray:
+    """The labels with each bump's least rigid-looking cells left out (-1): a bump labels
+    every cell of the ring ahead of the body, and the part it met is only some of them
+    (grass beside a rock is in the ring too). A multiple-instance reading: the trees,
+    fitted on the other folds of episodes (never on the cell's own), give each cell of a
+    bump P(rigid); the cells below `keep` times the bump's highest stay rigid, the rest
+    are dropped. Passable cells (driven over, a clean label) stay as they are."""
+    from hip_costmap.grass_model import fit
+
+    if not 0.0 < keep <= 1.0:
+        raise ValueError(f"keep must be in (0, 1], got {keep}")
+    rigid = y == 1
+    if (bump[rigid, 1] < 0).any():
+        raise ValueError("rigid cells without their bump: collect again (cells of files "
+                         "collected before bumps were kept cannot be cleaned)")  # fmt: skip
+    p = np.zeros(len(y))
+    fold = bump[:, 0] % folds
+    for f in range(folds):
+        held = fold == f
+        if not (held & rigid).any():
+            continue
+        model = fit(x[~held], y[~held], config)
+        p[held & rigid] = model.predict_proba(x[held & rigid].astype(np.float64))[:, 1]
+    out = y.copy()
+    ids = bump[rigid, 0].astype(np.int64) * 1_000_003 + bump[rigid, 1]
+    order = np.unique(ids, return_inverse=True)[1]
+    highest = np.zeros(order.max() + 1 if len(order) else 0)
+    np.maximum.at(highest, order, p[rigid])
+    dropped = p[rigid] < keep * highest[order]
+    out[np.nonzero(rigid)[0][dropped]] = -1
+    return out
+
+
+def train(folder: Path, out: Path, rigid_kept: float, keep: float = 0.0) -> dict:
+    """Fits the trees on the folder's cells (with `keep` > 0, cleaned first: clean())."""
     from hip_costmap import GrassClassifier
     from hip_costmap.grass_model import GrassModelConfig, fit, threshold_keeping, write
     from hip_eval.episode import _code_version
 
     version = _code_version()  # before the model file changes it
-    x, y, files = load(folder)
+    x, y, bump, files = load_groups(folder)
     range_m = folder_range(folder)
     config = GrassModelConfig(rigid_kept=rigid_kept)
+    rigid_collected = int(y.sum())
+    if keep > 0:
+        y = clean(x, y, bump, keep, config)
+        x, y = x[y >= 0], y[y >= 0]
     model = fit(x, y, config)
     p = model.predict_proba(x.astype(np.float64))[:, 1]
     threshold = threshold_keeping(p, y, rigid_kept)
@@ -236,7 +293,8 @@ def train(folder: Path, out: Path, rigid_kept: float) -> dict:
         raise RuntimeError(f"{out}: the C++ classifier disagrees with scikit-learn")
     summary = {"episodes": len(files), "cells": int(len(y)), "rigid": int(y.sum()),
                "passable": int((y == 0).sum()), "threshold": threshold, "range": range_m,
-               "rigid_kept": rigid_kept,
+               "rigid_kept": rigid_kept, "clean_keep": keep,
+               "rigid_collected": rigid_collected,
                "passable_freed_on_training": round(float((p[y == 0] < threshold).mean()), 3),
                # for costmap variants that set grass_threshold
                "threshold_at_rigid_kept": {k: threshold_keeping(p, y, k)
@@ -261,7 +319,7 @@ def card(out: Path, s: dict, folder: Path, version: str) -> str:
 - labels: the robot's own, never the simulator's object list (hip_eval.grass_labels):
   passable where its body drove over a cell with no contact within {CONTACT_QUIET} s,
   rigid within {CONTACT_RING} m ahead of the body at a contact (behind it reversing) and
-  never driven over
+  never driven over{_cleaned(s)}
 - data: {s["episodes"]} episodes of {", ".join(conditions)} on training layouts
   {TRAINING_LAYOUTS.start}-{TRAINING_LAYOUTS.stop - 1} of `in_distribution`, cells within
   {s["range"]} m at every replan (at most {PER_REPLAN} a replan): {s["cells"]} cells,
@@ -281,9 +339,17 @@ Reproduce:
 tools/run.sh python -m hip_eval.grass_labels collect --out /tmp/grass_labels --episodes 200 \\
     --range {s["range"]}
 tools/run.sh python -m hip_eval.grass_labels train /tmp/grass_labels --out {out} \\
-    --rigid-kept {s["rigid_kept"]}
+    --rigid-kept {s["rigid_kept"]}{f" --clean {s['clean_keep']:g}" if s["clean_keep"] else ""}
 ```
 """
+
+
+def _cleaned(s: dict) -> str:
+    if not s.get("clean_keep"):
+        return ""
+    return (f"; cleaned (clean(), keep {s['clean_keep']:g}): of {s['rigid_collected']} rigid "
+            f"cells a bump labelled, the {s['rigid']} that looked most rigid to trees fitted "
+            "on other episodes stayed")  # fmt: skip
 
 
 def main(argv: list[str] | None = None) -> None:
@@ -302,11 +368,14 @@ def main(argv: list[str] | None = None) -> None:
         "--out", type=Path, required=True, help="model file, e.g. models/grass_cells.txt"
     )
     t.add_argument("--rigid-kept", type=float, default=0.99)
+    t.add_argument("--clean", type=float, default=0.0, metavar="KEEP",
+                   help="keep a bump's cells at KEEP x its most rigid-looking one's P(rigid) "
+                        "or more (clean(); 0: every cell, as shipped)")  # fmt: skip
     args = parser.parse_args(argv)
     if args.command == "collect":
         collect(args.out, args.conditions, args.episodes, args.workers, args.range)
     else:
-        print(json.dumps(train(args.folder, args.out, args.rigid_kept), indent=1))
+        print(json.dumps(train(args.folder, args.out, args.rigid_kept, args.clean), indent=1))
 
 
 if __name__ == "__main__":
