@@ -17,7 +17,8 @@ Two things are scored on those cells. The simulator-labelled upper bound: the sa
 layout in distribution, what the map's shape allows. And `--model`, the shipped model
 trained on labels the robot gathered itself on training layouts
 (hip_eval.grass_labels), on every world. The figures: ROC AUC and, at the thresholds
-that keep 99 % / 95 % of rigid cells lethal and at the model's own, the grass and rigid
+that keep 99 % / 95 % of rigid cells lethal, at the model's own and at --threshold (the
+costmap's, hip_costmap.yaml's grass_threshold, for the shipped model), the grass and rigid
 cells freed and the share of (replan, rigid part) pairs that lose half their cells.
 """
 
@@ -105,9 +106,10 @@ def collect(world: str, condition: str, episodes: int, range_m: float) -> dict:
     return {k: np.concatenate(v) for k, v in rows.items()}
 
 
-def operating_points(y, p, group, part, threshold=None) -> dict:
+def operating_points(y, p, group, part, threshold=None, operating=None) -> dict:
     """ROC AUC; at thresholds keeping 99 % / 95 % of rigid cells lethal (and at
-    `threshold`, a model's own): grass freed, rigid cells freed, and the share of
+    `threshold`, a model's own, and `operating`, the one a costmap uses): grass freed,
+    rigid cells freed, and the share of
     (replan, rigid part) pairs that lose half their labelled cells or more."""
     from sklearn.metrics import roc_auc_score
 
@@ -117,6 +119,8 @@ def operating_points(y, p, group, part, threshold=None) -> dict:
     points = {f"rigid_kept_{keep}": np.quantile(p[rigid], 1.0 - keep) for keep in (0.99, 0.95)}
     if threshold is not None:
         points["model_threshold"] = threshold
+    if operating is not None:
+        points["operating_threshold"] = operating
     for name, thr in points.items():
         freed = p < thr  # cells below are passable
         pairs = {}
@@ -129,7 +133,8 @@ def operating_points(y, p, group, part, threshold=None) -> dict:
     return out
 
 
-def study(data: dict, train_world: str, model_path: str | None) -> dict:
+def study(data: dict, train_world: str, model_path: str | None,
+          operating: float | None = None) -> dict:  # fmt: skip
     """The simulator-labelled upper bound (cross-validated by layout), and the shipped
     self-supervised model on every world's development cells."""
     from sklearn.model_selection import GroupKFold
@@ -153,12 +158,24 @@ def study(data: dict, train_world: str, model_path: str | None) -> dict:
         for world, w in data.items():
             q = model.rigid_probability(w["x"])
             result[f"{world}, {model_path}"] = operating_points(
-                w["y"], q, w["group"], w["part"], model.threshold)  # fmt: skip
+                w["y"], q, w["group"], w["part"], model.threshold, operating)  # fmt: skip
             near = w["x"][:, CELL_FEATURES.index("range")] <= NEAR
             result[f"{world}, {model_path}, within {NEAR} m"] = operating_points(
-                w["y"][near], q[near], w["group"][near], w["part"][near], model.threshold
+                w["y"][near],
+                q[near],
+                w["group"][near],
+                w["part"][near],
+                model.threshold,
+                operating,
             )
     return result
+
+
+def shipped_threshold() -> float:
+    """hip_costmap.yaml's grass_threshold: the shipped model's operating point."""
+    from hip_eval.episode import grass_classifier
+
+    return float(grass_classifier("").threshold)
 
 
 def main() -> None:
@@ -168,10 +185,16 @@ def main() -> None:
     parser.add_argument("--worlds", nargs="+", default=WORLDS)
     parser.add_argument("--range", type=float, default=RANGE, help="m: cells collected")
     parser.add_argument("--model", default="models/grass_cells.txt", help="'' for none")
+    parser.add_argument("--threshold", type=float, default=None,
+                        help="P(rigid) the costmap uses (default: hip_costmap.yaml's "
+                             "grass_threshold for the shipped model, else none)")  # fmt: skip
     parser.add_argument("--cache", default="/tmp/grass_cells.npz", help="collected cells")
     parser.add_argument("--reuse", action="store_true", help="study the cache, collect nothing")
     parser.add_argument("--summary", default=None, help="e.g. bench/results/grass_cells.json")
     args = parser.parse_args()
+    operating = args.threshold
+    if operating is None and args.model == "models/grass_cells.txt":
+        operating = shipped_threshold()
     keys = ("x", "y", "layout", "group", "part")
     if args.reuse:
         z = np.load(args.cache)
@@ -190,7 +213,8 @@ def main() -> None:
               "condition": args.condition, "layouts": "50-59 (development)",
               "episodes_per_world": args.episodes, "range": args.range,
               "features": list(CELL_FEATURES),
-              "results": study(data, args.worlds[0], args.model or None),
+              "operating_threshold": operating,
+              "results": study(data, args.worlds[0], args.model or None, operating),
               "cells_collected_at": collected_at, "commit": measured_at(),
               "command": " ".join(["tools/run.sh python bench/grass_cells.py",
                                    *sys.argv[1:]])}  # fmt: skip
