@@ -61,7 +61,7 @@ unfamiliarity_high: 2.0
 # was driving as lethal (cost-to-go and admissibility rule) and replans, after a stall first
 # backing up along its driven path; after max_attempts a further trigger fails the goal with
 # NO_PROGRESS. Shown in ~status and ~recovery (rviz).
-recovery: 1                    # 0: off (the paper's variant; docs/PLANNER.md has the measurements)
+recovery: true                 # false: off (the paper's variant; docs/PLANNER.md has the measurements)
 recovery_stall_window: 1.5     # s: moved less than stall_distance over it while commanded
 recovery_stall_distance: 0.2   # m   stall_command m/s on average: stalled (the stuck
 recovery_stall_command: 0.2    # m/s heuristic: 4 s within 5 cm)

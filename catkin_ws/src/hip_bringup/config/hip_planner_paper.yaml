@@ -10,7 +10,7 @@ footprint_length: 0.0
 footprint_width: 0.0
 cost_to_go_inflation: 0.0
 admissible_quantile: 0.0
-recovery: 0
+recovery: false
 cost_to_go_global: 0
 learned_cap: 0.0
 directive_width: 2.0

@@ -144,6 +144,7 @@ void Navigator::reconfigure(const NavigatorParams& params) {
                                 toString(params_.method) + " to " + toString(params.method));
   }
   HybridPlanner planner(withMethodPhi(params));
+  recovery_.setParams(params.recovery);
   tracker_.setParams(params.pid);
   planner_ = std::move(planner);
   params_ = params;

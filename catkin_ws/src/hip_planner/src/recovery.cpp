@@ -30,6 +30,12 @@ void RecoveryParams::validate() const {
 
 Recovery::Recovery(const RecoveryParams& params) : params_(params) { params_.validate(); }
 
+void Recovery::setParams(const RecoveryParams& params) {
+  params.validate();
+  params_ = params;
+  if (!params_.enabled) backing_up_ = false;
+}
+
 void Recovery::reset() {
   samples_.clear();
   blocked_.clear();

@@ -169,7 +169,11 @@ TEST(Navigator, ReconfiguredPhiAndSpeedTakeEffectAtTheNextReplanAndBadValuesChan
   NavigatorParams changed = with(Method::Hip);
   changed.planner.phi = 0.4;
   changed.pid.max_speed = 0.5;
+  changed.recovery.enabled = !nav.recovery().params().enabled;
+  changed.recovery.max_attempts = 4;
   nav.reconfigure(changed);
+  EXPECT_EQ(nav.recovery().params().enabled, changed.recovery.enabled);  // what recovery acts on
+  EXPECT_EQ(nav.recovery().params().max_attempts, 4);
   for (int k = 0; k < 10; ++k) robot.step(nav, p);  // the next replan
   EXPECT_DOUBLE_EQ(nav.status().phi, 0.4);
   EXPECT_TRUE(nav.active());

@@ -198,3 +198,27 @@ TEST(Recovery, WithoutBackingUpAnAttemptMarksTowardsWhereItDroveAndIsOver) {
   EXPECT_NEAR(r.blocked()[0].centre.y(), r.params().blocked_ahead, 1e-9);
   EXPECT_FALSE(r.check(0.1, Pose2D{0, 0, 0}, 1.0));  // the windows restarted
 }
+
+TEST(Recovery, ReconfiguredItKeepsTheGoalsAttemptsAndSwitchedOffEndsTheOneUnderWay) {
+  Recovery r(on());
+  r.reset();
+  double t = 0;
+  for (int k = 0; k <= 20; ++k, t += 0.1) r.check(t, Pose2D{0.1 * k, 0, 0}, 1.0);
+  r.begin(t, Pose2D{2.0, 0, 0});
+  ASSERT_TRUE(r.backingUp());
+  RecoveryParams more = on();
+  more.max_attempts = 5;
+  r.setParams(more);
+  EXPECT_EQ(r.params().max_attempts, 5);
+  EXPECT_EQ(r.attempts(), 1);
+  EXPECT_EQ(r.blocked().size(), 1u);
+  EXPECT_TRUE(r.backingUp());
+  RecoveryParams bad = more;
+  bad.backup_speed = -1.0;
+  EXPECT_THROW(r.setParams(bad), std::invalid_argument);
+  EXPECT_EQ(r.params().backup_speed, more.backup_speed);  // a refused change changes nothing
+  r.setParams(RecoveryParams{});                          // off
+  EXPECT_FALSE(r.backingUp());
+  EXPECT_EQ(r.blocked().size(), 1u);  // the place stays marked for this goal
+  for (int k = 0; k <= 100; ++k) EXPECT_FALSE(r.check(t + 0.1 * k, Pose2D{2.0, 0, 0}, 1.0));
+}

@@ -69,6 +69,9 @@ class Recovery {
 
   // A new goal: no attempts, no discs, the windows restart.
   void reset();
+  // A reconfiguration (rqt_reconfigure): the goal's attempts and discs stay; switched
+  // off, an attempt under way ends at once. Throws as the constructor does.
+  void setParams(const RecoveryParams& params);
   // Records the pose at `time` and the forward speed commanded since the last check, and
   // says which trigger fires now, if any. Each window must span its whole length since
   // the goal or the last attempt's end.
