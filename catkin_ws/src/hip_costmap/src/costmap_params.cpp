@@ -40,6 +40,10 @@ void CostmapParams::validate() const {
   require(overhang_step > band_max, "overhang_step must exceed band_max");
   require(max_slope >= 0 && max_slope < 90, "max_slope must be in [0, 90) degrees");
   require(grass_memory == 0 || grass_memory == 1, "grass_memory must be 0 or 1");
+  require(grass_near_range >= 0 && std::isfinite(grass_near_range),
+          "grass_near_range must be finite and >= 0");
+  require(grass_far_threshold >= 0 && grass_far_threshold <= 1,
+          "grass_far_threshold must be in [0, 1]");
   require(slope_baseline >= 2 * resolution && slope_baseline < size / 4,
           "slope_baseline must be in [2 * resolution, size/4)");
   inflation.validate();
@@ -74,7 +78,9 @@ std::vector<std::pair<std::string, double CostmapParams::*>> plainFields() {
           {"overhang_step", &CostmapParams::overhang_step},
           {"max_slope", &CostmapParams::max_slope},
           {"slope_baseline", &CostmapParams::slope_baseline},
-          {"grass_memory", &CostmapParams::grass_memory}};
+          {"grass_memory", &CostmapParams::grass_memory},
+          {"grass_near_range", &CostmapParams::grass_near_range},
+          {"grass_far_threshold", &CostmapParams::grass_far_threshold}};
 }
 
 double* field(CostmapParams& p, const std::string& name) {

@@ -392,8 +392,10 @@ void TraversabilityMap::updateGrid() {
     std::vector<float> features;
     cellFeatures(grass_->range(), cells, features);
     for (std::size_t k = 0; k < cells.size(); ++k) {
+      const float* f = &features[k * kCellFeatures];
+      const bool far = params_.grass_near_range > 0 && f[kRangeFeature] > params_.grass_near_range;
       const bool grass =
-          grass_->rigidProbability(&features[k * kCellFeatures]) < grass_->threshold();
+          grass_->rigidProbability(f) < (far ? params_.grass_far_threshold : grass_->threshold());
       if (grass) {
         obstacles_[cells[k]] = 0;
         passable_[cells[k]] = 1;

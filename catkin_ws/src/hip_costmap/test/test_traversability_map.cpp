@@ -437,6 +437,30 @@ TEST(TraversabilityMap, GrassMemoryKeepsAVerdictOnceTheCellIsOutOfRange) {
   EXPECT_EQ(memory.obstacles()[cellOf(memory, 2.05, 0.0)], 1);
 }
 
+TEST(TraversabilityMap, BeyondTheNearRangeOnlyTheStricterThresholdFreesACell) {
+  ASSERT_STREQ(cellFeatureNames()[kRangeFeature], "range");
+  std::vector<Eigen::Vector3f> pts;
+  addGround(pts, 8.0);
+  addWall(pts, 1.05, -0.5, 0.5, 0.8);  // 1 m from the robot
+  addWall(pts, 2.55, 1.5, 2.5, 0.8);   // about 3 m
+  // everythingPassable's trees say P(rigid) = 1 / (1 + e^10), about 4.5e-5, everywhere.
+  for (const double far_threshold : {1e-6, 1e-4}) {
+    CostmapParams params = smallParams();
+    params.grass_near_range = 2.0;
+    params.grass_far_threshold = far_threshold;
+    TraversabilityMap map(params);
+    map.setGrassClassifier(everythingPassable(4.0));
+    map.insertScan(pts, kSensor, robotAt(0, 0));
+    map.updateGrid();
+    EXPECT_EQ(map.passable()[cellOf(map, 1.05, 0.0)], 1) << far_threshold;
+    EXPECT_EQ(map.passable()[cellOf(map, 2.55, 2.0)], far_threshold > 4.5e-5 ? 1 : 0)
+        << far_threshold;
+  }
+  CostmapParams bad = smallParams();
+  bad.grass_far_threshold = 1.5;
+  EXPECT_THROW(bad.validate(), std::invalid_argument);
+}
+
 TEST(TraversabilityMap, TheGrassClassifierLeavesSteepGroundAnObstacle) {
   // A 40 degree ramp from x = 1.5 m: its cells are slope obstacles, whatever the model.
   std::vector<Eigen::Vector3f> pts;

@@ -17,6 +17,7 @@ namespace hip_costmap {
 // area (cells) and extent (cells, the longer side) of the cell's 8-connected blob of
 // obstacle cells within the patch; its distance from the robot (m).
 constexpr int kCellFeatures = 20;
+constexpr int kRangeFeature = 19;  // the last: the cell's distance from the robot
 const std::array<const char*, kCellFeatures>& cellFeatureNames();
 
 // Per-cell column statistics of a w x h patch (row-major), what the windows sum.

@@ -54,6 +54,12 @@ struct CostmapParams {
   // the robot has moved on (a cell is judged again whenever it is back in range); 0:
   // cells out of range are obstacles, whatever was seen of them.
   double grass_memory = 0.0;
+  // With a grass classifier: beyond grass_near_range m from the robot a cell is freed
+  // only below grass_far_threshold (P(rigid)), not the classifier's threshold: the trees
+  // free more rigid cells far away (they told them apart less well there), and the
+  // cost-to-go reads a freed rigid part as a way through. 0: one threshold everywhere.
+  double grass_near_range = 0.0;     // m
+  double grass_far_threshold = 0.0;  // P(rigid)
   InflationParams inflation;
   NormalizationParams normalization;
 
