@@ -47,6 +47,10 @@ slope_baseline: 1.0      # m
 # (hip_costmap_no_grass.yaml; campaign v6 and earlier ran so).
 grass_model: grass_cells.txt   # in models/ ($HIP_MODELS_DIR)
 grass_threshold: 0.08314108574016715  # P(rigid) below which a cell is passable
+# Beyond grass_near_range m a cell is freed only below grass_far_threshold; 0: off (tried
+# on development pairs, no gain: hip_costmap_grass_far.yaml, docs/PLANNER.md).
+grass_near_range: 0.0
+grass_far_threshold: 0.0
 # costmap_2d inflation: 254 lethal, 253 within the inscribed radius, then
 # 252 * exp(-w (d - r_inscribed)) out to the inflation radius
 inscribed_radius: 0.0    # m: none, the planner's footprint holds the body (its half width
